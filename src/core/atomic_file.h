@@ -1,0 +1,57 @@
+#pragma once
+// Output files that appear whole or not at all.
+//
+// AtomicFile writes to a temporary file in the destination's folder and renames it into place
+// on commit(); destroyed without commit() it removes the temporary, so an interrupted or failed
+// run leaves the old file (or none). It refuses a destination that is the same file as one of
+// the inputs it was told about (an output never overwrites an input).
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace p3ds {
+
+class AtomicFile {
+ public:
+  // Opens "<dir>/.<name>.tmp-XXXXXX". On failure ok() is false and error() says why.
+  explicit AtomicFile(std::filesystem::path destination,
+                      const std::vector<std::filesystem::path>& inputs = {});
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  bool ok() const { return fd_ >= 0 && error_.empty(); }
+  const std::string& error() const { return error_; }
+  const std::filesystem::path& tempPath() const { return temp_; }
+  const std::filesystem::path& destination() const { return dest_; }
+
+  bool write(std::span<const uint8_t> bytes);
+  bool write(const std::string& text);
+  // fsyncs, closes and renames over the destination. Returns false (and removes the temporary)
+  // if anything failed.
+  bool commit();
+
+ private:
+  std::filesystem::path dest_, temp_;
+  int fd_ = -1;
+  bool committed_ = false;
+  std::string error_;
+};
+
+// Writes bytes to path atomically. Returns an empty string on success, else a one-line reason.
+std::string writeFileAtomic(const std::filesystem::path& path, std::span<const uint8_t> bytes,
+                            const std::vector<std::filesystem::path>& inputs = {});
+std::string writeFileAtomic(const std::filesystem::path& path, const std::string& text,
+                            const std::vector<std::filesystem::path>& inputs = {});
+
+// True when a and b name the same existing file (same device and inode).
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b);
+
+// Reads a whole file. Returns false and sets error (a one-line reason) on failure.
+// Refuses files larger than max_bytes.
+bool readFile(const std::filesystem::path& path, std::vector<uint8_t>& out, std::string& error,
+              uint64_t max_bytes = uint64_t{4} << 30);
+
+}  // namespace p3ds

@@ -1,0 +1,70 @@
+#pragma once
+// The canonical Phong material: one exact, documented model (docs/MODEL.md), read by the glTF
+// writer and the tracer. Plain data with the defaults of a new 3ds Max Standard material
+// (SDK Reset(), ../shared/SPEC.md §2), except shader = Phong. Colours are display-space
+// (gamma-corrected, as 3ds Max of the paper's era shaded) values in [0,1].
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace p3ds {
+
+// Specular lobe. Phong: c = R·V, n = 2^(10g). Blinn: c = N·H, n = 4·2^(10g).
+enum class Shader { Phong, Blinn };
+
+// The paper's k in S = Sl·Sm·max(k·(R·V),0)^n (SPEC §2):
+//  Soften       — 3ds Max: k = s(N·L/soften), s(r) = r(2−r), applied only where N·L < soften.
+//  InsideConst  — the paper's literal formula: constant k inside the power.
+//  OutsideConst — the textbook form: k·max(R·V,0)^n.
+enum class KMode { Soften, InsideConst, OutsideConst };
+
+// Map channels of extras.phong.maps (SPEC §4), in that order.
+enum class MapChannel { Diffuse, Specular, SpecularLevel, Glossiness, Opacity, Bump, SelfIllum, Reflection, Texture2 };
+inline constexpr size_t kMapChannelCount = 9;
+const char* mapChannelName(MapChannel c);  // "diffuse", "specular", "specular_level", ...
+
+// How UVs outside [0,1) are treated. From MAT_MAP_TILING: mirror bit → Mirror; no-wrap or decal
+// → Clamp (3ds "decal" has no exact documented compositing: we treat it as no repeat); else Wrap.
+enum class Tiling { Wrap, Mirror, Clamp };
+
+struct TextureMap {
+  std::string file;              // as named in the file (resolution against folders happens later)
+  float amount = 1.0f;           // [0,1]: colour maps blend base → texel by amount
+  glm::vec2 uv_scale{1.0f};      // MAT_MAP_USCALE / VSCALE (0 in a file becomes 1, warned)
+  glm::vec2 uv_offset{0.0f};     // MAT_MAP_UOFFSET / VOFFSET
+  float uv_rotation_deg = 0.0f;  // MAT_MAP_ANG, degrees
+  Tiling tiling = Tiling::Wrap;
+  float blur = 0.0f;             // MAT_MAP_TEXBLUR fraction
+  bool invert = false;           // TEX_INVERT
+  bool alpha_source = false;     // TEX_ALPHA_SOURCE
+};
+
+struct Material {
+  std::string name;                       // MAT_NAME
+  Shader shader = Shader::Phong;          // see MAT_SHADING mapping in model/mapping.h
+  glm::vec3 ambient{150.0f / 255.0f};     // display RGB [0,1]; 3ds Max default 0.588 grey
+  glm::vec3 diffuse{150.0f / 255.0f};     // display RGB [0,1]; default 0.588 grey
+  glm::vec3 specular{229.0f / 255.0f};    // display RGB [0,1]; default 0.9 grey
+  float specular_level = 0.0f;            // fraction [0, 9.99] (UI %/100), linear outside the power
+  float glossiness = 0.1f;                // fraction [0, 1] (UI/100); n = 2^(10g) (Phong)
+  std::optional<float> exponent_override; // n >= 1 directly (figure 2, tests); unset = from glossiness
+  float soften = 0.1f;                    // [0, 1]
+  KMode k_mode = KMode::Soften;
+  float k = 1.0f;                         // constant k for InsideConst / OutsideConst
+  float self_illum = 0.0f;                // mono self-illumination [0, 1]
+  std::optional<glm::vec3> self_illum_color;  // colour mode self-illumination (display RGB)
+  float opacity = 1.0f;                   // [0, 1]; does not dim the highlight
+  bool two_sided = false;                 // MAT_TWO_SIDE
+  bool faceted = false;                   // MAT_SHADING flat: face normals
+  bool wire = false;                      // MAT_WIRE (kept; rendered solid)
+  std::array<std::optional<TextureMap>, kMapChannelCount> maps;
+
+  const std::optional<TextureMap>& map(MapChannel c) const { return maps[static_cast<size_t>(c)]; }
+  std::optional<TextureMap>& map(MapChannel c) { return maps[static_cast<size_t>(c)]; }
+};
+
+}  // namespace p3ds
