@@ -28,7 +28,10 @@ AtomicFile::AtomicFile(fs::path destination, const std::vector<fs::path>& inputs
   }
   fs::path dir = dest_.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + dest_.filename().string() + ".tmp-XXXXXX")).string();
+  std::string name = ".";
+  name += dest_.filename().string();
+  name += ".tmp-XXXXXX";
+  std::string tmpl = (dir / name).string();
   std::vector<char> buf(tmpl.begin(), tmpl.end());
   buf.push_back('\0');
   fd_ = ::mkstemp(buf.data());
