@@ -1,0 +1,111 @@
+// The figure catalogue: the seven figures of "Illumination models: Phong analysis" (González
+// Montaña, 2007) as listed in ../shared/SPEC.md §1, with the panel choices of SPEC §5.
+#include "figures/catalog.h"
+
+#include <cstdio>
+#include <utility>
+
+namespace p3ds::figures {
+
+namespace {
+
+std::vector<FigureDef> build() {
+  std::vector<FigureDef> out;
+  {
+    FigureDef f{1, "fig1", FigureKind::Strip, "Figure 1 — the three terms and their sum",
+                "Sphere and box with Phong materials: the ambient, diffuse and specular terms, and their "
+                "sum I = A + D + S. Each panel renders the same scene with only the named terms summed "
+                "(the scene's \"terms\"); the background is black so that the three term panels add up "
+                "exactly to the last one.",
+                {}};
+    f.panels = {{"fig1/ambient.json", "Ambient only", 0},
+                {"fig1/diffuse.json", "Diffuse only", 0},
+                {"fig1/specular.json", "Specular only", 0},
+                {"fig1/all.json", "Ambient + Diffuse + Specular", 0}};
+    out.push_back(std::move(f));
+  }
+  out.push_back({2, "fig2", FigureKind::Plot, "Figure 2 — cos\u207F\u03B8",
+                 "cos^n(\u03B8) for \u03B8 from 0\u00B0 to 90\u00B0 and several exponents n: the bigger n, the "
+                 "narrower the curve, hence the smaller and sharper the highlight. n = 1, 2, 4, 8, 32, 128, "
+                 "1024 are 3ds Max's exponents n = 2^(glossiness/10) for glossiness 0, 10, 20, 30, 50, 70 "
+                 "and 100.",
+                 {}});
+  out.push_back({3, "fig3", FigureKind::Table, "Figure 3 — the Phong material parameters",
+                 "The 3ds Max Phong material parameter panel, reproduced as the table of the parameters of "
+                 "every material these figures render: ambient, diffuse and specular colours, diffuse map "
+                 "and its amount, Specular Level, Glossiness (with the exponent n it gives), Soften, "
+                 "self-illumination and opacity.",
+                 {}});
+  {
+    FigureDef f{4, "fig4", FigureKind::Strip, "Figure 4 — diffuse components",
+                "Several diffuse components: three diffuse colours, and a diffuse map (a checker the "
+                "project generates) at amount 100 % and 50 % over the middle green. Specular Level is 0 % "
+                "so that only the diffuse and ambient terms show (ambient locked to diffuse).",
+                {}};
+    f.panels = {{"fig4/dark_green.json", "Diffuse (0.05, 0.28, 0.05)", 0},
+                {"fig4/mid_green.json", "Diffuse (0.10, 0.55, 0.10)", 0},
+                {"fig4/light_green.json", "Diffuse (0.20, 0.85, 0.20)", 0},
+                {"fig4/checker_100.json", "Checker map, amount 100 %", 100},
+                {"fig4/checker_50.json", "Checker map, amount 50 %", 50}};
+    out.push_back(std::move(f));
+  }
+  {
+    FigureDef f{5, "fig5", FigureKind::Strip, "Figure 5 — Specular Level",
+                "Several Specular Level values (glossiness 30, soften 0.1). The level scales the highlight "
+                "linearly; from 100 % on the peak saturates (clamped to white) and the saturated core "
+                "widens (3ds Max's \"overloading\").",
+                {}};
+    for (int lv : {0, 25, 50, 100, 200, 500}) {
+      char file[64], label[64];
+      std::snprintf(file, sizeof file, "fig5/level_%03d.json", lv);
+      std::snprintf(label, sizeof label, "Specular Level %d %%", lv);
+      f.panels.push_back({file, label, static_cast<double>(lv)});
+    }
+    out.push_back(std::move(f));
+  }
+  {
+    FigureDef f{6, "fig6", FigureKind::Strip, "Figure 6 — Glossiness",
+                "Several Glossiness values (Specular Level 100 %, soften 0.1): the bigger the glossiness, "
+                "the smaller and sharper the highlight (n = 2^(glossiness/10) = 1, 2, 5.7, 32, 181, 1024); "
+                "its peak stays the same.",
+                {}};
+    for (int g : {0, 10, 25, 50, 75, 100}) {
+      char file[64], label[64];
+      std::snprintf(file, sizeof file, "fig6/gloss_%03d.json", g);
+      std::snprintf(label, sizeof label, "Glossiness %d", g);
+      f.panels.push_back({file, label, static_cast<double>(g)});
+    }
+    out.push_back(std::move(f));
+  }
+  {
+    FigureDef f{7, "fig7", FigureKind::Strip, "Figure 7 — Soften",
+                "Several Soften values (Specular Level 200 %, glossiness 10, key light about 110\u00B0 from "
+                "the camera so that the terminator crosses the broad highlight): Soften smooths the "
+                "gradient between the highlight and the rest of the surface, removing the hard edge "
+                "where the highlight meets the terminator.",
+                {}};
+    const std::pair<int, const char*> v[] = {{0, "0.0"}, {10, "0.1"}, {30, "0.3"}, {60, "0.6"}, {100, "1.0"}};
+    for (const auto& [pct, text] : v) {
+      char file[64];
+      std::snprintf(file, sizeof file, "fig7/soften_%03d.json", pct);
+      f.panels.push_back({file, std::string("Soften ") + text, pct / 100.0});
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<FigureDef>& figureCatalog() {
+  static const std::vector<FigureDef> catalog = build();
+  return catalog;
+}
+
+const FigureDef* findFigure(int number) {
+  for (const auto& f : figureCatalog())
+    if (f.number == number) return &f;
+  return nullptr;
+}
+
+}  // namespace p3ds::figures
