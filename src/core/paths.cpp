@@ -1,0 +1,167 @@
+// Texture lookup (see paths.h). Why each rule: 3ds_format.md §3.4 lists the real cases (upper-case
+// 8.3 names next to mixed-case files, truncated names); the refusals keep a hostile file from
+// reading outside the folders the user allowed (SPEC §3, last paragraph).
+#include "core/paths.h"
+
+#include <algorithm>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace p3ds {
+namespace {
+
+char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
+
+// Splits on '/' and '\'; drops empty and "." components.
+std::vector<std::string> splitComponents(std::string_view name) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : name) {
+    if (c == '/' || c == '\\') {
+      if (!cur.empty() && cur != ".") out.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  if (!cur.empty() && cur != ".") out.push_back(cur);
+  return out;
+}
+
+bool isRegularFile(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+// Names of the entries of dir, sorted (byte order) so that choices are deterministic.
+std::vector<std::string> listDir(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) names.push_back(it->path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Matches one component in dir by a predicate; returns the on-disk name.
+template <class Pred>
+std::optional<std::string> findIn(const fs::path& dir, Pred pred) {
+  for (const std::string& n : listDir(dir))
+    if (pred(n)) return n;
+  return std::nullopt;
+}
+
+bool match83(std::string_view wanted, std::string_view on_disk) {
+  if (equalsNoCase(dosName83(on_disk), wanted)) return true;
+  // Windows short name "BERETT~1.JPG": base prefix before '~' digits, extension as 8.3.
+  size_t dot = wanted.rfind('.');
+  std::string_view wbase = wanted.substr(0, dot);
+  std::string_view wext = dot == std::string_view::npos ? std::string_view{} : wanted.substr(dot + 1);
+  size_t tilde = wbase.find('~');
+  if (tilde == std::string_view::npos || tilde == 0 || tilde + 1 >= wbase.size()) return false;
+  for (size_t i = tilde + 1; i < wbase.size(); ++i)
+    if (wbase[i] < '0' || wbase[i] > '9') return false;
+  std::string disk83 = dosName83(on_disk);
+  size_t ddot = disk83.rfind('.');
+  std::string dext = ddot == std::string::npos ? std::string{} : disk83.substr(ddot + 1);
+  if (!equalsNoCase(dext, wext)) return false;
+  size_t ddot_full = on_disk.rfind('.');
+  std::string_view dbase = on_disk.substr(0, ddot_full);
+  std::string_view prefix = wbase.substr(0, tilde);
+  return dbase.size() >= prefix.size() && equalsNoCase(dbase.substr(0, prefix.size()), prefix);
+}
+
+bool inside(const fs::path& file, const fs::path& folder) {
+  std::error_code ec1, ec2;
+  fs::path f = fs::weakly_canonical(file, ec1);
+  fs::path d = fs::weakly_canonical(folder, ec2);
+  if (ec1 || ec2) return false;
+  auto [dit, fit] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+  // d may end with an empty component when it had a trailing separator.
+  return dit == d.end() || (std::next(dit) == d.end() && dit->empty());
+}
+
+}  // namespace
+
+bool equalsNoCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (upper(a[i]) != upper(b[i])) return false;
+  return true;
+}
+
+std::string dosName83(std::string_view filename) {
+  size_t dot = filename.rfind('.');
+  std::string_view base = filename.substr(0, dot);
+  std::string_view ext = dot == std::string_view::npos ? std::string_view{} : filename.substr(dot + 1);
+  std::string out;
+  for (char c : base) {
+    if (c == ' ' || c == '.') continue;  // DOS drops these from the base
+    if (out.size() == 8) break;
+    out.push_back(upper(c));
+  }
+  if (!ext.empty()) {
+    out.push_back('.');
+    size_t n = 0;
+    for (char c : ext) {
+      if (c == ' ') continue;
+      if (n++ == 3) break;
+      out.push_back(upper(c));
+    }
+  }
+  return out;
+}
+
+TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>& folders) {
+  TextureLookup r;
+  auto refuse = [&](std::string why) {
+    r.refused = true;
+    r.message = "texture name '" + std::string(name.substr(0, name.find('\0'))) + "' refused: " + why;
+    return r;
+  };
+  if (name.empty()) return refuse("empty name");
+  if (name.find('\0') != std::string_view::npos) return refuse("contains a NUL byte");
+  if (name.front() == '/' || name.front() == '\\') return refuse("absolute path");
+  if (name.size() >= 2 && name[1] == ':' && ((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= 'a' && name[0] <= 'z')))
+    return refuse("drive letter");
+  std::vector<std::string> comps = splitComponents(name);
+  if (comps.empty()) return refuse("no file name");
+  for (const std::string& c : comps)
+    if (c == "..") return refuse("'..' would leave the allowed folders");
+
+  // Stage 1: as written. Stage 2: case-insensitive per component. Stage 3: like 2, with the last
+  // component also matched by its 8.3 form.
+  for (int stage = 1; stage <= 3; ++stage) {
+    for (const fs::path& folder : folders) {
+      fs::path p = folder;
+      bool ok = true;
+      for (size_t i = 0; i < comps.size() && ok; ++i) {
+        const std::string& c = comps[i];
+        bool last = i + 1 == comps.size();
+        if (stage == 1) {
+          p /= c;
+          continue;
+        }
+        auto hit = findIn(p, [&](const std::string& n) { return equalsNoCase(n, c); });
+        if (!hit && stage == 3 && last) hit = findIn(p, [&](const std::string& n) { return match83(c, n); });
+        if (!hit) ok = false;
+        else p /= *hit;
+      }
+      if (!ok || !isRegularFile(p)) continue;
+      if (!inside(p, folder)) {
+        r.refused = true;
+        r.message = "texture '" + std::string(name) + "' resolves outside its folder (symbolic link); refused";
+        return r;
+      }
+      r.path = p;
+      if (stage == 2) r.message = "texture '" + std::string(name) + "' matched case-insensitively as '" + p.filename().string() + "'";
+      if (stage == 3) r.message = "texture '" + std::string(name) + "' matched by its 8.3 name as '" + p.filename().string() + "'";
+      return r;
+    }
+  }
+  r.message = "texture '" + std::string(name) + "' not found";
+  return r;
+}
+
+}  // namespace p3ds
