@@ -1,0 +1,28 @@
+#pragma once
+// The library calls `phong3ds dump` and `3ds2gltf` make, run in-process on bytes, with the
+// checks the mutation test and the fuzz targets apply to every result. Stages whose module has
+// not been built are left out (P3DS_FUZZ_HAVE_<MODULE>, set by tests/fuzz/CMakeLists.txt).
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace p3ds::fuzz {
+
+struct Outcome {
+  bool ok = false;                      // the input was recognised (read3ds ok)
+  size_t diagnostics = 0;               // diagnostics produced (lines a program would print)
+  std::string output;                   // the dump JSON / glTF JSON, when produced
+  std::vector<std::string> violations;  // broken invariants (empty: all hold)
+};
+
+// read3ds (full and materialsOnly) → mapMaterial per material → JSON of each (schema), as
+// `phong3ds dump --json` does.
+Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename);
+// read3ds → sceneFrom3ds → glTF (in memory), as `3ds2gltf` does.
+Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename);
+
+// Which stages are compiled in, e.g. "reader+scene" (for the test log).
+std::string pipelineStages();
+
+}  // namespace p3ds::fuzz

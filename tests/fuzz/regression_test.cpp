@@ -1,0 +1,42 @@
+// Crash regressions: every input a fuzzer or the mutation test ever broke the code with lives in
+// tests/fuzz/regressions/<name>.3ds (or .json for the scene reader), named after the bug
+// (tests/fuzz/README.md). Each is replayed through the same pipelines as the fuzz targets.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "pipeline.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+std::vector<uint8_t> slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<fs::path> regressionFiles(const std::string& ext) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(P3DS_FUZZ_REGRESSIONS_DIR, ec))
+    if (e.path().extension() == ext) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(FuzzRegressions, EveryCommitted3dsCrasherReplaysCleanly) {
+  const auto files = regressionFiles(".3ds");
+  if (files.empty()) GTEST_SKIP() << "no .3ds regression inputs committed yet";
+  for (const auto& p : files) {
+    const auto bytes = slurp(p);
+    const std::string name = p.filename().string();
+    auto d = p3ds::fuzz::dumpPipeline(bytes, name);
+    auto g = p3ds::fuzz::gltfPipeline(bytes, name);
+    for (const auto& v : d.violations) ADD_FAILURE() << name << ": " << v;
+    for (const auto& v : g.violations) ADD_FAILURE() << name << ": " << v;
+  }
+}
+
+}  // namespace
