@@ -2,8 +2,14 @@
 # the differential test against lib3ds' readings of the corpus (skipped without the corpus) and
 # phong3ds dump on the corpus.
 file(GLOB READER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET p3ds_schema)
+  list(FILTER READER_TEST_SOURCES EXCLUDE REGEX "raw_json_test\\.cpp$")
+endif()
 add_executable(reader_tests ${READER_TEST_SOURCES})
 target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds GTest::gtest_main p3ds::warnings)
+if(TARGET p3ds_schema)
+  target_link_libraries(reader_tests PRIVATE p3ds::schema)  # raw_json_test.cpp
+endif()
 target_compile_definitions(reader_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
 if(TARGET phong3ds)
   # The dump tests run the built program when it exists (no build dependency: phong3ds links
