@@ -1,0 +1,19 @@
+# image: float RGB images; PNG via libpng (linked here); EXR, texture reading and text via the
+# OpenImageIO plugin, a separate shared MODULE that p3ds_image dlopen()s only when needed, so
+# that phong3ds never links OpenImageIO (≈200 ms of start-up, reference/performance_floors.md).
+add_library(p3ds_oiio_plugin MODULE oiio_plugin.cpp)
+target_include_directories(p3ds_oiio_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(p3ds_oiio_plugin PRIVATE PkgConfig::OIIO p3ds::warnings)
+set_target_properties(p3ds_oiio_plugin PROPERTIES OUTPUT_NAME p3ds_oiio_plugin PREFIX "lib"
+                      CXX_VISIBILITY_PRESET hidden)
+install(TARGETS p3ds_oiio_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/phong3ds)
+
+add_library(p3ds_image image.cpp texture.cpp)
+add_library(p3ds::image ALIAS p3ds_image)
+target_link_libraries(p3ds_image PUBLIC p3ds::core glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS} p3ds::warnings)
+# Where the installed plugin sits relative to the installed executable, and where the built one is.
+file(RELATIVE_PATH P3DS_PLUGIN_REL_DIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
+     "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/phong3ds")
+target_compile_definitions(p3ds_image PRIVATE P3DS_PLUGIN_REL_DIR="${P3DS_PLUGIN_REL_DIR}"
+                           P3DS_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:p3ds_oiio_plugin>")
+add_dependencies(p3ds_image p3ds_oiio_plugin)

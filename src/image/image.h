@@ -1,0 +1,84 @@
+#pragma once
+// Images in memory and on disk (SPEC §7 "Output").
+//
+// ImageF is a float RGB image, row-major, y down (row 0 is the top of the picture), values in
+// display space (no gamma is applied anywhere). PNG is written with libpng directly; EXR writing
+// and texture reading go through OpenImageIO, which lives in a separate plugin
+// (libp3ds_oiio_plugin.so) loaded with dlopen() on first use, so a program that only writes PNGs
+// never pays OpenImageIO's ~200 ms start-up (reference/performance_floors.md).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace p3ds {
+
+struct ImageF {
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // 3 floats per pixel, width*height pixels
+
+  ImageF() = default;
+  ImageF(int w, int h, glm::vec3 fill = glm::vec3(0.0f));
+  glm::vec3 at(int x, int y) const {
+    const float* p = &rgb[(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3];
+    return {p[0], p[1], p[2]};
+  }
+  void set(int x, int y, glm::vec3 c) {
+    float* p = &rgb[(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3];
+    p[0] = c.x;
+    p[1] = c.y;
+    p[2] = c.z;
+  }
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
+// Key/value pairs stored as PNG tEXt chunks and EXR string attributes ("phong3ds:spp" → "16").
+using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
+
+// The 8-bit value of a display-space channel: clamp to [0,1], ×255, round to nearest.
+// NaN gives 0 (no NaN reaches a file, SPEC §6).
+uint8_t toByte(float v);
+
+enum class ImageFormat { Png, Exr, Unknown };
+// From the extension, case-insensitive: .png → Png, .exr → Exr, else Unknown.
+ImageFormat imageFormatFor(const std::filesystem::path& path);
+
+// Writes an 8-bit RGB PNG (zlib level `compression`, 0–9) atomically (core/atomic_file.h),
+// refusing to overwrite any of `inputs`. Returns "" on success, else a one-line reason.
+std::string writePng(const std::filesystem::path& path, const ImageF& image, const ImageMetadata& meta = {},
+                     const std::vector<std::filesystem::path>& inputs = {}, int compression = 6);
+// Encodes a PNG into memory (for tests and for writers that compose files).
+std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out, int compression = 6);
+// Decodes an 8-bit RGB/RGBA/grey PNG into an ImageF (values byte/255) and its text chunks.
+// Returns "" on success. (libpng only; used by tests and by the texture loader for .png files.)
+std::string decodePng(const std::vector<uint8_t>& bytes, ImageF& out, ImageMetadata* meta = nullptr);
+
+// Writes a 32-bit float RGB EXR (values unclamped; NaN/Inf replaced by 0) atomically through the
+// OpenImageIO plugin. Returns "" on success, else a one-line reason (also when the plugin is missing).
+std::string writeExr(const std::filesystem::path& path, const ImageF& image, const ImageMetadata& meta = {},
+                     const std::vector<std::filesystem::path>& inputs = {});
+// Reads an EXR back (float RGB) through the plugin, with its string attributes. "" on success.
+std::string readExr(const std::filesystem::path& path, ImageF& out, ImageMetadata* meta = nullptr);
+
+// By extension: .png → writePng, .exr → writeExr; anything else is an error.
+std::string writeImage(const std::filesystem::path& path, const ImageF& image, const ImageMetadata& meta = {},
+                       const std::vector<std::filesystem::path>& inputs = {});
+
+// Reads any image OpenImageIO can read (texture maps: PNG, JPEG, TGA, BMP, TIFF, EXR, ...) as
+// float RGB in [0,1] for 8/16-bit files (grey is replicated, alpha dropped). "" on success.
+std::string readImage(const std::filesystem::path& path, ImageF& out);
+
+// Draws `text` (UTF-8) in white-ish `color` into `image` with its baseline-left at (x, y),
+// font size in pixels, through the plugin's OpenImageIO text rendering. "" on success.
+std::string drawText(ImageF& image, int x, int y, const std::string& text, int font_size, glm::vec3 color);
+
+// True once the OpenImageIO plugin has been loaded into this process (tests check that PNG-only
+// work never loads it).
+bool oiioPluginLoaded();
+// Where the plugin was found, or the reason it could not be loaded (loads it if needed).
+std::string oiioPluginStatus();
+
+}  // namespace p3ds

@@ -1,0 +1,33 @@
+#pragma once
+// The C ABI between p3ds_image and its OpenImageIO plugin (libp3ds_oiio_plugin.so).
+// p3ds_image dlopen()s the plugin on first use and looks these symbols up by name; bump
+// P3DS_OIIO_PLUGIN_ABI when a signature changes. Every function returns 0 on success and
+// otherwise writes a NUL-terminated one-line reason into err (at most err_len bytes).
+#include <stddef.h>
+
+#define P3DS_OIIO_PLUGIN_ABI 1
+
+extern "C" {
+
+// ABI version of the plugin (must equal P3DS_OIIO_PLUGIN_ABI).
+typedef int (*p3ds_oiio_abi_fn)(void);
+
+// Writes a float RGB image (w*h*3 floats, row 0 on top) as a 32-bit float EXR at path, with
+// n string attributes keys[i] = values[i].
+typedef int (*p3ds_oiio_write_exr_fn)(const char* path, int w, int h, const float* rgb, int n,
+                                      const char* const* keys, const char* const* values, char* err,
+                                      size_t err_len);
+
+// Reads any image OpenImageIO can read as float RGB (grey replicated, alpha dropped). *rgb is
+// allocated with malloc() and released with p3ds_oiio_free. If keys/values are non-null they
+// receive malloc()ed arrays of n malloc()ed strings (string attributes), also freed with
+// p3ds_oiio_free_strings.
+typedef int (*p3ds_oiio_read_fn)(const char* path, int* w, int* h, float** rgb, int* n, char*** keys,
+                                 char*** values, char* err, size_t err_len);
+typedef void (*p3ds_oiio_free_fn)(void* p);
+typedef void (*p3ds_oiio_free_strings_fn)(char** strings, int n);
+
+// Renders text into a float RGB buffer (w*h*3, row 0 on top), baseline-left at (x, y).
+typedef int (*p3ds_oiio_text_fn)(float* rgb, int w, int h, int x, int y, const char* text, int font_size,
+                                 const float* color3, char* err, size_t err_len);
+}

@@ -1,0 +1,172 @@
+// Embree 3 glue, after the Embree tutorials' minimal call sequence (tutorials/minimal/minimal.cpp,
+// v3.13.5): rtcNewDevice → rtcNewScene → rtcNewGeometry(TRIANGLE) → shared vertex/index
+// buffers → rtcCommitGeometry/rtcAttachGeometry → rtcCommitScene, one error callback per device.
+#include "tracer/embree_accel.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+namespace p3ds {
+
+namespace {
+
+struct ErrorSink {
+  std::mutex mu;
+  std::string first;
+};
+
+void onEmbreeError(void* user, RTCError code, const char* str) {
+  auto* sink = static_cast<ErrorSink*>(user);
+  std::lock_guard<std::mutex> lock(sink->mu);
+  if (sink->first.empty()) sink->first = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
+}
+
+}  // namespace
+
+struct MeshAccel::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  ErrorSink errors;
+  bool has_geometry = false;
+  // Embree reads vertex buffers with 16-byte loads: the last vertex needs 4 bytes of padding
+  // past its end (rtcSetSharedGeometryBuffer's contract), so positions are copied padded.
+  std::vector<std::vector<float>> vertex_copies;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+MeshAccel::MeshAccel() : impl_(std::make_unique<Impl>()) {}
+MeshAccel::~MeshAccel() = default;
+
+bool MeshAccel::empty() const { return !impl_->has_geometry; }
+
+std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
+  Impl& m = *impl_;
+  if (!m.device) {
+    m.device = rtcNewDevice(nullptr);
+    if (!m.device) return "Embree: cannot create a device (error " + std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")";
+    rtcSetDeviceErrorFunction(m.device, onEmbreeError, &m.errors);
+  }
+  if (m.scene) rtcReleaseScene(m.scene);
+  m.scene = rtcNewScene(m.device);
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+  m.vertex_copies.assign(meshes.size(), {});
+  m.has_geometry = false;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    const TriMesh& mesh = meshes[i];
+    const size_t ntri = mesh.indices.size() / 3;
+    if (ntri == 0 || mesh.positions.empty()) {
+      continue;  // nothing to attach; geometry ids stay equal to mesh indices (attached by id)
+    }
+    RTCGeometry geom = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto& copy = m.vertex_copies[i];
+    copy.resize(mesh.positions.size() * 3 + 1);
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+      copy[v * 3 + 0] = mesh.positions[v].x;
+      copy[v * 3 + 1] = mesh.positions[v].y;
+      copy[v * 3 + 2] = mesh.positions[v].z;
+    }
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, copy.data(), 0, 3 * sizeof(float),
+                               mesh.positions.size());
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
+                               3 * sizeof(uint32_t), ntri);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometryByID(m.scene, geom, static_cast<unsigned>(i));
+    rtcReleaseGeometry(geom);
+    m.has_geometry = true;
+  }
+  rtcCommitScene(m.scene);
+  std::lock_guard<std::mutex> lock(m.errors.mu);
+  return m.errors.first;
+}
+
+bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh;
+  rh.ray.org_x = ray.o.x;
+  rh.ray.org_y = ray.o.y;
+  rh.ray.org_z = ray.o.z;
+  rh.ray.dir_x = ray.d.x;
+  rh.ray.dir_y = ray.d.y;
+  rh.ray.dir_z = ray.d.z;
+  rh.ray.tnear = t_min;
+  rh.ray.tfar = t_max;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit.t = rh.ray.tfar;
+  hit.mesh = rh.hit.geomID;
+  hit.triangle = rh.hit.primID;
+  hit.u = rh.hit.u;
+  hit.v = rh.hit.v;
+  hit.Ng = glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  return true;
+}
+
+bool MeshAccel::occluded(const Ray& ray, float t_min, float t_max) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r;
+  r.org_x = ray.o.x;
+  r.org_y = ray.o.y;
+  r.org_z = ray.o.z;
+  r.dir_x = ray.d.x;
+  r.dir_y = ray.d.y;
+  r.dir_z = ray.d.z;
+  r.tnear = t_min;
+  r.tfar = t_max;
+  r.time = 0.0f;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  rtcOccluded1(impl_->scene, &ctx, &r);
+  return r.tfar < 0.0f;  // Embree sets tfar to −inf on a hit
+}
+
+int MeshAccel::intersect16(const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,
+                           const float* dy, const float* dz, float t_max, float* t_out) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  alignas(64) RTCRayHit16 rh;
+  for (int i = 0; i < 16; ++i) {
+    // Inactive lanes get finite data with tnear > tfar (Embree 3.13.5 with asserts traces
+    // them on some CPUs: reference/performance_floors.md, "Pitfalls").
+    const bool on = valid[i] != 0;
+    rh.ray.org_x[i] = on ? ox[i] : 0.0f;
+    rh.ray.org_y[i] = on ? oy[i] : 0.0f;
+    rh.ray.org_z[i] = on ? oz[i] : 0.0f;
+    rh.ray.dir_x[i] = on ? dx[i] : 0.0f;
+    rh.ray.dir_y[i] = on ? dy[i] : 0.0f;
+    rh.ray.dir_z[i] = on ? dz[i] : 1.0f;
+    rh.ray.tnear[i] = on ? 0.0f : 1.0f;
+    rh.ray.tfar[i] = on ? t_max : 0.0f;
+    rh.ray.time[i] = 0.0f;
+    rh.ray.mask[i] = 0xFFFFFFFFu;
+    rh.ray.id[i] = static_cast<unsigned>(i);
+    rh.ray.flags[i] = 0;
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, impl_->scene, &ctx, &rh);
+  int hits = 0;
+  for (int i = 0; i < 16; ++i) {
+    const bool h = valid[i] != 0 && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    t_out[i] = h ? rh.ray.tfar[i] : std::numeric_limits<float>::infinity();
+    hits += h ? 1 : 0;
+  }
+  return hits;
+}
+
+}  // namespace p3ds

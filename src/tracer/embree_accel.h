@@ -1,0 +1,51 @@
+#pragma once
+// Triangle meshes through Embree 3: the only part of the project that includes Embree
+// (embree_accel.cpp). One device per MeshAccel with one error callback; one triangle geometry
+// per TriMesh, geometry id = index in the vector given.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/scene.h"
+#include "tracer/geometry.h"
+
+namespace p3ds {
+
+struct MeshHit {
+  float t = 0.0f;
+  unsigned mesh = 0;       // index into the meshes given to build()
+  unsigned triangle = 0;   // triangle index within the mesh (indices[3*triangle ..])
+  float u = 0.0f, v = 0.0f;  // barycentrics: P = (1−u−v)·p0 + u·p1 + v·p2
+  glm::vec3 Ng{0.0f};      // unnormalised geometric normal (Embree's: (p1−p0)×(p2−p0)... as returned)
+};
+
+class MeshAccel {
+ public:
+  MeshAccel();
+  ~MeshAccel();
+  MeshAccel(const MeshAccel&) = delete;
+  MeshAccel& operator=(const MeshAccel&) = delete;
+
+  // Builds the acceleration structure; the meshes must outlive this object (buffers are shared,
+  // not copied). Returns "" on success, else the Embree error.
+  std::string build(const std::vector<TriMesh>& meshes);
+  bool empty() const;
+
+  // Nearest hit with t in (t_min, t_max).
+  bool intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit) const;
+  // Any hit with t in (t_min, t_max).
+  bool occluded(const Ray& ray, float t_min, float t_max) const;
+
+  // Raw 16-wide packets for the benchmark: rays as SoA arrays, `valid` lanes −1 / 0. Returns the
+  // number of lanes that hit.
+  int intersect16(const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,
+                  const float* dy, const float* dz, float t_max, float* t_out) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace p3ds

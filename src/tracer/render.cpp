@@ -1,0 +1,590 @@
+// The render loop: camera rays, nearest hits over analytic primitives and Embree meshes,
+// direct lighting with hard shadows, the canonical shading law, stratified supersampling.
+// Threads take image rows from an atomic counter; each sets FTZ/DAZ first, because x^n at
+// large n produces denormals that slow SSE/AVX arithmetic ~100× (reference/performance_floors.md).
+#include "tracer/render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <thread>
+
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#define P3DS_HAVE_MXCSR 1
+#endif
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "model/shading.h"
+#include "tracer/embree_accel.h"
+#include "tracer/geometry.h"
+#include "tracer/surface_maps.h"
+
+namespace p3ds {
+
+glm::mat3 rotationXYZ(glm::vec3 deg) {
+  const glm::vec3 r = glm::radians(deg);
+  const float cx = std::cos(r.x), sx = std::sin(r.x);
+  const float cy = std::cos(r.y), sy = std::sin(r.y);
+  const float cz = std::cos(r.z), sz = std::sin(r.z);
+  // glm is column-major: mat3(col0, col1, col2).
+  const glm::mat3 Rx(glm::vec3(1, 0, 0), glm::vec3(0, cx, sx), glm::vec3(0, -sx, cx));
+  const glm::mat3 Ry(glm::vec3(cy, 0, -sy), glm::vec3(0, 1, 0), glm::vec3(sy, 0, cy));
+  const glm::mat3 Rz(glm::vec3(cz, sz, 0), glm::vec3(-sz, cz, 0), glm::vec3(0, 0, 1));
+  return Rz * Ry * Rx;
+}
+
+namespace {
+
+struct CameraFrame {
+  glm::vec3 eye, f, r, u;
+  float tan_half = 0.0f, aspect = 1.0f;
+  float inv_w = 1.0f, inv_h = 1.0f;
+};
+
+CameraFrame makeFrame(const CameraDesc& cam, int width, int height) {
+  CameraFrame c;
+  c.eye = cam.eye;
+  c.f = glm::normalize(cam.target - cam.eye);
+  c.r = glm::normalize(glm::cross(c.f, cam.up));
+  c.u = glm::cross(c.r, c.f);
+  c.tan_half = std::tan(glm::radians(cam.fov_deg) * 0.5f);
+  c.aspect = static_cast<float>(width) / static_cast<float>(height);
+  c.inv_w = 1.0f / static_cast<float>(width);
+  c.inv_h = 1.0f / static_cast<float>(height);
+  return c;
+}
+
+inline glm::vec3 rayDir(const CameraFrame& c, float x, float y) {
+  const float sx = (2.0f * x * c.inv_w - 1.0f) * c.tan_half * c.aspect;
+  const float sy = (1.0f - 2.0f * y * c.inv_h) * c.tan_half;
+  return glm::normalize(c.f + sx * c.r + sy * c.u);
+}
+
+// SplitMix64 (Steele, Lea & Flood 2014) as a hash; floats from the top 24 bits.
+inline uint64_t mix64(uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+struct Rng {
+  uint64_t s;
+  float next() {
+    s = mix64(s);
+    return static_cast<float>(s >> 40) * (1.0f / 16777216.0f);
+  }
+};
+
+enum class Kind : uint8_t { Sphere, Box, Mesh };
+
+struct Hit {
+  float t = std::numeric_limits<float>::infinity();
+  Kind kind = Kind::Sphere;
+  int index = -1;  // sphere / box index, or mesh index
+  glm::vec3 local{0.0f};
+  int axis = 0;
+  float sign = 1.0f;
+  MeshHit mh;
+};
+
+struct MaterialRuntime {
+  PreparedMaterial pm;
+  SurfaceMaps maps;     // texture maps resolved to loaded textures
+  bool opaque = true;   // opacity 1 and no opacity map
+};
+
+struct Prepared {
+  const Scene* scene = nullptr;
+  CameraFrame cam;
+  std::vector<SphereGeom> spheres;
+  std::vector<int> sphere_mat;
+  std::vector<BoxGeom> boxes;
+  std::vector<int> box_mat;
+  MeshAccel meshes;
+  bool has_meshes = false;
+  std::vector<MaterialRuntime> mats;
+  MaterialRuntime default_mat;
+  TermMask terms;
+  bool light_loop = true;  // some of diffuse/specular is asked
+  bool shadows = false;    // shadow rays are traced
+  struct Light {
+    bool point;
+    glm::vec3 p;  // position (point) or direction TO the light, unit (directional)
+    glm::vec3 C;
+  };
+  std::vector<Light> lights;
+  glm::vec3 ambient{0.0f};
+  float footprint_per_t = 0.0f;  // world size of one sample's footprint per unit distance
+  TextureCache textures;
+  bool any_maps = false;  // some material has a bound map: UVs are computed
+};
+
+bool nearest(const Prepared& P, const Ray& ray, float t_min, Hit& hit) {
+  bool any = false;
+  float t;
+  glm::vec3 local;
+  for (size_t i = 0; i < P.spheres.size(); ++i) {
+    if (intersectSphere(P.spheres[i], ray, t_min, hit.t, t, local)) {
+      hit.t = t;
+      hit.kind = Kind::Sphere;
+      hit.index = static_cast<int>(i);
+      hit.local = local;
+      any = true;
+    }
+  }
+  int axis;
+  float sign;
+  for (size_t i = 0; i < P.boxes.size(); ++i) {
+    if (intersectBox(P.boxes[i], ray, t_min, hit.t, t, local, axis, sign)) {
+      hit.t = t;
+      hit.kind = Kind::Box;
+      hit.index = static_cast<int>(i);
+      hit.local = local;
+      hit.axis = axis;
+      hit.sign = sign;
+      any = true;
+    }
+  }
+  if (P.has_meshes) {
+    MeshHit mh;
+    if (P.meshes.intersect(ray, t_min, hit.t, mh)) {
+      hit.t = mh.t;
+      hit.kind = Kind::Mesh;
+      hit.index = static_cast<int>(mh.mesh);
+      hit.mh = mh;
+      any = true;
+    }
+  }
+  return any;
+}
+
+// Any surface in (0, t_max) except the convex primitive `skip_kind/skip_index`.
+bool occluded(const Prepared& P, const Ray& ray, float t_max, Kind skip_kind, int skip_index) {
+  float t;
+  glm::vec3 local;
+  for (size_t i = 0; i < P.spheres.size(); ++i) {
+    if (skip_kind == Kind::Sphere && static_cast<int>(i) == skip_index) continue;
+    if (intersectSphere(P.spheres[i], ray, 0.0f, t_max, t, local)) return true;
+  }
+  int axis;
+  float sign;
+  for (size_t i = 0; i < P.boxes.size(); ++i) {
+    if (skip_kind == Kind::Box && static_cast<int>(i) == skip_index) continue;
+    if (intersectBox(P.boxes[i], ray, 0.0f, t_max, t, local, axis, sign)) return true;
+  }
+  return P.has_meshes && P.meshes.occluded(ray, 0.0f, t_max);
+}
+
+struct Surface {
+  glm::vec3 P, Ng, N;  // world position; unit geometric and shading normals, facing the viewer
+  glm::vec2 uv{0.0f};
+  float uv_per_world = 1.0f;  // UV units per world unit (for the mip level)
+  int material = -1;
+};
+
+constexpr float kPi = 3.14159265358979323846f;
+
+Surface surfaceAt(const Prepared& P, const Ray& ray, const Hit& h, bool want_uv) {
+  Surface s;
+  switch (h.kind) {
+    case Kind::Sphere: {
+      const SphereGeom& g = P.spheres[static_cast<size_t>(h.index)];
+      s.P = g.center + h.local;
+      s.Ng = s.N = h.local / g.radius;
+      s.material = P.sphere_mat[static_cast<size_t>(h.index)];
+      if (want_uv) {
+        const glm::vec3 d = glm::normalize(h.local);
+        s.uv = glm::vec2(0.5f + std::atan2(d.x, d.z) / (2.0f * kPi), 0.5f + std::asin(std::clamp(d.y, -1.0f, 1.0f)) / kPi);
+        s.uv_per_world = 1.0f / (kPi * g.radius);
+      }
+      break;
+    }
+    case Kind::Box: {
+      const BoxGeom& g = P.boxes[static_cast<size_t>(h.index)];
+      glm::vec3 nl(0.0f);
+      nl[h.axis] = h.sign;
+      s.P = g.center + g.R * h.local;
+      s.Ng = s.N = g.R * nl;
+      s.material = P.box_mat[static_cast<size_t>(h.index)];
+      if (want_uv) {
+        // The face's two other axes, in a right-handed order seen from outside.
+        const int a = (h.axis + 1) % 3, b = (h.axis + 2) % 3;
+        const float ua = h.local[a] / (2.0f * g.half[a]) + 0.5f;
+        const float vb = h.local[b] / (2.0f * g.half[b]) + 0.5f;
+        s.uv = glm::vec2(h.sign > 0.0f ? ua : 1.0f - ua, vb);
+        s.uv_per_world = 1.0f / (2.0f * std::max(g.half[a], g.half[b]));
+      }
+      break;
+    }
+    case Kind::Mesh: {
+      const TriMesh& m = P.scene->meshes[static_cast<size_t>(h.index)];
+      const size_t tri = h.mh.triangle;
+      const uint32_t i0 = m.indices[tri * 3], i1 = m.indices[tri * 3 + 1], i2 = m.indices[tri * 3 + 2];
+      const float u = h.mh.u, v = h.mh.v, w = 1.0f - u - v;
+      s.P = ray.o + h.t * ray.d;
+      glm::vec3 ng = h.mh.Ng;
+      const float len = glm::length(ng);
+      s.Ng = len > 0.0f ? ng / len : -ray.d;
+      if (!m.normals.empty()) {
+        glm::vec3 n = w * m.normals[i0] + u * m.normals[i1] + v * m.normals[i2];
+        const float nl = glm::length(n);
+        s.N = nl > 0.0f ? n / nl : s.Ng;
+        // Interpolated normals point to the side the smoothing-group normals chose; keep the
+        // geometric normal on the same side.
+        if (glm::dot(s.N, s.Ng) < 0.0f) s.Ng = -s.Ng;
+      } else {
+        s.N = s.Ng;
+      }
+      // The primitive containing this triangle gives the material.
+      const uint32_t first = static_cast<uint32_t>(tri * 3);
+      s.material = -1;
+      for (const auto& p : m.primitives)
+        if (first >= p.first_index && first < p.first_index + p.index_count) {
+          s.material = p.material;
+          break;
+        }
+      if (want_uv && m.uvs.size() == m.positions.size()) {
+        const glm::vec2 t0 = m.uvs[i0], t1 = m.uvs[i1], t2 = m.uvs[i2];
+        s.uv = w * t0 + u * t1 + v * t2;
+        const float uv_area = std::abs((t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y));
+        const float world_area = len;  // |e1 × e2|, both twice the triangle's area
+        s.uv_per_world = world_area > 0.0f ? std::sqrt(uv_area / world_area) : 0.0f;
+      }
+      break;
+    }
+  }
+  // Face the viewer: both sides are shaded.
+  if (glm::dot(s.Ng, ray.d) > 0.0f) {
+    s.Ng = -s.Ng;
+    s.N = -s.N;
+  }
+  return s;
+}
+
+struct SampleOut {
+  glm::vec3 total{0.0f}, ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
+  bool hit = false;
+};
+
+glm::vec3 background(const Prepared& P, float x, float y) {
+  const ImageDesc& im = P.scene->image;
+  if (!im.checker) return im.background;
+  const float cell = static_cast<float>(im.height) / 8.0f;
+  const int cx = static_cast<int>(std::floor(x / cell)), cy = static_cast<int>(std::floor(y / cell));
+  return ((cx + cy) & 1) ? glm::vec3(0.3f) : glm::vec3(0.1f);
+}
+
+struct ThreadStats {
+  uint64_t shadow_rays = 0, shaded = 0, lookups = 0;
+  uint32_t rejected = 0;
+  char pad[64];  // keep threads' counters on separate cache lines
+};
+
+SampleOut traceSample(const Prepared& P, Ray ray, float px, float py, int depth, ThreadStats& ts) {
+  SampleOut out;
+  Hit h;
+  if (!nearest(P, ray, 0.0f, h)) {
+    out.total = background(P, px, py);
+    return out;
+  }
+  out.hit = true;
+  ++ts.shaded;
+  const Surface s = surfaceAt(P, ray, h, P.any_maps);
+  const MaterialRuntime& mr =
+      (s.material >= 0 && static_cast<size_t>(s.material) < P.mats.size()) ? P.mats[static_cast<size_t>(s.material)] : P.default_mat;
+  const glm::vec3 V = -ray.d;
+  const ShadingPoint sp = makeShadingPoint(s.N, V);
+  HitColors hc = baseColors(mr.pm);
+  if (!mr.maps.empty()) {
+    const float footprint = P.footprint_per_t * h.t / std::max(std::abs(static_cast<float>(sp.NV)), 0.2f);
+    ts.lookups += applySurfaceMaps(mr.maps, s.uv, footprint * s.uv_per_world, hc);
+  }
+  LightAccum acc;
+  if (P.light_loop) {
+    const bool convex = h.kind != Kind::Mesh;
+    const float mag = std::max({std::abs(s.P.x), std::abs(s.P.y), std::abs(s.P.z)});
+    const float eps = 1e-4f + mag * (1.0f / 131072.0f);
+    for (const auto& light : P.lights) {
+      glm::vec3 L;
+      float dist = std::numeric_limits<float>::max();
+      if (light.point) {
+        L = light.p - s.P;
+      } else {
+        L = light.p;
+      }
+      // Lights behind the shading normal contribute nothing (SPEC §2 step 1): no shadow ray.
+      if (glm::dot(L, s.N) <= 0.0f) continue;
+      if (P.shadows) {
+        const float gl = glm::dot(L, s.Ng);
+        Ray sr;
+        sr.o = s.P + (gl >= 0.0f ? eps : -eps) * s.Ng;
+        if (light.point) {
+          const glm::vec3 to = light.p - sr.o;
+          dist = glm::length(to);
+          if (!(dist > 0.0f)) continue;
+          sr.d = to / dist;
+        } else {
+          sr.d = glm::normalize(L);
+        }
+        ++ts.shadow_rays;
+        // A convex primitive cannot shadow itself where the light is on the outer side.
+        const bool self_skip = convex && gl > 0.0f;
+        if (occluded(P, sr, dist, h.kind, self_skip ? h.index : -1)) continue;
+      }
+      accumulateLight(mr.pm, sp, L, light.C, acc);
+    }
+    ts.rejected += acc.rejected;
+  }
+  const ShadeResult r = finish(mr.pm, hc, acc, P.ambient, P.terms);
+  ts.rejected += r.rejected;
+  const float op = std::clamp(hc.opacity, 0.0f, 1.0f);
+  out.total = r.total;
+  if (P.terms.ambient) out.ambient = op * r.ambient;
+  if (P.terms.diffuse) out.diffuse = op * (r.diffuse + r.self_illum);
+  if (P.terms.specular) out.specular = r.specular;
+  if (op < 1.0f && depth < 4) {
+    Ray next;
+    next.d = ray.d;
+    const float mag = std::max({std::abs(s.P.x), std::abs(s.P.y), std::abs(s.P.z)});
+    next.o = s.P - (1e-4f + mag * (1.0f / 131072.0f)) * s.Ng;  // just behind the surface
+    const SampleOut behind = traceSample(P, next, px, py, depth + 1, ts);
+    out.total += (1.0f - op) * behind.total;
+  }
+  return out;
+}
+
+// Sample positions inside a pixel, in [0,1)².
+void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>& pts) {
+  pts.resize(static_cast<size_t>(spp));
+  if (spp == 1) {
+    pts[0] = glm::vec2(0.5f);
+    return;
+  }
+  Rng rng{mix64(seed ^ mix64((static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x)))};
+  const int m = static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp))));
+  if (m * m == spp) {
+    const float inv = 1.0f / static_cast<float>(m);
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        pts[static_cast<size_t>(j * m + i)] =
+            glm::vec2((static_cast<float>(i) + rng.next()) * inv, (static_cast<float>(j) + rng.next()) * inv);
+    return;
+  }
+  // Latin hypercube: stratum k in x, a shuffled stratum in y.
+  std::vector<int> perm(static_cast<size_t>(spp));
+  for (int k = 0; k < spp; ++k) perm[static_cast<size_t>(k)] = k;
+  for (int k = spp - 1; k > 0; --k) {
+    const int r = static_cast<int>(rng.next() * static_cast<float>(k + 1));
+    std::swap(perm[static_cast<size_t>(k)], perm[static_cast<size_t>(std::min(r, k))]);
+  }
+  const float inv = 1.0f / static_cast<float>(spp);
+  for (int k = 0; k < spp; ++k)
+    pts[static_cast<size_t>(k)] = glm::vec2((static_cast<float>(k) + rng.next()) * inv,
+                                            (static_cast<float>(perm[static_cast<size_t>(k)]) + rng.next()) * inv);
+}
+
+// True when some object could cast a shadow on another point of the scene: more than one
+// object, or any mesh (a mesh can shadow itself).
+bool anythingCanOcclude(const Scene& scene) {
+  if (scene.objects.size() > 1) return true;
+  for (const auto& o : scene.objects)
+    if (o.type == ObjectDesc::Type::Mesh) return true;
+  return false;
+}
+
+}  // namespace
+
+CameraRay cameraRay(const CameraDesc& cam, int width, int height, float x, float y) {
+  const CameraFrame f = makeFrame(cam, width, height);
+  return {f.eye, rayDir(f, x, y)};
+}
+
+bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_prep = Clock::now();
+  const int W = scene.image.width, H = scene.image.height, spp = scene.image.spp;
+  if (W <= 0 || H <= 0 || static_cast<long long>(W) * H > (1LL << 26)) {
+    diag.error("image", "image size " + std::to_string(W) + "×" + std::to_string(H) + " out of range");
+    return false;
+  }
+  if (spp < 1 || spp > 4096) {
+    diag.error("image.spp", "samples per pixel " + std::to_string(spp) + " out of range [1, 4096]");
+    return false;
+  }
+  const glm::vec3 view = scene.camera.target - scene.camera.eye;
+  if (!(glm::length(view) > 0.0f) || !(glm::length(glm::cross(view, scene.camera.up)) > 0.0f)) {
+    diag.error("camera", "degenerate camera (eye = target, or up parallel to the view)");
+    return false;
+  }
+  auto P = std::make_unique<Prepared>();
+  P->scene = &scene;
+  P->cam = makeFrame(scene.camera, W, H);
+  P->terms.ambient = scene.term_ambient;
+  P->terms.diffuse = scene.term_diffuse;
+  P->terms.specular = scene.term_specular;
+  P->light_loop = (scene.term_diffuse || scene.term_specular) && !scene.lights.empty();
+  P->ambient = scene.ambient;
+  P->footprint_per_t = 2.0f * P->cam.tan_half / static_cast<float>(H) / std::sqrt(static_cast<float>(spp));
+
+  std::vector<std::filesystem::path> dirs = options.texture_dirs;
+  if (dirs.empty() && !scene.source_dir.empty()) dirs.emplace_back(scene.source_dir);
+  auto prepMat = [&](const Material& m, const std::string& where) {
+    MaterialRuntime mr;
+    mr.pm = prepare(m);
+    if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
+    mr.maps = resolveSurfaceMaps(m, dirs, P->textures, diag, where);
+    mr.opaque = mr.pm.opacity >= 1.0f && !mr.maps.opacity;
+    return mr;
+  };
+  for (size_t i = 0; i < scene.materials.size(); ++i)
+    P->mats.push_back(prepMat(scene.materials[i], "materials/" + scene.materials[i].name));
+  P->default_mat = prepMat(Material{}, "default material");
+  for (const auto& m : P->mats)
+    if (!m.maps.empty()) P->any_maps = true;
+
+  for (const auto& l : scene.lights) {
+    Prepared::Light pl;
+    pl.point = l.type == LightDesc::Type::Point;
+    if (pl.point) {
+      pl.p = l.position;
+    } else {
+      const float len = glm::length(l.direction);
+      if (!(len > 0.0f) || !std::isfinite(len)) {
+        diag.warn("lights", "directional light with a zero or non-finite direction ignored");
+        continue;
+      }
+      pl.p = -l.direction / len;
+    }
+    pl.C = glm::max(l.color, glm::vec3(0.0f));
+    if (!(pl.C.x > 0.0f || pl.C.y > 0.0f || pl.C.z > 0.0f)) continue;  // black: nothing to add
+    P->lights.push_back(pl);
+  }
+  if (P->lights.empty()) P->light_loop = false;
+
+  for (const auto& o : scene.objects) {
+    switch (o.type) {
+      case ObjectDesc::Type::Sphere: {
+        if (!(o.radius > 0.0f)) {
+          diag.warn("objects", "sphere with radius <= 0 ignored");
+          break;
+        }
+        SphereGeom g;
+        g.center = o.center;
+        g.radius = o.radius;
+        g.r2 = o.radius * o.radius;
+        P->spheres.push_back(g);
+        P->sphere_mat.push_back(o.material);
+        break;
+      }
+      case ObjectDesc::Type::Box: {
+        BoxGeom g;
+        g.center = o.center;
+        g.half = 0.5f * glm::abs(o.size);
+        g.R = rotationXYZ(o.rotation_deg);
+        g.Rt = glm::transpose(g.R);
+        P->boxes.push_back(g);
+        P->box_mat.push_back(o.material);
+        break;
+      }
+      case ObjectDesc::Type::Mesh: break;  // all of scene.meshes go to Embree below
+    }
+  }
+  bool any_mesh_object = false;
+  for (const auto& o : scene.objects)
+    if (o.type == ObjectDesc::Type::Mesh) any_mesh_object = true;
+  if (any_mesh_object && !scene.meshes.empty()) {
+    std::string e = P->meshes.build(scene.meshes);
+    if (!e.empty()) {
+      diag.error("meshes", e);
+      return false;
+    }
+    P->has_meshes = !P->meshes.empty();
+  }
+  P->shadows = scene.shadows && P->light_loop && anythingCanOcclude(scene);
+
+  out = RenderResult{};
+  out.image = ImageF(W, H);
+  if (options.terms) {
+    out.ambient = ImageF(W, H);
+    out.diffuse = ImageF(W, H);
+    out.specular = ImageF(W, H);
+    out.coverage.assign(static_cast<size_t>(W) * static_cast<size_t>(H), 0.0f);
+  }
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, 256);
+  threads = std::min(threads, H);
+  out.stats.threads = threads;
+  out.stats.prepare_seconds = std::chrono::duration<double>(Clock::now() - t_prep).count();
+  out.stats.textures_loaded = P->textures.size();
+
+  const auto t0 = Clock::now();
+  std::atomic<int> next_row{0};
+  std::vector<ThreadStats> tstats(static_cast<size_t>(threads));
+  const Prepared& PR = *P;
+  auto worker = [&](int tid) {
+#ifdef P3DS_HAVE_MXCSR
+    const unsigned saved = _mm_getcsr();
+    _mm_setcsr(saved | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
+#endif
+    ThreadStats& ts = tstats[static_cast<size_t>(tid)];
+    std::vector<glm::vec2> pts;
+    const float inv_spp = 1.0f / static_cast<float>(spp);
+    for (;;) {
+      const int y = next_row.fetch_add(1, std::memory_order_relaxed);
+      if (y >= H) break;
+      for (int x = 0; x < W; ++x) {
+        samplePattern(spp, options.seed, x, y, pts);
+        SampleOut sum;
+        int hits = 0;
+        for (const glm::vec2& p : pts) {
+          const float px = static_cast<float>(x) + p.x, py = static_cast<float>(y) + p.y;
+          Ray ray{PR.cam.eye, rayDir(PR.cam, px, py)};
+          const SampleOut s = traceSample(PR, ray, px, py, 0, ts);
+          sum.total += s.total;
+          if (s.hit) {
+            ++hits;
+            sum.ambient += s.ambient;
+            sum.diffuse += s.diffuse;
+            sum.specular += s.specular;
+          }
+        }
+        out.image.set(x, y, sum.total * inv_spp);
+        if (options.terms) {
+          out.ambient.set(x, y, sum.ambient * inv_spp);
+          out.diffuse.set(x, y, sum.diffuse * inv_spp);
+          out.specular.set(x, y, sum.specular * inv_spp);
+          out.coverage[static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x)] =
+              static_cast<float>(hits) * inv_spp;
+        }
+      }
+      if (options.progress) options.progress->advance(1);
+    }
+#ifdef P3DS_HAVE_MXCSR
+    _mm_setcsr(saved);
+#endif
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& th : pool) th.join();
+  out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.stats.primary_rays = static_cast<uint64_t>(W) * static_cast<uint64_t>(H) * static_cast<uint64_t>(spp);
+  for (const auto& ts : tstats) {
+    out.stats.shadow_rays += ts.shadow_rays;
+    out.stats.shaded_samples += ts.shaded;
+    out.stats.texture_lookups += ts.lookups;
+    out.stats.rejected += ts.rejected;
+  }
+  if (out.stats.rejected > 0)
+    diag.warn("shading", std::to_string(out.stats.rejected) + " non-finite shading inputs were replaced by 0");
+  return true;
+}
+
+}  // namespace p3ds

@@ -1,0 +1,84 @@
+#pragma once
+// The previewer: renders a canonical Scene with direct lighting and the canonical 3ds Max Phong
+// law (model/shading.h). Spheres and boxes are intersected analytically (tracer/geometry.h),
+// triangle meshes through Embree (tracer/embree_accel.h).
+//
+// Camera (SPEC §7): pinhole at eye looking at target, vertical field of view fov_deg, image y
+// down; pixel (i, j) covers [i, i+1) × [j, j+1); the ray through image point (x, y) has
+// direction f + (2x/W − 1)·tan(fov/2)·(W/H)·r + (1 − 2y/H)·tan(fov/2)·u with f the view
+// direction, r = normalize(f × up), u = r × f. Samples: spp = m² → an m×m jittered grid;
+// otherwise spp strata along x with a shuffled y stratum each (Latin hypercube); spp = 1 → the
+// pixel's centre exactly. Jitter comes from a hash of (seed, pixel, sample): the image is the
+// same for any thread count. A pixel is the mean of its samples (unclamped: EXR keeps it, PNG
+// clamps it). A sample that hits nothing takes the background (colour, or checker: 8 squares
+// across the image height, greys 0.1 and 0.3 — our choice for the sample slot's Background).
+//
+// Surfaces: spheres have spherical UVs (u = 0.5 + atan2(x, z)/2π, v = 0.5 + asin(y/r)/π in
+// the sphere's frame, Y up); each box face maps its full extent to [0,1]²; meshes interpolate
+// their UVs. Both sides of every surface are shaded (the normal faces the viewer), as 3ds Max's
+// "Force 2-Sided" does, so open meshes have no holes.
+// Lights: point (L = position − P) and directional (L = −direction), no attenuation. With
+// scene.shadows, a light is blocked by any surface between the point and the light (hard
+// shadows); shadow rays start off the surface along the geometric normal (offset
+// 1e-4 + 2^-17·max|P|), and a convex primitive (sphere, box) never shadows itself on its lit side.
+// Opacity < 1 lets what is behind show through: colour = own + (1 − opacity)·behind
+// (up to 4 layers); the term images hold the front surface only.
+// Texture maps (diffuse, specular, specular_level, opacity): the map's UV transform
+// (model/mapping.h), tiling, bilinear filtering and mip-maps (image/texture.h) with the level of
+// detail from the sample's footprint. Other map channels (bump, reflection, ...) are ignored with
+// a warning.
+// Cost is paid only where needed: no specular work when the level is 0 or the specular term is
+// off; no light loop when only ambient is asked; lights behind the surface (N·L ≤ 0) cost one
+// dot product; no shadow rays when shadows are off or nothing can occlude (a single convex
+// object); no texture lookups without maps; background samples are never shaded.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/diag.h"
+#include "core/progress.h"
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace p3ds {
+
+inline constexpr uint64_t kDefaultSeed = 0x3D5u;
+
+struct RenderOptions {
+  int threads = 0;                // 0: every core (std::thread::hardware_concurrency)
+  uint64_t seed = kDefaultSeed;   // sample jitter
+  bool terms = false;             // also fill RenderResult::ambient/diffuse/specular/coverage
+  Progress* progress = nullptr;   // advanced once per image row
+  // Folders texture maps may be found in (core/paths.h resolveTexture); empty → scene.source_dir.
+  std::vector<std::filesystem::path> texture_dirs;
+};
+
+struct RenderStats {
+  uint64_t primary_rays = 0, shadow_rays = 0, shaded_samples = 0, texture_lookups = 0;
+  int threads = 0;
+  size_t textures_loaded = 0;
+  double seconds = 0.0;         // rendering only (after preparation)
+  double prepare_seconds = 0.0; // building Embree, loading textures
+  uint32_t rejected = 0;        // shading inputs replaced by 0 (model/shading.h)
+};
+
+struct RenderResult {
+  ImageF image;                          // total, mean of samples, unclamped
+  ImageF ambient, diffuse, specular;     // with RenderOptions::terms: opacity·ambient,
+                                         // opacity·(diffuse + self-illum), specular; 0 on background
+  std::vector<float> coverage;           // with terms: fraction of samples that hit a surface
+  RenderStats stats;
+};
+
+// Renders. Returns false (with an error in diag) when the scene cannot be rendered (invalid
+// image size, Embree failure); texture problems are warnings.
+bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag);
+
+// The camera ray through image point (x, y) (pixel units, SPEC §7), for tests and tools.
+struct CameraRay {
+  glm::vec3 origin, direction;  // direction unit
+};
+CameraRay cameraRay(const CameraDesc& cam, int width, int height, float x, float y);
+
+}  // namespace p3ds

@@ -1,0 +1,182 @@
+// Image I/O: the 8-bit rule of SPEC §7, PNG and EXR round trips with metadata, mip-maps and
+// filtering against hand-computed values, and the lean start-up (PNG never loads OpenImageIO).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "image/image.h"
+#include "image/texture.h"
+
+namespace p3ds {
+namespace {
+
+std::filesystem::path tempDir() {
+  auto d = std::filesystem::temp_directory_path() / ("p3ds_image_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+TEST(ToByte, ClampScaleRound) {
+  EXPECT_EQ(toByte(0.0f), 0);
+  EXPECT_EQ(toByte(-3.0f), 0);
+  EXPECT_EQ(toByte(1.0f), 255);
+  EXPECT_EQ(toByte(7.5f), 255);
+  EXPECT_EQ(toByte(std::nanf("")), 0);
+  // 0.5·255 = 127.5 rounds up; 1/255 is exactly 1; 0.4/255 rounds to 0, 0.6/255 to 1.
+  EXPECT_EQ(toByte(0.5f), 128);
+  EXPECT_EQ(toByte(1.0f / 255.0f), 1);
+  EXPECT_EQ(toByte(0.4f / 255.0f), 0);
+  EXPECT_EQ(toByte(0.6f / 255.0f), 1);
+  EXPECT_EQ(toByte(200.49f / 255.0f), 200);
+}
+
+TEST(Png, RoundTripWithTextChunks) {
+  ImageF img(5, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x) img.set(x, y, glm::vec3(static_cast<float>(x) / 4.0f, static_cast<float>(y) / 2.0f, 2.0f));
+  std::vector<uint8_t> bytes;
+  ASSERT_EQ(encodePng(img, {{"phong3ds:spp", "16"}, {"Software", "phong3ds"}}, bytes), "");
+  ImageF back;
+  ImageMetadata meta;
+  ASSERT_EQ(decodePng(bytes, back, &meta), "");
+  ASSERT_EQ(back.width, 5);
+  ASSERT_EQ(back.height, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 5; ++x) {
+      const glm::vec3 c = back.at(x, y);
+      EXPECT_FLOAT_EQ(c.x * 255.0f, static_cast<float>(toByte(static_cast<float>(x) / 4.0f)));
+      EXPECT_FLOAT_EQ(c.y * 255.0f, static_cast<float>(toByte(static_cast<float>(y) / 2.0f)));
+      EXPECT_FLOAT_EQ(c.z, 1.0f);  // 2.0 clamps to 255
+    }
+  ASSERT_EQ(meta.size(), 2u);
+  EXPECT_EQ(meta[0].first, "phong3ds:spp");
+  EXPECT_EQ(meta[0].second, "16");
+}
+
+TEST(Png, RejectsGarbage) {
+  ImageF out;
+  EXPECT_NE(decodePng(std::vector<uint8_t>{1, 2, 3}, out), "");
+  std::vector<uint8_t> bytes;
+  ASSERT_EQ(encodePng(ImageF(4, 4, glm::vec3(0.5f)), {}, bytes), "");
+  bytes.resize(bytes.size() / 2);  // truncated
+  EXPECT_NE(decodePng(bytes, out), "");
+}
+
+TEST(Png, WritingNeverLoadsOpenImageIO) {
+  // In a child process, so the answer does not depend on which tests ran before.
+  const auto dir = tempDir();
+  pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::string e = writeImage(dir / "lean.png", ImageF(8, 8, glm::vec3(0.3f)));
+    ::_exit(!e.empty() ? 2 : (oiioPluginLoaded() ? 1 : 0));
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: the plugin was loaded, 2: the PNG was not written";
+  EXPECT_TRUE(std::filesystem::exists(dir / "lean.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Exr, RoundTripKeepsUnclampedFloatsAndAttributes) {
+  const auto dir = tempDir();
+  ImageF img(4, 2);
+  img.set(0, 0, glm::vec3(3.5f, -0.25f, 1e-3f));
+  img.set(3, 1, glm::vec3(0.123456789f, 100.0f, 0.5f));
+  img.set(1, 1, glm::vec3(std::nanf(""), INFINITY, 0.0f));
+  ASSERT_EQ(writeImage(dir / "x.exr", img, {{"phong3ds:seed", "981"}}), "") << oiioPluginStatus();
+  EXPECT_TRUE(oiioPluginLoaded());
+  ImageF back;
+  ImageMetadata meta;
+  ASSERT_EQ(readExr(dir / "x.exr", back, &meta), "");
+  ASSERT_EQ(back.width, 4);
+  ASSERT_EQ(back.height, 2);
+  EXPECT_EQ(back.at(0, 0), glm::vec3(3.5f, -0.25f, 1e-3f));  // 32-bit float: bit exact
+  EXPECT_EQ(back.at(3, 1), glm::vec3(0.123456789f, 100.0f, 0.5f));
+  EXPECT_EQ(back.at(1, 1), glm::vec3(0.0f));  // NaN and Inf never reach a file
+  bool found = false;
+  for (const auto& [k, v] : meta)
+    if (k == "phong3ds:seed" && v == "981") found = true;
+  EXPECT_TRUE(found);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WriteImage, UnknownExtensionAndInputProtection) {
+  const auto dir = tempDir();
+  EXPECT_NE(writeImage(dir / "x.jpg", ImageF(2, 2)), "");
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.jpg"));
+  // An output that is one of the inputs is refused and the input survives.
+  ASSERT_EQ(writeFileAtomic(dir / "in.png", std::string("not an image")), "");
+  EXPECT_NE(writePng(dir / "in.png", ImageF(2, 2), {}, {dir / "in.png"}), "");
+  std::vector<uint8_t> bytes;
+  std::string err;
+  ASSERT_TRUE(readFile(dir / "in.png", bytes, err));
+  EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "not an image");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MipTexture, PyramidAveragesBoxes) {
+  ImageF base(4, 2);
+  // Row 0: 0 1 2 3, row 1: 4 5 6 7 (red channel).
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) base.set(x, y, glm::vec3(static_cast<float>(y * 4 + x), 0.0f, 1.0f));
+  MipTexture t(base);
+  ASSERT_EQ(t.levelCount(), 3u);  // 4×2, 2×1, 1×1
+  EXPECT_EQ(t.level(1).width, 2);
+  EXPECT_EQ(t.level(1).height, 1);
+  EXPECT_FLOAT_EQ(t.level(1).at(0, 0).x, (0 + 1 + 4 + 5) / 4.0f);
+  EXPECT_FLOAT_EQ(t.level(1).at(1, 0).x, (2 + 3 + 6 + 7) / 4.0f);
+  EXPECT_FLOAT_EQ(t.level(2).at(0, 0).x, 3.5f);
+}
+
+TEST(MipTexture, BilinearAtTexelCentresAndBetween) {
+  ImageF base(2, 2);
+  base.set(0, 0, glm::vec3(1, 0, 0));  // top-left
+  base.set(1, 0, glm::vec3(0, 1, 0));  // top-right
+  base.set(0, 1, glm::vec3(0, 0, 1));  // bottom-left
+  base.set(1, 1, glm::vec3(1, 1, 1));  // bottom-right
+  MipTexture t(base);
+  // V up: texel row 0 (top) is at v = 0.75.
+  EXPECT_EQ(t.bilinear(0, {0.25f, 0.75f}, TexWrap::Clamp), glm::vec3(1, 0, 0));
+  EXPECT_EQ(t.bilinear(0, {0.75f, 0.25f}, TexWrap::Clamp), glm::vec3(1, 1, 1));
+  const glm::vec3 mid = t.bilinear(0, {0.5f, 0.5f}, TexWrap::Clamp);
+  EXPECT_NEAR(mid.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(mid.y, 0.5f, 1e-6f);
+  EXPECT_NEAR(mid.z, 0.5f, 1e-6f);
+  // Halfway between the two top texels.
+  const glm::vec3 top = t.bilinear(0, {0.5f, 0.75f}, TexWrap::Clamp);
+  EXPECT_NEAR(top.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(top.y, 0.5f, 1e-6f);
+  // Wrap: u = 1.25 is u = 0.25; mirror: u = 1.25 is u = 0.75; clamp: u = 1.25 is the edge.
+  EXPECT_EQ(t.bilinear(0, {1.25f, 0.75f}, TexWrap::Repeat), glm::vec3(1, 0, 0));
+  EXPECT_EQ(t.bilinear(0, {1.25f, 0.75f}, TexWrap::Mirror), glm::vec3(0, 1, 0));
+  EXPECT_EQ(t.bilinear(0, {1.25f, 0.75f}, TexWrap::Clamp), glm::vec3(0, 1, 0));
+  EXPECT_EQ(t.bilinear(0, {-0.75f, 0.75f}, TexWrap::Repeat), glm::vec3(1, 0, 0));
+  // Trilinear: lod 1 is the 1×1 average, lod 0.5 halfway.
+  const glm::vec3 avg = t.sample({0.25f, 0.75f}, 1.0f, TexWrap::Repeat);
+  EXPECT_NEAR(avg.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(avg.z, 0.5f, 1e-6f);
+  const glm::vec3 half = t.sample({0.25f, 0.75f}, 0.5f, TexWrap::Repeat);
+  EXPECT_NEAR(half.x, 0.75f, 1e-6f);
+  EXPECT_NEAR(half.y, 0.25f, 1e-6f);
+}
+
+TEST(Text, DrawsSomethingThroughThePlugin) {
+  ImageF img(120, 30, glm::vec3(0.0f));
+  const std::string e = drawText(img, 4, 22, "Phong", 18, glm::vec3(1.0f));
+  if (!e.empty() && e.find("font") != std::string::npos) GTEST_SKIP() << "no font: " << e;
+  ASSERT_EQ(e, "");
+  float sum = 0.0f;
+  for (float v : img.rgb) sum += v;
+  EXPECT_GT(sum, 50.0f);  // some pixels are lit
+}
+
+}  // namespace
+}  // namespace p3ds
