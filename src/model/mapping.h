@@ -1,0 +1,96 @@
+#pragma once
+// The .3ds → canonical mapping (../shared/SPEC.md §3, docs/MODEL.md §4) and the texture-map
+// helpers both consumers share: the UV transform in 3ds Max's convention, its glTF
+// (KHR_texture_transform) decomposition, and how a texel combines with a base value.
+//
+// UV convention (decided from the UVTransformTest files and their reference renders, see
+// docs/MODEL.md §5): TextureMap::uv_offset / uv_rotation_deg hold 3ds Max's Coordinates-rollout
+// values (U/V Offset, W Angle in degrees), uv_scale the U/V Tiling. The file stores U offset as
+// is, V offset and angle negated (MAT_MAP_VOFFSET = −V, MAT_MAP_ANG = −W). The lookup is
+//     t = S · Rot(W) · (uv − c − O) + c,    c = (0.5, 0.5), S = diag(U tiling, V tiling),
+// Rot(W) the counter-clockwise rotation by W in the (u right, v up) plane; then
+//     Wrap   → frac(t);  Mirror → tri(2t) (3ds Max's mirror shows two copies per tile: the
+//     doubling is about the UV origin); Clamp → t when inside [0,1]², else no texel (the base
+//     colour shows, as in 3ds Max with tiling off).
+// A positive U offset moves the map right on the surface, a positive W turns it clockwise.
+#include <optional>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "model/material.h"
+#include "reader/raw3ds.h"
+
+namespace p3ds {
+
+class Diagnostics;
+
+// ---- raw → canonical -----------------------------------------------------------------------
+
+// Every field of SPEC §3; anything lossy, odd or out of range is a warning in `diag` under
+// "MAT_ENTRY[<name>]/<CHUNK>" with the material's file offset. Absent fields keep the
+// 3ds Max defaults of material.h (specular level 0, glossiness 0.1 …), except soften, which is
+// 0.6 when MAT_PHONGSOFT is present and 0 otherwise (3ds Max's rule for old files).
+// The result always satisfies sanitizeMaterial's ranges.
+Material mapMaterial(const raw::Material& raw, Diagnostics& diag);
+
+// Which canonical channel each raw map slot fills. MAT_SHINMAP → SpecularLevel (3ds Max's own
+// importer makes the 3DS "shininess" map modulate the specular level, not glossiness).
+MapChannel channelForSlot(raw::MapSlot slot);
+
+// MAT_MAP_TILING / MAT_MAP_TILINGOLD bits → Tiling: mirror (0x2) wins; else no-wrap (0x10)
+// or decal (0x1) → Clamp; else Wrap.
+Tiling tilingFromFlags(uint16_t flags);
+
+// ---- texel combination ---------------------------------------------------------------------
+
+// Colour maps (diffuse, specular, …): base → texel by amount (3ds Max Maps rollout: 100 % covers
+// the swatch, 50 % lets it show through). amount ∈ [0,1].
+glm::vec3 blendColorMap(glm::vec3 base, glm::vec3 texel, float amount);
+// Scalar maps (opacity, self-illum, glossiness): spinner → map value by amount.
+float blendScalarMap(float base, float texel_mono, float amount);
+// The specular-level map modulates the level: level · ((1 − amount) + amount · texel_mono).
+// White keeps the level, black removes the highlight (choice, docs/MODEL.md §4.3).
+float modulateLevel(float level, float texel_mono, float amount);
+// Rec. 601 luma, the mono value 3ds Max takes of a colour map for a scalar channel.
+float monoOf(glm::vec3 texel);
+
+// ---- UV transform --------------------------------------------------------------------------
+
+// t = A·uv + b, with A = [[a, b], [c, d]] acting on column vectors (u, v).
+struct UvAffine {
+  double a = 1, b = 0, c = 0, d = 1;
+  double tx = 0, ty = 0;
+  glm::dvec2 apply(glm::dvec2 uv) const { return {a * uv.x + b * uv.y + tx, c * uv.x + d * uv.y + ty}; }
+};
+
+// The map's transform in 3ds UV space (V up), including the mirror doubling.
+UvAffine uvAffine(const TextureMap& map);
+
+// t for a mesh UV (3ds convention, V up), before wrapping.
+glm::vec2 applyUvTransform(const TextureMap& map, glm::vec2 uv_3ds);
+
+// Final lookup coordinate in [0,1]² (3ds convention: v = 0 is the image's bottom row, so the
+// pixel row from the top is (1 − v)·height), or nullopt for Clamp outside [0,1]².
+std::optional<glm::vec2> wrapUv(Tiling tiling, glm::vec2 t);
+std::optional<glm::vec2> textureLookupUv(const TextureMap& map, glm::vec2 uv_3ds);
+
+// The same affine in glTF's UV space (v_gltf = 1 − v_3ds on input and on output):
+// A_g = P·A·P, b_g = P·(A·e + b) + e with P = diag(1, −1), e = (0, 1).
+UvAffine toGltfUvSpace(const UvAffine& m);
+
+// KHR_texture_transform: t_g = offset + Rot_g(rotation)·diag(scale)·uv_g with
+// Rot_g(r) = [[cos r, sin r], [−sin r, cos r]] (the matrix the extension's README example —
+// "lower left quadrant, rotated clockwise 90°" — requires). 3ds Max scales AFTER rotating, so
+// the decomposition exists only when the tiling is uniform (|U| = |V|) or the angle is a
+// multiple of 90°; otherwise nullopt, and the writer must bake uvAffine into the UVs.
+// The sampler's wrap mode comes from map.tiling (Mirror → MIRRORED_REPEAT: the doubling is
+// already in `scale`).
+struct KhrTextureTransform {
+  glm::vec2 offset{0.0f};
+  float rotation = 0.0f;  // radians
+  glm::vec2 scale{1.0f};
+};
+std::optional<KhrTextureTransform> khrTextureTransform(const TextureMap& map);
+
+}  // namespace p3ds

@@ -1,0 +1,420 @@
+// raw → canonical mapping (SPEC §3), the defaults, and the UV convention. Expected values come
+// from SPEC §2/§3, the 3ds Max SDK defaults (phong_semantics.md §1.2), the UVTransformTest
+// file names (which state the transform their author set in 3ds Max), and hand algebra.
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/diag.h"
+#include "model/mapping.h"
+#include "model/shading.h"
+#include "reader/reader.h"
+
+namespace p3ds {
+namespace {
+
+raw::Percent ipct(int16_t v) {
+  raw::Percent p;
+  p.kind = raw::Percent::Kind::Int;
+  p.int_value = v;
+  return p;
+}
+raw::Percent fpct(float v) {
+  raw::Percent p;
+  p.kind = raw::Percent::Kind::Float;
+  p.float_value = v;
+  return p;
+}
+raw::ColorChunk c24(uint8_t r, uint8_t g, uint8_t b) {
+  raw::ColorChunk c;
+  c.color_24 = raw::Rgb8{r, g, b};
+  return c;
+}
+
+bool hasWarning(const Diagnostics& d, const std::string& where_part) {
+  for (const auto& i : d.items())
+    if (i.severity == Severity::Warning && i.where.find(where_part) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Defaults, NewStandardMaterial) {
+  // 3ds Max SDK Reset(): ambient = diffuse = 0.588 (150/255), specular 0.9 (229/255), level 0,
+  // glossiness 10 → 0.1, soften 0.1, self-illum 0, opacity 1, nothing two-sided; shader Phong
+  // (our choice for the canonical default, SPEC §2 / phong_semantics §6.1).
+  const Material m;
+  EXPECT_EQ(m.shader, Shader::Phong);
+  EXPECT_NEAR(m.ambient.x, 0.588f, 0.001f);
+  EXPECT_NEAR(m.diffuse.y, 0.588f, 0.001f);
+  EXPECT_NEAR(m.specular.z, 0.898f, 0.001f);
+  EXPECT_EQ(m.specular_level, 0.0f);
+  EXPECT_FLOAT_EQ(m.glossiness, 0.1f);
+  EXPECT_FLOAT_EQ(m.soften, 0.1f);
+  EXPECT_EQ(m.k_mode, KMode::Soften);
+  EXPECT_EQ(m.self_illum, 0.0f);
+  EXPECT_FALSE(m.self_illum_color.has_value());
+  EXPECT_EQ(m.opacity, 1.0f);
+  EXPECT_FALSE(m.two_sided);
+  EXPECT_FALSE(m.faceted);
+  EXPECT_FALSE(m.wire);
+  EXPECT_FALSE(m.exponent_override.has_value());
+  for (const auto& map : m.maps) EXPECT_FALSE(map.has_value());
+  // Default exponent: n = 2^(10·0.1) = 2; with level 0 the highlight path is off.
+  EXPECT_NEAR(specularExponent(m), 2.0, 1e-6);
+  EXPECT_EQ(prepare(m).path, SpecularPath::None);
+  const TextureMap t;
+  EXPECT_EQ(t.amount, 1.0f);
+  EXPECT_EQ(t.uv_scale, glm::vec2(1.0f));
+  EXPECT_EQ(t.uv_offset, glm::vec2(0.0f));
+  EXPECT_EQ(t.uv_rotation_deg, 0.0f);
+  EXPECT_EQ(t.tiling, Tiling::Wrap);
+}
+
+TEST(Mapping, EmptyRawMaterialGivesDefaultsWithSoftenZero) {
+  // A MAT_ENTRY with only a name: 3ds Max defaults, except soften = 0 (no MAT_PHONGSOFT).
+  raw::Material r;
+  r.name = "bare";
+  Diagnostics d;
+  const Material m = mapMaterial(r, d);
+  const Material def;
+  EXPECT_EQ(m.name, "bare");
+  EXPECT_EQ(m.ambient, def.ambient);
+  EXPECT_EQ(m.diffuse, def.diffuse);
+  EXPECT_EQ(m.specular, def.specular);
+  EXPECT_EQ(m.glossiness, def.glossiness);
+  EXPECT_EQ(m.specular_level, 0.0f);
+  EXPECT_EQ(m.soften, 0.0f);
+  EXPECT_EQ(m.opacity, 1.0f);
+  EXPECT_EQ(d.count(Severity::Warning), 0u);
+}
+
+TEST(Mapping, EveryFieldTable) {
+  raw::Material r;
+  r.name = "MAT1";
+  r.offset = 0x40;
+  r.ambient = c24(10, 20, 30);
+  r.ambient->lin_color_24 = raw::Rgb8{40, 50, 60};  // linear wins over display
+  r.diffuse = c24(255, 0, 51);
+  r.specular = raw::ColorChunk{};
+  r.specular->color_f = raw::RgbF{0.5f, 0.6f, 0.7f};
+  r.shininess = ipct(40);          // glossiness 0.40 (not an exponent)
+  r.shin2pct = ipct(250);          // level 2.5
+  r.transparency = fpct(0.25f);    // FLOAT pct is a fraction: opacity 0.75
+  r.self_ilpct = ipct(10);         // 0.10
+  r.two_side = true;
+  r.phongsoft = true;              // soften 0.6
+  r.shading = 1;                   // flat → faceted Phong
+  raw::MapBlock tex;
+  tex.chunk_id = 0xA200;
+  tex.amount = ipct(80);
+  tex.file = "CHECKER.PNG";
+  tex.tiling = 0x0002 | 0x0008;    // mirror + invert
+  tex.u_scale = 2.0f;
+  tex.v_scale = 3.0f;
+  tex.u_offset = 0.25f;
+  tex.v_offset = 0.5f;             // V offset in the file is −(3ds Max's V offset)
+  tex.rotation_deg = 30.0f;        // the file stores −W
+  tex.blur = 0.2f;
+  r.maps[static_cast<size_t>(raw::MapSlot::Texture1)] = tex;
+  raw::MapBlock shin;
+  shin.amount = fpct(0.5f);
+  shin.file = "spec.tga";
+  shin.tiling = 0x0010;            // no wrap → Clamp
+  r.maps[static_cast<size_t>(raw::MapSlot::Shininess)] = shin;
+  raw::MapBlock bump;
+  bump.amount = ipct(100);
+  bump.file = "b.gif";
+  bump.tiling = 0x0001 | 0x0010;   // decal + no-wrap → Clamp
+  r.maps[static_cast<size_t>(raw::MapSlot::Bump)] = bump;
+
+  Diagnostics d("t.3ds");
+  const Material m = mapMaterial(r, d);
+  EXPECT_EQ(m.name, "MAT1");
+  EXPECT_NEAR(m.ambient.x, 40.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(m.ambient.z, 60.0f / 255.0f, 1e-6f);
+  EXPECT_NEAR(m.diffuse.x, 1.0f, 1e-6f);
+  EXPECT_NEAR(m.diffuse.z, 0.2f, 1e-6f);
+  EXPECT_EQ(m.specular, glm::vec3(0.5f, 0.6f, 0.7f));
+  EXPECT_FLOAT_EQ(m.glossiness, 0.40f);
+  EXPECT_FLOAT_EQ(m.specular_level, 2.5f);
+  EXPECT_FLOAT_EQ(m.opacity, 0.75f);
+  EXPECT_FLOAT_EQ(m.self_illum, 0.10f);
+  EXPECT_FALSE(m.self_illum_color.has_value());
+  EXPECT_TRUE(m.two_sided);
+  EXPECT_FLOAT_EQ(m.soften, 0.6f);
+  EXPECT_EQ(m.shader, Shader::Phong);
+  EXPECT_TRUE(m.faceted);
+  // n = 2^(10·0.4) = 16.
+  EXPECT_NEAR(specularExponent(m), 16.0, 1e-4);
+
+  const auto& t = m.map(MapChannel::Diffuse);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->file, "CHECKER.PNG");
+  EXPECT_FLOAT_EQ(t->amount, 0.8f);
+  EXPECT_EQ(t->tiling, Tiling::Mirror);
+  EXPECT_TRUE(t->invert);
+  EXPECT_EQ(t->uv_scale, glm::vec2(2.0f, 3.0f));
+  EXPECT_EQ(t->uv_offset, glm::vec2(0.25f, -0.5f));
+  EXPECT_EQ(t->uv_rotation_deg, -30.0f);
+  EXPECT_FLOAT_EQ(t->blur, 0.2f);
+  // The shininess map lands on the specular level channel, not glossiness.
+  EXPECT_FALSE(m.map(MapChannel::Glossiness).has_value());
+  const auto& s = m.map(MapChannel::SpecularLevel);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_FLOAT_EQ(s->amount, 0.5f);
+  EXPECT_EQ(s->tiling, Tiling::Clamp);
+  ASSERT_TRUE(m.map(MapChannel::Bump).has_value());
+  EXPECT_EQ(m.map(MapChannel::Bump)->tiling, Tiling::Clamp);
+  // Diagnostics carry the file, the material's offset and its chunk path.
+  for (const auto& i : d.items()) {
+    EXPECT_EQ(i.file, "t.3ds");
+    EXPECT_EQ(i.where.rfind("MAT_ENTRY[MAT1]", 0), 0u) << i.where;
+  }
+}
+
+TEST(Mapping, ShadingValues) {
+  // 0 wire → Phong + wire (warned); 1 flat → faceted; 2 Gouraud → Phong (warned);
+  // 3 Phong; 4 metal → Phong (warned); 7 unknown → Phong (warned).
+  struct Case {
+    int16_t v;
+    bool faceted, wire, warned;
+  } cases[] = {{0, false, true, true}, {1, true, false, false}, {2, false, false, true},
+               {3, false, false, false}, {4, false, false, true}, {7, false, false, true}};
+  for (const Case& c : cases) {
+    raw::Material r;
+    r.name = "s";
+    r.shading = c.v;
+    Diagnostics d;
+    const Material m = mapMaterial(r, d);
+    EXPECT_EQ(m.shader, Shader::Phong) << c.v;
+    EXPECT_EQ(m.faceted, c.faceted) << c.v;
+    EXPECT_EQ(m.wire, c.wire) << c.v;
+    EXPECT_EQ(hasWarning(d, "MAT_SHADING"), c.warned) << c.v;
+  }
+}
+
+TEST(Mapping, OutOfRangeAndOddValuesWarn) {
+  raw::Material r;
+  r.name = "odd";
+  r.shininess = ipct(150);      // → 1.0, warned
+  r.shin2pct = ipct(1200);      // → 9.99, warned
+  r.transparency = ipct(-20);   // → 0 → opacity 1, warned
+  r.self_illum = true;          // legacy flag, no pct → 1.0, warned
+  r.diffuse = raw::ColorChunk{};
+  r.diffuse->color_f = raw::RgbF{1.5f, std::nanf(""), -0.25f};
+  raw::MapBlock b;
+  b.file = "x.png";             // no amount → 100 %, warned
+  b.u_scale = 0.0f;             // → 1, warned
+  b.rotation_deg = INFINITY;    // → 0, warned
+  r.maps[static_cast<size_t>(raw::MapSlot::Specular)] = b;
+  raw::MapBlock nofile;
+  nofile.amount = ipct(50);
+  r.maps[static_cast<size_t>(raw::MapSlot::Opacity)] = nofile;  // no file → dropped, warned
+  r.masks[0] = raw::MapBlock{};                                   // masks: warned
+  Diagnostics d;
+  const Material m = mapMaterial(r, d);
+  EXPECT_EQ(m.glossiness, 1.0f);
+  EXPECT_FLOAT_EQ(m.specular_level, 9.99f);
+  EXPECT_EQ(m.opacity, 1.0f);
+  EXPECT_EQ(m.self_illum, 1.0f);
+  EXPECT_EQ(m.diffuse.x, 1.0f);
+  EXPECT_EQ(m.diffuse.y, Material().diffuse.y);
+  EXPECT_EQ(m.diffuse.z, 0.0f);
+  ASSERT_TRUE(m.map(MapChannel::Specular).has_value());
+  EXPECT_EQ(m.map(MapChannel::Specular)->amount, 1.0f);
+  EXPECT_EQ(m.map(MapChannel::Specular)->uv_scale.x, 1.0f);
+  EXPECT_EQ(m.map(MapChannel::Specular)->uv_rotation_deg, 0.0f);
+  EXPECT_FALSE(m.map(MapChannel::Opacity).has_value());
+  for (const char* w : {"MAT_SHININESS", "MAT_SHIN2PCT", "MAT_TRANSPARENCY", "MAT_SELF_ILLUM", "MAT_DIFFUSE", "MAT_SPECMAP",
+                        "MAT_MAP_USCALE", "MAT_MAP_ANG", "MAT_OPACMAP", "mask"})
+    EXPECT_TRUE(hasWarning(d, w)) << w;
+  // sanitizeMaterial finds nothing left to fix.
+  Diagnostics d2;
+  sanitizeMaterial(m, d2, "x");
+  EXPECT_EQ(d2.count(Severity::Warning), 0u);
+}
+
+TEST(Mapping, FloatPercentIsAFraction) {
+  // FLOAT_PERCENTAGE 0.4 is 40 %, not 0.4 %.
+  raw::Material r;
+  r.name = "f";
+  r.shininess = fpct(0.4f);
+  r.shin2pct = fpct(1.5f);
+  Diagnostics d;
+  const Material m = mapMaterial(r, d);
+  EXPECT_FLOAT_EQ(m.glossiness, 0.4f);
+  EXPECT_FLOAT_EQ(m.specular_level, 1.5f);
+}
+
+TEST(Blend, ColourScalarAndLevel) {
+  // amount 0.5: base 0.2 → texel 1.0 gives 0.6; level 2 with texel 0.25 at amount 0.5:
+  // 2·(0.5 + 0.5·0.25) = 1.25; mono of (0.3, 0.6, 0.9) = 0.6.
+  EXPECT_NEAR(blendColorMap(glm::vec3(0.2f), glm::vec3(1.0f), 0.5f).x, 0.6f, 1e-6f);
+  EXPECT_EQ(blendColorMap(glm::vec3(0.2f), glm::vec3(1.0f), 1.0f), glm::vec3(1.0f));
+  EXPECT_EQ(blendColorMap(glm::vec3(0.2f), glm::vec3(1.0f), 0.0f), glm::vec3(0.2f));
+  EXPECT_NEAR(blendScalarMap(1.0f, 0.0f, 0.25f), 0.75f, 1e-6f);
+  EXPECT_NEAR(modulateLevel(2.0f, 0.25f, 0.5f), 1.25f, 1e-6f);
+  EXPECT_NEAR(monoOf({0.3f, 0.6f, 0.9f}), 0.6f, 1e-6f);
+}
+
+// ---- UV transform ---------------------------------------------------------------------------
+
+TextureMap uvMap(glm::vec2 scale, glm::vec2 offset, float deg, Tiling t = Tiling::Wrap) {
+  TextureMap m;
+  m.file = "t.png";
+  m.uv_scale = scale;
+  m.uv_offset = offset;
+  m.uv_rotation_deg = deg;
+  m.tiling = t;
+  return m;
+}
+
+void expectVec(glm::vec2 a, glm::vec2 b, float tol = 1e-5f) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+}
+
+TEST(Uv, HandWorked) {
+  // Identity.
+  expectVec(applyUvTransform(uvMap({1, 1}, {0, 0}, 0), {0.3f, 0.7f}), {0.3f, 0.7f});
+  // Offset U 0.25: t = uv − O; the texel at uv 0.5 is t 0.25 (the map moved right by 0.25).
+  expectVec(applyUvTransform(uvMap({1, 1}, {0.25f, 0}, 0), {0.5f, 0.5f}), {0.25f, 0.5f});
+  // Tiling 2 about the centre: uv (0.75, 0.5) → 2·(0.25, 0) + 0.5 = (1.0, 0.5); centre fixed.
+  expectVec(applyUvTransform(uvMap({2, 2}, {0, 0}, 0), {0.75f, 0.5f}), {1.0f, 0.5f});
+  expectVec(applyUvTransform(uvMap({2, 2}, {0, 0}, 0), {0.5f, 0.5f}), {0.5f, 0.5f});
+  // W = 90°: (uv − c) = (0.25, 0) → Rot(90°) → (0, 0.25) → (0.5, 0.75).
+  expectVec(applyUvTransform(uvMap({1, 1}, {0, 0}, 90), {0.75f, 0.5f}), {0.5f, 0.75f});
+  // Scale after rotation: S=(1,2), W=90°: (0.25, 0) → (0, 0.25) → (0, 0.5) → (0.5, 1.0).
+  expectVec(applyUvTransform(uvMap({1, 2}, {0, 0}, 90), {0.75f, 0.5f}), {0.5f, 1.0f});
+  // Mirror doubles about the origin: uv (0.75, 0.25) → t = (1.5, 0.5) → tri → (0.5, 0.5).
+  const TextureMap mir = uvMap({1, 1}, {0, 0}, 0, Tiling::Mirror);
+  expectVec(applyUvTransform(mir, {0.75f, 0.25f}), {1.5f, 0.5f});
+  expectVec(*textureLookupUv(mir, {0.75f, 0.25f}), {0.5f, 0.5f});
+  expectVec(*textureLookupUv(mir, {0.9f, 0.1f}), {0.2f, 0.2f});
+  // Wrap: t = 1.25 → 0.25; −0.25 → 0.75.
+  expectVec(*wrapUv(Tiling::Wrap, {1.25f, -0.25f}), {0.25f, 0.75f});
+  // Clamp: outside → no texel.
+  EXPECT_FALSE(wrapUv(Tiling::Clamp, {1.25f, 0.5f}).has_value());
+  EXPECT_FALSE(wrapUv(Tiling::Clamp, {0.5f, -0.01f}).has_value());
+  expectVec(*wrapUv(Tiling::Clamp, {0.5f, 0.25f}), {0.5f, 0.25f});
+  EXPECT_FALSE(wrapUv(Tiling::Wrap, {NAN, 0.5f}).has_value());
+}
+
+// The glTF pipeline: uv_g = (u, 1 − v); t_g = offset + Rot_g(r)·diag(s)·uv_g; the texel is at
+// (t_g.x, t_g.y from the top). Ours: t = A·uv + b; texel at (t.x, 1 − t.y from the top).
+glm::dvec2 viaKhr(const KhrTextureTransform& k, glm::dvec2 uv) {
+  const glm::dvec2 g(uv.x, 1.0 - uv.y);
+  const double c = std::cos(static_cast<double>(k.rotation)), s = std::sin(static_cast<double>(k.rotation));
+  const double x = static_cast<double>(k.scale.x) * g.x, y = static_cast<double>(k.scale.y) * g.y;
+  return {c * x + s * y + static_cast<double>(k.offset.x), -s * x + c * y + static_cast<double>(k.offset.y)};
+}
+
+TEST(Uv, KhrTextureTransformReproducesTheLookup) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> U(-3, 3), A(-360, 360);
+  int representable = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // Half uniform scales (any angle), half non-uniform at multiples of 90°.
+    const bool uniform = i % 2 == 0;
+    const float s = U(rng);
+    const glm::vec2 scale = uniform ? glm::vec2(s == 0 ? 1 : s, (i % 4 == 0 ? 1 : -1) * (s == 0 ? 1 : s))
+                                    : glm::vec2(U(rng), U(rng));
+    const float deg = uniform ? A(rng) : 90.0f * static_cast<float>(static_cast<int>(A(rng)) / 90);
+    const TextureMap m = uvMap(scale, {U(rng), U(rng)}, deg, i % 3 == 0 ? Tiling::Mirror : Tiling::Wrap);
+    const auto k = khrTextureTransform(m);
+    ASSERT_TRUE(k.has_value()) << "scale " << scale.x << "," << scale.y << " deg " << deg;
+    ++representable;
+    const UvAffine a = uvAffine(m);
+    for (glm::dvec2 uv : {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1), glm::dvec2(0.3, 0.8)}) {
+      const glm::dvec2 t = a.apply(uv);
+      const glm::dvec2 tg = viaKhr(*k, uv);
+      EXPECT_NEAR(tg.x, t.x, 1e-4 * (1 + std::abs(t.x)));
+      EXPECT_NEAR(tg.y, 1.0 - t.y, 1e-4 * (1 + std::abs(t.y)));
+    }
+  }
+  EXPECT_EQ(representable, 2000);
+  // Non-uniform tiling with a rotation that is not a multiple of 90°: 3ds Max's S·R has no
+  // KHR_texture_transform (R·S) equivalent.
+  EXPECT_FALSE(khrTextureTransform(uvMap({1, 2}, {0, 0.9f}, -72)).has_value());
+  // toGltfUvSpace is the conjugation by the V flip.
+  const UvAffine a = uvAffine(uvMap({1, 2}, {0.1f, 0.9f}, -72));
+  const UvAffine g = toGltfUvSpace(a);
+  const glm::dvec2 uv(0.3, 0.6);
+  const glm::dvec2 t = a.apply(uv), tg = g.apply({uv.x, 1.0 - uv.y});
+  EXPECT_NEAR(tg.x, t.x, 1e-12);
+  EXPECT_NEAR(tg.y, 1.0 - t.y, 1e-12);
+}
+
+// ---- the UVTransformTest files --------------------------------------------------------------
+
+#ifndef P3DS_CORPUS_DIR
+#define P3DS_CORPUS_DIR ""
+#endif
+
+struct UvCase {
+  const char* file;
+  glm::vec2 scale, offset;  // as the file name states them (3ds Max's U/V Tiling and Offset)
+  float deg;                // W angle as named
+  Tiling tiling;
+};
+
+TEST(UvCorpus, FileNamesStateTheCanonicalValues) {
+  const std::filesystem::path dir = std::filesystem::path(P3DS_CORPUS_DIR) / "assimp/test/models/3DS/UVTransformTest";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "corpus not found at " << dir;
+  // "clampUV" = tiling off, "mirror…" = mirror bit; the angle and offsets as named.
+  const UvCase cases[] = {
+      {"UVTransform_Normal.3DS", {1, 1}, {0, 0}, 0, Tiling::Wrap},
+      {"UVTransform_OffsetUV0.5.3DS", {1, 1}, {0.5f, 0.5f}, 0, Tiling::Wrap},
+      {"UVTransform_OffsetUV0.5-clampUV.3DS", {1, 1}, {0.5f, 0.5f}, 0, Tiling::Clamp},
+      {"UVTransform_OffsetUV0.5-mirrorUV.3DS", {1, 1}, {0.5f, 0.5f}, 0, Tiling::Mirror},
+      {"UVTransform_ScaleUV2x.3DS", {2, 2}, {0, 0}, 0, Tiling::Wrap},
+      {"UVTransform_ScaleUV2x_Rotate45.3DS", {2, 2}, {0, 0}, 45, Tiling::Wrap},
+      {"UVTransform_OffsetU0.56V0.5_ScaleU10V2_Rotate45.3DS", {10, 2}, {0.56f, 0.5f}, 45, Tiling::Wrap},
+      {"UVTransform_OffsetU0.5_ScaleUV2_Rotate45_clampUV.3DS", {2, 2}, {0.5f, 0}, 45, Tiling::Clamp},
+      {"UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.3ds", {1, 2}, {0, 0.9f}, -72, Tiling::Mirror},
+      {"UVTransform_ScaleUV10-2_OffsetUV10-mirrorUV.3DS", {10, 2}, {10, 10}, 0, Tiling::Mirror},
+      {"UVTransform_Cube_ScaleUV2x_clampUV.3DS", {2, 2}, {0, 0}, 0, Tiling::Clamp},
+  };
+  for (const UvCase& c : cases) {
+    SCOPED_TRACE(c.file);
+    const ReadResult rr = read3dsFile(dir / c.file, ReadOptions::materialsOnly());
+    ASSERT_TRUE(rr.ok);
+    ASSERT_EQ(rr.file.materials.size(), 1u);
+    Diagnostics d;
+    const Material m = mapMaterial(rr.file.materials[0], d);
+    const auto& t = m.map(MapChannel::Diffuse);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_NEAR(t->uv_scale.x, c.scale.x, 1e-5f);
+    EXPECT_NEAR(t->uv_scale.y, c.scale.y, 1e-5f);
+    EXPECT_NEAR(t->uv_offset.x, c.offset.x, 1e-5f);
+    EXPECT_NEAR(t->uv_offset.y, c.offset.y, 1e-5f);
+    EXPECT_NEAR(t->uv_rotation_deg, c.deg, 1e-4f);
+    EXPECT_EQ(t->tiling, c.tiling);
+  }
+}
+
+TEST(UvCorpus, LookupMatchesTheReferenceRenders) {
+  // Points read off corpus/assimp/test/models/ReferenceImages/UVTransform/*.png (the texture
+  // UVTransformTestImg.png has 2×2 big squares: black at bottom-left and top-right, light at
+  // top-left and bottom-right, its centre where the red bar starts):
+  //  * OffsetUV0.5-clampUV: the texture's bottom-left corner sits at the quad's centre and the
+  //    map covers only the upper-right quarter (grey base colour elsewhere).
+  //  * ScaleUV2x_Rotate45: the quad's centre shows the texture's centre; the red bar (texture
+  //    +U) runs towards the lower right — the map is turned clockwise by 45°.
+  const TextureMap clampMap = uvMap({1, 1}, {0.5f, 0.5f}, 0, Tiling::Clamp);
+  expectVec(*textureLookupUv(clampMap, {0.5f, 0.5f}), {0.0f, 0.0f});
+  expectVec(*textureLookupUv(clampMap, {0.75f, 0.75f}), {0.25f, 0.25f});
+  EXPECT_FALSE(textureLookupUv(clampMap, {0.25f, 0.25f}).has_value());
+  EXPECT_FALSE(textureLookupUv(clampMap, {0.75f, 0.25f}).has_value());
+  const TextureMap rot = uvMap({2, 2}, {0, 0}, 45);
+  expectVec(*textureLookupUv(rot, {0.5f, 0.5f}), {0.5f, 0.5f});
+  // A surface step along (+1, −1)/√2 from the centre (towards the lower right) moves along +U in
+  // the texture: (uv − c) = (d, −d)/√2 → Rot(45°) → (d, 0) → ×2 → (2d, 0).
+  const float dd = 0.05f;
+  expectVec(applyUvTransform(rot, {0.5f + dd / std::sqrt(2.0f), 0.5f - dd / std::sqrt(2.0f)}), {0.5f + 2 * dd, 0.5f});
+}
+
+}  // namespace
+}  // namespace p3ds
