@@ -1,0 +1,248 @@
+// phong3ds dump IN.3ds [--json] [--materials] [-v] [-q]   (../shared/SPEC.md §8)
+//
+// What a .3ds / .mli file holds: its materials (raw fields under their chunk names, next to the
+// canonical Phong values of model/mapping.h under the key names of extras.phong, SPEC §4), its
+// objects with counts, lights, cameras, the writer (from KFHDR) and the reader's diagnostics.
+// Exit 0 when the file was read (even with diagnostics: they are part of the dump), 2 with one
+// line naming the file when it is not a 3DS file at all or cannot be read, 1 on usage errors.
+#include <charconv>
+#include <chrono>
+#include <cstdlib>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "core/diag.h"
+#include "model/mapping.h"
+#include "model/material.h"
+#include "model/shading.h"
+#include "reader/reader.h"
+#include "schema/raw_json.h"
+
+#if __has_include("schema/phong_json.h")
+#include "schema/phong_json.h"
+#define P3DS_DUMP_HAVE_PHONG_JSON 1
+#endif
+
+namespace p3ds::cli {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kHelp =
+    "usage: phong3ds dump IN.3ds [--json] [--materials] [-v] [-q]\n"
+    "\n"
+    "Prints what a .3ds or .mli file holds: its materials (every raw field under its chunk name,\n"
+    "and the canonical Phong values that phong3ds uses, under the key names of glTF\n"
+    "extras.phong), its objects with their counts, lights, cameras, the program that wrote it\n"
+    "(from the keyframer header) and every diagnostic of the reader.\n"
+    "\n"
+    "  --json       machine-readable JSON on stdout instead of text\n"
+    "  --materials  read the materials only (meshes, lights, cameras and the keyframer are\n"
+    "               skipped by their chunk lengths, not decoded)\n"
+    "  -v           one line of statistics on stderr (bytes, counts, read time)\n"
+    "  -q           nothing on stderr but a fatal error\n"
+    "  --help       this text\n"
+    "\n"
+    "exit codes: 0 read (diagnostics are listed in the dump), 1 usage error,\n"
+    "            2 not a 3DS/MLI file or unreadable\n";
+
+#ifndef P3DS_DUMP_HAVE_PHONG_JSON
+// Canonical material under the extras.phong key names (SPEC §4); used until schema/phong_json.h
+// exists, after which materialToJson is the single definition.
+// Shortest decimal that reads back as the same float (0.1f prints as 0.1).
+double sf(float f) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, f);
+  *r.ptr = '\0';
+  return std::strtod(buf, nullptr);
+}
+
+json canonicalJson(const Material& m) {
+  auto v3 = [](const glm::vec3& c) { return json::array({sf(c.x), sf(c.y), sf(c.z)}); };
+  json j = {{"version", 1},
+            {"shader", m.shader == Shader::Blinn ? "blinn" : "phong"},
+            {"ambient", v3(m.ambient)},
+            {"diffuse", v3(m.diffuse)},
+            {"specular", v3(m.specular)},
+            {"specular_level", sf(m.specular_level)},
+            {"glossiness", sf(m.glossiness)},
+            {"exponent", specularExponent(m)},
+            {"soften", sf(m.soften)},
+            {"self_illum", sf(m.self_illum)},
+            {"opacity", sf(m.opacity)},
+            {"two_sided", m.two_sided}};
+  json maps = json::object();
+  for (size_t i = 0; i < kMapChannelCount; ++i) {
+    const auto& t = m.maps[i];
+    if (!t) continue;
+    const char* tiling = t->tiling == Tiling::Mirror ? "mirror" : t->tiling == Tiling::Clamp ? "clamp" : "wrap";
+    maps[mapChannelName(static_cast<MapChannel>(i))] = {{"file", t->file},
+                                                        {"amount", sf(t->amount)},
+                                                        {"uv_scale", {sf(t->uv_scale.x), sf(t->uv_scale.y)}},
+                                                        {"uv_offset", {sf(t->uv_offset.x), sf(t->uv_offset.y)}},
+                                                        {"uv_rotation_deg", sf(t->uv_rotation_deg)},
+                                                        {"tiling", tiling},
+                                                        {"blur", sf(t->blur)}};
+  }
+  j["maps"] = maps;
+  return j;
+}
+#endif
+
+json canonical(const Material& m) {
+#ifdef P3DS_DUMP_HAVE_PHONG_JSON
+  return materialToJson(m);
+#else
+  return canonicalJson(m);
+#endif
+}
+
+const char* severityName(Severity s) {
+  switch (s) {
+    case Severity::Info: return "info";
+    case Severity::Warning: return "warning";
+    case Severity::Error: return "error";
+  }
+  return "error";
+}
+
+json diagnosticsJson(const Diagnostics& d) {
+  json a = json::array();
+  for (const auto& x : d.items()) {
+    json e = {{"severity", severityName(x.severity)}, {"where", x.where}, {"message", x.message}};
+    if (x.offset) e["offset"] = *x.offset;
+    a.push_back(e);
+  }
+  return a;
+}
+
+// "KEY: value" lines of a JSON object, values compact.
+void printObjectLines(const json& j, const char* indent) {
+  for (auto it = j.begin(); it != j.end(); ++it) std::printf("%s%s: %s\n", indent, it.key().c_str(), it.value().dump().c_str());
+}
+
+int run(const std::vector<std::string>& args) {
+  bool as_json = false, materials_only = false, verbose = false, quiet = false;
+  std::string input;
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    }
+    if (a == "--json") as_json = true;
+    else if (a == "--materials") materials_only = true;
+    else if (a == "-v" || a == "--verbose") verbose = true;
+    else if (a == "-q" || a == "--quiet") quiet = true;
+    else if (a.size() > 1 && a[0] == '-') return usageError("dump", "unknown option '" + a + "'");
+    else if (!input.empty()) return usageError("dump", "one input file only ('" + input + "' and '" + a + "')");
+    else input = a;
+  }
+  if (input.empty()) return usageError("dump", "missing input file");
+  if (verbose && quiet) return usageError("dump", "-v and -q exclude each other");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ReadResult r = read3dsFile(input, materials_only ? ReadOptions::materialsOnly() : ReadOptions{});
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!r.ok) {
+    // One line naming the file and what is wrong.
+    std::string line = r.diagnostics.items().empty() ? input + ": not a 3DS file" : r.diagnostics.items().front().str();
+    std::fprintf(stderr, "phong3ds dump: %s\n", line.c_str());
+    return kExitBadInput;
+  }
+  const raw::File& f = r.file;
+
+  // Canonical materials; the mapping's warnings join the reader's diagnostics.
+  Diagnostics mapping_diag(input);
+  std::vector<Material> canon;
+  canon.reserve(f.materials.size());
+  for (const auto& m : f.materials) canon.push_back(mapMaterial(m, mapping_diag));
+  Diagnostics all = r.diagnostics;
+  all.append(mapping_diag);
+
+  json summary = rawFileSummaryToJson(f);
+  json objects = json::array(), lights = json::array(), cameras = json::array();
+  for (auto& o : summary["objects"]) {
+    if (o.contains("light")) lights.push_back(o);
+    else if (o.contains("camera")) cameras.push_back(o);
+    else objects.push_back(o);
+  }
+
+  if (as_json) {
+    json out = json::object();
+    out["file"] = input;
+    for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT", "KFHDR", "writer"})
+      if (summary.contains(k)) out[k] = summary[k];
+    out["read"] = materials_only ? "materials" : "all";
+    json mats = json::array();
+    for (size_t i = 0; i < f.materials.size(); ++i) {
+      mats.push_back({{"name", f.materials[i].name.value_or("")},
+                      {"offset", f.materials[i].offset},
+                      {"source_3ds", rawMaterialToJson(f.materials[i])},
+                      {"phong", canonical(canon[i])}});
+    }
+    out["materials"] = mats;
+    if (!materials_only) {
+      out["objects"] = objects;
+      out["lights"] = lights;
+      out["cameras"] = cameras;
+    }
+    out["diagnostics"] = diagnosticsJson(all);
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("file: %s (%llu bytes, root %s)\n", input.c_str(), static_cast<unsigned long long>(f.size), chunkName(f.root_id).c_str());
+    std::printf("writer: %s", writerHint(f).c_str());
+    if (f.keyframer) std::printf(" (KFHDR revision %d, name \"%s\")", f.keyframer->revision, f.keyframer->name.c_str());
+    std::printf("\n");
+    if (f.m3d_version) std::printf("M3D_VERSION: %u\n", *f.m3d_version);
+    if (f.mesh_version) std::printf("MESH_VERSION: %u\n", *f.mesh_version);
+    if (f.master_scale) std::printf("MASTER_SCALE: %g\n", static_cast<double>(*f.master_scale));
+    if (f.ambient_light) std::printf("AMBIENT_LIGHT: %s\n", rawColorToJson(*f.ambient_light).dump().c_str());
+    std::printf("\nmaterials: %zu\n", f.materials.size());
+    for (size_t i = 0; i < f.materials.size(); ++i) {
+      const raw::Material& m = f.materials[i];
+      std::printf("  [%zu] \"%s\" @%s\n", i, m.name.value_or("").c_str(), hexOffset(m.offset).c_str());
+      std::printf("    raw:\n");
+      json rj = rawMaterialToJson(m);
+      rj.erase("MAT_NAME");
+      printObjectLines(rj, "      ");
+      std::printf("    canonical (extras.phong):\n");
+      printObjectLines(canonical(canon[i]), "      ");
+    }
+    if (!materials_only) {
+      std::printf("\nobjects: %zu\n", objects.size());
+      for (const auto& o : objects) {
+        std::printf("  \"%s\"", o["name"].get<std::string>().c_str());
+        if (o.contains("mesh")) {
+          const json& me = o["mesh"];
+          std::printf(": %s points, %s faces, %s uvs, %s smoothing entries, %zu material group(s)", me["points"].dump().c_str(),
+                      me["faces"].dump().c_str(), me["uvs"].dump().c_str(), me["smoothing"].dump().c_str(), me["groups"].size());
+          for (const auto& g : me["groups"]) std::printf(" [\"%s\": %s]", g["material"].get<std::string>().c_str(), g["faces"].dump().c_str());
+          if (me.contains("MESH_MATRIX")) std::printf(", MESH_MATRIX");
+        }
+        if (o.contains("flags")) std::printf(", flags %s", o["flags"].dump().c_str());
+        std::printf("\n");
+      }
+      std::printf("\nlights: %zu\n", lights.size());
+      for (const auto& o : lights) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), o["light"].dump().c_str());
+      std::printf("\ncameras: %zu\n", cameras.size());
+      for (const auto& o : cameras) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), o["camera"].dump().c_str());
+    }
+    std::printf("\ndiagnostics: %zu\n", all.items().size());
+    for (const auto& d : all.items()) std::printf("  %s\n", d.str().c_str());
+  }
+  if (verbose)
+    std::fprintf(stderr, "phong3ds dump: %s: %llu bytes, %zu materials, %zu objects, %zu diagnostics, read in %.2f ms\n", input.c_str(),
+                 static_cast<unsigned long long>(f.size), f.materials.size(), f.objects.size(), all.items().size(), ms);
+  (void)quiet;  // nothing else goes to stderr
+  return kExitOk;
+}
+
+const Registrar kDump{Command{"dump", "print a .3ds/.mli file's materials (raw and canonical), objects, lights, cameras, writer", run}};
+
+}  // namespace
+}  // namespace p3ds::cli
