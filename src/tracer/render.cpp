@@ -418,6 +418,17 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
     diag.error("image.spp", "samples per pixel " + std::to_string(spp) + " out of range [1, 4096]");
     return false;
   }
+  const std::vector<uint16_t>* pixel_spp = options.pixel_spp;
+  if (pixel_spp) {
+    if (pixel_spp->size() != static_cast<size_t>(W) * static_cast<size_t>(H)) {
+      diag.error("pixel_spp", "per-pixel sample counts do not match the image size");
+      return false;
+    }
+    if (!pixel_spp->empty() && *std::max_element(pixel_spp->begin(), pixel_spp->end()) > 4096) {
+      diag.error("pixel_spp", "per-pixel sample count out of range [0, 4096]");
+      return false;
+    }
+  }
   const glm::vec3 view = scene.camera.target - scene.camera.eye;
   if (!(glm::length(view) > 0.0f) || !(glm::length(glm::cross(view, scene.camera.up)) > 0.0f)) {
     diag.error("camera", "degenerate camera (eye = target, or up parallel to the view)");
@@ -535,12 +546,14 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
 #endif
     ThreadStats& ts = tstats[static_cast<size_t>(tid)];
     std::vector<glm::vec2> pts;
-    const float inv_spp = 1.0f / static_cast<float>(spp);
     for (;;) {
       const int y = next_row.fetch_add(1, std::memory_order_relaxed);
       if (y >= H) break;
       for (int x = 0; x < W; ++x) {
-        samplePattern(spp, options.seed, x, y, pts);
+        const int n = pixel_spp ? (*pixel_spp)[static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x)] : spp;
+        if (n == 0) continue;
+        const float inv_spp = 1.0f / static_cast<float>(n);
+        samplePattern(n, options.seed, x, y, pts);
         SampleOut sum;
         int hits = 0;
         for (const glm::vec2& p : pts) {
@@ -576,6 +589,10 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
   for (auto& th : pool) th.join();
   out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   out.stats.primary_rays = static_cast<uint64_t>(W) * static_cast<uint64_t>(H) * static_cast<uint64_t>(spp);
+  if (pixel_spp) {
+    out.stats.primary_rays = 0;
+    for (uint16_t n : *pixel_spp) out.stats.primary_rays += n;
+  }
   for (const auto& ts : tstats) {
     out.stats.shadow_rays += ts.shadow_rays;
     out.stats.shaded_samples += ts.shaded;

@@ -52,6 +52,11 @@ struct RenderOptions {
   Progress* progress = nullptr;   // advanced once per image row
   // Folders texture maps may be found in (core/paths.h resolveTexture); empty → scene.source_dir.
   std::vector<std::filesystem::path> texture_dirs;
+  // Per-pixel sample counts (the adaptive sampler, tracer/adaptive.h): when set, width·height
+  // entries, row-major; pixel (x, y) takes (*pixel_spp)[y·width + x] samples (≤ 4096) in place of
+  // image.spp, from the same stratified pattern as a uniform render with that count; 0 skips the
+  // pixel (left 0 in every output). A size mismatch or a count > 4096 is an error.
+  const std::vector<uint16_t>* pixel_spp = nullptr;
 };
 
 struct RenderStats {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/paths.h"
+#include "model/mapping.h"
 
 namespace p3ds {
 
@@ -31,26 +32,11 @@ const MipTexture* TextureCache::get(const std::filesystem::path& path, std::stri
   return p;
 }
 
-glm::vec2 uvTransform(const TextureMap& map, glm::vec2 uv) {
-  glm::vec2 p = uv - glm::vec2(0.5f);
-  if (map.uv_rotation_deg != 0.0f) {
-    const float a = map.uv_rotation_deg * (3.14159265358979323846f / 180.0f);
-    const float c = std::cos(a), s = std::sin(a);
-    p = glm::vec2(c * p.x - s * p.y, s * p.x + c * p.y);
-  }
-  return p * map.uv_scale + glm::vec2(0.5f) + map.uv_offset;
-}
-
 namespace {
 
-TexWrap wrapFor(Tiling t) {
-  switch (t) {
-    case Tiling::Mirror: return TexWrap::Mirror;
-    case Tiling::Clamp: return TexWrap::Clamp;
-    case Tiling::Wrap:
-    default: return TexWrap::Repeat;
-  }
-}
+// textureLookupUv has already tiled the coordinate into [0,1]²; the filter then wraps across
+// the seam for a repeating map and clamps for mirrored (continuous at the edge) and clamped ones.
+TexWrap wrapFor(Tiling t) { return t == Tiling::Wrap ? TexWrap::Repeat : TexWrap::Clamp; }
 
 BoundMap bind(const std::optional<TextureMap>& map, const char* channel, const std::vector<std::filesystem::path>& dirs,
               TextureCache& cache, Diagnostics& diag, const std::string& where) {
@@ -70,16 +56,19 @@ BoundMap bind(const std::optional<TextureMap>& map, const char* channel, const s
   }
   b.params = *map;
   b.wrap = wrapFor(map->tiling);
+  const UvAffine A = uvAffine(*map);
+  b.uv_scale = static_cast<float>(std::sqrt(std::abs(A.a * A.d - A.b * A.c)));
   return b;
 }
 
-inline glm::vec3 lookup(const BoundMap& b, glm::vec2 uv, float uv_footprint) {
-  const glm::vec2 t = uvTransform(b.params, uv);
-  const float scale = std::max(std::abs(b.params.uv_scale.x), std::abs(b.params.uv_scale.y));
-  const float texels = uv_footprint * scale * static_cast<float>(std::max(b.texture->width(), b.texture->height()));
+// The texel at uv, or nullopt where a clamped map does not reach.
+inline std::optional<glm::vec3> lookup(const BoundMap& b, glm::vec2 uv, float uv_footprint) {
+  const std::optional<glm::vec2> t = textureLookupUv(b.params, uv);
+  if (!t) return std::nullopt;
+  const float texels = uv_footprint * b.uv_scale * static_cast<float>(std::max(b.texture->width(), b.texture->height()));
   // 3ds Max's texture blur widens the filter: blur 1 doubles the footprint (our choice).
   const float lod = texels > 0.0f ? std::log2(texels * (1.0f + b.params.blur)) : 0.0f;
-  glm::vec3 c = b.texture->sample(t, lod, b.wrap);
+  glm::vec3 c = b.texture->sample(*t, lod, b.wrap);
   if (b.params.invert) c = glm::vec3(1.0f) - c;
   return c;
 }
@@ -104,25 +93,21 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
 unsigned applySurfaceMaps(const SurfaceMaps& maps, glm::vec2 uv, float uv_footprint, HitColors& hc) {
   unsigned n = 0;
   if (maps.diffuse) {
-    const float a = std::clamp(maps.diffuse.params.amount, 0.0f, 1.0f);
-    hc.diffuse = hc.diffuse * (1.0f - a) + lookup(maps.diffuse, uv, uv_footprint) * a;
+    if (auto c = lookup(maps.diffuse, uv, uv_footprint)) hc.diffuse = blendColorMap(hc.diffuse, *c, maps.diffuse.params.amount);
     ++n;
   }
   if (maps.specular) {
-    const float a = std::clamp(maps.specular.params.amount, 0.0f, 1.0f);
-    hc.specular = hc.specular * (1.0f - a) + lookup(maps.specular, uv, uv_footprint) * a;
+    if (auto c = lookup(maps.specular, uv, uv_footprint))
+      hc.specular = blendColorMap(hc.specular, *c, maps.specular.params.amount);
     ++n;
   }
   if (maps.level) {
-    const float a = std::clamp(maps.level.params.amount, 0.0f, 1.0f);
-    const glm::vec3 c = lookup(maps.level, uv, uv_footprint);
-    hc.level *= (1.0f - a) + a * (c.x + c.y + c.z) / 3.0f;
+    if (auto c = lookup(maps.level, uv, uv_footprint)) hc.level = modulateLevel(hc.level, monoOf(*c), maps.level.params.amount);
     ++n;
   }
   if (maps.opacity) {
-    const float a = std::clamp(maps.opacity.params.amount, 0.0f, 1.0f);
-    const glm::vec3 c = lookup(maps.opacity, uv, uv_footprint);
-    hc.opacity *= (1.0f - a) + a * (c.x + c.y + c.z) / 3.0f;
+    if (auto c = lookup(maps.opacity, uv, uv_footprint))
+      hc.opacity = blendScalarMap(hc.opacity, monoOf(*c), maps.opacity.params.amount);
     ++n;
   }
   return n;

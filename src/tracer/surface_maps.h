@@ -2,13 +2,14 @@
 // Texture maps on a surface: resolving a material's maps to loaded, mip-mapped textures once
 // per render, and applying them at a hit.
 //
-// Channels used by the previewer: diffuse and specular (colour: base → texel by amount),
-// specular_level (the texel's mean of R, G, B, blended 1 → texel by amount, multiplies the
-// level: 3ds Max's importer reads the shininess map this way, SPEC §3) and opacity (the texel's
-// mean, blended 1 → texel by amount, multiplies the opacity). Bump, reflection, self-illum,
-// glossiness and texture2 maps are not rendered (one warning per material). A map whose file
-// cannot be found or read is dropped with a warning naming it.
-// UVs go through the map's transform (uvTransform below) and its tiling mode.
+// Channels used by the previewer, combined as model/mapping.h says: diffuse and specular
+// (blendColorMap), specular_level (modulateLevel with the texel's monoOf: SPEC §3, the
+// shininess map modulates the level) and opacity (blendScalarMap). Bump, reflection,
+// self-illum, glossiness and texture2 maps are not rendered (one warning per material). A map
+// whose file cannot be found or read is dropped with a warning naming it.
+// UVs go through the map's transform and tiling (model/mapping.h textureLookupUv); a Clamp map
+// outside [0,1]² leaves the base value. Filtering: bilinear + mip-maps, the level of detail
+// from the sample's footprint scaled by the transform's |det A|^½.
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -39,7 +40,8 @@ class TextureCache {
 struct BoundMap {
   const MipTexture* texture = nullptr;
   TextureMap params;
-  TexWrap wrap = TexWrap::Repeat;
+  TexWrap wrap = TexWrap::Repeat;  // filter wrap at the edges of [0,1]² after textureLookupUv
+  float uv_scale = 1.0f;            // |det A|^½ of the map's UV transform
   explicit operator bool() const { return texture != nullptr; }
 };
 
@@ -47,11 +49,6 @@ struct SurfaceMaps {
   BoundMap diffuse, specular, level, opacity;
   bool empty() const { return !diffuse && !specular && !level && !opacity; }
 };
-
-// The map's UV transform: rotation by uv_rotation_deg about the map's centre (0.5, 0.5), then
-// uv_scale about the centre, then uv_offset: uv' = R·(uv − ½)·scale + ½ + offset
-// (3ds Max's StdUVGen: tiling repeats the map `scale` times, offset moves it, angle turns it).
-glm::vec2 uvTransform(const TextureMap& map, glm::vec2 uv);
 
 SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,
                                Diagnostics& diag, const std::string& where);
