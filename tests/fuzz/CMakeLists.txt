@@ -44,10 +44,50 @@ add_executable(fuzz_alloc_tests alloc_test.cpp)
 target_link_libraries(fuzz_alloc_tests PRIVATE p3ds::reader GTest::gtest GTest::gtest_main p3ds::warnings)
 gtest_discover_tests(fuzz_alloc_tests DISCOVERY_TIMEOUT 60)
 
+# Mutants through the real executables. 600 runs cost ~10 s in a release build; the in-process
+# half (fuzz_tests, 12 000 mutants) makes up the 10 000+ of the issue.
+set(P3DS_MUTATION_EXEC_COUNT 600 CACHE STRING "Mutants run through phong3ds dump / 3ds2gltf by fuzz.mutation_exec")
+set(exec_args "")
+if(TARGET phong3ds)
+  list(APPEND exec_args --phong3ds $<TARGET_FILE:phong3ds>)
+endif()
+if(TARGET 3ds2gltf)
+  list(APPEND exec_args --3ds2gltf $<TARGET_FILE:3ds2gltf>)
+endif()
+if(exec_args)
+  add_executable(fuzz_mutation_exec mutation_exec.cpp)
+  target_link_libraries(fuzz_mutation_exec PRIVATE p3ds_fuzz_support nlohmann_json::nlohmann_json p3ds::warnings)
+  add_test(NAME fuzz.mutation_exec
+           COMMAND fuzz_mutation_exec ${exec_args} --corpus ${P3DS_CORPUS_DIR} --count ${P3DS_MUTATION_EXEC_COUNT}
+                   --seed 1 --timeout 10 --max-stderr-lines 20)
+  set_tests_properties(fuzz.mutation_exec PROPERTIES TIMEOUT 900 LABELS mutation)
+endif()
+
+# The writer3ds fixtures as files, to seed the fuzzers (run_fuzz.sh).
+add_executable(make_fuzz_seeds make_fuzz_seeds.cpp)
+target_link_libraries(make_fuzz_seeds PRIVATE p3ds_fuzz_support p3ds::warnings)
+
+# libFuzzer targets. The whole project is compiled with -fsanitize=fuzzer-no-link,address,
+# undefined when P3DS_FUZZ is ON (cmake/Sanitizers.cmake); only these link libFuzzer's main.
+# fuzz_all builds every target that can be built now and writes their names to
+# fuzz_targets.txt (name, dictionary, seed kind) for run_fuzz.sh.
 if(P3DS_FUZZ)
-  foreach(t reader)
+  set(P3DS_FUZZ_TARGETS reader dump)
+  if(TARGET p3ds_scene)
+    list(APPEND P3DS_FUZZ_TARGETS gltf scene_json)
+  endif()
+  set(list_text "")
+  foreach(t ${P3DS_FUZZ_TARGETS})
     add_executable(fuzz_${t} fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE p3ds_fuzz_support p3ds::warnings)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    if(t STREQUAL "scene_json")
+      string(APPEND list_text "fuzz_${t} scene.dict json\n")
+    else()
+      string(APPEND list_text "fuzz_${t} 3ds.dict 3ds\n")
+    endif()
   endforeach()
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt CONTENT "${list_text}")
+  list(TRANSFORM P3DS_FUZZ_TARGETS PREPEND fuzz_)
+  add_custom_target(fuzz_all DEPENDS ${P3DS_FUZZ_TARGETS} make_fuzz_seeds)
 endif()

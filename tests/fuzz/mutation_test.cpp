@@ -30,6 +30,25 @@ size_t mutantsFor(const Seed& s, size_t base) {
   return base;
 }
 
+// A violation with its numbers and quoted names blanked, to group the failures by kind.
+std::string category(const std::string& v) {
+  std::string out;
+  bool quoted = false;
+  for (char c : v) {
+    if (c == '\'') {
+      quoted = !quoted;
+      out += c;
+    } else if (quoted) {
+      continue;
+    } else if (c >= '0' && c <= '9') {
+      if (out.empty() || out.back() != '#') out += '#';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::vector<Seed> allSeeds() {
   std::vector<Seed> seeds = p3ds::fuzz::writerFixtures();
   auto corpus = p3ds::fuzz::corpusFiles(P3DS_CORPUS_DIR);
@@ -46,6 +65,7 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
   const size_t per_seed = std::max<size_t>(1, kInProcessMutants * 1000 / weight);
   size_t total = 0, recognised = 0, failures = 0;
   std::map<std::string, size_t> by_kind;
+  std::map<std::string, std::pair<size_t, std::string>> kinds;  // violation category → count, first example
   double worst = 0;
   std::string worst_name;
   const auto t0 = std::chrono::steady_clock::now();
@@ -69,11 +89,11 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
       EXPECT_LT(sec, kPerMutantSeconds) << seed.name << " mutant seed " << mseed << " (" << m.describe() << ")";
       std::vector<std::string> v = d.violations;
       v.insert(v.end(), g.violations.begin(), g.violations.end());
-      if (!v.empty() && failures++ < 20) {
-        std::string all;
-        for (const auto& s : v) all += "\n  " + s;
-        ADD_FAILURE() << seed.name << " mutant seed " << mseed << " (" << m.describe() << "):" << all;
+      for (const auto& s : v) {
+        auto& [count, example] = kinds[category(s)];
+        if (count++ == 0) example = seed.name + " mutant seed " + std::to_string(mseed) + " (" + m.describe() + "): " + s;
       }
+      if (!v.empty()) ++failures;
     }
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -81,6 +101,7 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
               "slowest %.3f s (%s); %zu with broken invariants\n",
               total, seeds.size(), p3ds::fuzz::pipelineStages().c_str(), elapsed, recognised, worst, worst_name.c_str(), failures);
   for (const auto& [k, c] : by_kind) std::printf("[mutation]   %-12s %zu\n", k.c_str(), c);
+  for (const auto& [cat, ce] : kinds) ADD_FAILURE() << ce.first << " mutants: " << cat << "\n  first: " << ce.second;
   EXPECT_GE(total, kInProcessMutants * 9 / 10);
   EXPECT_EQ(failures, 0u);
 }

@@ -8,6 +8,14 @@
 
 #include "invariants.h"
 #include "reader/reader.h"
+#if P3DS_FUZZ_HAVE_MODEL
+#include "model/mapping.h"
+#endif
+#if P3DS_FUZZ_HAVE_SCHEMA
+#include <nlohmann/json.hpp>
+
+#include "schema/raw_json.h"
+#endif
 #if P3DS_FUZZ_HAVE_SCENE
 #include "scene/from3ds.h"
 #endif
@@ -15,26 +23,39 @@
 namespace p3ds::fuzz {
 namespace {
 
-#if P3DS_FUZZ_HAVE_SCENE
+#if P3DS_FUZZ_HAVE_MODEL || P3DS_FUZZ_HAVE_SCENE
 bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-void checkMaterial(const Material& m, const std::string& where, std::vector<std::string>& out) {
-  const float scalars[] = {m.specular_level, m.glossiness, m.soften, m.k, m.self_illum, m.opacity};
-  bool ok = finite3(m.ambient) && finite3(m.diffuse) && finite3(m.specular);
-  for (float s : scalars) ok = ok && std::isfinite(s);
-  if (m.exponent_override) ok = ok && std::isfinite(*m.exponent_override) && *m.exponent_override >= 1.0f;
-  if (m.self_illum_color) ok = ok && finite3(*m.self_illum_color);
-  for (const auto& t : m.maps)
-    if (t) ok = ok && std::isfinite(t->amount) && std::isfinite(t->uv_scale.x) && std::isfinite(t->uv_scale.y) &&
-                std::isfinite(t->uv_offset.x) && std::isfinite(t->uv_offset.y) && std::isfinite(t->uv_rotation_deg) &&
-                std::isfinite(t->blur);
-  if (!ok) out.push_back(where + ": a non-finite value in material '" + m.name.substr(0, 40) + "'");
+bool in01(float v) { return v >= 0.0f && v <= 1.0f; }
+bool in01(const glm::vec3& v) { return in01(v.x) && in01(v.y) && in01(v.z); }
+
+// The ranges model/material.h states for a canonical material (mapMaterial's output).
+void checkCanonical(const Material& m, const std::string& where, std::vector<std::string>& out) {
+  const std::string w = where + " '" + m.name.substr(0, 40) + "': ";
+  if (!in01(m.ambient) || !in01(m.diffuse) || !in01(m.specular)) out.push_back(w + "a colour outside [0,1] (or NaN)");
+  if (!(m.specular_level >= 0.0f && m.specular_level <= 9.99f + 1e-4f)) out.push_back(w + "specular_level " + std::to_string(m.specular_level) + " outside [0, 9.99]");
+  if (!in01(m.glossiness)) out.push_back(w + "glossiness " + std::to_string(m.glossiness) + " outside [0,1]");
+  if (!in01(m.soften)) out.push_back(w + "soften " + std::to_string(m.soften) + " outside [0,1]");
+  if (!in01(m.self_illum)) out.push_back(w + "self_illum " + std::to_string(m.self_illum) + " outside [0,1]");
+  if (!in01(m.opacity)) out.push_back(w + "opacity " + std::to_string(m.opacity) + " outside [0,1]");
+  if (m.self_illum_color && !in01(*m.self_illum_color)) out.push_back(w + "self_illum_color outside [0,1]");
+  if (m.exponent_override && !(std::isfinite(*m.exponent_override) && *m.exponent_override >= 1.0f)) out.push_back(w + "exponent_override < 1 or non-finite");
+  for (const auto& t : m.maps) {
+    if (!t) continue;
+    if (!in01(t->amount)) out.push_back(w + "map amount outside [0,1]");
+    if (!std::isfinite(t->uv_scale.x) || !std::isfinite(t->uv_scale.y) || !std::isfinite(t->uv_offset.x) ||
+        !std::isfinite(t->uv_offset.y) || !std::isfinite(t->uv_rotation_deg) || !std::isfinite(t->blur))
+      out.push_back(w + "a non-finite map transform");
+  }
 }
+#endif
+
+#if P3DS_FUZZ_HAVE_SCENE
 
 void checkScene(const From3dsResult& r, std::vector<std::string>& out) {
   const Scene& s = r.scene;
   if (r.material_source.size() != s.materials.size()) out.push_back("scene: material_source size differs from materials");
-  for (const auto& m : s.materials) checkMaterial(m, "scene", out);
+  for (const auto& m : s.materials) checkCanonical(m, "scene material", out);
   if (!finite3(s.ambient)) out.push_back("scene: non-finite ambient");
   if (!finite3(s.camera.eye) || !finite3(s.camera.target) || !finite3(s.camera.up) || !std::isfinite(s.camera.fov_deg))
     out.push_back("scene: non-finite camera");
@@ -78,6 +99,12 @@ void readerChecks(std::span<const uint8_t> bytes, const std::string& filename, R
 
 std::string pipelineStages() {
   std::string s = "reader";
+#if P3DS_FUZZ_HAVE_MODEL
+  s += "+model";
+#endif
+#if P3DS_FUZZ_HAVE_SCHEMA
+  s += "+schema";
+#endif
 #if P3DS_FUZZ_HAVE_SCENE
   s += "+scene";
 #endif
@@ -91,6 +118,40 @@ Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename
   ReadResult only = read3ds(bytes, filename, ReadOptions::materialsOnly());
   for (auto& v : checkReadResult(only, bytes.size(), filename, true)) o.violations.push_back("materialsOnly: " + v);
   for (auto& v : compareMaterials(full.file, only.file)) o.violations.push_back(v);
+  if (!full.ok) return o;
+#if P3DS_FUZZ_HAVE_MODEL
+  Diagnostics diag(filename);
+  for (size_t i = 0; i < full.file.materials.size(); ++i) {
+    const raw::Material& rm = full.file.materials[i];
+    Material m = mapMaterial(rm, diag);
+    checkCanonical(m, "mapMaterial #" + std::to_string(i), o.violations);
+#if P3DS_FUZZ_HAVE_SCHEMA
+    try {
+      nlohmann::json j = rawMaterialToJson(rm);
+      o.output += j.dump();  // strict UTF-8, as nlohmann's default; names are arbitrary bytes
+      raw::Material back;
+      std::string err;
+      if (!rawMaterialFromJson(j, back, err))
+        o.violations.push_back("source_3ds JSON of material #" + std::to_string(i) + " does not read back: " + err);
+      else if (rawMaterialToJson(back) != j)
+        o.violations.push_back("source_3ds JSON of material #" + std::to_string(i) + " changes on a round trip");
+    } catch (const std::exception& e) {
+      o.violations.push_back("source_3ds JSON of material #" + std::to_string(i) + " threw: " + e.what());
+    }
+#endif
+  }
+  o.diagnostics += diag.items().size();
+  for (const auto& d : diag.items())
+    if (d.message.empty() || d.str().find('\n') != std::string::npos) o.violations.push_back("mapMaterial: empty or multi-line diagnostic");
+#endif
+#if P3DS_FUZZ_HAVE_SCHEMA
+  try {
+    o.output += rawFileSummaryToJson(full.file).dump();
+    o.output += writerHint(full.file);
+  } catch (const std::exception& e) {
+    o.violations.push_back(std::string("file summary JSON threw: ") + e.what());
+  }
+#endif
   return o;
 }
 

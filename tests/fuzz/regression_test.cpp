@@ -40,3 +40,30 @@ TEST(FuzzRegressions, EveryCommitted3dsCrasherReplaysCleanly) {
 }
 
 }  // namespace
+
+namespace {
+
+// Found by the mutation test (20:05 UTC, 2026-12-14): a material, object, group or map name that is
+// not valid UTF-8 — any Latin-1 / code-page name of a 3D Studio era file, e.g. "Matériau" stored as
+// 4D 61 74 E9 ... — made nlohmann::json::dump() throw type_error 316, so `phong3ds dump` (and the
+// source_3ds extras of 3ds2gltf) died by std::terminate. Names are arbitrary bytes (reader/raw3ds.h);
+// their JSON form must be valid UTF-8 whatever they hold.
+TEST(FuzzRegressions, DumpJsonLatin1MaterialName) {
+  const auto bytes = slurp(fs::path(P3DS_FUZZ_REGRESSIONS_DIR) / "dump_json_latin1_material_name.3ds");
+  ASSERT_EQ(bytes.size(), 58u);
+  auto d = p3ds::fuzz::dumpPipeline(bytes, "latin1.3ds");
+  EXPECT_TRUE(d.ok);
+  for (const auto& v : d.violations) ADD_FAILURE() << v;
+}
+
+TEST(FuzzRegressions, DumpJsonCutUtf8ObjectAndMapNames) {
+  const auto bytes = slurp(fs::path(P3DS_FUZZ_REGRESSIONS_DIR) / "dump_json_cut_utf8_object_and_map_names.3ds");
+  ASSERT_EQ(bytes.size(), 147u);
+  auto d = p3ds::fuzz::dumpPipeline(bytes, "cut_utf8.3ds");
+  auto g = p3ds::fuzz::gltfPipeline(bytes, "cut_utf8.3ds");
+  EXPECT_TRUE(d.ok);
+  for (const auto& v : d.violations) ADD_FAILURE() << v;
+  for (const auto& v : g.violations) ADD_FAILURE() << v;
+}
+
+}  // namespace
