@@ -1,0 +1,229 @@
+// Adaptive sampling by batches (the rule is in adaptive.h and docs/PERFORMANCE.md).
+//
+// Why batches and not a running per-sample variance: the tracer's render() gives pixel means,
+// and a stratified batch mean is what converges fast on smooth pixels; the spread of
+// independent batch means estimates the error of their combination without assuming the
+// samples inside a batch are independent (they are not: strata). The weighted form
+// Σ n_b (m_b − m̄)² / (k − 1) is the classical between-batch estimator of the per-sample
+// variance (batch means method, e.g. Law & Kelton, "Simulation Modeling and Analysis", §9.5),
+// unbiased for iid samples with unequal batch sizes.
+// Accumulators are double: sums of up to 4096 squared means must not cancel.
+#include "tracer/adaptive.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace p3ds {
+
+namespace {
+
+inline uint64_t splitmix(uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+struct PixelAcc {
+  double sum[3] = {0, 0, 0};    // Σ n_b·m_b (unclamped: the output mean)
+  double csum[3] = {0, 0, 0};   // Σ n_b·clamp(m_b)
+  double csq[3] = {0, 0, 0};    // Σ n_b·clamp(m_b)²
+  uint32_t n = 0;               // samples
+  uint32_t k = 0;               // batches
+};
+
+inline double clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
+
+// Standard error of the pixel's mean, the largest over channels; 0 with fewer than 2 batches.
+double standardError(const PixelAcc& a) {
+  if (a.k < 2 || a.n == 0) return 0.0;
+  const double N = static_cast<double>(a.n);
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    const double mean = a.csum[c] / N;
+    const double ss = std::max(0.0, a.csq[c] - N * mean * mean);  // Σ n_b (m_b − m̄)²
+    const double s2 = ss / static_cast<double>(a.k - 1);
+    worst = std::max(worst, s2 / N);
+  }
+  return std::sqrt(worst);
+}
+
+}  // namespace
+
+uint64_t batchSeed(uint64_t seed, int batch) { return splitmix(seed + static_cast<uint64_t>(batch) * 0x632BE59BD9B4E019ull); }
+
+bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error) {
+  if (o.batch_spp < 2 || o.batch_spp > 4096) {
+    error = "adaptive batch_spp " + std::to_string(o.batch_spp) + " out of range [2, 4096] (1 sample is the pixel centre: batches would agree)";
+    return false;
+  }
+  if (o.min_batches < 2) {
+    error = "adaptive min_batches must be at least 2 (a variance needs two batches)";
+    return false;
+  }
+  if (o.max_spp > 4096 || o.max_spp < o.batch_spp * o.min_batches) {
+    error = "adaptive max_spp " + std::to_string(o.max_spp) + " out of range [batch_spp·min_batches, 4096]";
+    return false;
+  }
+  if (!(o.tolerance >= 0.0f) || !std::isfinite(o.tolerance)) {
+    error = "adaptive tolerance must be a finite number ≥ 0";
+    return false;
+  }
+  if (o.neighbour_radius < 0 || o.neighbour_radius > 8) {
+    error = "adaptive neighbour_radius out of range [0, 8]";
+    return false;
+  }
+  return true;
+}
+
+bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const BatchRenderer& render_batch, uint64_t seed,
+                    ImageF& out, AdaptiveStats& stats, std::string& error) {
+  const auto t0 = std::chrono::steady_clock::now();
+  stats = AdaptiveStats{};
+  if (!validAdaptiveOptions(o, error)) return false;
+  if (width <= 0 || height <= 0 || static_cast<long long>(width) * height > (1LL << 26)) {
+    error = "image size out of range";
+    return false;
+  }
+  const size_t W = static_cast<size_t>(width), H = static_cast<size_t>(height), count = W * H;
+  std::vector<PixelAcc> acc(count);
+  std::vector<uint16_t> counts(count, static_cast<uint16_t>(o.batch_spp));
+  std::vector<uint8_t> active(count, 0), grown(count, 0);
+  ImageF batch(width, height);
+  const uint32_t max_spp = static_cast<uint32_t>(o.max_spp);
+  const double tol = static_cast<double>(o.tolerance);
+
+  auto runBatch = [&]() -> bool {
+    if (!render_batch(counts, batchSeed(seed, stats.passes), batch)) {
+      if (error.empty()) error = "batch render failed";
+      return false;
+    }
+    if (batch.width != width || batch.height != height) {
+      error = "batch renderer returned an image of the wrong size";
+      return false;
+    }
+    ++stats.passes;
+    for (size_t i = 0; i < count; ++i) {
+      const uint16_t n = counts[i];
+      if (n == 0) continue;
+      PixelAcc& a = acc[i];
+      const double w = static_cast<double>(n);
+      for (int c = 0; c < 3; ++c) {
+        const double m = static_cast<double>(batch.rgb[i * 3 + static_cast<size_t>(c)]);
+        const double mc = clamp01(std::isfinite(m) ? m : 0.0);
+        a.sum[c] += w * m;
+        a.csum[c] += w * mc;
+        a.csq[c] += w * mc * mc;
+      }
+      a.n += n;
+      ++a.k;
+    }
+    return true;
+  };
+
+  for (int b = 0; b < o.min_batches; ++b)
+    if (!runBatch()) return false;
+
+  bool first_test = true;
+  const int r = o.neighbour_radius;
+  for (int guard = 0; guard < 4096; ++guard) {
+    size_t n_active = 0;
+    for (size_t i = 0; i < count; ++i) {
+      active[i] = acc[i].n < max_spp && standardError(acc[i]) > tol;
+      n_active += active[i];
+    }
+    // Neighbour check: grow the active set by r pixels (only into pixels below the cap).
+    if (r > 0 && n_active > 0) {
+      std::fill(grown.begin(), grown.end(), 0);
+      for (size_t y = 0; y < H; ++y)
+        for (size_t x = 0; x < W; ++x) {
+          if (!active[y * W + x]) continue;
+          const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
+          const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
+          const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
+          for (size_t yy = y0; yy <= y1; ++yy)
+            for (size_t xx = x0; xx <= x1; ++xx) grown[yy * W + xx] = 1;
+        }
+      n_active = 0;
+      for (size_t i = 0; i < count; ++i) {
+        active[i] = grown[i] && acc[i].n < max_spp;
+        n_active += active[i];
+      }
+    }
+    if (first_test) {
+      stats.active_fraction_after_min = static_cast<double>(n_active) / static_cast<double>(count);
+      first_test = false;
+    }
+    if (n_active == 0) break;
+    for (size_t i = 0; i < count; ++i) {
+      if (!active[i]) {
+        counts[i] = 0;
+        continue;
+      }
+      const PixelAcc& a = acc[i];
+      const double N = static_cast<double>(a.n);
+      const double e = standardError(a);
+      // Samples to reach the tolerance if the error falls as 1/√N, at most doubling.
+      double want = tol > 0.0 ? N * (e / tol) * (e / tol) - N : N;
+      want = std::clamp(want, static_cast<double>(o.batch_spp), N);
+      uint32_t n = static_cast<uint32_t>(std::ceil(want));
+      n = std::min(n, max_spp - a.n);
+      counts[i] = static_cast<uint16_t>(n);
+    }
+    if (!runBatch()) return false;
+  }
+
+  out = ImageF(width, height);
+  stats.spp.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    const PixelAcc& a = acc[i];
+    const double N = static_cast<double>(std::max<uint32_t>(a.n, 1));
+    for (int c = 0; c < 3; ++c) out.rgb[i * 3 + static_cast<size_t>(c)] = static_cast<float>(a.sum[c] / N);
+    stats.samples += a.n;
+    stats.spp[i] = static_cast<uint16_t>(a.n);
+    stats.max_pixel_spp = std::max(stats.max_pixel_spp, static_cast<int>(a.n));
+  }
+  stats.mean_spp = static_cast<double>(stats.samples) / static_cast<double>(count);
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
+}
+
+bool renderAdaptive(const Scene& scene, const RenderOptions& options, const AdaptiveOptions& adaptive, RenderResult& out,
+                    AdaptiveStats& stats, Diagnostics& diag) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RenderStats total;
+  bool have_threads = false;
+  BatchRenderer batch = [&](const std::vector<uint16_t>& counts, uint64_t seed, ImageF& image) -> bool {
+    RenderOptions ro = options;
+    ro.terms = false;
+    ro.progress = nullptr;
+    ro.seed = seed;
+    ro.pixel_spp = &counts;
+    RenderResult r;
+    if (!render(scene, ro, r, diag)) return false;
+    image = std::move(r.image);
+    total.primary_rays += r.stats.primary_rays;
+    total.shadow_rays += r.stats.shadow_rays;
+    total.shaded_samples += r.stats.shaded_samples;
+    total.texture_lookups += r.stats.texture_lookups;
+    total.rejected += r.stats.rejected;
+    total.prepare_seconds += r.stats.prepare_seconds;
+    total.textures_loaded = std::max(total.textures_loaded, r.stats.textures_loaded);
+    if (!have_threads) total.threads = r.stats.threads, have_threads = true;
+    return true;
+  };
+  std::string error;
+  out = RenderResult{};
+  if (!adaptiveSample(scene.image.width, scene.image.height, adaptive, batch, options.seed, out.image, stats, error)) {
+    if (!error.empty() && error != "batch render failed") diag.error("adaptive", error);
+    return false;
+  }
+  total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats.seconds = total.seconds;
+  out.stats = total;
+  return true;
+}
+
+}  // namespace p3ds

@@ -1,0 +1,76 @@
+#pragma once
+// Adaptive sampling: more samples only where the image still varies (silhouettes, the
+// highlight, texture detail), by batches of stratified samples and a per-pixel stopping rule.
+//
+// The rule (docs/PERFORMANCE.md "Adaptive sampling"):
+//  1. Every pixel gets `min_batches` independent batches of `batch_spp` samples (each batch a
+//     stratified pattern from its own seed, the tracer's pattern for that count).
+//  2. After each pass, per pixel, from its k batches with means m_b of n_b samples (N = Σ n_b,
+//     m̄ = Σ n_b·m_b / N), each mean clamped to [0, 1] per channel (the displayed value):
+//       s² = Σ n_b·(m_b − m̄)² / (k − 1)      (per-sample variance, unbiased for iid samples)
+//       e  = sqrt(s² / N)                     (standard error of the pixel's mean)
+//     taking the largest e over R, G, B. Stratification makes a batch mean better than iid,
+//     so e over-estimates the error of smooth pixels (safe) and is about right at edges.
+//  3. A pixel is active when e > tolerance and N < max_spp. Neighbour check: a pixel within
+//     `neighbour_radius` (Chebyshev distance) of an active pixel is active too (if N < max_spp),
+//     so a thin feature that one pixel's few samples missed but its neighbour's hit is still
+//     refined, and a 1-dof variance that happens to be 0 on an edge does not stop the edge.
+//  4. An active pixel's next batch has n = clamp(N·(e/tolerance)² − N, batch_spp, N) samples,
+//     cut to max_spp − N: at most doubling, so the estimate is re-tested before the cap.
+//  5. Stop when no pixel is active. The pixel value is m̄ (unclamped, like a uniform render).
+// What it cannot see: a feature narrower than the sample spacing that no sample of a whole
+// neighbourhood hits in the first `min_batches` batches.
+//
+// The driver is generic (adaptiveSample: any BatchRenderer, so tests can use analytic images);
+// renderAdaptive binds it to the tracer through RenderOptions::pixel_spp.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/diag.h"
+#include "image/image.h"
+#include "scene/scene.h"
+#include "tracer/render.h"
+
+namespace p3ds {
+
+struct AdaptiveOptions {
+  int batch_spp = 4;          // samples per pixel in each of the first batches (2×2 jittered grid), 2…4096
+  int min_batches = 2;        // batches every pixel gets before it may stop, ≥ 2
+  int max_spp = 256;          // cap per pixel, ≥ batch_spp·min_batches, ≤ 4096
+  float tolerance = 1.0f / 1024.0f;  // target standard error of a pixel (display units, [0,1] scale)
+  int neighbour_radius = 1;   // 0 disables the neighbour check
+};
+
+struct AdaptiveStats {
+  int passes = 0;             // batch-renderer calls
+  uint64_t samples = 0;       // Σ samples over all pixels
+  double mean_spp = 0.0;      // samples / pixels
+  int max_pixel_spp = 0;      // most samples any pixel got
+  double active_fraction_after_min = 0.0;  // fraction of pixels refined after the first test
+  std::vector<uint16_t> spp;  // final samples per pixel, row-major (for plots and tests)
+  double seconds = 0.0;       // wall time of the whole adaptive render
+};
+
+// Renders one batch: for every pixel i with counts[i] > 0, writes into out(x, y) the mean of
+// counts[i] new stratified samples drawn with `seed` (pixels with count 0 are ignored). out is
+// W×H. Returns false on failure (the driver stops and returns false).
+using BatchRenderer = std::function<bool(const std::vector<uint16_t>& counts, uint64_t seed, ImageF& out)>;
+
+// Checks options (false and a reason in `error` when out of range).
+bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error);
+
+// The driver (rule above). `seed` seeds batch b with mixSeed(seed, b). out gets the W×H means.
+bool adaptiveSample(int width, int height, const AdaptiveOptions& options, const BatchRenderer& render_batch,
+                    uint64_t seed, ImageF& out, AdaptiveStats& stats, std::string& error);
+
+// The seed of batch b (a SplitMix64 step of seed + b): distinct batches get independent patterns.
+uint64_t batchSeed(uint64_t seed, int batch);
+
+// The tracer binding: renders scene (scene.image.spp is ignored) with render() and
+// RenderOptions::pixel_spp per pass. out.image gets the adaptive image; out.stats sums the passes
+// (seconds = wall time of all passes). Term images (options.terms) are not produced.
+bool renderAdaptive(const Scene& scene, const RenderOptions& options, const AdaptiveOptions& adaptive,
+                    RenderResult& out, AdaptiveStats& stats, Diagnostics& diag);
+
+}  // namespace p3ds
