@@ -1,0 +1,196 @@
+// phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr   (../shared/SPEC.md §7, §8)
+//
+// A scene JSON file (scene/scene_json.h) or a .3ds/.mli file (scene/from3ds.h: its meshes,
+// lights and camera; without a camera a three-quarter view fitted to its bounds, without
+// lights a key light — tracer/presets.h) rendered by the tracer (tracer/render.h).
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "core/diag.h"
+#include "core/progress.h"
+#include "reader/reader.h"
+#include "scene/from3ds.h"
+#include "scene/scene_json.h"
+#include "tracer/output.h"
+#include "tracer/presets.h"
+#include "tracer/render.h"
+
+namespace p3ds::cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr [options]\n"
+    "\n"
+    "Ray-traces a scene with the exact 3ds Max Phong law: a scene JSON file (SPEC §7: camera,\n"
+    "image, ambient, shadows, terms, lights, materials, objects), or a .3ds/.mli file with its\n"
+    "own camera and lights (without a camera: a three-quarter view fitted to its bounds; without\n"
+    "lights: a key light). PNG is 8-bit (clamped), EXR 32-bit float (unclamped).\n"
+    "\n"
+    "  -o FILE            output image, .png or .exr (written whole or not at all)\n"
+    "  --threads N        worker threads (default: every core)\n"
+    "  --spp N            samples per pixel, 1-4096 (overrides the scene; .3ds default 16)\n"
+    "  --size W[xH]       image size, 1-16384 per side (overrides the scene; .3ds default 512)\n"
+    "  --seed N           sample jitter seed (default 981)\n"
+    "  --no-shadows       no shadow rays\n"
+    "  --terms-out PREFIX also write PREFIX_ambient, PREFIX_diffuse and PREFIX_specular images\n"
+    "                     (same format as -o; 0 where no surface is hit)\n"
+    "  --texture-path DIR another folder where texture maps may be found (repeatable; the\n"
+    "                     scene's own folder is always searched first)\n"
+    "  -v                 one line of statistics on stderr\n"
+    "  -q                 nothing on stderr but a fatal error\n"
+    "  --help             this text\n"
+    "\n"
+    "exit codes: 0 ok, 1 usage error, 2 unreadable or invalid input, 4 output not written\n";
+
+bool parseInt(const std::string& s, long long lo, long long hi, int& out) {
+  long long v = 0;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || v < lo || v > hi) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+void printDiagnostics(const Diagnostics& diag, bool quiet, const char* cmd) {
+  for (const auto& d : diag.items()) {
+    if (quiet && d.severity != Severity::Error) continue;
+    if (d.severity == Severity::Info) continue;
+    std::fprintf(stderr, "phong3ds %s: %s%s\n", cmd, d.severity == Severity::Error ? "error: " : "warning: ", d.str().c_str());
+  }
+}
+
+int run(const std::vector<std::string>& args) {
+  std::string input, output, terms_prefix;
+  int threads = 0, spp = 0, width = 0, height = 0;
+  long long seed = static_cast<long long>(kDefaultSeed);
+  bool verbose = false, quiet = false, no_shadows = false;
+  std::vector<std::filesystem::path> texture_dirs;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& v) {
+      if (i + 1 >= args.size()) return false;
+      v = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    } else if (a == "-o" || a == "--output") {
+      if (!value(output)) return usageError("render", "-o needs a file name");
+    } else if (a == "--threads") {
+      if (!value(v) || !parseInt(v, 1, 256, threads)) return usageError("render", "--threads needs an integer 1-256");
+    } else if (a == "--spp") {
+      if (!value(v) || !parseInt(v, 1, kMaxSpp, spp)) return usageError("render", "--spp needs an integer 1-4096");
+    } else if (a == "--size") {
+      if (!value(v)) return usageError("render", "--size needs W or WxH");
+      const auto x = v.find('x');
+      const std::string w = v.substr(0, x), h = x == std::string::npos ? w : v.substr(x + 1);
+      if (!parseInt(w, 1, kMaxImageSide, width) || !parseInt(h, 1, kMaxImageSide, height) ||
+          static_cast<long long>(width) * height > kMaxImagePixels)
+        return usageError("render", "--size needs W or WxH, each 1-16384, at most 2^26 pixels");
+    } else if (a == "--seed") {
+      int s32 = 0;
+      if (!value(v) || !parseInt(v, 0, 2147483647, s32)) return usageError("render", "--seed needs an integer >= 0");
+      seed = s32;
+    } else if (a == "--no-shadows") {
+      no_shadows = true;
+    } else if (a == "--terms-out") {
+      if (!value(terms_prefix) || terms_prefix.empty()) return usageError("render", "--terms-out needs a prefix");
+    } else if (a == "--texture-path") {
+      if (!value(v)) return usageError("render", "--texture-path needs a folder");
+      texture_dirs.emplace_back(v);
+    } else if (a == "-v" || a == "--verbose") {
+      verbose = true;
+    } else if (a == "-q" || a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usageError("render", "unknown option '" + a + "'");
+    } else if (input.empty()) {
+      input = a;
+    } else {
+      return usageError("render", "more than one input ('" + input + "', '" + a + "')");
+    }
+  }
+  if (input.empty()) return usageError("render", "no input scene (.json or .3ds)");
+  if (output.empty()) return usageError("render", "no output file (-o OUT.png|OUT.exr)");
+  if (imageFormatFor(output) == ImageFormat::Unknown)
+    return usageError("render", "output '" + output + "' must end in .png or .exr");
+
+  Scene scene;
+  Diagnostics diag(input);
+  std::string ext = std::filesystem::path(input).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::vector<std::filesystem::path> inputs{input};
+  if (ext == ".json") {
+    if (!readSceneJson(input, scene, diag)) {
+      printDiagnostics(diag, quiet, "render");
+      return kExitBadInput;
+    }
+  } else {
+    ReadResult rr = read3dsFile(input);
+    if (!rr.ok) {
+      diag.append(rr.diagnostics);
+      printDiagnostics(diag, false, "render");
+      if (!diag.hasErrors()) std::fprintf(stderr, "phong3ds render: %s: not a .3ds/.mli file\n", input.c_str());
+      return kExitBadInput;
+    }
+    diag.append(rr.diagnostics);
+    From3dsResult fr = sceneFrom3ds(rr.file, diag);
+    scene = std::move(fr.scene);
+    std::filesystem::path dir = std::filesystem::path(input).parent_path();
+    scene.source_dir = dir.empty() ? "." : dir.string();
+    scene.image.width = scene.image.height = 512;
+    scene.image.spp = 16;
+    fitDefaultView(scene);
+    if (scene.meshes.empty()) diag.warn("", "no meshes: the image shows only the background");
+  }
+  if (spp > 0) scene.image.spp = spp;
+  if (width > 0) {
+    scene.image.width = width;
+    scene.image.height = height;
+  }
+  if (no_shadows) scene.shadows = false;
+
+  RenderOptions opt;
+  opt.threads = threads;
+  opt.seed = static_cast<uint64_t>(seed);
+  opt.terms = !terms_prefix.empty();
+  if (!texture_dirs.empty()) {
+    opt.texture_dirs.emplace_back(scene.source_dir);
+    for (const auto& d : texture_dirs) opt.texture_dirs.push_back(d);
+  }
+  Progress progress("render", static_cast<size_t>(scene.image.height), quiet);
+  opt.progress = &progress;
+  RenderResult result;
+  const bool ok = render(scene, opt, result, diag);
+  progress.finish();
+  printDiagnostics(diag, quiet, "render");
+  if (!ok) return kExitBadInput;
+  const std::string e = writeRender(output, result, renderMetadata(scene, opt, result.stats), inputs, terms_prefix);
+  if (!e.empty()) {
+    std::fprintf(stderr, "phong3ds render: cannot write %s\n", e.c_str());
+    return kExitWriteFailed;
+  }
+  if (verbose && !quiet) {
+    const RenderStats& s = result.stats;
+    std::fprintf(stderr,
+                 "phong3ds render: %dx%d at %d spp, %zu objects, %zu meshes, %zu lights; %llu primary + %llu shadow "
+                 "rays, %llu shaded samples, %zu textures; prepare %.1f ms, render %.1f ms on %d threads (%.1f M "
+                 "primary rays/s)\n",
+                 scene.image.width, scene.image.height, scene.image.spp, scene.objects.size(), scene.meshes.size(),
+                 scene.lights.size(), static_cast<unsigned long long>(s.primary_rays),
+                 static_cast<unsigned long long>(s.shadow_rays), static_cast<unsigned long long>(s.shaded_samples),
+                 s.textures_loaded, s.prepare_seconds * 1e3, s.seconds * 1e3, s.threads,
+                 s.seconds > 0 ? static_cast<double>(s.primary_rays) / s.seconds * 1e-6 : 0.0);
+  }
+  return kExitOk;
+}
+
+const Registrar kRender{Command{"render", "ray-trace a scene JSON or a .3ds file to PNG/EXR (exact 3ds Max Phong)", run}};
+
+}  // namespace
+}  // namespace p3ds::cli
