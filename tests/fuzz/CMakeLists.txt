@@ -42,6 +42,10 @@ gtest_discover_tests(fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(fuzz_alloc_tests alloc_test.cpp)
 target_link_libraries(fuzz_alloc_tests PRIVATE p3ds::reader GTest::gtest GTest::gtest_main p3ds::warnings)
+if(TARGET p3ds_image)
+  target_link_libraries(fuzz_alloc_tests PRIVATE p3ds::image)
+  target_compile_definitions(fuzz_alloc_tests PRIVATE P3DS_FUZZ_HAVE_IMAGE=1)
+endif()
 gtest_discover_tests(fuzz_alloc_tests DISCOVERY_TIMEOUT 60)
 
 # Mutants through the real executables. 600 runs cost ~10 s in a release build; the in-process

@@ -13,6 +13,9 @@
 #include <vector>
 
 #include "reader/reader.h"
+#if P3DS_FUZZ_HAVE_IMAGE
+#include "image/image.h"
+#endif
 
 namespace {
 std::atomic<bool> g_tracking{false};
@@ -33,8 +36,13 @@ void note(size_t n) {
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 #endif
+// While tracking, a request above this is recorded and refused (bad_alloc) instead of letting a
+// hostile file make the test machine allocate gigabytes.
+constexpr size_t kRefuseAbove = size_t{256} << 20;
+
 void* operator new(size_t n) {
   note(n);
+  if (g_tracking.load(std::memory_order_relaxed) && n > kRefuseAbove) throw std::bad_alloc();
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
@@ -178,5 +186,33 @@ TEST(AllocLimits, DeepNestingIsBoundedAndCheap) {
   EXPECT_TRUE(depth_reported) << "nesting deeper than max_depth must be reported";
   EXPECT_TRUE(r.file.materials.empty()) << "MAT_ENTRY at depth 3 must be skipped with max_depth 2";
 }
+
+#if P3DS_FUZZ_HAVE_IMAGE
+// A 69-byte PNG whose IHDR claims 30000 × 30000 RGB8 pixels (2.7 GB decoded, 10.8 GB as
+// float RGB), then one tiny IDAT. A texture named by a hostile .3ds or scene can be this: it
+// must be refused by its header (a stated size limit), not allocated and then found short.
+const std::vector<uint8_t> kHugePng = {
+    0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+    0x75, 0x30, 0x00, 0x00, 0x75, 0x30, 0x08, 0x02, 0x00, 0x00, 0x00, 0xE9, 0x45, 0x6F, 0xED, 0x00, 0x00, 0x00,
+    0x0C, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9C, 0x63, 0x60, 0xA0, 0x0C, 0x00, 0x00, 0x00, 0x40, 0x00, 0x01, 0xB7,
+    0x34, 0x7C, 0xEF, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
+
+TEST(AllocLimits, PngClaiming30000x30000PixelsIsRefusedWithoutAllocatingIt) {
+  ASSERT_EQ(kHugePng.size(), 69u);
+  p3ds::ImageF img;
+  std::string err;
+  g_largest = 0;
+  g_tracking = true;
+  try {
+    err = p3ds::decodePng(kHugePng, img);
+  } catch (const std::bad_alloc&) {
+    err = "<bad_alloc escaped decodePng>";
+  }
+  g_tracking = false;
+  EXPECT_FALSE(err.empty()) << "a 69-byte PNG cannot hold 30000 x 30000 pixels";
+  EXPECT_NE(err, "<bad_alloc escaped decodePng>") << "decodePng tried to allocate " << g_largest.load() << " bytes";
+  EXPECT_LT(g_largest.load(), size_t{256} << 20) << "largest single allocation while decoding";
+}
+#endif
 
 }  // namespace
