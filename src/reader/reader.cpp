@@ -14,9 +14,11 @@
 #include "reader/reader.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <type_traits>
 
 namespace p3ds {
 
@@ -52,6 +54,11 @@ constexpr uint16_t M3DMAGIC = 0x4D4D, MLIBMAGIC = 0x3DAA, M3D_VERSION = 0x0002, 
                    KFHDR = 0xB00A;
 
 constexpr uint32_t kHeader = 6;
+
+// Arrays are copied as they are stored: the in-memory records must be the packed file records
+// (and the host little-endian, as the file).
+static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::vec2) == 8 && sizeof(raw::Face) == 8);
+static_assert(std::endian::native == std::endian::little, "the reader assumes a little-endian host");
 
 // A chunk as found by the walk: [start, end) with end already clamped to the parent.
 struct Chunk {
@@ -100,6 +107,15 @@ class Cursor {
     return true;
   }
   void skip(uint64_t n) { pos_ = std::min(end_, pos_ + n); }
+  // n packed little-endian records of sizeof(T) bytes into out (n already checked against left()).
+  template <class T>
+  void array(std::vector<T>& out, size_t n) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.resize(n);
+    if (n == 0) return;
+    std::memcpy(out.data(), b_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+  }
 
  private:
   std::span<const uint8_t> b_;
@@ -562,8 +578,7 @@ raw::Mesh Reader::mesh(const Chunk& mc) {
         bool ok = false;
         const size_t k = checkedCount(cur, 12, n, ok);
         if (!ok) error(c.start, "point count " + std::to_string(n) + " needs " + std::to_string(size_t{n} * 12) + " bytes, chunk holds " + std::to_string(cur.left()) + "; read " + std::to_string(k));
-        m.points.assign(k, glm::vec3(0.0f));
-        for (auto& p : m.points) cur.vec3(p);
+        cur.array(m.points, k);
         break;
       }
       case POINT_FLAG_ARRAY: {
@@ -571,8 +586,7 @@ raw::Mesh Reader::mesh(const Chunk& mc) {
         bool ok = false;
         const size_t k = checkedCount(cur, 2, n, ok);
         if (!ok) error(c.start, "point flag count " + std::to_string(n) + " exceeds the bytes present; read " + std::to_string(k));
-        m.point_flags.assign(k, 0);
-        for (auto& p : m.point_flags) cur.u16(p);
+        cur.array(m.point_flags, k);
         break;
       }
       case TEX_VERTS: {
@@ -580,8 +594,7 @@ raw::Mesh Reader::mesh(const Chunk& mc) {
         bool ok = false;
         const size_t k = checkedCount(cur, 8, n, ok);
         if (!ok) error(c.start, "UV count " + std::to_string(n) + " exceeds the bytes present; read " + std::to_string(k));
-        m.uvs.assign(k, glm::vec2(0.0f));
-        for (auto& uv : m.uvs) cur.f32(uv.x), cur.f32(uv.y);
+        cur.array(m.uvs, k);
         break;
       }
       case FACE_ARRAY: faceArray(c, m); break;
@@ -609,8 +622,7 @@ void Reader::faceArray(const Chunk& fc, raw::Mesh& m) {
   bool ok = false;
   const size_t k = checkedCount(cur, 8, n, ok);
   if (!ok) error(fc.start, "face count " + std::to_string(n) + " needs " + std::to_string(size_t{n} * 8) + " bytes, chunk holds " + std::to_string(cur.left()) + "; read " + std::to_string(k));
-  m.faces.assign(k, raw::Face{});
-  for (auto& f : m.faces) cur.u16(f.a), cur.u16(f.b), cur.u16(f.c), cur.u16(f.flags);
+  cur.array(m.faces, k);
   // A repeated FACE_ARRAY replaces the faces and everything that refers to them.
   m.groups.clear();
   m.smoothing.clear();
@@ -626,14 +638,10 @@ void Reader::faceArray(const Chunk& fc, raw::Mesh& m) {
         bool gok = false;
         const size_t gk = checkedCount(sc, 2, gn, gok);
         if (!gok) error(c.start, "group face count " + std::to_string(gn) + " exceeds the bytes present; read " + std::to_string(gk));
-        g.faces.reserve(gk);
-        size_t bad = 0;
-        for (size_t i = 0; i < gk; ++i) {
-          uint16_t fi = 0;
-          sc.u16(fi);
-          if (fi < nfaces) g.faces.push_back(fi);
-          else ++bad;
-        }
+        sc.array(g.faces, gk);
+        const auto kept_end = std::remove_if(g.faces.begin(), g.faces.end(), [nfaces](uint16_t fi) { return fi >= nfaces; });
+        const auto bad = static_cast<size_t>(g.faces.end() - kept_end);
+        g.faces.erase(kept_end, g.faces.end());
         if (bad) error(c.start, std::to_string(bad) + " face index(es) of group \"" + g.material + "\" out of range (" + std::to_string(nfaces) + " faces); dropped");
         m.groups.push_back(std::move(g));
         break;
@@ -643,8 +651,7 @@ void Reader::faceArray(const Chunk& fc, raw::Mesh& m) {
           error(c.start, "smoothing groups for " + std::to_string(sc.left() / 4) + " face(s), mesh has " + std::to_string(nfaces) + "; ignored");
           break;
         }
-        m.smoothing.assign(nfaces, 0);
-        for (auto& s : m.smoothing) sc.u32(s);
+        sc.array(m.smoothing, nfaces);
         break;
       }
       case MSH_BOXMAP: {
@@ -672,6 +679,8 @@ void Reader::finishMesh(const Chunk& mc, raw::Mesh& m) {
     else m.uvs.clear();
   }
   // Drop faces whose indices are out of range, renumbering the groups and smoothing groups.
+  const bool all_valid = std::all_of(m.faces.begin(), m.faces.end(), [np](const raw::Face& f) { return f.a < np && f.b < np && f.c < np; });
+  if (all_valid) return;
   std::vector<int64_t> remap(m.faces.size(), -1);
   size_t kept = 0;
   for (size_t i = 0; i < m.faces.size(); ++i) {
