@@ -46,6 +46,21 @@ bool normalize3(glm::vec3 v, double out[3]) {
 
 double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+// Long-double helpers: the ill-conditioned cases of the float path (N·L of nearly
+// perpendicular vectors, the Blinn half vector for L ≈ −V) and the reference evaluation.
+using LD = long double;
+bool normalizeLD(glm::vec3 v, LD out[3]) {
+  if (!finite3(v)) return false;
+  const LD x = v.x, y = v.y, z = v.z;
+  const LD len = std::sqrt(x * x + y * y + z * z);
+  if (!(len > 0)) return false;
+  out[0] = x / len;
+  out[1] = y / len;
+  out[2] = z / len;
+  return true;
+}
+LD dotLD(const LD a[3], const LD b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
 // A float value from a double, finite: NaN → 0, ±overflow → ±FLT_MAX.
 float toFiniteFloat(double v) {
   if (std::isnan(v)) return 0.0f;
@@ -234,6 +249,8 @@ ShadingPoint makeShadingPoint(glm::vec3 N, glm::vec3 V) {
   ShadingPoint sp;
   sp.valid = normalize3(N, sp.N) && normalize3(V, sp.V);
   sp.NV = sp.valid ? dot3(sp.N, sp.V) : 0.0;
+  sp.N_in = N;
+  sp.V_in = V;
   return sp;
 }
 
@@ -250,7 +267,16 @@ double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::
       ch = 0.0;
     }
   }
-  const double NL = dot3(sp.N, l);
+  double NL = dot3(sp.N, l);
+  // N·L of nearly perpendicular vectors carries an absolute error of ~1e-16 in double (the
+  // normalisations' rounding); below 1e-6 recompute it in long double, because the soften
+  // factor r = N·L/soften and the gate N·L > 0 depend on its relative accuracy.
+  if (std::abs(NL) < 1e-6) {
+    LD n_ld[3] = {0, 0, 0}, l_ld[3] = {0, 0, 0};
+    normalizeLD(sp.N_in, n_ld);
+    normalizeLD(L, l_ld);
+    NL = static_cast<double>(dotLD(n_ld, l_ld));
+  }
   if (!(NL > 0.0)) return 0.0;  // 1. skip the light when N·L ≤ 0
   const double nl = std::min(NL, 1.0);
 
@@ -265,8 +291,20 @@ double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::
     // H = normalize(L + V); N·H = (N·L + N·V) / |L + V|. L = −V gives |L + V| = 0: no highlight.
     const double h[3] = {l[0] + sp.V[0], l[1] + sp.V[1], l[2] + sp.V[2]};
     const double hl2 = dot3(h, h);
-    if (!(hl2 > 1e-300)) return 0.0;
-    c = (NL + sp.NV) / std::sqrt(hl2);
+    if (hl2 < 1e-6) {
+      // L ≈ −V: L + V cancels and H's direction is set by the rounding of the normalisations;
+      // the exponent (up to 4096) would amplify it. Recompute N·H in long double.
+      LD n_ld[3] = {0, 0, 0}, l_ld[3] = {0, 0, 0}, v_ld[3] = {0, 0, 0};
+      normalizeLD(sp.N_in, n_ld);
+      normalizeLD(L, l_ld);
+      normalizeLD(sp.V_in, v_ld);
+      const LD hh[3] = {l_ld[0] + v_ld[0], l_ld[1] + v_ld[1], l_ld[2] + v_ld[2]};
+      const LD hlen = std::sqrt(dotLD(hh, hh));
+      if (!(hlen > 0)) return 0.0;
+      c = static_cast<double>(dotLD(n_ld, hh) / hlen);
+    } else {
+      c = (NL + sp.NV) / std::sqrt(hl2);
+    }
   } else {
     // R = 2(N·L)N − L, so R·V = 2(N·L)(N·V) − L·V.
     c = 2.0 * NL * sp.NV - dot3(l, sp.V);
@@ -374,18 +412,6 @@ ShadeResult shade(const PreparedMaterial& pm, glm::vec3 N, glm::vec3 V, std::spa
 // ---- reference -------------------------------------------------------------------------------
 
 namespace {
-using LD = long double;
-bool normalizeLD(glm::vec3 v, LD out[3]) {
-  if (!finite3(v)) return false;
-  const LD x = v.x, y = v.y, z = v.z;
-  const LD len = std::sqrt(x * x + y * y + z * z);
-  if (!(len > 0)) return false;
-  out[0] = x / len;
-  out[1] = y / len;
-  out[2] = z / len;
-  return true;
-}
-LD dotLD(const LD a[3], const LD b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 LD clampLD(LD v, LD lo, LD hi) { return v < lo ? lo : (v > hi ? hi : v); }
 }  // namespace
 
@@ -394,7 +420,7 @@ ReferenceResult shadeReference(const Material& m, glm::vec3 Nf, glm::vec3 Vf, st
   ReferenceResult out{};
   // Exponent, straight from the law.
   const LD g = clampLD(static_cast<LD>(m.glossiness), 0, 1);
-  LD n = m.exponent_override ? static_cast<LD>(*m.exponent_override) : std::pow(2.0L, 10.0L * g);
+  LD n = m.exponent_override ? static_cast<LD>(*m.exponent_override) : std::exp2(10.0L * g);
   bool spec_on = m.specular_level > 0.0f || m.map(MapChannel::SpecularLevel).has_value();
   if (!m.exponent_override && m.shader == Shader::Blinn) n *= 4;
   if (m.exponent_override && !(n > 0)) spec_on = false;

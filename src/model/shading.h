@@ -93,6 +93,8 @@ struct ShadingPoint {
   double V[3] = {0, 0, 1};
   double NV = 1.0;      // N·V
   bool valid = false;   // false: N or V was NaN/Inf/zero — no light contributes
+  glm::vec3 N_in{0.0f, 0.0f, 1.0f}, V_in{0.0f, 0.0f, 1.0f};  // as given: the rare ill-conditioned
+                                                              // cases are recomputed from these
 };
 
 // Normalises N and V (double; scale by the largest component first so huge and tiny
