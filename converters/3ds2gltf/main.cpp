@@ -1,0 +1,229 @@
+// 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8). One file, or a whole tree in parallel.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/diag.h"
+#include "core/paths.h"
+#include "core/progress.h"
+#include "gltf/convert.h"
+#include "p3ds/version.h"
+
+namespace fs = std::filesystem;
+using namespace p3ds;
+
+namespace {
+
+void printHelp() {
+  std::printf(
+      "3ds2gltf %s — convert 3D Studio .3ds / .mli files to glTF 2.0\n\n"
+      "usage: 3ds2gltf IN.3ds -o OUT.gltf|OUT.glb [options]\n"
+      "       3ds2gltf DIR -o OUTDIR [--glb] [options]     (every .3ds/.mli below DIR, in parallel)\n\n"
+      "  -o PATH             output file (.gltf + .bin + copied images, or a self-contained .glb)\n"
+      "                      or output folder (tree mode; the tree's layout is kept)\n"
+      "  --texture-path DIR  also look for textures in DIR (repeatable; after the model's folder)\n"
+      "  --glb               tree mode: write .glb files instead of .gltf\n"
+      "  -j N                tree mode: N files at a time (default: all cores)\n"
+      "  -v                  statistics per file, and info messages\n"
+      "  -q                  quiet: errors only\n"
+      "  --help, --version\n\n"
+      "Materials: PBR approximation + KHR_materials_specular + KHR_texture_transform, the exact\n"
+      "3ds Max Phong material in material.extras.phong (docs/GLTF.md).\n"
+      "exit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 output not written\n",
+      P3DS_VERSION);
+}
+
+int usage(const std::string& msg) {
+  std::fprintf(stderr, "3ds2gltf: %s (see '3ds2gltf --help')\n", msg.c_str());
+  return kExitUsage;
+}
+
+struct Args {
+  fs::path in, out;
+  ConvertOptions conv;
+  bool glb = false, verbose = false, quiet = false;
+  unsigned jobs = 0;
+};
+
+void printDiagnostics(const Diagnostics& d, bool verbose, bool quiet) {
+  for (const Diagnostic& x : d.items()) {
+    if (x.severity == Severity::Error || (!quiet && x.severity == Severity::Warning) ||
+        (verbose && x.severity == Severity::Info)) {
+      const char* tag = x.severity == Severity::Error ? "error" : x.severity == Severity::Warning ? "warning" : "info";
+      std::fprintf(stderr, "%s: %s\n", tag, x.str().c_str());
+    }
+  }
+}
+
+void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r) {
+  std::fprintf(stderr,
+               "%s -> %s: %zu materials, %zu meshes, %zu primitives, %zu triangles, %zu vertices, %zu images "
+               "(%zu missing), %zu degenerate faces dropped, %llu bytes, %.2f ms\n",
+               in.string().c_str(), out.string().c_str(), r.gltf_stats.materials, r.gltf_stats.meshes,
+               r.gltf_stats.primitives, r.gltf_stats.triangles, r.gltf_stats.vertices, r.gltf_stats.images,
+               r.gltf_stats.textures_missing, r.scene_stats.faces_degenerate,
+               static_cast<unsigned long long>(r.gltf_stats.bytes), r.seconds * 1000.0);
+}
+
+bool convertible(const fs::path& p) {
+  std::string e = p.extension().string();
+  return equalsNoCase(e, ".3ds") || equalsNoCase(e, ".mli");
+}
+
+int runTree(const Args& a) {
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "error: %s: cannot create output folder: %s\n", a.out.string().c_str(), ec.message().c_str());
+    return kExitWriteFailed;
+  }
+  const fs::path out_canon = fs::weakly_canonical(a.out, ec);
+  struct Job {
+    fs::path in, out;
+  };
+  std::vector<Job> jobs;
+  std::set<std::string> taken;
+  fs::recursive_directory_iterator it(a.in, fs::directory_options::skip_permission_denied, ec), end;
+  std::vector<fs::path> inputs;
+  for (; !ec && it != end; it.increment(ec)) {
+    if (it->is_directory() && fs::weakly_canonical(it->path()) == out_canon) {
+      it.disable_recursion_pending();  // never descend into our own output
+      continue;
+    }
+    if (it->is_regular_file() && convertible(it->path())) inputs.push_back(it->path());
+  }
+  std::sort(inputs.begin(), inputs.end());
+  const std::string ext = a.glb ? ".glb" : ".gltf";
+  for (const fs::path& p : inputs) {
+    fs::path rel = fs::relative(p, a.in);
+    fs::path o = a.out / rel.parent_path() / (rel.stem().string() + ext);
+    std::string key = o.string();
+    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (!taken.insert(key).second) {  // "a.3ds" and "a.mli": keep the full name
+      o = a.out / rel.parent_path() / (rel.filename().string() + ext);
+      taken.insert(o.string());
+    }
+    jobs.push_back({p, o});
+  }
+  if (jobs.empty()) {
+    std::fprintf(stderr, "error: %s: no .3ds or .mli files found\n", a.in.string().c_str());
+    return kExitBadInput;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("3ds2gltf", jobs.size(), a.quiet);
+  std::atomic<size_t> next{0}, failed{0}, warnings{0};
+  std::mutex print_mu;
+  std::vector<std::string> failures;
+  auto worker = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+      const Job& j = jobs[i];
+      std::error_code e2;
+      fs::create_directories(j.out.parent_path(), e2);
+      ConvertResult r = convertFile(j.in, j.out, a.conv);
+      warnings += r.diagnostics.count(Severity::Warning);
+      {
+        std::lock_guard<std::mutex> lock(print_mu);
+        if (r.code != kExitOk) {
+          ++failed;
+          failures.push_back(j.in.string() + ": " + r.error);
+        }
+        if (a.verbose) {
+          printDiagnostics(r.diagnostics, true, false);
+          if (r.code == kExitOk) printStats(j.in, j.out, r);
+        }
+      }
+      progress.advance();
+    }
+  };
+  unsigned n = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  n = static_cast<unsigned>(std::min<size_t>(n, jobs.size()));
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < n; ++k) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  progress.finish();
+  std::sort(failures.begin(), failures.end());
+  for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.quiet || failed > 0)
+    std::fprintf(stderr, "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %.2f s (%u threads)\n",
+                 jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), secs, n);
+  return failed > 0 ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> pos;
+  for (int i = 1; i < argc; ++i) {
+    std::string s = argv[i];
+    auto value = [&](const char* opt) -> const char* {
+      if (i + 1 >= argc) return nullptr;
+      (void)opt;
+      return argv[++i];
+    };
+    if (s == "--help" || s == "-h") {
+      printHelp();
+      return kExitOk;
+    } else if (s == "--version") {
+      std::printf("3ds2gltf %s\n", P3DS_VERSION);
+      return kExitOk;
+    } else if (s == "-o") {
+      const char* v = value("-o");
+      if (!v) return usage("-o needs a path");
+      a.out = v;
+    } else if (s == "--texture-path") {
+      const char* v = value("--texture-path");
+      if (!v) return usage("--texture-path needs a folder");
+      a.conv.texture_paths.emplace_back(v);
+    } else if (s == "-j") {
+      const char* v = value("-j");
+      if (!v || std::atoi(v) <= 0) return usage("-j needs a positive number");
+      a.jobs = static_cast<unsigned>(std::atoi(v));
+    } else if (s == "--glb") {
+      a.glb = true;
+    } else if (s == "-v") {
+      a.verbose = true;
+    } else if (s == "-q") {
+      a.quiet = true;
+    } else if (!s.empty() && s[0] == '-' && s != "-") {
+      return usage("unknown option '" + s + "'");
+    } else {
+      pos.push_back(s);
+    }
+  }
+  if (pos.size() != 1) return usage(pos.empty() ? "no input given" : "exactly one input expected");
+  if (a.out.empty()) return usage("no output given (-o)");
+  a.in = pos[0];
+  std::error_code ec;
+  if (fs::is_directory(a.in, ec)) {
+    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return usage("-o must be a folder when the input is a folder");
+    return runTree(a);
+  }
+  if (!fs::exists(a.in, ec)) {
+    std::fprintf(stderr, "error: %s: no such file\n", a.in.string().c_str());
+    return kExitBadInput;
+  }
+  std::string ext = a.out.extension().string();
+  if (!equalsNoCase(ext, ".gltf") && !equalsNoCase(ext, ".glb")) return usage("output must end in .gltf or .glb");
+  if (sameFile(a.in, a.out)) {
+    std::fprintf(stderr, "error: %s: output is the input; refusing to overwrite it\n", a.out.string().c_str());
+    return kExitWriteFailed;
+  }
+  ConvertResult r = convertFile(a.in, a.out, a.conv);
+  printDiagnostics(r.diagnostics, a.verbose, a.quiet);
+  if (r.code != kExitOk) {
+    std::fprintf(stderr, "error: %s\n", r.error.c_str());
+    return r.code;
+  }
+  if (a.verbose) printStats(a.in, a.out, r);
+  return kExitOk;
+}

@@ -1,0 +1,14 @@
+# gltf: canonical Scene → glTF 2.0 (tinygltf, included by gltf_writer.cpp only), and extras.phong
+# back. Debian's libtinygltf.so is not linked: gltf_writer.cpp compiles the header-only
+# implementation without stb (images are copied/embedded as bytes, never decoded).
+add_library(p3ds_gltf gltf_writer.cpp convert.cpp)
+add_library(p3ds::gltf ALIAS p3ds_gltf)
+get_target_property(P3DS_TINYGLTF_INCLUDE TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(p3ds_gltf SYSTEM PRIVATE ${P3DS_TINYGLTF_INCLUDE})
+target_link_libraries(p3ds_gltf PUBLIC p3ds::core glm::glm nlohmann_json::nlohmann_json
+                      PRIVATE p3ds::warnings)
+foreach(lib p3ds_scene p3ds_model p3ds_schema p3ds_reader)
+  if(TARGET ${lib})
+    target_link_libraries(p3ds_gltf PUBLIC ${lib})
+  endif()
+endforeach()

@@ -1,0 +1,709 @@
+// Scene → glTF 2.0 through tinygltf (this is the only file that includes tiny_gltf.h).
+// Formulas and their sources are in docs/GLTF.md; in short:
+//  - baseColorFactor = sRGB→linear(diffuse) (glTF factors are linear, 3ds colours are display
+//    values: reference/phong_semantics.md §4.4), × (1 − self_illum) as 3ds Max dims diffuse;
+//    alpha = opacity.
+//  - roughness = sqrt(α), α = sqrt(2/(n_B + 2)) — the Blinn–Phong ↔ Beckmann equivalence
+//    (Walter et al. 2007, "Microfacet models for refraction", §5.2), n_B = 4·n for Phong
+//    (a Phong lobe of exponent n ≈ a Blinn lobe of 4n) and n for Blinn; r = sqrt(α) because
+//    glTF's roughness is perceptual (α = r²).
+//  - KHR_materials_specular: specularColorFactor = linear(specular), specularFactor =
+//    min(specular_level, 1): an approximation (Phong's level is a lobe height, not an F0).
+//  - emissive: mono self-illum si → si · linear(diffuse); colour mode → linear(colour).
+// tinygltf 2.7 (Debian) ships its implementation as a shared library built with stb_image; we
+// compile our own copy here without any image codec (images are copied or embedded as bytes,
+// never decoded), so nothing else in the process needs stb.
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include <tiny_gltf.h>
+
+#include "gltf/gltf_writer.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/paths.h"
+#include "model/mapping.h"
+#include "model/shading.h"
+#include "schema/phong_json.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace p3ds {
+
+double srgbToLinear(double c) {
+  if (!(c > 0.0)) return 0.0;
+  if (c >= 1.0) return 1.0;
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+double roughnessFromBlinnExponent(double n_B) {
+  if (!(n_B > 0.0) || !std::isfinite(n_B)) return 1.0;
+  double alpha = std::sqrt(2.0 / (n_B + 2.0));
+  return std::clamp(std::sqrt(alpha), 0.0, 1.0);
+}
+
+namespace {
+
+float lin(float c) { return static_cast<float>(srgbToLinear(static_cast<double>(c))); }
+float clamp01(float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f; }
+
+}  // namespace
+
+PbrApprox pbrApproximation(const Material& m) {
+  PbrApprox p{};
+  const float si = clamp01(m.self_illum);
+  const bool color_si = m.self_illum_color.has_value();
+  const float dim = color_si ? 1.0f : 1.0f - si;
+  for (int i = 0; i < 3; ++i) {
+    p.base_color[i] = clamp01(lin(clamp01(m.diffuse[i])) * dim);
+    p.specular_color[i] = lin(clamp01(m.specular[i]));
+    p.emissive[i] = color_si ? lin(clamp01((*m.self_illum_color)[i])) : clamp01(si * lin(clamp01(m.diffuse[i])));
+  }
+  p.base_color[3] = clamp01(m.opacity);
+  p.metallic = 0.0f;
+  double n = specularExponent(m);
+  if (!std::isfinite(n) || n < 1.0) n = 1.0;
+  const double n_B = m.shader == Shader::Phong ? 4.0 * n : n;  // a Phong lobe n ≈ a Blinn lobe 4n
+  p.roughness = static_cast<float>(roughnessFromBlinnExponent(n_B));
+  p.specular_factor = std::isfinite(m.specular_level) ? std::clamp(m.specular_level, 0.0f, 1.0f) : 0.0f;
+  p.blend = p.base_color[3] < 1.0f;
+  return p;
+}
+
+namespace {
+
+tinygltf::Value toValue(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return tinygltf::Value();
+    case json::value_t::boolean: return tinygltf::Value(j.get<bool>());
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: {
+      auto v = j.get<int64_t>();
+      if (v >= INT32_MIN && v <= INT32_MAX) return tinygltf::Value(static_cast<int>(v));
+      return tinygltf::Value(static_cast<double>(v));
+    }
+    case json::value_t::number_float: return tinygltf::Value(j.get<double>());
+    case json::value_t::string: return tinygltf::Value(j.get<std::string>());
+    case json::value_t::array: {
+      tinygltf::Value::Array a;
+      a.reserve(j.size());
+      for (const json& e : j) a.push_back(toValue(e));
+      return tinygltf::Value(std::move(a));
+    }
+    case json::value_t::object: {
+      tinygltf::Value::Object o;
+      for (auto it = j.begin(); it != j.end(); ++it) o.emplace(it.key(), toValue(it.value()));
+      return tinygltf::Value(std::move(o));
+    }
+    default: return tinygltf::Value();
+  }
+}
+
+json fromValue(const tinygltf::Value& v) {
+  switch (v.Type()) {
+    case tinygltf::BOOL_TYPE: return v.Get<bool>();
+    case tinygltf::INT_TYPE: return v.Get<int>();
+    case tinygltf::REAL_TYPE: return v.Get<double>();
+    case tinygltf::STRING_TYPE: return v.Get<std::string>();
+    case tinygltf::ARRAY_TYPE: {
+      json a = json::array();
+      for (size_t i = 0; i < v.ArrayLen(); ++i) a.push_back(fromValue(v.Get(static_cast<int>(i))));
+      return a;
+    }
+    case tinygltf::OBJECT_TYPE: {
+      json o = json::object();
+      for (const std::string& k : v.Keys()) o[k] = fromValue(v.Get(k));
+      return o;
+    }
+    default: return nullptr;
+  }
+}
+
+tinygltf::Value numArray(std::initializer_list<double> xs) {
+  tinygltf::Value::Array a;
+  for (double x : xs) a.emplace_back(x);
+  return tinygltf::Value(std::move(a));
+}
+
+std::string uriEncode(const std::string& s) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string o;
+  for (unsigned char c : s) {
+    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+        c == '.' || c == '~') {
+      o.push_back(static_cast<char>(c));
+    } else {
+      o.push_back('%');
+      o.push_back(hex[c >> 4]);
+      o.push_back(hex[c & 15]);
+    }
+  }
+  return o;
+}
+
+const char* imageMime(const std::vector<uint8_t>& b) {
+  if (b.size() >= 8 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') return "image/png";
+  if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "image/jpeg";
+  return nullptr;
+}
+
+struct PendingFile {
+  std::unique_ptr<AtomicFile> file;
+};
+
+class Builder {
+ public:
+  Builder(const Scene& scene, const std::vector<json>& source, const fs::path& out, const GltfOptions& opt,
+          Diagnostics& diag)
+      : scene_(scene), source_(source), out_(out), opt_(opt), diag_(diag) {}
+
+  GltfWriteResult run();
+
+ private:
+  size_t addView(const void* data, size_t bytes, int target);
+  int addAccessorVec(size_t view, int type, size_t count, const float* data, int comps);
+  int addImage(const std::string& name, const std::string& where, const std::string& channel);
+  int addTexture(const TextureMap& map, const std::string& where, const std::string& channel,
+                 tinygltf::TextureInfo& info);
+  void addMaterial(size_t i);
+  void addMesh(size_t i);
+  void addCamera();
+  bool fail(ExitCode code, std::string msg) {
+    result_.ok = false;
+    result_.code = code;
+    result_.error = std::move(msg);
+    return false;
+  }
+
+  const Scene& scene_;
+  const std::vector<json>& source_;
+  fs::path out_;
+  const GltfOptions& opt_;
+  Diagnostics& diag_;
+  tinygltf::Model model_;
+  std::vector<uint8_t> bin_;
+  std::set<std::string> ext_used_;
+  std::map<std::string, int> image_by_path_;  // resolved path → image index (or -1: unusable)
+  std::map<std::string, std::string> copied_name_;  // output file name → source path
+  std::map<int, int> sampler_by_wrap_;
+  std::vector<PendingFile> pending_;  // images to commit (gltf)
+  std::vector<std::vector<uint8_t>> image_bytes_;  // glb: image bytes until views are added
+  std::vector<bool> mat_has_texture_;
+  std::map<size_t, std::vector<UvAffine>> bakes_;  // material → affines of TEXCOORD_1, _2, ...
+  size_t current_material_ = 0;
+  std::map<std::string, int> baked_accessor_;
+  GltfWriteResult result_;
+};
+
+size_t Builder::addView(const void* data, size_t bytes, int target) {
+  while (bin_.size() % 4) bin_.push_back(0);
+  tinygltf::BufferView v;
+  v.buffer = 0;
+  v.byteOffset = bin_.size();
+  v.byteLength = bytes;
+  v.target = target;
+  const auto* p = static_cast<const uint8_t*>(data);
+  bin_.insert(bin_.end(), p, p + bytes);
+  model_.bufferViews.push_back(v);
+  return model_.bufferViews.size() - 1;
+}
+
+int Builder::addAccessorVec(size_t view, int type, size_t count, const float* data, int comps) {
+  tinygltf::Accessor a;
+  a.bufferView = static_cast<int>(view);
+  a.byteOffset = 0;
+  a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  a.count = count;
+  a.type = type;
+  std::vector<double> mn(static_cast<size_t>(comps), INFINITY), mx(static_cast<size_t>(comps), -INFINITY);
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < comps; ++c) {
+      double v = static_cast<double>(data[i * static_cast<size_t>(comps) + static_cast<size_t>(c)]);
+      assert(std::isfinite(v));
+      mn[static_cast<size_t>(c)] = std::min(mn[static_cast<size_t>(c)], v);
+      mx[static_cast<size_t>(c)] = std::max(mx[static_cast<size_t>(c)], v);
+    }
+  a.minValues = mn;
+  a.maxValues = mx;
+  model_.accessors.push_back(a);
+  return static_cast<int>(model_.accessors.size() - 1);
+}
+
+int Builder::addImage(const std::string& name, const std::string& where, const std::string& channel) {
+  TextureLookup look = resolveTexture(name, opt_.texture_folders);
+  if (!look.path) {
+    diag_.warn(where, look.message + "; " + channel + " map left out");
+    ++result_.stats.textures_missing;
+    return -1;
+  }
+  if (!look.message.empty()) diag_.info(where, look.message);
+  const std::string key = look.path->string();
+  if (auto it = image_by_path_.find(key); it != image_by_path_.end()) return it->second;
+
+  std::vector<uint8_t> bytes;
+  std::string err;
+  if (!readFile(*look.path, bytes, err, uint64_t{1} << 30)) {
+    diag_.warn(where, "texture '" + name + "': " + err + "; " + channel + " map left out");
+    ++result_.stats.textures_missing;
+    image_by_path_[key] = -1;
+    return -1;
+  }
+  const char* mime = imageMime(bytes);
+  if (!mime) {
+    diag_.warn(where, "texture '" + look.path->filename().string() +
+                          "' is not PNG or JPEG (the only image formats of core glTF 2.0); " + channel + " map left out");
+    ++result_.stats.textures_missing;
+    image_by_path_[key] = -1;
+    return -1;
+  }
+  tinygltf::Image img;
+  img.mimeType = mime;
+  img.name = look.path->filename().string();
+  if (opt_.binary) {
+    img.bufferView = static_cast<int>(addView(bytes.data(), bytes.size(), 0));
+  } else {
+    // Copy next to the output under its own name; a different image of the same name → name_2.ext.
+    const fs::path dir = out_.parent_path();
+    std::string fname = look.path->filename().string();
+    for (int k = 2;; ++k) {
+      auto it = copied_name_.find(fname);
+      if (it == copied_name_.end() || it->second == key) break;
+      fs::path f = look.path->filename();
+      fname = f.stem().string() + "_" + std::to_string(k) + f.extension().string();
+    }
+    const fs::path dest = dir / fname;
+    if (copied_name_.find(fname) == copied_name_.end() && !sameFile(*look.path, dest)) {
+      std::vector<fs::path> inputs = opt_.inputs;
+      inputs.push_back(*look.path);
+      auto af = std::make_unique<AtomicFile>(dest, inputs);
+      if (!af->ok() || !af->write(std::span<const uint8_t>(bytes))) {
+        diag_.warn(where, "texture '" + fname + "' could not be copied next to the output: " + af->error() + "; " +
+                              channel + " map left out");
+        ++result_.stats.textures_missing;
+        image_by_path_[key] = -1;
+        return -1;
+      }
+      pending_.push_back({std::move(af)});
+      result_.stats.bytes += bytes.size();
+    }
+    copied_name_[fname] = key;
+    img.uri = uriEncode(fname);
+  }
+  model_.images.push_back(img);
+  ++result_.stats.images;
+  int idx = static_cast<int>(model_.images.size() - 1);
+  image_by_path_[key] = idx;
+  return idx;
+}
+
+int Builder::addTexture(const TextureMap& map, const std::string& where, const std::string& channel,
+                        tinygltf::TextureInfo& info) {
+  int image = addImage(map.file, where, channel);
+  if (image < 0) return -1;
+  int wrap = map.tiling == Tiling::Mirror  ? TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT
+             : map.tiling == Tiling::Clamp ? TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE
+                                           : TINYGLTF_TEXTURE_WRAP_REPEAT;
+  int sampler;
+  if (auto it = sampler_by_wrap_.find(wrap); it != sampler_by_wrap_.end()) {
+    sampler = it->second;
+  } else {
+    tinygltf::Sampler s;
+    s.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+    s.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+    s.wrapS = s.wrapT = wrap;
+    model_.samplers.push_back(s);
+    sampler = sampler_by_wrap_[wrap] = static_cast<int>(model_.samplers.size() - 1);
+  }
+  tinygltf::Texture t;
+  t.source = image;
+  t.sampler = sampler;
+  model_.textures.push_back(t);
+  info.index = static_cast<int>(model_.textures.size() - 1);
+  info.texCoord = 0;
+  if (std::optional<KhrTextureTransform> k = khrTextureTransform(map)) {
+    auto near = [](float a, float b) { return std::abs(a - b) < 1e-7f; };
+    if (!(near(k->offset.x, 0) && near(k->offset.y, 0) && near(k->rotation, 0) && near(k->scale.x, 1) &&
+          near(k->scale.y, 1))) {
+      tinygltf::Value::Object o;
+      o["offset"] = numArray({k->offset.x, k->offset.y});
+      if (k->rotation != 0.0f) o["rotation"] = tinygltf::Value(static_cast<double>(k->rotation));
+      o["scale"] = numArray({k->scale.x, k->scale.y});
+      info.extensions["KHR_texture_transform"] = tinygltf::Value(std::move(o));
+      ext_used_.insert("KHR_texture_transform");
+    }
+  } else {
+    // No T·R·S form: bake the affine into an extra UV set of every primitive using this material.
+    auto& bakes = bakes_[current_material_];
+    bakes.push_back(toGltfUvSpace(uvAffine(map)));
+    info.texCoord = static_cast<int>(bakes.size());
+    diag_.info(where, channel + " map: non-uniform tiling with rotation baked into TEXCOORD_" + std::to_string(info.texCoord));
+  }
+  if (map.blur > 0.0f) diag_.info(where, channel + " map blur " + std::to_string(map.blur) + " has no glTF equivalent");
+  return info.index;
+}
+
+void Builder::addMaterial(size_t i) {
+  const Material& m = scene_.materials[i];
+  current_material_ = i;
+  const std::string where = "material '" + m.name + "'";
+  const PbrApprox p = pbrApproximation(m);
+  tinygltf::Material g;
+  g.name = m.name;
+  auto& pbr = g.pbrMetallicRoughness;
+  pbr.baseColorFactor = {p.base_color[0], p.base_color[1], p.base_color[2], p.base_color[3]};
+  pbr.metallicFactor = 0.0;
+  pbr.roughnessFactor = p.roughness;
+  bool has_tex = false;
+
+  if (const auto& d = m.map(MapChannel::Diffuse)) {
+    if (addTexture(*d, where, "diffuse", pbr.baseColorTexture) >= 0) {
+      has_tex = true;
+      // 3ds Max: diffuse = lerp(colour, texel, amount); glTF: texel × factor. At amount 1 the
+      // texel replaces the colour, so the factor is white (× 1 − si for mono self-illum).
+      const float dim = m.self_illum_color ? 1.0f : 1.0f - clamp01(m.self_illum);
+      pbr.baseColorFactor[0] = pbr.baseColorFactor[1] = pbr.baseColorFactor[2] = dim;
+      if (d->amount < 0.999f)
+        diag_.warn(where, "diffuse map amount " + std::to_string(d->amount) +
+                              " < 1 cannot be expressed in glTF (texture × factor); texture used at full strength");
+    }
+  }
+  g.alphaMode = p.blend ? "BLEND" : "OPAQUE";
+  g.doubleSided = m.two_sided;
+  g.emissiveFactor = {p.emissive[0], p.emissive[1], p.emissive[2]};
+  if (const auto& si = m.map(MapChannel::SelfIllum)) {
+    tinygltf::TextureInfo ti;
+    if (addTexture(*si, where, "self-illumination", ti) >= 0) {
+      has_tex = true;
+      g.emissiveTexture = ti;
+      for (int k = 0; k < 3; ++k) g.emissiveFactor[static_cast<size_t>(k)] = lin(clamp01(m.diffuse[k]));
+      diag_.warn(where, "self-illumination map approximated as emissiveTexture × diffuse colour");
+    }
+  }
+
+  // KHR_materials_specular (approximate).
+  {
+    tinygltf::Value::Object spec;
+    spec["specularFactor"] = tinygltf::Value(static_cast<double>(p.specular_factor));
+    spec["specularColorFactor"] = numArray({p.specular_color[0], p.specular_color[1], p.specular_color[2]});
+    if (const auto& sm = m.map(MapChannel::Specular)) {
+      tinygltf::TextureInfo ti;
+      if (addTexture(*sm, where, "specular", ti) >= 0) {
+        has_tex = true;
+        tinygltf::Value::Object t;
+        t["index"] = tinygltf::Value(ti.index);
+        if (ti.texCoord != 0) t["texCoord"] = tinygltf::Value(ti.texCoord);
+        if (!ti.extensions.empty()) {
+          tinygltf::Value::Object e;
+          for (auto& [k, v] : ti.extensions) e[k] = v;
+          t["extensions"] = tinygltf::Value(std::move(e));
+        }
+        spec["specularColorTexture"] = tinygltf::Value(std::move(t));
+      }
+    }
+    g.extensions["KHR_materials_specular"] = tinygltf::Value(std::move(spec));
+    ext_used_.insert("KHR_materials_specular");
+  }
+
+  // Lossy steps, one line each.
+  if (m.ambient != m.diffuse)
+    diag_.warn(where, "ambient colour differs from diffuse and has no glTF equivalent (kept in extras.phong)");
+  if (m.specular_level > 1.0f)
+    diag_.warn(where, "specular level " + std::to_string(m.specular_level) + " > 1 clamped to specularFactor 1");
+  if (m.soften > 0.0f && m.specular_level > 0.0f) diag_.info(where, "soften has no glTF equivalent (kept in extras.phong)");
+  if (m.map(MapChannel::Bump)) diag_.warn(where, "bump map is a height map; glTF needs a normal map: left out");
+  if (m.map(MapChannel::Reflection)) diag_.warn(where, "reflection map has no glTF equivalent: left out");
+  if (m.map(MapChannel::Opacity)) diag_.warn(where, "opacity map would need baking into the base colour alpha: left out");
+  if (m.map(MapChannel::SpecularLevel)) diag_.warn(where, "specular-level map has no exact glTF equivalent: left out");
+  if (m.map(MapChannel::Glossiness)) diag_.warn(where, "glossiness map has no exact glTF equivalent: left out");
+  if (m.map(MapChannel::Texture2)) diag_.warn(where, "second texture map (TEX2MAP) has no glTF equivalent: left out");
+  if (m.wire) diag_.info(where, "wireframe material written as a solid surface");
+
+  // Exact Phong material.
+  json phong = materialToJson(m);
+  if (i < source_.size() && source_[i].is_object()) phong["source_3ds"] = source_[i];
+  tinygltf::Value::Object extras;
+  extras["phong"] = toValue(phong);
+  g.extras = tinygltf::Value(std::move(extras));
+  model_.materials.push_back(std::move(g));
+  mat_has_texture_.push_back(has_tex);
+}
+
+void Builder::addMesh(size_t mi) {
+  const TriMesh& tm = scene_.meshes[mi];
+  const size_t nv = tm.positions.size();
+  if (nv == 0 || tm.indices.empty()) return;
+  const bool zup = scene_.up_axis == UpAxis::Z;
+  std::vector<float> pos(nv * 3), nrm(nv * 3);
+  for (size_t v = 0; v < nv; ++v) {
+    glm::vec3 p = tm.positions[v], n = tm.normals[v];
+    if (zup) {
+      p = glm::vec3(p.x, p.z, -p.y);
+      n = glm::vec3(n.x, n.z, -n.y);
+    }
+    std::memcpy(&pos[v * 3], &p, 12);
+    std::memcpy(&nrm[v * 3], &n, 12);
+  }
+  bool need_uv = !tm.uvs.empty();
+  bool zero_uv = false;
+  if (!need_uv) {
+    for (const auto& pr : tm.primitives)
+      if (pr.material >= 0 && static_cast<size_t>(pr.material) < mat_has_texture_.size() &&
+          mat_has_texture_[static_cast<size_t>(pr.material)])
+        need_uv = zero_uv = true;
+  }
+  if (zero_uv)
+    diag_.warn("mesh '" + tm.name + "'", "textured material on a mesh without texture coordinates: UVs set to 0");
+  std::vector<float> uv;
+  if (need_uv) {
+    uv.resize(nv * 2, 0.0f);
+    if (!zero_uv)
+      for (size_t v = 0; v < nv; ++v) {
+        uv[v * 2] = tm.uvs[v].x;
+        uv[v * 2 + 1] = 1.0f - tm.uvs[v].y;  // V up (3ds) → V down (glTF)
+      }
+  }
+
+  tinygltf::Mesh mesh;
+  mesh.name = tm.name;
+  const int pa = addAccessorVec(addView(pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC3, nv,
+                                pos.data(), 3);
+  const int na = addAccessorVec(addView(nrm.data(), nrm.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC3, nv,
+                                nrm.data(), 3);
+  int ua = -1;
+  if (need_uv)
+    ua = addAccessorVec(addView(uv.data(), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC2, nv,
+                        uv.data(), 2);
+  const bool small = nv <= 65535;
+  size_t iview;
+  if (small) {
+    std::vector<uint16_t> idx(tm.indices.begin(), tm.indices.end());
+    iview = addView(idx.data(), idx.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  } else {
+    iview = addView(tm.indices.data(), tm.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  }
+  for (const TriMesh::Primitive& pr : tm.primitives) {
+    if (pr.index_count == 0) continue;
+    tinygltf::Accessor a;
+    a.bufferView = static_cast<int>(iview);
+    a.byteOffset = static_cast<size_t>(pr.first_index) * (small ? 2 : 4);
+    a.componentType = small ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    a.count = pr.index_count;
+    a.type = TINYGLTF_TYPE_SCALAR;
+    model_.accessors.push_back(a);
+    tinygltf::Primitive p;
+    p.indices = static_cast<int>(model_.accessors.size() - 1);
+    p.attributes["POSITION"] = pa;
+    p.attributes["NORMAL"] = na;
+    if (ua >= 0) p.attributes["TEXCOORD_0"] = ua;
+    p.material = pr.material;
+    p.mode = TINYGLTF_MODE_TRIANGLES;
+    if (auto bk = bakes_.find(static_cast<size_t>(pr.material)); pr.material >= 0 && bk != bakes_.end()) {
+      for (size_t k = 0; k < bk->second.size(); ++k) {
+        const std::string attr = "TEXCOORD_" + std::to_string(k + 1);
+        const std::string key = std::to_string(mi) + "/" + std::to_string(pr.material) + "/" + attr;
+        auto cached = baked_accessor_.find(key);
+        if (cached == baked_accessor_.end()) {
+          std::vector<float> b(nv * 2, 0.0f);
+          if (!tm.uvs.empty())
+            for (size_t v = 0; v < nv; ++v) {
+              glm::dvec2 t = bk->second[k].apply(glm::dvec2(uv[v * 2], uv[v * 2 + 1]));
+              b[v * 2] = static_cast<float>(t.x);
+              b[v * 2 + 1] = static_cast<float>(t.y);
+            }
+          int acc = addAccessorVec(addView(b.data(), b.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC2,
+                                   nv, b.data(), 2);
+          cached = baked_accessor_.emplace(key, acc).first;
+        }
+        p.attributes[attr] = cached->second;
+      }
+    }
+    mesh.primitives.push_back(p);
+    ++result_.stats.primitives;
+    result_.stats.triangles += pr.index_count / 3;
+  }
+  if (mesh.primitives.empty()) return;
+  result_.stats.vertices += nv;
+  ++result_.stats.meshes;
+  model_.meshes.push_back(std::move(mesh));
+  tinygltf::Node node;
+  node.name = tm.name;
+  node.mesh = static_cast<int>(model_.meshes.size() - 1);
+  model_.nodes.push_back(node);
+}
+
+void Builder::addCamera() {
+  if (!scene_.has_camera) return;
+  const bool zup = scene_.up_axis == UpAxis::Z;
+  auto conv = [&](glm::vec3 p) { return zup ? glm::dvec3(p.x, p.z, -p.y) : glm::dvec3(p); };
+  glm::dvec3 eye = conv(scene_.camera.eye), target = conv(scene_.camera.target), up = conv(scene_.camera.up);
+  glm::dvec3 f = target - eye;
+  if (!(glm::length(f) > 0.0)) return;
+  f = glm::normalize(f);
+  glm::dvec3 r = glm::cross(f, up);
+  if (!(glm::length(r) > 1e-9)) return;
+  r = glm::normalize(r);
+  glm::dvec3 u = glm::cross(r, f);
+  // Camera looks down −Z with +Y up: columns (r, u, −f). Rotation matrix → quaternion.
+  const double m00 = r.x, m01 = u.x, m02 = -f.x, m10 = r.y, m11 = u.y, m12 = -f.y, m20 = r.z, m21 = u.z, m22 = -f.z;
+  double qw, qx, qy, qz;
+  double tr = m00 + m11 + m22;
+  if (tr > 0) {
+    double s = std::sqrt(tr + 1.0) * 2;
+    qw = 0.25 * s, qx = (m21 - m12) / s, qy = (m02 - m20) / s, qz = (m10 - m01) / s;
+  } else if (m00 > m11 && m00 > m22) {
+    double s = std::sqrt(1.0 + m00 - m11 - m22) * 2;
+    qw = (m21 - m12) / s, qx = 0.25 * s, qy = (m01 + m10) / s, qz = (m02 + m20) / s;
+  } else if (m11 > m22) {
+    double s = std::sqrt(1.0 + m11 - m00 - m22) * 2;
+    qw = (m02 - m20) / s, qx = (m01 + m10) / s, qy = 0.25 * s, qz = (m12 + m21) / s;
+  } else {
+    double s = std::sqrt(1.0 + m22 - m00 - m11) * 2;
+    qw = (m10 - m01) / s, qx = (m02 + m20) / s, qy = (m12 + m21) / s, qz = 0.25 * s;
+  }
+  double ql = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+  tinygltf::Camera cam;
+  cam.type = "perspective";
+  double fov = static_cast<double>(scene_.camera.fov_deg);
+  if (!(fov > 0.0 && fov < 180.0)) fov = 35.0;
+  cam.perspective.yfov = fov * 3.14159265358979323846 / 180.0;
+  // tinygltf 2.7 always writes zfar (0 = "infinite" is out of range for the validator): use
+  // twice the distance from the eye to the farthest vertex, znear = zfar / 10⁴.
+  double far = 0.0;
+  for (const TriMesh& tm : scene_.meshes)
+    for (const glm::vec3& p : tm.positions) far = std::max(far, glm::length(glm::dvec3(p) - glm::dvec3(scene_.camera.eye)));
+  cam.perspective.zfar = far > 0.0 && std::isfinite(far) ? 2.0 * far : 1000.0;
+  cam.perspective.znear = cam.perspective.zfar * 1e-4;
+  cam.perspective.aspectRatio = static_cast<double>(scene_.image.width) / std::max(1, scene_.image.height);
+  model_.cameras.push_back(cam);
+  tinygltf::Node node;
+  node.name = "camera";
+  node.camera = static_cast<int>(model_.cameras.size() - 1);
+  node.translation = {eye.x, eye.y, eye.z};
+  node.rotation = {qx / ql, qy / ql, qz / ql, qw / ql};
+  model_.nodes.push_back(node);
+}
+
+GltfWriteResult Builder::run() {
+  result_.ok = true;
+  model_.asset.version = "2.0";
+  model_.asset.generator = "phong3ds 3ds2gltf";
+  for (size_t i = 0; i < scene_.materials.size(); ++i) addMaterial(i);
+  for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
+  addCamera();
+  if (!scene_.lights.empty())
+    diag_.info("", std::to_string(scene_.lights.size()) + " light(s) not written (the glTF carries no lights)");
+  if (!model_.nodes.empty()) {
+    tinygltf::Scene sc;
+    for (size_t i = 0; i < model_.nodes.size(); ++i) sc.nodes.push_back(static_cast<int>(i));
+    model_.scenes.push_back(sc);
+    model_.defaultScene = 0;
+  }
+  if (scene_.master_scale != 1.0f) {
+    tinygltf::Value::Object ex;
+    ex["master_scale_3ds"] = tinygltf::Value(static_cast<double>(scene_.master_scale));
+    model_.asset.extras = tinygltf::Value(std::move(ex));
+  }
+  model_.extensionsUsed.assign(ext_used_.begin(), ext_used_.end());
+
+  const std::string stem = out_.stem().string();
+  const fs::path bin_path = out_.parent_path() / (stem + ".bin");
+  std::unique_ptr<AtomicFile> bin_file;
+  if (!bin_.empty()) {
+    while (bin_.size() % 4) bin_.push_back(0);
+    tinygltf::Buffer b;
+    b.data = bin_;
+    if (!opt_.binary) b.data.clear();  // written by us below; tinygltf would inline it as base64
+    model_.buffers.push_back(std::move(b));
+  }
+
+  tinygltf::TinyGLTF tg;
+  tg.SetImageWriter(nullptr, nullptr);
+  std::ostringstream os;
+  if (!tg.WriteGltfSceneToStream(&model_, os, opt_.pretty && !opt_.binary, opt_.binary))
+    return fail(kExitWriteFailed, "tinygltf could not serialise the model"), result_;
+  std::string text = os.str();
+  if (!opt_.binary && !bin_.empty()) {
+    // tinygltf 2.7's stream writer knows only data: URIs; point buffer 0 at the .bin instead.
+    json doc = json::parse(text);
+    doc["buffers"] = json::array({json{{"byteLength", bin_.size()}, {"uri", uriEncode(bin_path.filename().string())}}});
+    text = doc.dump(opt_.pretty ? 2 : -1);
+    bin_file = std::make_unique<AtomicFile>(bin_path, opt_.inputs);
+    if (!bin_file->ok() || !bin_file->write(std::span<const uint8_t>(bin_)))
+      return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file->error()), result_;
+    result_.stats.bytes += bin_.size();
+  }
+  AtomicFile main_file(out_, opt_.inputs);
+  if (!main_file.ok() || !main_file.write(text)) return fail(kExitWriteFailed, out_.string() + ": " + main_file.error()), result_;
+  result_.stats.bytes += text.size();
+  // Commit: images, then .bin, then the .gltf/.glb that refers to them.
+  for (auto& p : pending_)
+    if (!p.file->commit()) return fail(kExitWriteFailed, p.file->destination().string() + ": " + p.file->error()), result_;
+  if (bin_file && !bin_file->commit()) return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file->error()), result_;
+  if (!main_file.commit()) return fail(kExitWriteFailed, out_.string() + ": " + main_file.error()), result_;
+  result_.stats.materials = model_.materials.size();
+  return result_;
+}
+
+// Image loader for reading back: keep nothing, decode nothing (we only want extras).
+bool noImageLoad(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+}  // namespace
+
+GltfWriteResult writeGltf(const Scene& scene, const std::vector<json>& source_3ds, const fs::path& out,
+                          const GltfOptions& options, Diagnostics& diag) {
+  Builder b(scene, source_3ds, out, options, diag);
+  return b.run();
+}
+
+bool readGltfPhongMaterials(const fs::path& file, std::vector<Material>& out, std::string& error) {
+  tinygltf::TinyGLTF tg;
+  tg.SetImageLoader(noImageLoad, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  std::vector<uint8_t> bytes;
+  if (!readFile(file, bytes, error)) return false;
+  bool ok;
+  const std::string base = file.parent_path().string();
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0)
+    ok = tg.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
+  else
+    ok = tg.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                static_cast<unsigned>(bytes.size()), base);
+  if (!ok) {
+    error = file.string() + ": " + err;
+    return false;
+  }
+  out.clear();
+  for (const tinygltf::Material& m : model.materials) {
+    if (!m.extras.Has("phong")) {
+      error = file.string() + ": material '" + m.name + "' has no extras.phong";
+      return false;
+    }
+    json j = fromValue(m.extras.Get("phong"));
+    Diagnostics d(file.string());
+    out.push_back(materialFromJson(j, d, "materials[" + std::to_string(out.size()) + "].extras.phong"));
+    if (d.hasErrors()) {
+      error = d.items().front().str();
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace p3ds

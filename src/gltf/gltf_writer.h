@@ -1,0 +1,85 @@
+#pragma once
+// Canonical Scene → glTF 2.0 (.gltf + .bin + images, or a self-contained .glb), and the way back
+// for the exact Phong material (extras.phong). docs/GLTF.md gives every formula and its reason.
+//
+// Contract:
+//  - Output is whole or absent: every file (images, .bin, .gltf/.glb) is first written to a
+//    temporary next to its destination, and only when all are written are they renamed into
+//    place, the .gltf/.glb last. An output that is the same file as an input is refused.
+//  - Geometry: Z-up scenes (Scene::up_axis) become Y-up by (x, y, z) → (x, z, −y) (a rotation,
+//    handedness kept); V is flipped (v' = 1 − v). Positions stay in file units. Each TriMesh is
+//    one node + one mesh, one primitive per TriMesh::Primitive. Accessors carry min/max; every
+//    normal is unit length; nothing non-finite is written (a non-finite value is an assertion
+//    failure upstream: from3ds never produces one).
+//  - Materials: every Scene::materials entry, in order, used or not; PBR approximation +
+//    KHR_materials_specular + KHR_texture_transform; material.extras.phong = materialToJson()
+//    (SPEC §4) with "source_3ds" = the matching entry of `source_3ds` when it is an object.
+//    One warning per lossy step and material.
+//  - Textures: TextureMap::file is resolved with core/paths.h resolveTexture against
+//    options.texture_folders (the model's folder first). Not found, refused, or not PNG/JPEG
+//    (the only image formats of core glTF) → a warning and no texture for that channel; never a
+//    dangling URI. .gltf: the image is copied next to the output (name kept; a clash between two
+//    different images gets "_2", "_3"...); .glb: embedded.
+//  - UV transforms: model/mapping.h khrTextureTransform (3ds Max's convention, V flip and the
+//    (0.5, 0.5) pivot folded in). When it has no KHR_texture_transform form (non-uniform tiling
+//    with a rotation that is not a multiple of 90°), the transform is baked into an extra
+//    TEXCOORD_n set of each primitive using the material, and the texture refers to it.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/diag.h"
+#include "model/material.h"
+#include "scene/scene.h"
+
+namespace p3ds {
+
+struct GltfOptions {
+  bool binary = false;                                 // .glb; else .gltf + .bin
+  std::vector<std::filesystem::path> texture_folders;  // model folder first, then --texture-path
+  std::vector<std::filesystem::path> inputs;           // never overwritten
+  bool pretty = true;                                  // indent the .gltf JSON
+};
+
+struct GltfStats {
+  size_t materials = 0, meshes = 0, primitives = 0, triangles = 0, vertices = 0, images = 0;
+  size_t textures_missing = 0;
+  uint64_t bytes = 0;  // total bytes written
+};
+
+struct GltfWriteResult {
+  bool ok = false;
+  ExitCode code = kExitOk;  // kExitWriteFailed when the output could not be written
+  std::string error;        // one line when !ok
+  GltfStats stats;
+};
+
+// Writes `scene` to `out` (.glb when options.binary). `source_3ds[i]` (may be shorter, or hold
+// null) is stored as extras.phong.source_3ds of material i. Warnings go to diag.
+GltfWriteResult writeGltf(const Scene& scene, const std::vector<nlohmann::json>& source_3ds,
+                          const std::filesystem::path& out, const GltfOptions& options, Diagnostics& diag);
+
+// Reads a .gltf / .glb written by writeGltf and returns its materials from extras.phong
+// (materialFromJson), in order. A material without extras.phong is an error.
+bool readGltfPhongMaterials(const std::filesystem::path& file, std::vector<Material>& out, std::string& error);
+
+// The glTF values of one material, exposed for tests and docs/GLTF.md.
+struct PbrApprox {
+  float base_color[4];       // linear RGB + alpha
+  float roughness;
+  float metallic;
+  float specular_factor;     // KHR_materials_specular
+  float specular_color[3];   // linear
+  float emissive[3];         // linear, [0,1]
+  bool blend;                // alphaMode BLEND
+};
+PbrApprox pbrApproximation(const Material& m);
+
+// sRGB EOTF (IEC 61966-2-1): display value in [0,1] → linear.
+double srgbToLinear(double c);
+// Roughness for a Blinn–Phong-equivalent exponent n_B: α = sqrt(2 / (n_B + 2)), r = sqrt(α).
+double roughnessFromBlinnExponent(double n_B);
+
+}  // namespace p3ds

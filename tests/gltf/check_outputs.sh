@@ -1,0 +1,43 @@
+#!/bin/sh
+# check_outputs.sh 3DS2GLTF MAKE_FIXTURES CORPUS JSDIR WORKDIR
+# Converts the fixtures and every corpus file (.gltf and .glb), then runs the Khronos validator
+# (0 errors and 0 warnings required) and three.js's GLTFLoader (material count and base colours)
+# on every output. Exit 77 (CTest "skipped") when node or tests/js/node_modules is missing.
+set -u
+EXE=$1 MKFIX=$2 CORPUS=$3 JS=$4 WORK=$5
+if ! command -v node >/dev/null 2>&1 || [ ! -d "$JS/node_modules/gltf-validator" ] || [ ! -d "$JS/node_modules/three" ]; then
+  echo "SKIPPED: node or $JS/node_modules (gltf-validator, three) missing; run scripts/setup.sh"
+  exit 77
+fi
+rm -rf "$WORK" && mkdir -p "$WORK/fixtures" "$WORK/out" || exit 1
+"$MKFIX" "$WORK/fixtures" || exit 1
+fail=0
+"$EXE" -q "$WORK/fixtures" -o "$WORK/out/fixtures" || { echo "FAIL: fixture conversion"; fail=1; }
+"$EXE" -q --glb "$WORK/fixtures" -o "$WORK/out/fixtures_glb" || { echo "FAIL: fixture conversion (glb)"; fail=1; }
+if [ -d "$CORPUS" ]; then
+  for fmt in gltf glb; do
+    flag=""; dest="$WORK/out/corpus"
+    [ $fmt = glb ] && { flag="--glb"; dest="$WORK/out/corpus_glb"; }
+    "$EXE" -q $flag "$CORPUS" -o "$dest" 2>"$WORK/corpus_$fmt.err"
+    rc=$?
+    # Only files that are not 3DS at all may fail (the corpus has a 0-byte and a non-3DS file).
+    grep '^failed: ' "$WORK/corpus_$fmt.err" | sed 's/^failed: \([^:]*\):.*/\1/' | while read -r f; do
+      magic=$(od -An -tx1 -N2 "$f" | tr -d ' ')
+      case "$magic" in 4d4d|aa3d) echo "FAIL: $f is a 3DS file and did not convert"; exit 1;; esac
+      echo "expected failure (not a 3DS file): $f"
+    done || fail=1
+    [ $rc -eq 0 ] || [ $rc -eq 2 ] || { echo "FAIL: corpus conversion exit $rc"; cat "$WORK/corpus_$fmt.err"; fail=1; }
+  done
+else
+  echo "corpus not found at $CORPUS: only the fixtures are checked"
+fi
+files=$(find "$WORK/out" -name '*.gltf' -o -name '*.glb' | sort)
+n=$(echo "$files" | wc -l)
+echo "checking $n outputs"
+# shellcheck disable=SC2086
+node "$JS/validate.mjs" $files > "$WORK/validate.log" 2>&1 || fail=1
+grep -v '^ok ' "$WORK/validate.log"
+# shellcheck disable=SC2086
+node "$JS/three_load.mjs" --peers "$CORPUS/peers" --outroot "$WORK/out" $files > "$WORK/three.log" 2>&1 || fail=1
+grep -v '^ok ' "$WORK/three.log"
+exit $fail

@@ -1,0 +1,115 @@
+// The 3ds2gltf command line (SPEC §8): help, version, usage errors, exit codes, tree mode.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "fixtures.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+#ifdef P3DS_3DS2GLTF_EXE
+struct CliRun {
+  int code;
+  std::string out;  // stdout + stderr
+};
+
+CliRun run(const std::string& args) {
+  std::string cmd = std::string("'") + P3DS_3DS2GLTF_EXE + "' " + args + " 2>&1";
+  CliRun r{-1, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("p3ds_cli_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    p3ds::fixtures::writeFixtures(dir_ / "in");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpAndVersion) {
+  CliRun h = run("--help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("usage: 3ds2gltf"), std::string::npos);
+  CliRun v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("3ds2gltf ", 0), 0u);
+}
+
+TEST_F(Cli, UsageErrorsExit1) {
+  EXPECT_EQ(run("").code, 1);
+  EXPECT_EQ(run(q(dir_ / "in" / "quad.3ds")).code, 1);                               // no -o
+  EXPECT_EQ(run(q(dir_ / "in" / "quad.3ds") + " -o " + q(dir_ / "x.obj")).code, 1);  // bad extension
+  EXPECT_EQ(run("--frobnicate").code, 1);
+}
+
+TEST_F(Cli, MissingOrInvalidInputExit2) {
+  CliRun r = run(q(dir_ / "nope.3ds") + " -o " + q(dir_ / "o.gltf"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("nope.3ds"), std::string::npos);
+  p3ds::fixtures::writeBytes(dir_ / "in" / "bad.3ds", {1, 2, 3});
+  EXPECT_EQ(run(q(dir_ / "in" / "bad.3ds") + " -o " + q(dir_ / "o.gltf")).code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "o.gltf"));
+}
+
+TEST_F(Cli, NeverOverwritesTheInput) {
+  // An input named like a glTF, converted onto itself.
+  fs::copy_file(dir_ / "in" / "quad.3ds", dir_ / "in" / "quad.glb");
+  const auto before = fs::file_size(dir_ / "in" / "quad.glb");
+  CliRun r = run(q(dir_ / "in" / "quad.glb") + " -o " + q(dir_ / "in" / "quad.glb"));
+  EXPECT_EQ(r.code, 4);
+  EXPECT_EQ(fs::file_size(dir_ / "in" / "quad.glb"), before);
+}
+
+TEST_F(Cli, SingleFileQuietAndVerbose) {
+  CliRun r = run("-q " + q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "out.glb"));
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, "");  // -q: warnings suppressed
+  EXPECT_TRUE(fs::exists(dir_ / "out.glb"));
+  CliRun v = run("-v " + q(dir_ / "in" / "quad.3ds") + " -o " + q(dir_ / "quad.gltf"));
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("1 materials, 1 meshes, 1 primitives, 2 triangles, 4 vertices"), std::string::npos) << v.out;
+}
+
+TEST_F(Cli, TreeModeCarriesOnPastBadFilesAndExits2) {
+  fs::create_directories(dir_ / "in" / "sub");
+  fs::copy_file(dir_ / "in" / "quad.3ds", dir_ / "in" / "sub" / "QUAD2.3DS");
+  p3ds::fixtures::writeBytes(dir_ / "in" / "sub" / "broken.3ds", {'n', 'o', 'p', 'e', '!', '!', '!', '!'});
+  CliRun r = run(q(dir_ / "in") + " -o " + q(dir_ / "out"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("failed: "), std::string::npos);
+  EXPECT_NE(r.out.find("broken.3ds"), std::string::npos);
+  EXPECT_NE(r.out.find("8 of 9 files converted, 1 failed"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "quad.gltf"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "library.gltf"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "sub" / "QUAD2.gltf"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "sub" / "broken.gltf"));
+  // All good: exit 0, .glb with --glb.
+  fs::remove(dir_ / "in" / "sub" / "broken.3ds");
+  CliRun g = run("-q --glb " + q(dir_ / "in") + " -o " + q(dir_ / "outglb"));
+  EXPECT_EQ(g.code, 0) << g.out;
+  EXPECT_TRUE(fs::exists(dir_ / "outglb" / "phong.glb"));
+}
+#else
+TEST(Cli, Skipped) { GTEST_SKIP() << "3ds2gltf not built"; }
+#endif
+
+}  // namespace

@@ -1,0 +1,183 @@
+// node three_load.mjs [--peers DIR] [--outroot DIR] FILE.gltf|FILE.glb ...
+// Loads every file with three.js's GLTFLoader in Node (parse from an ArrayBuffer; external
+// .bin/images are inlined as data: URIs first, since Node has no file fetch). Image decoding
+// needs a DOM and may fail here: that is tolerated (the material still loads).
+// Checks, per file: every material loads (count = materials in the JSON), and each material's
+// base colour and opacity equal values computed here, independently of the converter:
+//  - files under OUTROOT/corpus/<path>: from lib3ds' reading of the source file
+//    (PEERS/<path with / as __>.<ext>.lib3ds.json) — linear = sRGB EOTF of the diffuse colour,
+//    × (1 − self-illumination); white × (1 − si) when the material carries a diffuse texture;
+//    opacity = 1 − transparency. Material names must be lib3ds' names (plus our default);
+//  - the test fixtures (tests/gltf/fixtures.h), by file name, from their 8-bit colours.
+// Exits 1 on any failure.
+import { readFile, readdir } from 'node:fs/promises';
+import path from 'node:path';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+
+// Node has no ProgressEvent (three's FileLoader reports progress with it).
+globalThis.self ??= globalThis;  // GLTFLoader reads self.URL
+globalThis.ProgressEvent ??= class ProgressEvent extends Event {
+  constructor(type, init = {}) {
+    super(type);
+    this.lengthComputable = init.lengthComputable ?? false;
+    this.loaded = init.loaded ?? 0;
+    this.total = init.total ?? 0;
+  }
+};
+
+const args = process.argv.slice(2);
+let peers = null, outroot = null;
+const files = [];
+for (let i = 0; i < args.length; ++i) {
+  if (args[i] === '--peers') peers = args[++i];
+  else if (args[i] === '--outroot') outroot = args[++i];
+  else files.push(args[i]);
+}
+if (!files.length) {
+  console.error('usage: node three_load.mjs [--peers DIR] [--outroot DIR] FILE...');
+  process.exit(2);
+}
+
+const srgb = (c) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4));
+const b8 = (v) => srgb(v / 255);
+const DEFAULT = '3ds Max default';
+const grey150 = b8(150);
+
+// Fixture expectations (fixtures.h): name → [r, g, b, alpha] in linear.
+const fixtures = {
+  quad: { red: [1, 0, 0, 1] },
+  cube_flat: { grey: [b8(128), b8(128), b8(128), 1] },
+  cube_smooth: { grey: [b8(128), b8(128), b8(128), 1] },
+  axes: { white: [1, 1, 1, 1] },
+  groups: { A: [1, 0, 0, 1], B: [0, 1, 0, 1], C: [0, 0, 1, 1], [DEFAULT]: [grey150, grey150, grey150, 1] },
+  phong: { shiny: [1, 1, 1, 0.75] },  // textured (checkerboard.png found): factor white; 25 % transparent
+  library: { lib_a: [b8(200), b8(100), b8(50), 1], lib_b: [b8(10), b8(200), b8(90), 1] },
+};
+
+let peerNames = null;
+async function peerFor(file) {
+  if (!peers || !outroot) return null;
+  let rel = path.relative(path.join(outroot, 'corpus'), file);
+  if (rel.startsWith('..')) rel = path.relative(path.join(outroot, 'corpus_glb'), file);
+  if (rel.startsWith('..')) return null;
+  const stem = rel.replace(/\.(gltf|glb)$/i, '').split(path.sep).join('__');
+  peerNames ??= await readdir(peers);
+  const hit = peerNames.find((n) => n.endsWith('.lib3ds.json') && n.startsWith(stem + '.') &&
+                                    n.slice(stem.length + 1, -'.lib3ds.json'.length).indexOf('.') < 0);
+  return hit ? JSON.parse(await readFile(path.join(peers, hit), 'utf8')) : null;
+}
+
+function inlineGltf(json, dir) {
+  return Promise.all([
+    ...(json.buffers ?? []).map(async (b) => {
+      if (b.uri && !b.uri.startsWith('data:')) {
+        const bytes = await readFile(path.join(dir, decodeURIComponent(b.uri)));
+        b.uri = 'data:application/octet-stream;base64,' + bytes.toString('base64');
+      }
+    }),
+    ...(json.images ?? []).map(async (im) => {
+      if (im.uri && !im.uri.startsWith('data:')) {
+        const bytes = await readFile(path.join(dir, decodeURIComponent(im.uri)));
+        const mime = bytes[0] === 0x89 ? 'image/png' : 'image/jpeg';
+        im.uri = `data:${mime};base64,` + bytes.toString('base64');
+      }
+    }),
+  ]);
+}
+
+function glbJson(buf) {
+  const len = buf.readUInt32LE(12);
+  return JSON.parse(buf.subarray(20, 20 + len).toString('utf8'));
+}
+
+const close = (a, b, tol = 2e-4) => Math.abs(a - b) <= tol;
+let failures = 0;
+const silence = console.warn, silenceErr = console.error;
+let textureFailures = 0;
+for (const file of files) {
+  const problems = [];
+  try {
+    const raw = await readFile(file);
+    const isGlb = raw.subarray(0, 4).toString('latin1') === 'glTF';
+    let json, data;
+    if (isGlb) {
+      json = glbJson(raw);
+      data = raw.buffer.slice(raw.byteOffset, raw.byteOffset + raw.byteLength);
+    } else {
+      json = JSON.parse(raw.toString('utf8'));
+      await inlineGltf(json, path.dirname(file));
+      data = JSON.stringify(json);
+    }
+    const loader = new GLTFLoader();
+    // Texture decoding fails without a DOM: expected here, counted, not printed.
+    console.warn = () => {};
+    console.error = (...a) => { if (String(a[0]).includes("Couldn't load texture")) ++textureFailures; else silenceErr(...a); };
+    const gltf = await new Promise((res, rej) => loader.parse(data, '', res, rej));
+    const mats = await gltf.parser.getDependencies('material');
+    console.warn = silence;
+    console.error = silenceErr;
+    const nJson = (json.materials ?? []).length;
+    if (mats.length !== nJson) problems.push(`${mats.length} materials loaded, ${nJson} in the file`);
+
+    // Expected colours.
+    const stem = path.basename(file).replace(/\.(gltf|glb)$/i, '');
+    let expected = null;
+    const peer = await peerFor(file);
+    if (peer && peer.ok !== false) {
+      // Duplicate names exist (mercury7.3ds) and lib3ds sorts by name: compare per name as
+      // multisets (each name's colours sorted).
+      expected = {};
+      for (const m of peer.materials) {
+        const si = m.self_ilpct ?? 0;
+        const textured = (json.materials ?? []).some((g) => g.name === m.name && g.pbrMetallicRoughness?.baseColorTexture);
+        const rgb = textured ? [1, 1, 1] : m.diffuse.map(srgb);
+        (expected[m.name] ??= []).push([...rgb.map((c) => c * (1 - si)), 1 - (m.transparency ?? 0)]);
+      }
+      expected[DEFAULT] = [[grey150, grey150, grey150, 1]];
+      const names = new Set(peer.materials.map((m) => m.name));
+      for (const m of mats) if (!names.has(m.name) && m.name !== DEFAULT) problems.push(`material '${m.name}' unknown to lib3ds`);
+      for (const n of names) if (!mats.some((m) => m.name === n)) problems.push(`lib3ds material '${n}' missing`);
+    } else if (fixtures[stem]) {
+      expected = Object.fromEntries(Object.entries(fixtures[stem]).map(([k, v]) => [k, [v]]));
+      if (Object.keys(expected).length !== mats.length) problems.push(`expected ${Object.keys(expected).length} materials`);
+    }
+    let checked = 0;
+    if (expected) {
+      const byName = {};
+      for (const m of mats) (byName[m.name] ??= []).push(m);
+      const lex = (a, b) => a.findIndex((v, k) => v !== b[k]) < 0 ? 0 : a[a.findIndex((v, k) => v !== b[k])] - b[a.findIndex((v, k) => v !== b[k])];
+      for (const [name, list] of Object.entries(byName)) {
+        const e = expected[name];
+        if (!e) {
+          problems.push(`no expectation for material '${name}'`);
+          continue;
+        }
+        if (name !== DEFAULT && e.length !== list.length) problems.push(`material '${name}': ${list.length} loaded, lib3ds has ${e.length}`);
+        const got = list.map((m) => [m.color.r, m.color.g, m.color.b, m.opacity]).sort(lex);
+        const want = [...e].sort(lex);
+        got.forEach((g, i) => {
+          const w = want[i];
+          if (!w || !g.every((v, k) => close(v, w[k])))
+            problems.push(`material '${name}': colour/opacity ${g.map((v) => v.toFixed(5))} expected ${w ? w.map((v) => v.toFixed(5)) : 'none'}`);
+          ++checked;
+        });
+        for (const m of list)
+          if ((m.opacity < 1) !== m.transparent) problems.push(`material '${name}': transparent = ${m.transparent} at opacity ${m.opacity}`);
+      }
+    } else {
+      problems.push('no expectation found (not a fixture, no lib3ds peer)');
+    }
+    console.log(`${problems.length ? 'FAIL' : 'ok  '} ${file}: ${mats.length} materials (${checked} colours checked), ` +
+                `${gltf.scene ? gltf.scene.children.length : 0} nodes`);
+  } catch (e) {
+    console.warn = silence;
+    console.error = silenceErr;
+    problems.push(`GLTFLoader failed: ${e?.message ?? e}`);
+    console.log(`FAIL ${file}`);
+  }
+  for (const p of problems) console.log(`    ${p}`);
+  if (problems.length) ++failures;
+}
+console.log(`three.js GLTFLoader: ${files.length} files, ${failures} failed ` +
+            `(${textureFailures} texture images not decodable in Node, tolerated)`);
+process.exit(failures ? 1 : 0);
