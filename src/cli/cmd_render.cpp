@@ -58,7 +58,7 @@ void printDiagnostics(const Diagnostics& diag, bool quiet, const char* cmd) {
   for (const auto& d : diag.items()) {
     if (quiet && d.severity != Severity::Error) continue;
     if (d.severity == Severity::Info) continue;
-    std::fprintf(stderr, "phong3ds %s: %s%s\n", cmd, d.severity == Severity::Error ? "error: " : "warning: ", d.str().c_str());
+    std::fprintf(stderr, "phong3ds %s: %s%s\n", cmd, d.severity == Severity::Error ? "error: " : "", d.str().c_str());
   }
 }
 

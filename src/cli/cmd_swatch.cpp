@@ -96,7 +96,7 @@ bool parseParams(const std::string& text, json& out, std::string& err) {
 void printDiagnostics(const Diagnostics& diag, bool quiet) {
   for (const auto& d : diag.items()) {
     if (d.severity == Severity::Info || (quiet && d.severity != Severity::Error)) continue;
-    std::fprintf(stderr, "phong3ds swatch: %s%s\n", d.severity == Severity::Error ? "error: " : "warning: ", d.str().c_str());
+    std::fprintf(stderr, "phong3ds swatch: %s%s\n", d.severity == Severity::Error ? "error: " : "", d.str().c_str());
   }
 }
 

@@ -217,8 +217,10 @@ std::filesystem::path exeDir() {
 
 void loadPlugin() {
   std::vector<std::filesystem::path> candidates;
-  if (const char* env = std::getenv("P3DS_OIIO_PLUGIN"); env && *env) candidates.emplace_back(env);
-  const auto dir = exeDir();
+  // An explicit P3DS_OIIO_PLUGIN is the only place looked at.
+  const char* env = std::getenv("P3DS_OIIO_PLUGIN");
+  if (env && *env) candidates.emplace_back(env);
+  const auto dir = env && *env ? std::filesystem::path() : exeDir();
   if (!dir.empty()) {
 #ifdef P3DS_PLUGIN_REL_DIR
     candidates.push_back(dir / P3DS_PLUGIN_REL_DIR / kPluginFile);
@@ -227,7 +229,7 @@ void loadPlugin() {
     candidates.push_back(dir / kPluginFile);
   }
 #ifdef P3DS_PLUGIN_BUILD_DIR
-  candidates.push_back(std::filesystem::path(P3DS_PLUGIN_BUILD_DIR) / kPluginFile);
+  if (!(env && *env)) candidates.push_back(std::filesystem::path(P3DS_PLUGIN_BUILD_DIR) / kPluginFile);
 #endif
   std::string tried;
   for (const auto& c : candidates) {

@@ -5,7 +5,10 @@
 // display space (no gamma is applied anywhere). PNG is written with libpng directly; EXR writing
 // and texture reading go through OpenImageIO, which lives in a separate plugin
 // (libp3ds_oiio_plugin.so) loaded with dlopen() on first use, so a program that only writes PNGs
-// never pays OpenImageIO's ~200 ms start-up (reference/performance_floors.md).
+// never pays OpenImageIO's ~200 ms start-up (reference/performance_floors.md). The plugin is
+// looked for at $P3DS_OIIO_PLUGIN (a file path; when set, the only place looked at), else next
+// to the executable in ../lib/phong3ds/ (the installed layout), in its own folder, and in the
+// build tree.
 #include <cstdint>
 #include <filesystem>
 #include <string>

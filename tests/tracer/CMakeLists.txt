@@ -1,4 +1,13 @@
 file(GLOB P3DS_TRACER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tracer_tests ${P3DS_TRACER_TESTS})
 target_link_libraries(tracer_tests PRIVATE p3ds::tracer p3ds::image p3ds::model GTest::gtest_main p3ds::warnings)
+target_compile_definitions(tracer_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
+# cli_test.cpp runs the phong3ds commands this module provides (render, swatch).
+if(TARGET phong3ds)
+  add_dependencies(tracer_tests phong3ds)
+  target_compile_definitions(tracer_tests PRIVATE P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>")
+else()
+  list(FILTER P3DS_TRACER_TESTS EXCLUDE REGEX "cli_test")
+  set_property(TARGET tracer_tests PROPERTY SOURCES ${P3DS_TRACER_TESTS})
+endif()
 gtest_discover_tests(tracer_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,134 @@
+// phong3ds render / swatch as a user runs them: exit codes, outputs, metadata, and the lean
+// start-up (a PNG swatch works with the OpenImageIO plugin unreachable).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "image/image.h"
+
+#ifndef P3DS_PHONG3DS_EXE
+#error "P3DS_PHONG3DS_EXE must name the phong3ds executable"
+#endif
+
+namespace p3ds {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Tmp {
+  fs::path dir;
+  Tmp() {
+    dir = fs::temp_directory_path() / ("p3ds_cli_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  ~Tmp() { fs::remove_all(dir); }
+};
+
+// Runs phong3ds with args (shell-quoted by the caller); returns the exit code.
+int run(const std::string& args, const std::string& env = {}) {
+  const std::string cmd = env + " " + std::string(P3DS_PHONG3DS_EXE) + " " + args + " >/dev/null 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+ImageF readPng(const fs::path& p, ImageMetadata* meta = nullptr) {
+  std::vector<uint8_t> bytes;
+  std::string err;
+  ImageF img;
+  EXPECT_TRUE(readFile(p, bytes, err)) << err;
+  EXPECT_EQ(decodePng(bytes, img, meta), "");
+  return img;
+}
+
+TEST(Cli, SwatchPngNeedsNoOpenImageIO) {
+  Tmp t;
+  const fs::path out = t.dir / "s.png";
+  // The plugin is made unreachable: a PNG swatch must still work (it never loads it) …
+  EXPECT_EQ(run("swatch --params 'specular_level=1,glossiness=0.3' --size 64 -o " + out.string(),
+                "P3DS_OIIO_PLUGIN=/nonexistent/plugin.so"),
+            0);
+  ImageMetadata meta;
+  ImageF img = readPng(out, &meta);
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.at(1, 1), glm::vec3(toByte(0.2f) / 255.0f));  // grey 0.2 background
+  bool spp = false;
+  for (const auto& [k, v] : meta)
+    if (k == "phong3ds:spp" && v == "16") spp = true;
+  EXPECT_TRUE(spp);
+}
+
+TEST(Cli, RenderSceneJsonAndTerms) {
+  Tmp t;
+  ASSERT_EQ(writeFileAtomic(t.dir / "s.json", std::string(R"({
+    "camera": {"eye": [0, 0, 5], "fov_deg": 30},
+    "image": {"width": 33, "height": 33, "spp": 1},
+    "ambient": [0.15, 0.15, 0.15],
+    "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+    "materials": {"g": {"ambient": [0.1, 0.3, 0.1], "diffuse": [0.2, 0.55, 0.1], "specular_level": 0}},
+    "objects": [{"type": "sphere", "material": "g"}]})")),
+            "");
+  EXPECT_EQ(run((t.dir / "s.json").string() + " -o " + (t.dir / "o.png").string(), "") , 1);  // no command
+  EXPECT_EQ(run("render " + (t.dir / "s.json").string() + " -o " + (t.dir / "o.png").string() + " --terms-out " +
+                (t.dir / "t").string()),
+            0);
+  ImageF img = readPng(t.dir / "o.png");
+  // Centre pixel, head-on: ambient 0.15·0.3 + diffuse 0.55 (N·L = 1) → byte round(0.595·255).
+  EXPECT_FLOAT_EQ(img.at(16, 16).y * 255.0f, static_cast<float>(toByte(0.15f * 0.3f + 0.55f)));
+  ImageF amb = readPng(t.dir / "t_ambient.png");
+  EXPECT_FLOAT_EQ(amb.at(16, 16).y * 255.0f, static_cast<float>(toByte(0.045f)));
+  EXPECT_TRUE(fs::exists(t.dir / "t_diffuse.png"));
+  EXPECT_TRUE(fs::exists(t.dir / "t_specular.png"));
+}
+
+TEST(Cli, ExitCodes) {
+  Tmp t;
+  const std::string out = (t.dir / "o.png").string();
+  EXPECT_EQ(run("render --help"), 0);
+  EXPECT_EQ(run("swatch --help"), 0);
+  EXPECT_EQ(run("render"), 1);
+  EXPECT_EQ(run("render x.json -o " + (t.dir / "o.jpg").string()), 1);
+  EXPECT_EQ(run("render x.json -o " + out + " --spp 0"), 1);
+  EXPECT_EQ(run("swatch --params 'glosiness=0.3' -o " + out), 1);  // unknown key
+  EXPECT_EQ(run("render " + (t.dir / "missing.json").string() + " -o " + out), 2);
+  ASSERT_EQ(writeFileAtomic(t.dir / "bad.json", std::string(R"({"image": {"spp": 100000}})")), "");
+  EXPECT_EQ(run("render " + (t.dir / "bad.json").string() + " -o " + out), 2);
+  ASSERT_EQ(writeFileAtomic(t.dir / "junk.3ds", std::string("not a 3ds file at all")), "");
+  EXPECT_EQ(run("swatch " + (t.dir / "junk.3ds").string() + " -o " + out), 2);
+  EXPECT_EQ(run("render " + (t.dir / "junk.3ds").string() + " -o " + out), 2);
+  EXPECT_FALSE(fs::exists(out));
+  // An output folder that does not exist: nothing written, exit 4.
+  EXPECT_EQ(run("swatch --params 'specular_level=1' --size 16 -o " + (t.dir / "no" / "such" / "dir.png").string()), 4);
+  // EXR without the plugin: exit 4 and no file.
+  EXPECT_EQ(run("swatch --params 'specular_level=1' --size 16 -o " + (t.dir / "x.exr").string(),
+                "P3DS_OIIO_PLUGIN=/nonexistent/plugin.so"),
+            4);
+  EXPECT_FALSE(fs::exists(t.dir / "x.exr"));
+}
+
+TEST(Cli, SwatchOfACorpusFileOnePerMaterialAndSheet) {
+  const fs::path corpus = P3DS_CORPUS_DIR;
+  const fs::path f = corpus / "assimp/test/models/3DS/test1.3ds";
+  if (!fs::exists(f)) GTEST_SKIP() << "corpus not available at " << corpus;
+  Tmp t;
+  EXPECT_EQ(run("swatch " + f.string() + " --size 32 --spp 1 -o " + (t.dir / "s.png").string()), 0);
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(t.dir))
+    if (e.path().filename().string().rfind("s_", 0) == 0) ++n;
+  EXPECT_GE(n, 2);  // test1.3ds has several materials: one file each, s_<material>.png
+  EXPECT_EQ(run("swatch " + f.string() + " --size 32 --spp 1 --sheet -o " + (t.dir / "sheet.png").string()), 0);
+  ImageF sheet = readPng(t.dir / "sheet.png");
+  EXPECT_GE(sheet.width, 64);
+  EXPECT_EQ(run("render " + f.string() + " --size 48 --spp 1 -o " + (t.dir / "r.png").string()), 0);
+  EXPECT_EQ(readPng(t.dir / "r.png").width, 48);
+}
+
+}  // namespace
+}  // namespace p3ds
