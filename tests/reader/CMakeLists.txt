@@ -11,6 +11,10 @@ if(TARGET p3ds_schema)
   target_link_libraries(reader_tests PRIVATE p3ds::schema)  # raw_json_test.cpp
 endif()
 target_compile_definitions(reader_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
+if(TARGET p3ds_samples)
+  add_dependencies(reader_tests p3ds_samples)
+  target_compile_definitions(reader_tests PRIVATE P3DS_SAMPLES_DIR="${CMAKE_BINARY_DIR}/samples")
+endif()
 if(TARGET phong3ds)
   # The dump tests run the built program when it exists (no build dependency: phong3ds links
   # every module, and the reader's tests must not wait for them); they skip otherwise.

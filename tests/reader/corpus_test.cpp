@@ -268,6 +268,27 @@ TEST(ReaderCorpus, MaterialsOnlyReadsTheSameMaterials) {
   }
 }
 
+// Every prefix of two real files (a 3ds Max export with a keyframer, and a LIN_COLOR_24 writer)
+// ends cleanly.
+TEST(ReaderCorpus, TruncationSweepOfRealFiles) {
+  for (const char* rel : {"assimp/test/models/3DS/cube_with_diffuse_texture.3DS", "online3dviewer/test/testfiles/3ds/cube_with_materials.3ds"}) {
+    const fs::path p = kCorpus / rel;
+    if (!fs::exists(p)) GTEST_SKIP() << "corpus file not found: " << p;
+    std::ifstream in(p, std::ios::binary);
+    std::vector<uint8_t> full;
+    for (int ch; (ch = in.get()) != EOF;) full.push_back(static_cast<uint8_t>(ch));
+    ASSERT_GT(full.size(), 1000u);
+    const size_t whole_mats = read3ds(full, rel).file.materials.size();
+    for (size_t n = 0; n < full.size(); ++n) {
+      std::vector<uint8_t> prefix(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(n));
+      ReadResult r = read3ds(prefix, rel);
+      EXPECT_EQ(r.ok, n >= 6) << n;
+      EXPECT_FALSE(r.diagnostics.items().empty()) << n;
+      EXPECT_LE(r.file.materials.size(), whole_mats);
+    }
+  }
+}
+
 #ifdef P3DS_PHONG3DS_EXE
 // phong3ds dump --json: exit 0 on every corpus file, 2 with one line naming the file on the
 // 0-byte and the non-3DS file; well under a second each.

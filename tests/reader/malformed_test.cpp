@@ -176,6 +176,57 @@ TEST(ReaderMalformed, FaceIndicesOutOfRangeAreDropped) {
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "NAMED_OBJECT/N_TRI_OBJECT", "point index out of range"));
 }
 
+TEST(ReaderMalformed, UvCountDifferentFromPointCount) {
+  auto mesh = [](uint16_t nuv) {
+    return inMdata([nuv](ChunkWriter& w) {
+      w.open(0x4000);
+      w.str("o");
+      w.open(0x4100);
+      w.open(0x4110);
+      w.u16(2);
+      for (int i = 0; i < 6; ++i) w.f32(1.0f);
+      w.close();
+      w.open(0x4140);
+      w.u16(nuv);
+      for (uint16_t i = 0; i < nuv; ++i) w.f32(0.5f), w.f32(static_cast<float>(i));
+      w.close();
+      w.close();
+      w.close();
+    });
+  };
+  ReadResult more = readBytes(mesh(3));
+  EXPECT_EQ(more.file.objects.at(0).mesh->uvs.size(), 2u);  // one UV per point: extra dropped
+  EXPECT_EQ(more.file.objects.at(0).mesh->uvs[1], glm::vec2(0.5f, 1.0f));
+  EXPECT_TRUE(hasDiagnostic(more.diagnostics, Severity::Warning, "N_TRI_OBJECT", "3 UV(s) for 2 point(s)"));
+  ReadResult fewer = readBytes(mesh(1));
+  EXPECT_TRUE(fewer.file.objects.at(0).mesh->uvs.empty());  // cannot index by point: dropped
+  EXPECT_TRUE(hasDiagnostic(fewer.diagnostics, Severity::Warning, "N_TRI_OBJECT", "1 UV(s) for 2 point(s)"));
+}
+
+TEST(ReaderMalformed, SmoothingShorterThanFaces) {
+  auto bytes = inMdata([](ChunkWriter& w) {
+    w.open(0x4000);
+    w.str("o");
+    w.open(0x4100);
+    w.open(0x4110);
+    w.u16(3);
+    for (int i = 0; i < 9; ++i) w.f32(0.0f);
+    w.close();
+    w.open(0x4120);
+    w.u16(2);
+    for (int k = 0; k < 2; ++k) w.u16(0), w.u16(1), w.u16(2), w.u16(0);
+    w.open(0x4150);
+    w.u32(1);  // one entry for two faces
+    w.close();
+    w.close();
+    w.close();
+    w.close();
+  });
+  ReadResult r = readBytes(bytes);
+  EXPECT_TRUE(r.file.objects.at(0).mesh->smoothing.empty());
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "FACE_ARRAY/SMOOTH_GROUP", "smoothing groups for 1 face(s), mesh has 2"));
+}
+
 TEST(ReaderMalformed, ZeroByteFile) {
   ReadResult r = readBytes({});
   EXPECT_FALSE(r.ok);
