@@ -75,10 +75,16 @@ std::string galleryHtml(const std::vector<GallerySection>& sections, const std::
   s << "</ul></nav>\n";
   for (const auto& sec : sections) {
     s << "<section id=\"" << sec.id << "\">\n<h2>" << htmlEscape(sec.title) << "</h2>\n<figure>\n";
-    for (const auto& im : sec.images)
-      s << "<img src=\"" << urlPath(im.src) << "\" alt=\"" << htmlEscape(im.alt) << "\" width=\"" << im.width
-        << "\" height=\"" << im.height << "\" data-expect-width=\"" << im.width << "\" data-expect-height=\""
+    for (const auto& im : sec.images) {
+      int w = im.width, h = im.height;
+      if (im.display_width > 0 && im.width > 0) {
+        w = im.display_width;
+        h = static_cast<int>((static_cast<long long>(im.height) * w + im.width / 2) / im.width);
+      }
+      s << "<img src=\"" << urlPath(im.src) << "\" alt=\"" << htmlEscape(im.alt) << "\" width=\"" << w
+        << "\" height=\"" << h << "\" data-expect-width=\"" << im.width << "\" data-expect-height=\""
         << im.height << "\">\n";
+    }
     s << sec.html;
     s << "<figcaption>" << htmlEscape(sec.caption) << "</figcaption>\n</figure>\n";
     if (!sec.links.empty()) {

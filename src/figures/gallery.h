@@ -13,6 +13,7 @@ struct GalleryImage {
   std::string src;       // relative path, '/'-separated
   std::string alt;
   int width = 0, height = 0;  // natural size expected
+  int display_width = 0;      // > 0: shown this wide (a thumbnail); else at natural size
 };
 
 struct GalleryLink {

@@ -2,7 +2,8 @@
 // A labelled strip: a figure's panels side by side on a white page, a title above and each
 // panel's caption under it. The layout is pure arithmetic (layoutStrip, tested on its own);
 // composeStrip blits the panels and draws the text with OpenImageIO's text renderer through
-// image/'s plugin (image/image.h drawText) — no font rasteriser of ours.
+// image/'s plugin (image/image.h drawText) — no font rasteriser of ours. Keep drawn text ASCII:
+// Debian 12's OpenImageIO draws an em dash as a missing-glyph box.
 #include <string>
 #include <vector>
 

@@ -1,0 +1,274 @@
+// The `figures` pipeline: scene files → panels (tracer) → strips, plot, tables → index.html.
+// Every output goes through core/atomic_file.h (directly, or via image/'s writers which use it).
+#include "figures/figures.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/progress.h"
+#include "figures/checker.h"
+#include "figures/gallery.h"
+#include "figures/plot.h"
+#include "figures/rasterize.h"
+#include "figures/strip.h"
+#include "figures/tables.h"
+#include "scene/scene_json.h"
+
+namespace p3ds::figures {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool wanted(const FiguresOptions& opt, int number) {
+  return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), number) != opt.only.end();
+}
+
+std::string sceneFolder(const PanelDef& p) {
+  const auto slash = p.scene.find('/');
+  return slash == std::string::npos ? std::string() : p.scene.substr(0, slash);
+}
+
+// Folders are created as needed; a failure is reported once by the caller's write.
+void makeDirs(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+}
+
+struct Writer {
+  Diagnostics& diag;
+  FiguresStats& stats;
+  bool failed = false;
+  void check(const std::string& err, const fs::path& what) {
+    if (err.empty()) {
+      ++stats.files_written;
+    } else {
+      diag.error(what.string(), err);
+      failed = true;
+    }
+  }
+};
+
+}  // namespace
+
+std::string panelStem(const PanelDef& panel) { return fs::path(panel.scene).stem().string(); }
+
+bool panelSceneText(const PanelDef& panel, const fs::path& scenes_dir, std::string& text, Diagnostics& diag) {
+  if (scenes_dir.empty()) {
+    auto t = embeddedScene(panel.scene);
+    if (!t) {
+      diag.error(panel.scene, "scene file is not compiled into this program");
+      return false;
+    }
+    text.assign(t->begin(), t->end());
+    return true;
+  }
+  std::vector<uint8_t> bytes;
+  std::string err;
+  const fs::path path = scenes_dir / panel.scene;
+  if (!readFile(path, bytes, err, uint64_t{64} << 20)) {
+    diag.error(path.string(), err);
+    return false;
+  }
+  text.assign(bytes.begin(), bytes.end());
+  return true;
+}
+
+bool loadPanelScene(const PanelDef& panel, const fs::path& scenes_dir, const fs::path& base_dir, Scene& scene,
+                    Diagnostics& diag) {
+  std::string text;
+  if (!panelSceneText(panel, scenes_dir, text, diag)) return false;
+  Diagnostics d(scenes_dir.empty() ? panel.scene : (scenes_dir / panel.scene).string());
+  const bool ok = sceneFromJsonText(text, base_dir, scene, d);
+  diag.append(d);
+  return ok;
+}
+
+void overrideImage(Scene& scene, int size, int spp) {
+  if (size > 0) {
+    const int w = scene.image.width, h = scene.image.height;
+    if (w >= h) {
+      scene.image.width = size;
+      scene.image.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(size) * h / w)));
+    } else {
+      scene.image.height = size;
+      scene.image.width = std::max(1, static_cast<int>(std::lround(static_cast<double>(size) * w / h)));
+    }
+  }
+  if (spp > 0) scene.image.spp = spp;
+}
+
+std::string writeChecker(const fs::path& dir) {
+  makeDirs(dir);
+  return writePng(dir / "checker.png", makeChecker(), {{"phong3ds:generator", "figures/checker.h makeChecker()"}});
+}
+
+bool collectMaterialRows(const fs::path& scenes_dir, const fs::path& base_dir, std::vector<MaterialRow>& rows,
+                         Diagnostics& diag) {
+  std::vector<MaterialRow> all;
+  for (const auto& fig : figureCatalog()) {
+    for (const auto& p : fig.panels) {
+      Scene scene;
+      if (!loadPanelScene(p, scenes_dir, base_dir, scene, diag)) return false;
+      for (const auto& m : scene.materials) all.push_back({m, {fig.id + ": " + p.label}});
+    }
+  }
+  rows = mergeRows(all);
+  return true;
+}
+
+int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag) {
+  const auto t0 = Clock::now();
+  const fs::path& out = opt.out_dir;
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out)) {
+      diag.error(out.string(), "cannot create the output folder: " + (ec ? ec.message() : "not a folder"));
+      return kExitWriteFailed;
+    }
+  }
+  Writer w{diag, stats};
+  const auto& catalog = figureCatalog();
+
+  // 1. Scene files (copied verbatim; all of them, since figure 3 tabulates every material) and
+  // the checker texture.
+  bool bad_input = false;
+  for (const auto& fig : catalog) {
+    for (const auto& p : fig.panels) {
+      std::string text;
+      if (!panelSceneText(p, opt.scenes_dir, text, diag)) {
+        bad_input = true;
+        continue;
+      }
+      makeDirs(out / "scenes" / sceneFolder(p));
+      w.check(writeFileAtomic(out / "scenes" / p.scene, text), out / "scenes" / p.scene);
+    }
+  }
+  if (bad_input) return kExitBadInput;
+  w.check(writeChecker(out / "scenes" / "fig4"), out / "scenes/fig4/checker.png");
+  if (w.failed) return kExitWriteFailed;
+
+  // 2. Panels: load, render, write. Materials are gathered for figure 3.
+  size_t total_panels = 0;
+  for (const auto& fig : catalog)
+    if (wanted(opt, fig.number)) total_panels += fig.panels.size();
+  Progress progress("figures", total_panels, opt.quiet);
+  std::vector<GallerySection> sections;
+  for (const auto& fig : catalog) {
+    if (fig.kind != FigureKind::Strip) continue;
+    if (!wanted(opt, fig.number)) continue;
+    std::vector<ImageF> finals;
+    std::vector<std::string> labels;
+    GallerySection sec{fig.id, fig.title, fig.caption, {}, {}, {}};
+    for (const auto& p : fig.panels) {
+      Scene scene;
+      const fs::path scene_dir = out / "scenes" / sceneFolder(p);
+      if (!loadPanelScene(p, out / "scenes", scene_dir, scene, diag)) return kExitBadInput;
+      overrideImage(scene, opt.panel_size, opt.spp);
+      PanelImages img;
+      const auto tr = Clock::now();
+      if (auto e = renderPanel(scene, opt.threads, img); !e.empty()) {
+        diag.error(p.scene, "render failed: " + e);
+        return kExitUnsupported;
+      }
+      stats.render_seconds += secondsSince(tr);
+      stats.samples += static_cast<long long>(scene.image.width) * scene.image.height * scene.image.spp;
+      ++stats.panels;
+      progress.advance();
+      const std::string stem = panelStem(p);
+      makeDirs(out / fig.id);
+      const fs::path png = out / fig.id / (stem + ".png");
+      const ImageMetadata meta = {{"phong3ds:scene", "scenes/" + p.scene}, {"phong3ds:panel", p.label},
+                                  {"phong3ds:spp", std::to_string(scene.image.spp)}};
+      w.check(writePng(png, img.total, meta), png);
+      sec.links.push_back({fig.id + "/" + stem + ".png", p.label + " (PNG)"});
+      if (fig.number == 1) {
+        const fs::path exr = out / fig.id / (stem + ".exr");
+        w.check(writeExr(exr, img.total, meta), exr);
+        sec.links.push_back({fig.id + "/" + stem + ".exr", p.label + " (EXR, before the clamp)"});
+      }
+      sec.links.push_back({"scenes/" + p.scene, p.label + " (scene file)"});
+      finals.push_back(std::move(img.total));
+      labels.push_back(p.label);
+    }
+    ImageF strip;
+    if (auto e = composeStrip(finals, labels, fig.title, strip); !e.empty()) {
+      diag.error(fig.id + ".png", e);
+      return kExitUnsupported;
+    }
+    const fs::path strip_png = out / (fig.id + ".png");
+    w.check(writePng(strip_png, strip, {{"phong3ds:figure", std::to_string(fig.number)}}), strip_png);
+    sec.images.insert(sec.images.begin(), GalleryImage{fig.id + ".png", fig.title, strip.width, strip.height});
+    if (fig.number == 4) {
+      const ImageF checker = makeChecker();
+      sec.images.push_back(
+          {"scenes/fig4/checker.png", "The generated checker texture", checker.width, checker.height, checker.width / 2});
+      sec.links.push_back({"scenes/fig4/checker.png", "checker texture (generated)"});
+    }
+    sections.push_back(std::move(sec));
+  }
+  progress.finish();
+
+  // 3. Figure 2: the plot.
+  if (wanted(opt, 2)) {
+    const FigureDef& fig = *findFigure(2);
+    const CosPowerPlot plot = makeCosPowerPlot();
+    const fs::path svg = out / "fig2.svg";
+    w.check(writeFileAtomic(svg, plot.svg), svg);
+    GallerySection sec{fig.id, fig.title, fig.caption, {}, {}, {}};
+    sec.images.push_back({"fig2.svg", "Plot of cos^n theta (SVG)", plot.width, plot.height});
+    sec.links.push_back({"fig2.svg", "plot (SVG)"});
+    if (!w.failed) {
+      const RasterizeResult r = rasterizeSvg(svg, out / "fig2.png", plot.width, plot.height);
+      if (r.error.empty()) {
+        ++stats.files_written;
+        stats.rasterizer = r.tool;
+        sec.images.push_back({"fig2.png", "The same plot as PNG (thumbnail)", plot.width, plot.height, plot.width / 4});
+        sec.links.push_back({"fig2.png", "plot (PNG, rendered by " + r.tool + ")"});
+      } else {
+        diag.warn("fig2.png", "not written: " + r.error);
+      }
+    }
+    sections.insert(sections.begin() + std::min<ptrdiff_t>(1, static_cast<ptrdiff_t>(sections.size())),
+                    std::move(sec));
+  }
+
+  // 4. Figure 3: the parameter table.
+  if (wanted(opt, 3)) {
+    const FigureDef& fig = *findFigure(3);
+    std::vector<MaterialRow> merged;
+    if (!collectMaterialRows(out / "scenes", out / "scenes" / "fig4", merged, diag)) return kExitBadInput;
+    w.check(writeFileAtomic(out / "fig3.md", materialTableMarkdown(merged, fig.caption)), out / "fig3.md");
+    w.check(writeFileAtomic(out / "fig3.html", materialTableHtml(merged, fig.caption)), out / "fig3.html");
+    GallerySection sec{fig.id, fig.title, fig.caption, {}, materialTableHtmlFragment(merged),
+                       {{"fig3.html", "table (HTML)"}, {"fig3.md", "table (Markdown)"}}};
+    // Keep the paper's order: 1, 2, 3, 4, …
+    auto pos = std::find_if(sections.begin(), sections.end(), [](const GallerySection& s) {
+      return s.id != "fig1" && s.id != "fig2";
+    });
+    sections.insert(pos, std::move(sec));
+  }
+
+  // 5. index.html.
+  const std::string intro =
+      "The figures of \"Illumination models: Phong analysis\" (E. Gonz\u00E1lez Monta\u00F1a, 2007), rendered by "
+      "phong3ds with the 3ds Max Phong law (n = 2^(10\u00B7glossiness), Specular Level a linear factor, Soften "
+      "inside the power). Every panel links to the scene file that produced it.";
+  w.check(writeFileAtomic(out / "index.html", galleryHtml(sections, intro)), out / "index.html");
+  stats.total_seconds = secondsSince(t0);
+  return w.failed ? kExitWriteFailed : kExitOk;
+}
+
+}  // namespace p3ds::figures

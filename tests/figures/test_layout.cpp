@@ -1,0 +1,81 @@
+// Strip layout arithmetic, the checker texture and the catalogue's consistency with SPEC §5.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "figures/catalog.h"
+#include "figures/checker.h"
+#include "figures/strip.h"
+
+namespace p3ds::figures {
+namespace {
+
+TEST(StripLayout, PanelsInOneRowWithMargins) {
+  StripStyle s;  // margin 12, title 34, caption 30
+  const StripLayout l = layoutStrip({{256, 256}, {256, 256}, {100, 50}}, s);
+  ASSERT_EQ(l.panels.size(), 3u);
+  EXPECT_EQ(l.panels[0].x, 12);
+  EXPECT_EQ(l.panels[1].x, 12 + 256 + 12);
+  EXPECT_EQ(l.panels[2].x, 12 + 2 * (256 + 12));
+  for (const auto& p : l.panels) EXPECT_EQ(p.y, 12 + 34);
+  EXPECT_EQ(l.width, 12 + 256 + 12 + 256 + 12 + 100 + 12);
+  EXPECT_EQ(l.height, 12 + 34 + 256 + 30 + 6);
+  // Captions sit under the tallest panel, inside the caption band, left-aligned to their panel.
+  for (const auto& p : l.panels) {
+    EXPECT_GT(p.caption_y, 12 + 34 + 256);
+    EXPECT_LT(p.caption_y, 12 + 34 + 256 + 30);
+    EXPECT_GE(p.caption_x, p.x);
+  }
+  EXPECT_LT(l.title_y, 12 + 34);
+}
+
+TEST(StripLayout, ComposeRejectsMismatchedLabels) {
+  ImageF out;
+  EXPECT_NE(composeStrip({ImageF(4, 4)}, {}, "t", out), "");
+}
+
+TEST(Checker, AlternatesTiles) {
+  const ImageF c = makeChecker();  // 256×128, 16×8 tiles of 16 px, top-left white
+  ASSERT_EQ(c.width, 256);
+  ASSERT_EQ(c.height, 128);
+  EXPECT_EQ(c.at(0, 0), glm::vec3(1.0f));
+  EXPECT_EQ(c.at(15, 15), glm::vec3(1.0f));
+  EXPECT_EQ(c.at(16, 0), glm::vec3(0.0f));
+  EXPECT_EQ(c.at(0, 16), glm::vec3(0.0f));
+  EXPECT_EQ(c.at(16, 16), glm::vec3(1.0f));
+  EXPECT_EQ(c.at(255, 127), glm::vec3(1.0f));  // tile (15, 7): even sum
+  size_t white = 0;
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) white += c.at(x, y).x > 0.5f;
+  EXPECT_EQ(white, 256u * 128u / 2u);
+}
+
+TEST(Catalog, FiguresOneToSevenWithSpec5Panels) {
+  const auto& cat = figureCatalog();
+  ASSERT_EQ(cat.size(), 7u);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(cat[i].number, i + 1);
+  EXPECT_EQ(findFigure(1)->panels.size(), 4u);
+  EXPECT_EQ(findFigure(4)->panels.size(), 5u);
+  const std::vector<double> levels = {0, 25, 50, 100, 200, 500}, gloss = {0, 10, 25, 50, 75, 100},
+                            soften = {0, 0.1, 0.3, 0.6, 1.0};
+  auto values = [](int n) {
+    std::vector<double> v;
+    for (const auto& p : findFigure(n)->panels) v.push_back(p.value);
+    return v;
+  };
+  EXPECT_EQ(values(5), levels);
+  EXPECT_EQ(values(6), gloss);
+  EXPECT_EQ(values(7), soften);
+  EXPECT_EQ(findFigure(5)->panels[4].label, "Specular Level 200 %");
+  // Every panel's scene is compiled in, and every compiled-in scene belongs to a panel.
+  std::set<std::string> used;
+  for (const auto& f : cat)
+    for (const auto& p : f.panels) {
+      EXPECT_TRUE(embeddedScene(p.scene).has_value()) << p.scene;
+      used.insert(p.scene);
+    }
+  for (const auto& e : embeddedScenePaths()) EXPECT_TRUE(used.count(e)) << e << " is not in the catalogue";
+}
+
+}  // namespace
+}  // namespace p3ds::figures

@@ -1,0 +1,107 @@
+// Figure 2: the plotted curves, read back from the SVG's path coordinates, are cos^n θ —
+// 1 at 0° and 0 at 90° for every n, and the closed form in between.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "figures/plot.h"
+
+namespace p3ds::figures {
+namespace {
+
+struct ParsedCurve {
+  double n = 0;
+  std::vector<PlotPoint> pixels;
+};
+
+// Independent reading of the SVG text: every <path class="curve" data-n=".." d="M x,y L x,y ...">.
+std::vector<ParsedCurve> parseCurves(const std::string& svg) {
+  std::vector<ParsedCurve> out;
+  const std::regex path_re(R"re(<path class="curve" data-n="([0-9.]+)"[^>]* d="([^"]*)")re");
+  const std::regex pt_re(R"re([ML](-?[0-9.]+),(-?[0-9.]+))re");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re); it != std::sregex_iterator(); ++it) {
+    ParsedCurve c;
+    c.n = std::stod((*it)[1]);
+    const std::string d = (*it)[2];
+    for (auto p = std::sregex_iterator(d.begin(), d.end(), pt_re); p != std::sregex_iterator(); ++p)
+      c.pixels.push_back({std::stod((*p)[1]), std::stod((*p)[2])});
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+TEST(Fig2Plot, SvgHasTheSevenCurvesOfSpec5) {
+  const CosPowerPlot plot = makeCosPowerPlot();
+  const auto curves = parseCurves(plot.svg);
+  ASSERT_EQ(curves.size(), 7u);
+  const double expected[] = {1, 2, 4, 8, 32, 128, 1024};
+  for (size_t i = 0; i < 7; ++i) EXPECT_EQ(curves[i].n, expected[i]);
+  for (double n : expected) {
+    const std::string entry = "n = " + std::to_string(static_cast<int>(n)) + "</text>";
+    EXPECT_NE(plot.svg.find(entry), std::string::npos) << "legend entry " << entry;
+  }
+}
+
+TEST(Fig2Plot, EveryCurveIsOneAtZeroAndZeroAtNinety) {
+  const CosPowerPlot plot = makeCosPowerPlot();
+  const double px_tol = 0.001 / (plot.y_bottom - plot.y_top);  // rounding to 3 decimals in the SVG
+  for (const auto& c : parseCurves(plot.svg)) {
+    ASSERT_GE(c.pixels.size(), 2u);
+    const PlotPoint first = dataFromPixel(plot, c.pixels.front());
+    const PlotPoint last = dataFromPixel(plot, c.pixels.back());
+    EXPECT_NEAR(first.x, 0.0, 1e-4) << "n=" << c.n;
+    EXPECT_NEAR(first.y, 1.0, 1e-4 + px_tol) << "n=" << c.n;
+    EXPECT_NEAR(last.x, 90.0, 1e-4) << "n=" << c.n;
+    EXPECT_NEAR(last.y, 0.0, 1e-4 + px_tol) << "n=" << c.n;
+    // The paths' pixels, in data units, follow cos^n θ everywhere (within the 0.001 px rounding)
+    // and never increase.
+    double prev = 2.0;
+    for (const auto& px : c.pixels) {
+      const PlotPoint d = dataFromPixel(plot, px);
+      const double expect = std::pow(std::max(0.0, std::cos(d.x * std::numbers::pi / 180.0)), c.n);
+      ASSERT_NEAR(d.y, expect, 2e-3) << "n=" << c.n << " theta=" << d.x;
+      ASSERT_LE(d.y, prev + 1e-6) << "n=" << c.n;
+      prev = d.y;
+    }
+  }
+}
+
+TEST(Fig2Plot, HandWorkedValues) {
+  // cos 60° = 1/2: n = 1 gives 0.5, n = 2 gives 0.25, n = 8 gives 1/256. Sample 120 of 181 is 60°.
+  const CosPowerPlot plot = makeCosPowerPlot();
+  ASSERT_EQ(plot.curves[0].data.size(), 181u);
+  EXPECT_DOUBLE_EQ(plot.curves[0].data[120].x, 60.0);
+  EXPECT_NEAR(plot.curves[0].data[120].y, 0.5, 1e-12);
+  EXPECT_NEAR(plot.curves[1].data[120].y, 0.25, 1e-12);
+  EXPECT_NEAR(plot.curves[3].data[120].y, 1.0 / 256.0, 1e-12);
+  // n = 1024 is below 1 % already at 5.5°: 0.5^(1/1024) = cos 2.1°, the half-width of
+  // reference/phong_semantics.md §1.4.
+  EXPECT_NEAR(std::acos(std::pow(0.5, 1.0 / 1024)) * 180.0 / std::numbers::pi, 2.1, 0.05);
+  EXPECT_LT(plot.curves[6].data[11].y, 0.01);
+}
+
+TEST(Fig2Plot, AxesTicksAndLabels) {
+  const CosPowerPlot plot = makeCosPowerPlot();
+  for (int t = 0; t <= 90; t += 15)
+    EXPECT_NE(plot.svg.find(">" + std::to_string(t) + "\u00B0</text>"), std::string::npos) << t;
+  for (const char* v : {">0.0<", ">0.2<", ">0.4<", ">0.6<", ">0.8<", ">1.0<"})
+    EXPECT_NE(plot.svg.find(v), std::string::npos) << v;
+  EXPECT_NE(plot.svg.find("\u03B8 (degrees)"), std::string::npos);
+  EXPECT_NE(plot.svg.find("class=\"axes\""), std::string::npos);
+  EXPECT_NE(plot.svg.find("class=\"legend\""), std::string::npos);
+  EXPECT_EQ(plot.svg.find("NaN"), std::string::npos);
+  EXPECT_EQ(plot.svg.find("inf"), std::string::npos);
+}
+
+TEST(Fig2Plot, SvgNumberNeverNegativeZero) {
+  EXPECT_EQ(svgNumber(-0.0), "0.000");
+  EXPECT_EQ(svgNumber(-0.0001), "0.000");
+  EXPECT_EQ(svgNumber(1.23456), "1.235");
+}
+
+}  // namespace
+}  // namespace p3ds::figures
