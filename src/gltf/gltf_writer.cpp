@@ -601,6 +601,11 @@ GltfWriteResult Builder::run() {
   result_.ok = true;
   model_.asset.version = "2.0";
   model_.asset.generator = "phong3ds 3ds2gltf";
+  {
+    size_t bytes = 0;  // reserve the buffer once: no reallocation copies for big meshes
+    for (const TriMesh& tm : scene_.meshes) bytes += tm.positions.size() * 40 + tm.indices.size() * 4 + 64;
+    bin_.reserve(bytes);
+  }
   for (size_t i = 0; i < scene_.materials.size(); ++i) addMaterial(i);
   for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
   addCamera();
@@ -624,10 +629,13 @@ GltfWriteResult Builder::run() {
   std::unique_ptr<AtomicFile> bin_file;
   if (!bin_.empty()) {
     while (bin_.size() % 4) bin_.push_back(0);
-    tinygltf::Buffer b;
-    b.data = bin_;
-    if (!opt_.binary) b.data.clear();  // written by us below; tinygltf would inline it as base64
-    model_.buffers.push_back(std::move(b));
+    // .glb: tinygltf writes the buffer as the BIN chunk. .gltf: buffer 0 is added to the JSON
+    // below and the .bin written by us (tinygltf 2.7's stream writer would inline it as base64).
+    if (opt_.binary) {
+      tinygltf::Buffer b;
+      b.data = std::move(bin_);
+      model_.buffers.push_back(std::move(b));
+    }
   }
 
   tinygltf::TinyGLTF tg;

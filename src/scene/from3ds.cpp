@@ -7,6 +7,7 @@
 #include "scene/from3ds.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -175,12 +176,17 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
         around[fill[m.faces[f].c]++] = static_cast<uint32_t>(f);
       }
   }
+  // Corner angles, once per live face (a, b, c order).
+  std::vector<std::array<double, 3>> angles(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    if (!alive[f]) continue;
+    const raw::Face& F = m.faces[f];
+    dvec3 a(m.points[F.a]), b(m.points[F.b]), c(m.points[F.c]);
+    angles[f] = {cornerAngle(a, b, c), cornerAngle(b, c, a), cornerAngle(c, a, b)};
+  }
   auto corner_angle = [&](size_t g, uint32_t p) {
     const raw::Face& G = m.faces[g];
-    uint32_t q = G.a, r = G.b, s = G.c;
-    if (p == G.b) q = G.b, r = G.c, s = G.a;
-    else if (p == G.c) q = G.c, r = G.a, s = G.b;
-    return cornerAngle(dvec3(m.points[q]), dvec3(m.points[r]), dvec3(m.points[s]));
+    return angles[g][p == G.a ? 0 : p == G.b ? 1 : 2];
   };
 
   // Material → primitive slot, in order of first use.
@@ -198,7 +204,11 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
   tm.name = obj.name;
   tm.matrix = m.matrix;
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vmap;
-  vmap.reserve(np * 2);
+  vmap.reserve(nf * 3);
+  tm.positions.reserve(nf * 3);
+  tm.normals.reserve(nf * 3);
+  if (use_uvs) tm.uvs.reserve(nf * 3);
+  tm.indices.reserve(nf * 3);
   bool bad_uv = false;
   size_t tris = 0;
   for (size_t f = 0; f < nf; ++f) {
