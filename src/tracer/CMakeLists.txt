@@ -6,3 +6,12 @@ target_sources(p3ds_tracer PRIVATE adaptive.cpp)  # adaptive sampler (tracer/ada
 target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm::glm Threads::Threads
                       PRIVATE embree p3ds::warnings)
 # scene/scene.h is header-only: the tracer does not link p3ds_scene (JSON, .3ds readers).
+
+# bench_tracer: throughput figures (not a test), only with P3DS_BENCH.
+if(P3DS_BENCH)
+  add_executable(bench_tracer bench_tracer.cpp)
+  target_link_libraries(bench_tracer PRIVATE p3ds_tracer p3ds::warnings)
+  # The swatch timing runs the phong3ds of the same build (defined later, in src/cli).
+  target_compile_definitions(bench_tracer PRIVATE
+      $<$<TARGET_EXISTS:phong3ds>:P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>">)
+endif()

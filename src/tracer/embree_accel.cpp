@@ -49,7 +49,10 @@ bool MeshAccel::empty() const { return !impl_->has_geometry; }
 std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
   Impl& m = *impl_;
   if (!m.device) {
-    m.device = rtcNewDevice(nullptr);
+    size_t triangles = 0;
+    for (const auto& mesh : meshes) triangles += mesh.indices.size() / 3;
+    // Below ~100k triangles a one-thread build is faster than starting Embree's thread pool.
+    m.device = rtcNewDevice(triangles < 100000 ? "threads=1" : nullptr);
     if (!m.device) return "Embree: cannot create a device (error " + std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")";
     rtcSetDeviceErrorFunction(m.device, onEmbreeError, &m.errors);
   }
@@ -133,6 +136,32 @@ bool MeshAccel::occluded(const Ray& ray, float t_min, float t_max) const {
   r.flags = 0;
   rtcOccluded1(impl_->scene, &ctx, &r);
   return r.tfar < 0.0f;  // Embree sets tfar to −inf on a hit
+}
+
+size_t MeshAccel::rawIntersect1(const Ray* rays, size_t n, float t_max) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  size_t hits = 0;
+  for (size_t i = 0; i < n; ++i) {
+    RTCRayHit rh;
+    rh.ray.org_x = rays[i].o.x;
+    rh.ray.org_y = rays[i].o.y;
+    rh.ray.org_z = rays[i].o.z;
+    rh.ray.dir_x = rays[i].d.x;
+    rh.ray.dir_y = rays[i].d.y;
+    rh.ray.dir_z = rays[i].d.z;
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = t_max;
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &ctx, &rh);
+    hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
+  }
+  return hits;
 }
 
 int MeshAccel::intersect16(const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,

@@ -38,6 +38,10 @@ class MeshAccel {
   // Any hit with t in (t_min, t_max).
   bool occluded(const Ray& ray, float t_min, float t_max) const;
 
+  // The raw-Embree baseline of the benchmark: rtcIntersect1 over n rays in a tight loop (no
+  // conversion of hits). Returns the number of hits.
+  size_t rawIntersect1(const Ray* rays, size_t n, float t_max) const;
+
   // Raw 16-wide packets for the benchmark: rays as SoA arrays, `valid` lanes −1 / 0. Returns the
   // number of lanes that hit.
   int intersect16(const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,

@@ -399,6 +399,96 @@ bool anythingCanOcclude(const Scene& scene) {
   return false;
 }
 
+// Everything the render loop reads, built once: geometry, Embree, prepared materials, textures.
+bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P, Diagnostics& diag) {
+  const int W = scene.image.width, H = scene.image.height, spp = scene.image.spp;
+  P.scene = &scene;
+  P.cam = makeFrame(scene.camera, W, H);
+  P.terms.ambient = scene.term_ambient;
+  P.terms.diffuse = scene.term_diffuse;
+  P.terms.specular = scene.term_specular;
+  P.light_loop = (scene.term_diffuse || scene.term_specular) && !scene.lights.empty();
+  P.ambient = scene.ambient;
+  P.footprint_per_t = 2.0f * P.cam.tan_half / static_cast<float>(H) / std::sqrt(static_cast<float>(spp));
+
+  std::vector<std::filesystem::path> dirs = options.texture_dirs;
+  if (dirs.empty() && !scene.source_dir.empty()) dirs.emplace_back(scene.source_dir);
+  auto prepMat = [&](const Material& m, const std::string& where) {
+    MaterialRuntime mr;
+    mr.pm = prepare(m);
+    if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
+    mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
+    mr.opaque = mr.pm.opacity >= 1.0f && !mr.maps.opacity;
+    return mr;
+  };
+  for (size_t i = 0; i < scene.materials.size(); ++i)
+    P.mats.push_back(prepMat(scene.materials[i], "materials/" + scene.materials[i].name));
+  P.default_mat = prepMat(Material{}, "default material");
+  for (const auto& m : P.mats)
+    if (!m.maps.empty()) P.any_maps = true;
+
+  for (const auto& l : scene.lights) {
+    Prepared::Light pl;
+    pl.point = l.type == LightDesc::Type::Point;
+    if (pl.point) {
+      pl.p = l.position;
+    } else {
+      const float len = glm::length(l.direction);
+      if (!(len > 0.0f) || !std::isfinite(len)) {
+        diag.warn("lights", "directional light with a zero or non-finite direction ignored");
+        continue;
+      }
+      pl.p = -l.direction / len;
+    }
+    pl.C = glm::max(l.color, glm::vec3(0.0f));
+    if (!(pl.C.x > 0.0f || pl.C.y > 0.0f || pl.C.z > 0.0f)) continue;  // black: nothing to add
+    P.lights.push_back(pl);
+  }
+  if (P.lights.empty()) P.light_loop = false;
+
+  for (const auto& o : scene.objects) {
+    switch (o.type) {
+      case ObjectDesc::Type::Sphere: {
+        if (!(o.radius > 0.0f)) {
+          diag.warn("objects", "sphere with radius <= 0 ignored");
+          break;
+        }
+        SphereGeom g;
+        g.center = o.center;
+        g.radius = o.radius;
+        g.r2 = o.radius * o.radius;
+        P.spheres.push_back(g);
+        P.sphere_mat.push_back(o.material);
+        break;
+      }
+      case ObjectDesc::Type::Box: {
+        BoxGeom g;
+        g.center = o.center;
+        g.half = 0.5f * glm::abs(o.size);
+        g.R = rotationXYZ(o.rotation_deg);
+        g.Rt = glm::transpose(g.R);
+        P.boxes.push_back(g);
+        P.box_mat.push_back(o.material);
+        break;
+      }
+      case ObjectDesc::Type::Mesh: break;  // all of scene.meshes go to Embree below
+    }
+  }
+  bool any_mesh_object = false;
+  for (const auto& o : scene.objects)
+    if (o.type == ObjectDesc::Type::Mesh) any_mesh_object = true;
+  if (any_mesh_object && !scene.meshes.empty()) {
+    std::string e = P.meshes.build(scene.meshes);
+    if (!e.empty()) {
+      diag.error("meshes", e);
+      return false;
+    }
+    P.has_meshes = !P.meshes.empty();
+  }
+  P.shadows = scene.shadows && P.light_loop && anythingCanOcclude(scene);
+  return true;
+}
+
 }  // namespace
 
 CameraRay cameraRay(const CameraDesc& cam, int width, int height, float x, float y) {
@@ -435,90 +525,7 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
     return false;
   }
   auto P = std::make_unique<Prepared>();
-  P->scene = &scene;
-  P->cam = makeFrame(scene.camera, W, H);
-  P->terms.ambient = scene.term_ambient;
-  P->terms.diffuse = scene.term_diffuse;
-  P->terms.specular = scene.term_specular;
-  P->light_loop = (scene.term_diffuse || scene.term_specular) && !scene.lights.empty();
-  P->ambient = scene.ambient;
-  P->footprint_per_t = 2.0f * P->cam.tan_half / static_cast<float>(H) / std::sqrt(static_cast<float>(spp));
-
-  std::vector<std::filesystem::path> dirs = options.texture_dirs;
-  if (dirs.empty() && !scene.source_dir.empty()) dirs.emplace_back(scene.source_dir);
-  auto prepMat = [&](const Material& m, const std::string& where) {
-    MaterialRuntime mr;
-    mr.pm = prepare(m);
-    if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
-    mr.maps = resolveSurfaceMaps(m, dirs, P->textures, diag, where);
-    mr.opaque = mr.pm.opacity >= 1.0f && !mr.maps.opacity;
-    return mr;
-  };
-  for (size_t i = 0; i < scene.materials.size(); ++i)
-    P->mats.push_back(prepMat(scene.materials[i], "materials/" + scene.materials[i].name));
-  P->default_mat = prepMat(Material{}, "default material");
-  for (const auto& m : P->mats)
-    if (!m.maps.empty()) P->any_maps = true;
-
-  for (const auto& l : scene.lights) {
-    Prepared::Light pl;
-    pl.point = l.type == LightDesc::Type::Point;
-    if (pl.point) {
-      pl.p = l.position;
-    } else {
-      const float len = glm::length(l.direction);
-      if (!(len > 0.0f) || !std::isfinite(len)) {
-        diag.warn("lights", "directional light with a zero or non-finite direction ignored");
-        continue;
-      }
-      pl.p = -l.direction / len;
-    }
-    pl.C = glm::max(l.color, glm::vec3(0.0f));
-    if (!(pl.C.x > 0.0f || pl.C.y > 0.0f || pl.C.z > 0.0f)) continue;  // black: nothing to add
-    P->lights.push_back(pl);
-  }
-  if (P->lights.empty()) P->light_loop = false;
-
-  for (const auto& o : scene.objects) {
-    switch (o.type) {
-      case ObjectDesc::Type::Sphere: {
-        if (!(o.radius > 0.0f)) {
-          diag.warn("objects", "sphere with radius <= 0 ignored");
-          break;
-        }
-        SphereGeom g;
-        g.center = o.center;
-        g.radius = o.radius;
-        g.r2 = o.radius * o.radius;
-        P->spheres.push_back(g);
-        P->sphere_mat.push_back(o.material);
-        break;
-      }
-      case ObjectDesc::Type::Box: {
-        BoxGeom g;
-        g.center = o.center;
-        g.half = 0.5f * glm::abs(o.size);
-        g.R = rotationXYZ(o.rotation_deg);
-        g.Rt = glm::transpose(g.R);
-        P->boxes.push_back(g);
-        P->box_mat.push_back(o.material);
-        break;
-      }
-      case ObjectDesc::Type::Mesh: break;  // all of scene.meshes go to Embree below
-    }
-  }
-  bool any_mesh_object = false;
-  for (const auto& o : scene.objects)
-    if (o.type == ObjectDesc::Type::Mesh) any_mesh_object = true;
-  if (any_mesh_object && !scene.meshes.empty()) {
-    std::string e = P->meshes.build(scene.meshes);
-    if (!e.empty()) {
-      diag.error("meshes", e);
-      return false;
-    }
-    P->has_meshes = !P->meshes.empty();
-  }
-  P->shadows = scene.shadows && P->light_loop && anythingCanOcclude(scene);
+  if (!prepareScene(scene, options, *P, diag)) return false;
 
   out = RenderResult{};
   out.image = ImageF(W, H);
@@ -602,6 +609,48 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
   if (out.stats.rejected > 0)
     diag.warn("shading", std::to_string(out.stats.rejected) + " non-finite shading inputs were replaced by 0");
   return true;
+}
+
+std::vector<Ray> cameraRays(const Scene& scene, uint64_t seed) {
+  const int W = scene.image.width, H = scene.image.height, spp = scene.image.spp;
+  const CameraFrame cam = makeFrame(scene.camera, W, H);
+  std::vector<Ray> rays;
+  rays.reserve(static_cast<size_t>(W) * static_cast<size_t>(H) * static_cast<size_t>(spp));
+  std::vector<glm::vec2> pts;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      samplePattern(spp, seed, x, y, pts);
+      for (const glm::vec2& p : pts)
+        rays.push_back(Ray{cam.eye, rayDir(cam, static_cast<float>(x) + p.x, static_cast<float>(y) + p.y)});
+    }
+  return rays;
+}
+
+uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int threads, double& seconds) {
+  auto P = std::make_unique<Prepared>();
+  Diagnostics diag;
+  if (!prepareScene(scene, RenderOptions{}, *P, diag)) return UINT64_MAX;
+  threads = std::max(1, threads);
+  std::vector<uint64_t> hits(static_cast<size_t>(threads) * 8, 0);  // 64 bytes apart
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&](int tid) {
+    const size_t n = rays.size(), begin = n * static_cast<size_t>(tid) / static_cast<size_t>(threads),
+                 end = n * static_cast<size_t>(tid + 1) / static_cast<size_t>(threads);
+    uint64_t count = 0;
+    for (size_t i = begin; i < end; ++i) {
+      Hit h;
+      count += nearest(*P, rays[i], 0.0f, h) ? 1 : 0;
+    }
+    hits[static_cast<size_t>(tid) * 8] = count;
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& th : pool) th.join();
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  uint64_t total = 0;
+  for (int t = 0; t < threads; ++t) total += hits[static_cast<size_t>(t) * 8];
+  return total;
 }
 
 }  // namespace p3ds

@@ -40,6 +40,7 @@
 #include "core/progress.h"
 #include "image/image.h"
 #include "scene/scene.h"
+#include "tracer/geometry.h"
 
 namespace p3ds {
 
@@ -79,6 +80,13 @@ struct RenderResult {
 // Renders. Returns false (with an error in diag) when the scene cannot be rendered (invalid
 // image size, Embree failure); texture problems are warnings.
 bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag);
+
+// For the benchmark: the scene's camera rays (W·H·spp, stratified as render() does, row by row).
+std::vector<Ray> cameraRays(const Scene& scene, uint64_t seed = kDefaultSeed);
+// Traces `rays` through the tracer's own nearest-hit code (analytic primitives + Embree), no
+// shading, on `threads` threads. Returns the number of hits (UINT64_MAX if the scene cannot be
+// prepared); `seconds` is the tracing time only.
+uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int threads, double& seconds);
 
 // The camera ray through image point (x, y) (pixel units, SPEC §7), for tests and tools.
 struct CameraRay {
