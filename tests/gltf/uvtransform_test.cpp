@@ -1,0 +1,85 @@
+// KHR_texture_transform on Assimp's UVTransformTest files: for every vertex, the texture
+// coordinate glTF ends up sampling (TEXCOORD_0 through the written transform, or the baked
+// TEXCOORD_n) must equal 3ds Max's lookup (model/mapping.h applyUvTransform) in glTF's V-down
+// space; and the transform must say what the file name says (scale, rotation).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+
+#include "gltf/convert.h"
+#include "gltf_read.h"
+#include "model/mapping.h"
+#include "reader/reader.h"
+
+namespace fs = std::filesystem;
+using namespace p3ds;
+
+namespace {
+
+TEST(UvTransform, UVTransformTestFilesMatch3dsMaxLookup) {
+  const fs::path dir = fs::path(P3DS_CORPUS_DIR) / "assimp/test/models/3DS/UVTransformTest";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "corpus not found at " << dir << "; skipped";
+  const fs::path out = fs::temp_directory_path() / ("p3ds_uvt_" + std::to_string(::getpid()));
+  fs::create_directories(out);
+  size_t files = 0, checked = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::string ext = e.path().extension().string();
+    if (ext != ".3DS" && ext != ".3ds") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const fs::path o = out / (e.path().stem().string() + ".glb");
+    ConvertResult r = convertFile(e.path(), o, {});
+    ASSERT_EQ(r.code, kExitOk) << r.error;
+    ReadResult rr = read3dsFile(e.path());
+    Diagnostics d;
+    Material m = mapMaterial(rr.file.materials.at(0), d);
+    ASSERT_TRUE(m.map(MapChannel::Diffuse).has_value());
+    const TextureMap& tm = *m.map(MapChannel::Diffuse);
+    testgltf::Gltf g = testgltf::load(o);
+    const auto& tex = g.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"];
+    ASSERT_TRUE(tex.is_object()) << "texture UVTRANSF.PNG should be found by its 8.3 name";
+    const int tc = tex.value("texCoord", 0);
+    const auto& kt = tex.contains("extensions") ? tex["extensions"]["KHR_texture_transform"] : nlohmann::json();
+    for (const auto& p : g.doc["meshes"][0]["primitives"]) {
+      std::vector<double> uv0 = g.accessor(p["attributes"]["TEXCOORD_0"].get<int>());
+      std::vector<double> uvk = tc ? g.accessor(p["attributes"]["TEXCOORD_" + std::to_string(tc)].get<int>()) : uv0;
+      for (size_t v = 0; v * 2 < uv0.size(); ++v) {
+        // 3ds Max: t = lookup(uv_3ds), uv_3ds = (u_g, 1 − v_g); glTF samples (t.x, 1 − t.y).
+        glm::vec2 t = applyUvTransform(tm, glm::vec2(static_cast<float>(uv0[v * 2]), 1.0f - static_cast<float>(uv0[v * 2 + 1])));
+        double want_u = t.x, want_v = 1.0 - static_cast<double>(t.y);
+        double got_u = uvk[v * 2], got_v = uvk[v * 2 + 1];
+        if (tc == 0 && kt.is_object()) {
+          const double rot = kt.value("rotation", 0.0), c = std::cos(rot), s = std::sin(rot);
+          const double sx = kt["scale"][0], sy = kt["scale"][1], ox = kt["offset"][0], oy = kt["offset"][1];
+          const double u = uv0[v * 2], w = uv0[v * 2 + 1];
+          got_u = ox + c * sx * u + s * sy * w;
+          got_v = oy - s * sx * u + c * sy * w;
+        }
+        EXPECT_NEAR(got_u, want_u, 1e-4);
+        EXPECT_NEAR(got_v, want_v, 1e-4);
+        ++checked;
+      }
+    }
+    // The file name's own statement, where the transform was not baked.
+    const std::string name = e.path().filename().string();
+    if (tc == 0 && name.find("mirror") == std::string::npos) {
+      std::smatch mm;
+      if (name.find("ScaleUV2x") != std::string::npos) {
+        ASSERT_TRUE(kt.is_object());
+        EXPECT_NEAR(std::abs(kt["scale"][0].get<double>()), 2.0, 1e-6);
+        EXPECT_NEAR(std::abs(kt["scale"][1].get<double>()), 2.0, 1e-6);
+      }
+      if (std::regex_search(name, mm, std::regex("Rotate(-?[0-9]+)"))) {
+        ASSERT_TRUE(kt.is_object());
+        EXPECT_NEAR(std::abs(kt.value("rotation", 0.0)), std::abs(std::stod(mm[1])) * 3.14159265358979323846 / 180.0, 1e-5);
+      }
+    }
+    ++files;
+  }
+  fs::remove_all(out);
+  EXPECT_EQ(files, 12u);
+  EXPECT_GT(checked, 100u);
+}
+
+}  // namespace
