@@ -177,6 +177,7 @@ int run(const std::vector<std::string>& args) {
     out["file"] = input;
     for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT", "KFHDR", "writer"})
       if (summary.contains(k)) out[k] = summary[k];
+    if (materials_only) out.erase("writer");  // the keyframer header was not read
     out["read"] = materials_only ? "materials" : "all";
     json mats = json::array();
     for (size_t i = 0; i < f.materials.size(); ++i) {
@@ -195,7 +196,8 @@ int run(const std::vector<std::string>& args) {
     std::printf("%s\n", out.dump(2).c_str());
   } else {
     std::printf("file: %s (%llu bytes, root %s)\n", input.c_str(), static_cast<unsigned long long>(f.size), chunkName(f.root_id).c_str());
-    std::printf("writer: %s", writerHint(f).c_str());
+    if (materials_only) std::printf("writer: not read (--materials skips the keyframer)");
+    else std::printf("writer: %s", writerHint(f).c_str());
     if (f.keyframer) std::printf(" (KFHDR revision %d, name \"%s\")", f.keyframer->revision, f.keyframer->name.c_str());
     std::printf("\n");
     if (f.m3d_version) std::printf("M3D_VERSION: %u\n", *f.m3d_version);

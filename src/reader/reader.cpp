@@ -794,12 +794,18 @@ ReadResult read3ds(std::span<const uint8_t> bytes, const std::string& filename, 
 
 ReadResult read3dsFile(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string name = path.string();
-  std::ifstream in(path, std::ios::binary);
   std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) {
+  if (std::filesystem::is_directory(path, ec)) {
     ReadResult r;
     r.diagnostics = Diagnostics(name);
-    r.diagnostics.error("", "cannot open the file for reading");
+    r.diagnostics.error("", "is a directory, not a 3DS file");
+    return r;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ReadResult r;
+    r.diagnostics = Diagnostics(name);
+    r.diagnostics.error("", std::filesystem::exists(path, ec) ? "cannot open the file for reading" : "no such file");
     return r;
   }
   in.seekg(0, std::ios::end);
