@@ -133,7 +133,8 @@ int runTree(const Args& a) {
         std::lock_guard<std::mutex> lock(print_mu);
         if (r.code != kExitOk) {
           ++failed;
-          failures.push_back(j.in.string() + ": " + r.error);
+          // The reader's errors already name the input; a write error names the output only.
+          failures.push_back(r.error.rfind(j.in.string(), 0) == 0 ? r.error : j.in.string() + ": " + r.error);
         }
         if (a.verbose) {
           printDiagnostics(r.diagnostics, true, false);

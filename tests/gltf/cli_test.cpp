@@ -89,6 +89,19 @@ TEST_F(Cli, SingleFileQuietAndVerbose) {
   EXPECT_NE(v.out.find("1 materials, 1 meshes, 1 primitives, 2 triangles, 4 vertices"), std::string::npos) << v.out;
 }
 
+TEST_F(Cli, TexturePathIsSearchedAfterTheModelFolder) {
+  fs::create_directories(dir_ / "maps");
+  fs::rename(dir_ / "in" / "checkerboard.png", dir_ / "maps" / "CheckerBoard.png");
+  CliRun without = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "a.gltf"));
+  EXPECT_EQ(without.code, 0);
+  EXPECT_NE(without.out.find("CHECKERB.PNG' not found"), std::string::npos) << without.out;
+  EXPECT_FALSE(fs::exists(dir_ / "CheckerBoard.png"));
+  CliRun with = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " + q(dir_ / "maps"));
+  EXPECT_EQ(with.code, 0);
+  EXPECT_EQ(with.out.find("CHECKERB.PNG' not found"), std::string::npos) << with.out;
+  EXPECT_TRUE(fs::exists(dir_ / "CheckerBoard.png"));  // copied next to the output
+}
+
 TEST_F(Cli, TreeModeCarriesOnPastBadFilesAndExits2) {
   fs::create_directories(dir_ / "in" / "sub");
   fs::copy_file(dir_ / "in" / "quad.3ds", dir_ / "in" / "sub" / "QUAD2.3DS");
