@@ -97,7 +97,8 @@ int run(const std::vector<std::string>& args) {
   const int rc = p3ds::figures::runFigures(opt, stats, diag);
   for (const auto& d : diag.items()) {
     if (opt.quiet && d.severity != p3ds::Severity::Error) continue;
-    std::fprintf(stderr, "phong3ds figures: %s%s\n", d.severity == p3ds::Severity::Error ? "error: " : "warning: ",
+    // Diagnostic::str() already says "warning:" for warnings.
+    std::fprintf(stderr, "phong3ds figures: %s%s\n", d.severity == p3ds::Severity::Error ? "error: " : "",
                  d.str().c_str());
   }
   if (verbose)

@@ -19,5 +19,12 @@ TEST(Gallery, ImagesCarryExpectedSizesAndRelativePaths) {
   EXPECT_EQ(html.find("http"), std::string::npos);  // nothing fetched from anywhere
 }
 
+TEST(Gallery, ThumbnailsShowSmallButExpectTheNaturalSize) {
+  GallerySection s{"fig2", "Figure 2", "c", {{"fig2.png", "plot", 760, 480, 190}}, "", {}};
+  const std::string html = galleryHtml({s}, "intro");
+  EXPECT_NE(html.find("width=\"190\" height=\"120\" data-expect-width=\"760\" data-expect-height=\"480\""),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace p3ds::figures
