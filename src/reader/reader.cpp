@@ -145,8 +145,28 @@ class Reader {
     }
     return w;
   }
-  void error(uint64_t off, std::string msg) { diag_.errorAt(off, where(), std::move(msg)); }
-  void warn(uint64_t off, std::string msg) { diag_.warnAt(off, where(), std::move(msg)); }
+  // A hostile file can hold one problem every 6 bytes; past kMaxDiagnostics only a count is kept
+  // so that memory stays bounded (the first problems are the informative ones).
+  static constexpr size_t kMaxDiagnostics = 1000;
+  size_t suppressed_ = 0;
+  bool room() {
+    if (diag_.items().size() < kMaxDiagnostics) return true;
+    ++suppressed_;
+    return false;
+  }
+  void error(uint64_t off, std::string msg) {
+    if (room()) diag_.errorAt(off, where(), std::move(msg));
+  }
+  void warn(uint64_t off, std::string msg) {
+    if (room()) diag_.warnAt(off, where(), std::move(msg));
+  }
+
+ public:
+  void finish() {
+    if (suppressed_) diag_.warn("", std::to_string(suppressed_) + " further diagnostic(s) not listed (limit " + std::to_string(kMaxDiagnostics) + ")");
+  }
+
+ private:
 
   // Enters a chunk for the duration of a decode (path for diagnostics, depth bound).
   struct Scope {
@@ -788,7 +808,9 @@ void Reader::kfdata(const Chunk& kc) {
 ReadResult read3ds(std::span<const uint8_t> bytes, const std::string& filename, const ReadOptions& options) {
   ReadResult r;
   r.diagnostics = Diagnostics(filename);
-  Reader(bytes, r, options).run();
+  Reader reader(bytes, r, options);
+  reader.run();
+  reader.finish();
   return r;
 }
 

@@ -284,6 +284,18 @@ TEST(ReaderMalformed, ShortLeafPayloads) {
   EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "MAT_ACUBIC", "need 12"));
 }
 
+// One problem every 6 bytes: the list stays bounded, and says how many were left out.
+TEST(ReaderMalformed, DiagnosticsAreBounded) {
+  auto bytes = oneMaterial([](ChunkWriter& w) {
+    for (int i = 0; i < 5000; ++i) w.flag(0xA020);  // MAT_DIFFUSE without a colour: a warning each
+  });
+  ReadResult r = readBytes(bytes);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.diagnostics.items().size(), 1001u);
+  EXPECT_NE(r.diagnostics.items().back().message.find("4000 further diagnostic(s) not listed"), std::string::npos)
+      << r.diagnostics.items().back().str();
+}
+
 // Random-looking bytes under a valid root: whatever happens, it ends.
 TEST(ReaderMalformed, GarbageUnderAValidRoot) {
   std::vector<uint8_t> bytes = {0x4D, 0x4D, 0, 0, 0, 0};
