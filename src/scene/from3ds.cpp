@@ -12,6 +12,7 @@
 #include <cstring>
 #include <string>
 #include <unordered_map>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -31,21 +32,6 @@ uint32_t floatBits(float f) {
   std::memcpy(&u, &f, sizeof u);
   return u;
 }
-
-struct VertexKey {
-  uint32_t point;
-  uint32_t nx, ny, nz;
-  bool operator==(const VertexKey&) const = default;
-};
-struct VertexKeyHash {
-  size_t operator()(const VertexKey& k) const {
-    uint64_t h = k.point * 0x9E3779B97F4A7C15ull;
-    h ^= (uint64_t{k.nx} << 1) * 0xC2B2AE3D27D4EB4Full;
-    h ^= (uint64_t{k.ny} << 3) * 0x165667B19E3779F9ull;
-    h ^= (uint64_t{k.nz} << 5) * 0x27D4EB2F165667C5ull;
-    return static_cast<size_t>(h ^ (h >> 29));
-  }
-};
 
 glm::vec3 toUnitFloat(const dvec3& n) {
   double len = glm::length(n);
@@ -150,12 +136,13 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
     int mi = face_mat[f];
     return mi;
   };
-  auto smooth_of = [&](size_t f) -> uint32_t {
-    if (f >= m.smoothing.size()) return 0;
+  // Effective smoothing mask per face: 0 when absent or when the material is flat-shaded.
+  std::vector<uint32_t> mask_of(nf, 0);
+  for (size_t f = 0; f < nf && f < m.smoothing.size(); ++f) {
     int mi = material_of(f);
-    if (mi >= 0 && scene.materials[static_cast<size_t>(mi)].faceted) return 0;
-    return m.smoothing[f];
-  };
+    mask_of[f] = (mi >= 0 && scene.materials[static_cast<size_t>(mi)].faceted) ? 0 : m.smoothing[f];
+  }
+  auto smooth_of = [&](size_t f) -> uint32_t { return mask_of[f]; };
 
   // Faces around each point (CSR), only live faces.
   std::vector<uint32_t> start(np + 1, 0);
@@ -203,8 +190,11 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
   TriMesh tm;
   tm.name = obj.name;
   tm.matrix = m.matrix;
-  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vmap;
-  vmap.reserve(nf * 3);
+  // Output vertices of each point, as a chain (head per point, next per vertex): a point has
+  // only a few distinct normals, so a linear scan beats hashing and allocates nothing per vertex.
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> head(np, kNone), next;
+  next.reserve(nf * 3);
   tm.positions.reserve(nf * 3);
   tm.normals.reserve(nf * 3);
   if (use_uvs) tm.uvs.reserve(nf * 3);
@@ -241,9 +231,16 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
         if (!(l > 1e-12) || !std::isfinite(l)) n = fn[f];
       }
       glm::vec3 nf32 = toUnitFloat(n);
-      VertexKey key{p, floatBits(nf32.x), floatBits(nf32.y), floatBits(nf32.z)};
-      auto [it, inserted] = vmap.try_emplace(key, static_cast<uint32_t>(tm.positions.size()));
-      if (inserted) {
+      const uint32_t bx = floatBits(nf32.x), by = floatBits(nf32.y), bz = floatBits(nf32.z);
+      uint32_t vid = head[p];
+      for (; vid != kNone; vid = next[vid]) {
+        const glm::vec3& o = tm.normals[vid];
+        if (floatBits(o.x) == bx && floatBits(o.y) == by && floatBits(o.z) == bz) break;
+      }
+      if (vid == kNone) {
+        vid = static_cast<uint32_t>(tm.positions.size());
+        next.push_back(head[p]);
+        head[p] = vid;
         tm.positions.push_back(m.points[p]);
         tm.normals.push_back(nf32);
         if (use_uvs) {
@@ -255,7 +252,7 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
           tm.uvs.push_back(uv);
         }
       }
-      idx.push_back(it->second);
+      idx.push_back(vid);
     }
     ++tris;
   }

@@ -5,8 +5,10 @@
 # prints the median wall time of each (process start-up included: that is what a user waits
 # for) and the median CPU time (perf stat task-clock: steadier on a busy machine), the
 # ratios, and each tool's start-up alone (`--version` / `assimp version`).
-# Note: 3ds2gltf fsyncs every file it writes (whole-or-nothing output); Assimp does not. The
-# wall time includes that, the CPU time mostly not.
+# Each run writes into a fresh folder (both tools), so 3ds2gltf's rename-into-place (its
+# whole-or-nothing output) does not replace an existing file; replacing one makes ext4 flush the
+# data first (auto_da_alloc), a few ms per file more. Times include process start-up: the last
+# lines give each tool's start-up alone.
 # Files neither tool can read (the 0-byte and the non-3DS file) are listed and skipped.
 set -u
 EXE=${1:-build/converters/3ds2gltf/3ds2gltf}
@@ -24,6 +26,7 @@ median_ms() { printf '%s\n' "$@" | sort -n | awk '{a[NR]=$1} END {m = (NR % 2) ?
 time_cmd() {  # prints "WALL_MS CPU_MS" (medians of RUNS runs of "$@"); returns 1 if it ever failed
   local t=() c=() s e ok=0
   for ((i = 0; i < RUNS; ++i)); do
+    rm -rf "$TMP/out" && mkdir "$TMP/out"  # fresh outputs for both tools (not timed)
     s=$(now); perf stat -x, -e task-clock -o "$TMP/time" "$@" >/dev/null 2>&1 || ok=1; e=$(now)
     t+=($((e - s)))
     c+=($(awk -F, '/task-clock/ {printf "%d", $1 * 1e6}' "$TMP/time"))
@@ -43,8 +46,8 @@ while IFS= read -r -d '' f; do
     echo "skipped (not a 3DS file): $rel"; continue
   fi
   faces=$("$EXE" -v "$f" -o "$TMP/probe.gltf" 2>&1 | sed -n 's/.* \([0-9]*\) triangles.*/\1/p' | tail -1)
-  a=$(time_cmd assimp export "$f" "$TMP/a.gltf" -f gltf2) || a="fail fail"
-  o=$(time_cmd "$EXE" -q "$f" -o "$TMP/o.gltf")
+  a=$(time_cmd assimp export "$f" "$TMP/out/a.gltf" -f gltf2) || a="fail fail"
+  o=$(time_cmd "$EXE" -q "$f" -o "$TMP/out/o.gltf")
   read -r ow oc <<<"$o"; read -r aw ac <<<"$a"
   ratio() { if [ "$2" = fail ]; then echo "-"; else awk -v a="$2" -v o="$1" 'BEGIN {printf "%.1f", (o > 0 ? a / o : 0)}'; fi; }
   rw=$(ratio "$ow" "$aw"); rc=$(ratio "$oc" "$ac")
