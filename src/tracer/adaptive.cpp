@@ -50,6 +50,17 @@ double standardError(const PixelAcc& a) {
   return std::sqrt(worst);
 }
 
+// The largest m² ≤ n, but not below `floor` (when n ≥ floor) and n itself when n < floor: the
+// tracer stratifies a square count as an m×m jittered grid, whose error at an edge falls like
+// n^-3/4; other counts get a Latin hypercube, which is worse at edges (Mitchell 1996).
+uint32_t squareBelow(uint32_t n, uint32_t floor) {
+  if (n <= floor) return n;
+  auto m = static_cast<uint32_t>(std::sqrt(static_cast<double>(n)));
+  while ((m + 1) * (m + 1) <= n) ++m;
+  while (m * m > n) --m;
+  return std::max(m * m, floor);
+}
+
 }  // namespace
 
 uint64_t batchSeed(uint64_t seed, int batch) { return splitmix(seed + static_cast<uint64_t>(batch) * 0x632BE59BD9B4E019ull); }
@@ -90,7 +101,7 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   const size_t W = static_cast<size_t>(width), H = static_cast<size_t>(height), count = W * H;
   std::vector<PixelAcc> acc(count);
   std::vector<uint16_t> counts(count, static_cast<uint16_t>(o.batch_spp));
-  std::vector<uint8_t> active(count, 0), grown(count, 0);
+  std::vector<uint8_t> active(count, 0);
   ImageF batch(width, height);
   const uint32_t max_spp = static_cast<uint32_t>(o.max_spp);
   const double tol = static_cast<double>(o.tolerance);
@@ -128,29 +139,32 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
 
   bool first_test = true;
   const int r = o.neighbour_radius;
+  std::vector<double> err(count, 0.0), pooled(count, 0.0);
   for (int guard = 0; guard < 4096; ++guard) {
-    size_t n_active = 0;
-    for (size_t i = 0; i < count; ++i) {
-      active[i] = acc[i].n < max_spp && standardError(acc[i]) > tol;
-      n_active += active[i];
-    }
-    // Neighbour check: grow the active set by r pixels (only into pixels below the cap).
-    if (r > 0 && n_active > 0) {
-      std::fill(grown.begin(), grown.end(), 0);
+    for (size_t i = 0; i < count; ++i) err[i] = standardError(acc[i]);
+    // Neighbour check: the decision uses max(own e, mean e over the (2r+1)² window). The window
+    // mean has ~(2r+1)² times the degrees of freedom of one pixel's estimate (which has k − 1),
+    // so a smooth pixel whose two batches agreed by chance is not stopped, and a pixel next to
+    // an edge or a thin line that its own samples missed is probed.
+    if (r > 0) {
       for (size_t y = 0; y < H; ++y)
         for (size_t x = 0; x < W; ++x) {
-          if (!active[y * W + x]) continue;
           const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
           const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
           const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
+          double sum = 0.0;
           for (size_t yy = y0; yy <= y1; ++yy)
-            for (size_t xx = x0; xx <= x1; ++xx) grown[yy * W + xx] = 1;
+            for (size_t xx = x0; xx <= x1; ++xx) sum += err[yy * W + xx];
+          const double mean = sum / static_cast<double>((y1 - y0 + 1) * (x1 - x0 + 1));
+          pooled[y * W + x] = std::max(err[y * W + x], mean);
         }
-      n_active = 0;
-      for (size_t i = 0; i < count; ++i) {
-        active[i] = grown[i] && acc[i].n < max_spp;
-        n_active += active[i];
-      }
+    } else {
+      pooled = err;
+    }
+    size_t n_active = 0;
+    for (size_t i = 0; i < count; ++i) {
+      active[i] = acc[i].n < max_spp && pooled[i] > tol;
+      n_active += active[i];
     }
     if (first_test) {
       stats.active_fraction_after_min = static_cast<double>(n_active) / static_cast<double>(count);
@@ -162,14 +176,17 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
         counts[i] = 0;
         continue;
       }
-      const PixelAcc& a = acc[i];
-      const double N = static_cast<double>(a.n);
-      const double e = standardError(a);
-      // Samples to reach the tolerance if the error falls as 1/√N, at most doubling.
-      double want = tol > 0.0 ? N * (e / tol) * (e / tol) - N : N;
-      want = std::clamp(want, static_cast<double>(o.batch_spp), N);
-      uint32_t n = static_cast<uint32_t>(std::ceil(want));
-      n = std::min(n, max_spp - a.n);
+      const double N = static_cast<double>(acc[i].n);
+      const double e = err[i];
+      uint32_t n = static_cast<uint32_t>(o.batch_spp);  // a probe: only the neighbourhood is above tolerance
+      if (e > tol) {
+        // Samples to reach the tolerance if the error falls as 1/√N, between ×1.5 and ×2 of N
+        // (fewer passes than small steps, and re-tested before the cap).
+        const double want = std::clamp(N * (e / tol) * (e / tol) - N, std::max(static_cast<double>(o.batch_spp), 0.5 * N), N);
+        n = static_cast<uint32_t>(std::ceil(want));
+      }
+      n = std::min(n, max_spp - acc[i].n);
+      n = squareBelow(n, static_cast<uint32_t>(o.batch_spp));
       counts[i] = static_cast<uint16_t>(n);
     }
     if (!runBatch()) return false;

@@ -11,12 +11,17 @@
 //       e  = sqrt(s² / N)                     (standard error of the pixel's mean)
 //     taking the largest e over R, G, B. Stratification makes a batch mean better than iid,
 //     so e over-estimates the error of smooth pixels (safe) and is about right at edges.
-//  3. A pixel is active when e > tolerance and N < max_spp. Neighbour check: a pixel within
-//     `neighbour_radius` (Chebyshev distance) of an active pixel is active too (if N < max_spp),
-//     so a thin feature that one pixel's few samples missed but its neighbour's hit is still
-//     refined, and a 1-dof variance that happens to be 0 on an edge does not stop the edge.
-//  4. An active pixel's next batch has n = clamp(N·(e/tolerance)² − N, batch_spp, N) samples,
-//     cut to max_spp − N: at most doubling, so the estimate is re-tested before the cap.
+//  3. Neighbour check: the decision uses ê = max(e, mean of e over the (2r+1)² window,
+//     r = neighbour_radius). The window mean pools the estimates of ~(2r+1)² pixels, so a
+//     smooth pixel whose few batches agreed by chance (e has only k − 1 degrees of freedom) is
+//     not stopped, and a pixel next to a silhouette or a thin line that its own samples missed
+//     is still probed. A pixel is active when ê > tolerance and N < max_spp.
+//  4. An active pixel with e > tolerance gets n = clamp(N·(e/tolerance)² − N, max(batch_spp,
+//     N/2), N) new samples (the count that reaches the tolerance if the error falls as 1/√N,
+//     growing N by ×1.5…×2 per pass: few passes, and re-tested before the cap); one active only
+//     through its neighbourhood gets a probe of batch_spp samples. Cut to max_spp − N, then
+//     rounded down to a square m² (≥ batch_spp): the tracer stratifies square counts as an
+//     m×m jittered grid, much better at edges than the Latin hypercube of other counts.
 //  5. Stop when no pixel is active. The pixel value is m̄ (unclamped, like a uniform render).
 // What it cannot see: a feature narrower than the sample spacing that no sample of a whole
 // neighbourhood hits in the first `min_batches` batches.
@@ -35,7 +40,7 @@
 namespace p3ds {
 
 struct AdaptiveOptions {
-  int batch_spp = 4;          // samples per pixel in each of the first batches (2×2 jittered grid), 2…4096
+  int batch_spp = 4;          // samples per pixel in each of the first batches (2×2 jittered grid), 2…4096; a square is best
   int min_batches = 2;        // batches every pixel gets before it may stop, ≥ 2
   int max_spp = 256;          // cap per pixel, ≥ batch_spp·min_batches, ≤ 4096
   float tolerance = 1.0f / 1024.0f;  // target standard error of a pixel (display units, [0,1] scale)

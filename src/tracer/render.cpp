@@ -165,6 +165,102 @@ bool nearest(const Prepared& P, const Ray& ray, float t_min, Hit& hit) {
   return any;
 }
 
+constexpr int kPacket = 16;
+
+// Nearest hits of up to kPacket rays sharing the origin o (a pixel's camera samples), with
+// t_min = 0: the analytic primitives in structure-of-arrays loops the compiler vectorises
+// (the same formulas as geometry.h), Embree per ray. hits[k].index < 0 means a miss.
+void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx, const float* dy, const float* dz, int n, Hit* hits) {
+  alignas(64) float tb[kPacket];
+  alignas(64) int idx[kPacket];
+  alignas(64) int kind[kPacket];
+  for (int k = 0; k < kPacket; ++k) {
+    tb[k] = std::numeric_limits<float>::infinity();
+    idx[k] = -1;
+    kind[k] = 0;
+  }
+  for (size_t i = 0; i < P.spheres.size(); ++i) {
+    const SphereGeom& g = P.spheres[i];
+    const glm::vec3 f = o - g.center;
+    const float c = glm::dot(f, f) - g.r2;
+    const int id = static_cast<int>(i);
+    for (int k = 0; k < n; ++k) {
+      const float b = f.x * dx[k] + f.y * dy[k] + f.z * dz[k];
+      const float gx = f.x - b * dx[k], gy = f.y - b * dy[k], gz = f.z - b * dz[k];
+      const float disc = g.r2 - (gx * gx + gy * gy + gz * gz);
+      const float sq = std::sqrt(std::max(disc, 0.0f));
+      const float q = b > 0.0f ? -b - sq : -b + sq;
+      const float t0 = c / q, t1 = q;
+      const float lo = std::min(t0, t1), hi = std::max(t0, t1);
+      const float t = lo > 0.0f ? lo : hi;
+      const bool hit = disc >= 0.0f && q != 0.0f && t > 0.0f && t < tb[k];
+      tb[k] = hit ? t : tb[k];
+      idx[k] = hit ? id : idx[k];
+      kind[k] = hit ? 0 : kind[k];
+    }
+  }
+  for (size_t i = 0; i < P.boxes.size(); ++i) {
+    const BoxGeom& g = P.boxes[i];
+    const glm::vec3 ol = g.Rt * (o - g.center);
+    const glm::mat3& R = g.Rt;
+    const int id = static_cast<int>(i);
+    for (int k = 0; k < n; ++k) {
+      // d' = Rt·d (glm: R[col][row]).
+      const float lx = R[0][0] * dx[k] + R[1][0] * dy[k] + R[2][0] * dz[k];
+      const float ly = R[0][1] * dx[k] + R[1][1] * dy[k] + R[2][1] * dz[k];
+      const float lz = R[0][2] * dx[k] + R[1][2] * dy[k] + R[2][2] * dz[k];
+      const float ix = 1.0f / lx, iy = 1.0f / ly, iz = 1.0f / lz;
+      const float ax = (-g.half.x - ol.x) * ix, bx = (g.half.x - ol.x) * ix;
+      const float ay = (-g.half.y - ol.y) * iy, by = (g.half.y - ol.y) * iy;
+      const float az = (-g.half.z - ol.z) * iz, bz = (g.half.z - ol.z) * iz;
+      const float tn = std::max(std::max(std::min(ax, bx), std::min(ay, by)), std::min(az, bz));
+      const float tf = std::min(std::min(std::max(ax, bx), std::max(ay, by)), std::max(az, bz));
+      const float t = tn > 0.0f ? tn : tf;
+      const bool hit = tn <= tf && t > 0.0f && t < tb[k];
+      tb[k] = hit ? t : tb[k];
+      idx[k] = hit ? id : idx[k];
+      kind[k] = hit ? 1 : kind[k];
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    Hit& h = hits[k];
+    h.index = -1;
+    h.t = std::numeric_limits<float>::infinity();
+    const Ray ray{o, glm::vec3(dx[k], dy[k], dz[k])};
+    if (idx[k] >= 0) {
+      h.t = tb[k];
+      h.index = idx[k];
+      if (kind[k] == 0) {
+        h.kind = Kind::Sphere;
+        h.local = (o - P.spheres[static_cast<size_t>(idx[k])].center) + h.t * ray.d;
+      } else {
+        h.kind = Kind::Box;
+        const BoxGeom& g = P.boxes[static_cast<size_t>(idx[k])];
+        h.local = g.Rt * (o - g.center) + h.t * (g.Rt * ray.d);
+        // The face hit: the axis where the point is closest to the slab, relative to its size.
+        float best = -1.0f;
+        for (int a = 0; a < 3; ++a) {
+          const float r = std::abs(h.local[a]) / g.half[a];
+          if (r > best) {
+            best = r;
+            h.axis = a;
+          }
+        }
+        h.sign = h.local[h.axis] >= 0.0f ? 1.0f : -1.0f;
+      }
+    }
+    if (P.has_meshes) {
+      MeshHit mh;
+      if (P.meshes.intersect(ray, 0.0f, h.t, mh)) {
+        h.t = mh.t;
+        h.kind = Kind::Mesh;
+        h.index = static_cast<int>(mh.mesh);
+        h.mh = mh;
+      }
+    }
+  }
+}
+
 // Any surface in (0, t_max) except the convex primitive `skip_kind/skip_index`.
 bool occluded(const Prepared& P, const Ray& ray, float t_max, Kind skip_kind, int skip_index) {
   float t;
@@ -287,13 +383,20 @@ struct ThreadStats {
   char pad[64];  // keep threads' counters on separate cache lines
 };
 
+SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, float py, int depth, ThreadStats& ts);
+
 SampleOut traceSample(const Prepared& P, Ray ray, float px, float py, int depth, ThreadStats& ts) {
-  SampleOut out;
   Hit h;
   if (!nearest(P, ray, 0.0f, h)) {
+    SampleOut out;
     out.total = background(P, px, py);
     return out;
   }
+  return shadeHit(P, ray, h, px, py, depth, ts);
+}
+
+SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, float py, int depth, ThreadStats& ts) {
+  SampleOut out;
   out.hit = true;
   ++ts.shaded;
   const Surface s = surfaceAt(P, ray, h, P.any_maps);
@@ -553,6 +656,8 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
 #endif
     ThreadStats& ts = tstats[static_cast<size_t>(tid)];
     std::vector<glm::vec2> pts;
+    alignas(64) float px[kPacket], py[kPacket], dx[kPacket], dy[kPacket], dz[kPacket];
+    Hit packet_hits[kPacket];
     for (;;) {
       const int y = next_row.fetch_add(1, std::memory_order_relaxed);
       if (y >= H) break;
@@ -563,12 +668,27 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
         samplePattern(n, options.seed, x, y, pts);
         SampleOut sum;
         int hits = 0;
-        for (const glm::vec2& p : pts) {
-          const float px = static_cast<float>(x) + p.x, py = static_cast<float>(y) + p.y;
-          Ray ray{PR.cam.eye, rayDir(PR.cam, px, py)};
-          const SampleOut s = traceSample(PR, ray, px, py, 0, ts);
-          sum.total += s.total;
-          if (s.hit) {
+        // The pixel's samples in packets of kPacket camera rays.
+        for (size_t first = 0; first < pts.size(); first += kPacket) {
+          const int np = static_cast<int>(std::min<size_t>(kPacket, pts.size() - first));
+          for (int k = 0; k < np; ++k) {
+            const glm::vec2& p = pts[first + static_cast<size_t>(k)];
+            px[k] = static_cast<float>(x) + p.x;
+            py[k] = static_cast<float>(y) + p.y;
+            const glm::vec3 d = rayDir(PR.cam, px[k], py[k]);
+            dx[k] = d.x;
+            dy[k] = d.y;
+            dz[k] = d.z;
+          }
+          nearestPacket(PR, PR.cam.eye, dx, dy, dz, np, packet_hits);
+          for (int k = 0; k < np; ++k) {
+            if (packet_hits[k].index < 0) {
+              sum.total += background(PR, px[k], py[k]);
+              continue;
+            }
+            const Ray ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])};
+            const SampleOut s = shadeHit(PR, ray, packet_hits[k], px[k], py[k], 0, ts);
+            sum.total += s.total;
             ++hits;
             sum.ambient += s.ambient;
             sum.diffuse += s.diffuse;
@@ -637,9 +757,18 @@ uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int 
     const size_t n = rays.size(), begin = n * static_cast<size_t>(tid) / static_cast<size_t>(threads),
                  end = n * static_cast<size_t>(tid + 1) / static_cast<size_t>(threads);
     uint64_t count = 0;
-    for (size_t i = begin; i < end; ++i) {
-      Hit h;
-      count += nearest(*P, rays[i], 0.0f, h) ? 1 : 0;
+    // Packets of rays with a common origin, as render() traces a pixel's samples.
+    alignas(64) float dx[kPacket], dy[kPacket], dz[kPacket];
+    Hit hs[kPacket];
+    for (size_t i = begin; i < end; i += kPacket) {
+      const int np = static_cast<int>(std::min<size_t>(kPacket, end - i));
+      for (int k = 0; k < np; ++k) {
+        dx[k] = rays[i + static_cast<size_t>(k)].d.x;
+        dy[k] = rays[i + static_cast<size_t>(k)].d.y;
+        dz[k] = rays[i + static_cast<size_t>(k)].d.z;
+      }
+      nearestPacket(*P, rays[i].o, dx, dy, dz, np, hs);
+      for (int k = 0; k < np; ++k) count += hs[k].index >= 0 ? 1 : 0;
     }
     hits[static_cast<size_t>(tid) * 8] = count;
   };
