@@ -1,0 +1,124 @@
+// phong3ds bench [--quick] [-o DIR] [parts...] (../shared/SPEC.md §8, docs/PERFORMANCE.md).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench/bench.h"
+#include "cli/command.h"
+#include "core/diag.h"
+
+namespace p3ds::cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: phong3ds bench [--quick] [-o DIR] [PART...]\n"
+    "\n"
+    "Measures speed against accuracy and writes tables (Markdown, TSV) and plots (SVG, and PNG\n"
+    "when rsvg-convert or Chromium is installed) into DIR, with everything in DIR/summary.md.\n"
+    "Parts (default: all, about 4 minutes on 2 cores; --quick: well under a minute):\n"
+    "  render   time against error at 1…256 spp, uniform stratified vs adaptive sampling, for\n"
+    "           the swatch and one scene of each figure; error against a 4096-spp reference\n"
+    "  parse    materials-only vs full parse: a >= 100 MB generated file and the corpus, MB/s\n"
+    "  convert  3ds2gltf vs `assimp export IN OUT -f gltf2`, per corpus file\n"
+    "  rays     rays per second: tracer, Embree 1- and 16-wide, analytic floor\n"
+    "  skips    the gain of each computation skipped when a scene does not need it\n"
+    "\n"
+    "  -o DIR           output folder (default bench-out; created)\n"
+    "  --quick          small sizes and few repetitions (a smoke test, not the documented figures)\n"
+    "  --corpus DIR     .3ds files for parse/convert (default ../shared/corpus when it exists)\n"
+    "  --scenes DIR     figure scene files (default: the copies built into phong3ds)\n"
+    "  --converter EXE  the 3ds2gltf program (default: next to phong3ds, the build tree, PATH)\n"
+    "  --assimp EXE     the Assimp tool (default assimp on PATH)\n"
+    "  --threads N      render threads for the render part (default: every core)\n"
+    "  --size N         render part: longer image side of every scene (default 256 swatch, 128 figures)\n"
+    "  --ref-spp N      render part: reference samples per pixel (default 4096)\n"
+    "  --scene NAME     render part: only this scene (repeatable): swatch, fig1_all, fig4_checker_100,\n"
+    "                   fig5_level_200, fig6_gloss_075, fig7_soften_030\n"
+    "  -q               no progress lines or summary on the terminal\n"
+    "  --help           this text\n"
+    "\n"
+    "exit codes: 0 ok, 1 usage error, 2 a part could not be measured (see the messages),\n"
+    "            4 output not written\n";
+
+int run(const std::vector<std::string>& args) {
+  bench::BenchOptions o;
+  o.command_line = "phong3ds bench";
+  for (const auto& a : args) o.command_line += " " + a;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= args.size()) return false;
+      out = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    } else if (a == "--quick") {
+      o.quick = true;
+    } else if (a == "-o") {
+      if (!value(v) || v.empty()) return usageError("bench", "-o needs a folder");
+      o.out_dir = v;
+    } else if (a == "--corpus") {
+      if (!value(v)) return usageError("bench", "--corpus needs a folder");
+      o.corpus_dir = v;
+    } else if (a == "--scenes") {
+      if (!value(v)) return usageError("bench", "--scenes needs a folder");
+      o.scenes_dir = v;
+    } else if (a == "--converter") {
+      if (!value(v)) return usageError("bench", "--converter needs a program");
+      o.converter = v;
+    } else if (a == "--assimp") {
+      if (!value(v)) return usageError("bench", "--assimp needs a program");
+      o.assimp = v;
+    } else if (a == "--threads") {
+      if (!value(v)) return usageError("bench", "--threads needs a number");
+      try {
+        size_t used = 0;
+        o.threads = std::stoi(v, &used);
+        if (used != v.size() || o.threads < 1 || o.threads > 256) throw std::out_of_range(v);
+      } catch (...) {
+        return usageError("bench", "--threads needs an integer 1-256");
+      }
+    } else if (a == "--size" || a == "--ref-spp") {
+      int n = 0;
+      try {
+        size_t used = 0;
+        if (!value(v)) throw std::out_of_range(a);
+        n = std::stoi(v, &used);
+        if (used != v.size() || n < 1 || n > 4096) throw std::out_of_range(v);
+      } catch (...) {
+        return usageError("bench", a + " needs an integer 1-4096");
+      }
+      (a == "--size" ? o.render_size : o.reference_spp) = n;
+    } else if (a == "--scene") {
+      if (!value(v)) return usageError("bench", "--scene needs a name");
+      o.render_scenes.push_back(v);
+    } else if (a == "-q") {
+      o.quiet = true;
+    } else if (a == "-v") {
+      o.verbose = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return usageError("bench", "unknown option '" + a + "'");
+    } else {
+      o.parts.push_back(a);
+    }
+  }
+  for (const auto& p : o.parts) {
+    bool known = false;
+    for (const auto& n : bench::partNames()) known = known || n == p;
+    if (!known) return usageError("bench", "unknown part '" + p + "' (render, parse, convert, rays, skips)");
+  }
+  Diagnostics diag("bench");
+  const int code = bench::runBench(o, diag);
+  for (const auto& d : diag.items())
+    if (d.severity != Severity::Info && !(o.quiet && d.severity == Severity::Warning))
+      std::fprintf(stderr, "phong3ds bench: %s\n", d.str().c_str());
+  return code;
+}
+
+const Registrar reg({"bench", "benchmarks: time against error, parse/convert throughput, rays/s, skipped work", run});
+
+}  // namespace
+}  // namespace p3ds::cli
