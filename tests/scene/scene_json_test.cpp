@@ -2,6 +2,7 @@
 // bad key is rejected with the key's path.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "scene/scene_json.h"
@@ -144,6 +145,41 @@ TEST(SceneJson, MissingFile) {
   Diagnostics diag("nope.json");
   EXPECT_FALSE(readSceneJson("definitely/not/here.json", s, diag));
   EXPECT_TRUE(diag.hasErrors());
+}
+
+}  // namespace
+}  // namespace p3ds
+
+namespace p3ds {
+namespace {
+
+TEST(SceneJson, A3dsObjectIsMergedAndTurnedYUp) {
+  const std::filesystem::path dir = std::filesystem::path(P3DS_CORPUS_DIR) / "assimp/test/models/3DS";
+  if (!std::filesystem::exists(dir / "RotatingCube.3DS")) GTEST_SKIP() << "corpus not available at " << P3DS_CORPUS_DIR;
+  Scene z, y;
+  Diagnostics dz, dy;
+  ASSERT_TRUE(sceneFromJsonText(R"({"objects": [{"type": "3ds", "file": "RotatingCube.3DS", "up": "y"}]})", dir, z, dz));
+  ASSERT_TRUE(sceneFromJsonText(
+      R"({"objects": [{"type": "3ds", "file": "RotatingCube.3DS", "offset": [10, 0, 0], "scale": 2}]})", dir, y, dy));
+  ASSERT_EQ(z.meshes.size(), 1u);
+  ASSERT_EQ(y.meshes.size(), 1u);
+  ASSERT_EQ(z.objects.size(), 1u);
+  EXPECT_EQ(z.objects[0].type, ObjectDesc::Type::Mesh);
+  ASSERT_EQ(z.meshes[0].positions.size(), y.meshes[0].positions.size());
+  // "up": "y" keeps the file's coordinates; the default turns Z-up into Y-up,
+  // (x, y, z) → (x, z, −y), then scales and offsets.
+  for (size_t i = 0; i < z.meshes[0].positions.size(); ++i) {
+    const glm::vec3 p = z.meshes[0].positions[i];
+    const glm::vec3 q = y.meshes[0].positions[i];
+    EXPECT_FLOAT_EQ(q.x, 2.0f * p.x + 10.0f);
+    EXPECT_FLOAT_EQ(q.y, 2.0f * p.z);
+    EXPECT_FLOAT_EQ(q.z, -2.0f * p.y);
+  }
+  // Its materials come along, and primitives point at them.
+  for (const auto& prim : y.meshes[0].primitives) {
+    EXPECT_GE(prim.material, 0);
+    EXPECT_LT(prim.material, static_cast<int>(y.materials.size()));
+  }
 }
 
 }  // namespace
