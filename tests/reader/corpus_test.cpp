@@ -8,9 +8,9 @@
 // with one of our same-named materials). Where lib3ds is known to be wrong, kKnownLib3dsWrong
 // lists the case with our value, and the test checks that both readings are what we expect.
 #include <array>
-#include <chrono>
 #include <cstdlib>
 #include <iterator>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <cmath>
@@ -291,7 +291,7 @@ TEST(ReaderCorpus, TruncationSweepOfRealFiles) {
 
 #ifdef P3DS_PHONG3DS_EXE
 // phong3ds dump --json: exit 0 on every corpus file, 2 with one line naming the file on the
-// 0-byte and the non-3DS file; well under a second each.
+// 0-byte and the non-3DS file; well under a second (of CPU time) each.
 TEST(DumpCorpus, ExitCodesAndOneLineErrors) {
   const auto files = corpusFiles();
   if (files.empty()) GTEST_SKIP() << "corpus not found at " << kCorpus << " (set P3DS_CORPUS_DIR)";
@@ -305,9 +305,15 @@ TEST(DumpCorpus, ExitCodesAndOneLineErrors) {
     for (const std::string& part : {std::string("'"), exe.string(), std::string("' dump --json '"), in.string(), std::string("' > '"),
                                     (tmp / "out").string(), std::string("' 2> '"), (tmp / "err").string(), std::string("'")})
       cmd.append(part);
-    const auto t0 = std::chrono::steady_clock::now();
+    // CPU time of the child (user + system): wall time is meaningless on a loaded machine.
+    auto childCpu = [] {
+      rusage ru{};
+      getrusage(RUSAGE_CHILDREN, &ru);
+      return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    };
+    const double c0 = childCpu();
     const int st = std::system(cmd.c_str());
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = childCpu() - c0;
     ASSERT_TRUE(WIFEXITED(st)) << rel;
     const int rc = WEXITSTATUS(st);
     std::string err;
