@@ -216,8 +216,12 @@ size_t Builder::addView(const void* data, size_t bytes, int target) {
   v.byteOffset = bin_.size();
   v.byteLength = bytes;
   v.target = target;
-  const auto* p = static_cast<const uint8_t*>(data);
-  bin_.insert(bin_.end(), p, p + bytes);
+  if (data) {
+    const auto* p = static_cast<const uint8_t*>(data);
+    bin_.insert(bin_.end(), p, p + bytes);
+  } else {
+    bin_.resize(bin_.size() + bytes);  // filled by the caller
+  }
   model_.bufferViews.push_back(v);
   return model_.bufferViews.size() - 1;
 }
@@ -447,16 +451,19 @@ void Builder::addMesh(size_t mi) {
   const size_t nv = tm.positions.size();
   if (nv == 0 || tm.indices.empty()) return;
   const bool zup = scene_.up_axis == UpAxis::Z;
-  std::vector<float> pos(nv * 3), nrm(nv * 3);
-  for (size_t v = 0; v < nv; ++v) {
-    glm::vec3 p = tm.positions[v], n = tm.normals[v];
-    if (zup) {
-      p = glm::vec3(p.x, p.z, -p.y);
-      n = glm::vec3(n.x, n.z, -n.y);
+  // Attributes are converted straight into the buffer (no temporary copies: big meshes spend
+  // most of their time touching memory).
+  auto emit3 = [&](const std::vector<glm::vec3>& src) -> int {
+    size_t view = addView(nullptr, nv * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
+    float* dst = reinterpret_cast<float*>(bin_.data() + model_.bufferViews[view].byteOffset);
+    for (size_t v = 0; v < nv; ++v) {
+      const glm::vec3& a = src[v];
+      dst[v * 3] = a.x;
+      dst[v * 3 + 1] = zup ? a.z : a.y;
+      dst[v * 3 + 2] = zup ? -a.y + 0.0f : a.z;
     }
-    std::memcpy(&pos[v * 3], &p, 12);
-    std::memcpy(&nrm[v * 3], &n, 12);
-  }
+    return addAccessorVec(view, TINYGLTF_TYPE_VEC3, nv, dst, 3);
+  };
   bool need_uv = !tm.uvs.empty();
   bool zero_uv = false;
   if (!need_uv) {
@@ -479,10 +486,8 @@ void Builder::addMesh(size_t mi) {
 
   tinygltf::Mesh mesh;
   mesh.name = tm.name;
-  const int pa = addAccessorVec(addView(pos.data(), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC3, nv,
-                                pos.data(), 3);
-  const int na = addAccessorVec(addView(nrm.data(), nrm.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC3, nv,
-                                nrm.data(), 3);
+  const int pa = emit3(tm.positions);
+  const int na = emit3(tm.normals);
   int ua = -1;
   if (need_uv)
     ua = addAccessorVec(addView(uv.data(), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC2, nv,
