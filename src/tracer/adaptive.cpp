@@ -105,6 +105,7 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   ImageF batch(width, height);
   const uint32_t max_spp = static_cast<uint32_t>(o.max_spp);
   const double tol = static_cast<double>(o.tolerance);
+  const uint32_t probe_limit = 4u * static_cast<uint32_t>(o.batch_spp * o.min_batches);
 
   auto runBatch = [&]() -> bool {
     if (!render_batch(counts, batchSeed(seed, stats.passes), batch)) {
@@ -163,7 +164,10 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
     }
     size_t n_active = 0;
     for (size_t i = 0; i < count; ++i) {
-      active[i] = acc[i].n < max_spp && pooled[i] > tol;
+      // The neighbourhood counts only until the pixel has had probe_limit samples of its own:
+      // a pixel beside a silhouette that stays at e ≈ 0 after that many is not on it.
+      const double e = acc[i].n < probe_limit ? pooled[i] : err[i];
+      active[i] = acc[i].n < max_spp && e > tol;
       n_active += active[i];
     }
     if (first_test) {

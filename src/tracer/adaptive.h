@@ -15,7 +15,9 @@
 //     r = neighbour_radius). The window mean pools the estimates of ~(2r+1)² pixels, so a
 //     smooth pixel whose few batches agreed by chance (e has only k − 1 degrees of freedom) is
 //     not stopped, and a pixel next to a silhouette or a thin line that its own samples missed
-//     is still probed. A pixel is active when ê > tolerance and N < max_spp.
+//     is still probed. The neighbourhood counts only while N < 4·batch_spp·min_batches (a
+//     pixel that stays at e ≈ 0 after that many samples of its own is not on the feature);
+//     after that ê = e. A pixel is active when ê > tolerance and N < max_spp.
 //  4. An active pixel with e > tolerance gets n = clamp(N·(e/tolerance)² − N, max(batch_spp,
 //     N/2), N) new samples (the count that reaches the tolerance if the error falls as 1/√N,
 //     growing N by ×1.5…×2 per pass: few passes, and re-tested before the cap); one active only

@@ -97,7 +97,6 @@ struct Hit {
 struct MaterialRuntime {
   PreparedMaterial pm;
   SurfaceMaps maps;     // texture maps resolved to loaded textures
-  bool opaque = true;   // opacity 1 and no opacity map
 };
 
 struct Prepared {
@@ -521,7 +520,6 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     mr.pm = prepare(m);
     if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
-    mr.opaque = mr.pm.opacity >= 1.0f && !mr.maps.opacity;
     return mr;
   };
   for (size_t i = 0; i < scene.materials.size(); ++i)

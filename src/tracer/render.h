@@ -22,7 +22,8 @@
 // shadows); shadow rays start off the surface along the geometric normal (offset
 // 1e-4 + 2^-17·max|P|), and a convex primitive (sphere, box) never shadows itself on its lit side.
 // Opacity < 1 lets what is behind show through: colour = own + (1 − opacity)·behind
-// (up to 4 layers); the term images hold the front surface only.
+// (up to 4 layers); the term images hold the front surface only. Shadows are opaque: a
+// transparent surface casts a full shadow (our choice: the preview has no coloured shadows).
 // Texture maps (diffuse, specular, specular_level, opacity): the map's UV transform
 // (model/mapping.h), tiling, bilinear filtering and mip-maps (image/texture.h) with the level of
 // detail from the sample's footprint. Other map channels (bump, reflection, ...) are ignored with
