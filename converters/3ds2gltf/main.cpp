@@ -1,4 +1,6 @@
 // 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8). One file, or a whole tree in parallel.
+#include <malloc.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -162,6 +164,11 @@ int runTree(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Big vectors (a mesh's points, vertices, the glTF buffer) are allocated and freed in turn;
+  // by default glibc maps each one afresh and every page faults again (measured: a quarter of
+  // the time on a 70k-face file in a VM). Keep them on the heap so the pages are reused.
+  mallopt(M_MMAP_THRESHOLD, 512 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   Args a;
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i) {
