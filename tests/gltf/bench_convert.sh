@@ -27,8 +27,10 @@ time_cmd() {  # prints "WALL_MS CPU_MS" (medians of RUNS runs of "$@"); returns 
   local t=() c=() s e ok=0
   for ((i = 0; i < RUNS; ++i)); do
     rm -rf "$TMP/out" && mkdir "$TMP/out"  # fresh outputs for both tools (not timed)
-    s=$(now); perf stat -x, -e task-clock -o "$TMP/time" "$@" >/dev/null 2>&1 || ok=1; e=$(now)
+    s=$(now); "$@" >/dev/null 2>&1 || ok=1; e=$(now)  # wall: without perf in the way
     t+=($((e - s)))
+    rm -rf "$TMP/out" && mkdir "$TMP/out"
+    perf stat -x, -e task-clock -o "$TMP/time" "$@" >/dev/null 2>&1 || ok=1
     c+=($(awk -F, '/task-clock/ {printf "%d", $1 * 1e6}' "$TMP/time"))
   done
   echo "$(median_ms "${t[@]}") $(median_ms "${c[@]}")"
@@ -37,6 +39,7 @@ time_cmd() {  # prints "WALL_MS CPU_MS" (medians of RUNS runs of "$@"); returns 
 
 ours_start=$(time_cmd "$EXE" --version)
 assimp_start=$(time_cmd assimp version)
+true_start=$(time_cmd /bin/true)
 printf '%-58s %8s %6s | %9s %9s %6s | %8s %8s %6s\n' file bytes tris "ours_wall" "asmp_wall" ratio "ours_cpu" "asmp_cpu" ratio
 worst=""
 while IFS= read -r -d '' f; do
@@ -56,6 +59,6 @@ while IFS= read -r -d '' f; do
   if [ "$rw" != "-" ]; then worst=$(printf '%s\n%s %s' "$worst" "$rw" "$rel"); fi
 done < <(find "$CORPUS" -path "$CORPUS/peers" -prune -o -type f -iname '*.3ds' -print0 | sort -z)
 echo
-echo "start-up alone (median of $RUNS, wall cpu ms): 3ds2gltf --version ${ours_start}; assimp version ${assimp_start}"
+echo "start-up alone (median of $RUNS, wall cpu ms): 3ds2gltf --version ${ours_start}; assimp version ${assimp_start}; /bin/true ${true_start} (process + measurement floor)"
 echo "lowest wall ratio: $(printf '%s\n' "$worst" | sed '/^$/d' | sort -n | head -1)"
 echo "whole tree: $( s=$(now); "$EXE" -q "$CORPUS" -o "$TMP/tree" >/dev/null 2>&1; e=$(now); awk -v d=$((e - s)) 'BEGIN {printf "%.1f ms", d / 1e6}') for 3ds2gltf DIR -o OUTDIR (all cores)"
