@@ -268,10 +268,13 @@ int run(const std::vector<std::string>& args) {
           for (int x = 0; x < so.size; ++x) combined.image.set(ox + x, oy + y, results[static_cast<size_t>(k)].image.at(x, y));
         if (names_ok) {
           // Names through the OpenImageIO plugin (loaded for the sheet only).
+          // Cut to what fits the cell (DejaVu Sans capitals are ~0.7 em wide).
+          const int font = std::max(10, label * 3 / 4);
+          const size_t fit = static_cast<size_t>(std::max(3.0, (so.size - 4) / (0.72 * font)));
           std::string name = materials[static_cast<size_t>(k)].name;
-          if (name.size() > 40) name = name.substr(0, 40);
-          const std::string e = drawText(combined.image, ox + 3, oy + so.size + label - label / 4, name,
-                                         std::max(10, label * 3 / 4), glm::vec3(0.9f));
+          if (name.size() > fit) name = name.substr(0, fit - 1) + "~";
+          const std::string e =
+              drawText(combined.image, ox + 3, oy + so.size + label - label / 4, name, font, glm::vec3(0.9f));
           if (!e.empty()) {
             names_ok = false;
             why = e;
