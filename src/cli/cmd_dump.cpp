@@ -102,6 +102,10 @@ json canonical(const Material& m) {
 #endif
 }
 
+// Every JSON text goes through here: strings are valid UTF-8 already (jsonText), and the replace
+// handler is the second line of defence (a name from materialToJson, say).
+std::string dumpJ(const json& j, int indent = -1) { return j.dump(indent, ' ', false, json::error_handler_t::replace); }
+
 const char* severityName(Severity s) {
   switch (s) {
     case Severity::Info: return "info";
@@ -114,7 +118,7 @@ const char* severityName(Severity s) {
 json diagnosticsJson(const Diagnostics& d) {
   json a = json::array();
   for (const auto& x : d.items()) {
-    json e = {{"severity", severityName(x.severity)}, {"where", x.where}, {"message", x.message}};
+    json e = {{"severity", severityName(x.severity)}, {"where", jsonText(x.where)}, {"message", jsonText(x.message)}};
     if (x.offset) e["offset"] = *x.offset;
     a.push_back(e);
   }
@@ -123,7 +127,7 @@ json diagnosticsJson(const Diagnostics& d) {
 
 // "KEY: value" lines of a JSON object, values compact.
 void printObjectLines(const json& j, const char* indent) {
-  for (auto it = j.begin(); it != j.end(); ++it) std::printf("%s%s: %s\n", indent, it.key().c_str(), it.value().dump().c_str());
+  for (auto it = j.begin(); it != j.end(); ++it) std::printf("%s%s: %s\n", indent, it.key().c_str(), dumpJ(it.value()).c_str());
 }
 
 int run(const std::vector<std::string>& args) {
@@ -174,14 +178,14 @@ int run(const std::vector<std::string>& args) {
 
   if (as_json) {
     json out = json::object();
-    out["file"] = input;
+    out["file"] = jsonText(input);
     for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT", "KFHDR", "writer"})
       if (summary.contains(k)) out[k] = summary[k];
     if (materials_only) out.erase("writer");  // the keyframer header was not read
     out["read"] = materials_only ? "materials" : "all";
     json mats = json::array();
     for (size_t i = 0; i < f.materials.size(); ++i) {
-      mats.push_back({{"name", f.materials[i].name.value_or("")},
+      mats.push_back({{"name", jsonText(f.materials[i].name.value_or(""))},
                       {"offset", f.materials[i].offset},
                       {"source_3ds", rawMaterialToJson(f.materials[i])},
                       {"phong", canonical(canon[i])}});
@@ -193,7 +197,7 @@ int run(const std::vector<std::string>& args) {
       out["cameras"] = cameras;
     }
     out["diagnostics"] = diagnosticsJson(all);
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", dumpJ(out, 2).c_str());
   } else {
     std::printf("file: %s (%llu bytes, root %s)\n", input.c_str(), static_cast<unsigned long long>(f.size), chunkName(f.root_id).c_str());
     if (materials_only) std::printf("writer: not read (--materials skips the keyframer)");
@@ -203,7 +207,7 @@ int run(const std::vector<std::string>& args) {
     if (f.m3d_version) std::printf("M3D_VERSION: %u\n", *f.m3d_version);
     if (f.mesh_version) std::printf("MESH_VERSION: %u\n", *f.mesh_version);
     if (f.master_scale) std::printf("MASTER_SCALE: %g\n", static_cast<double>(*f.master_scale));
-    if (f.ambient_light) std::printf("AMBIENT_LIGHT: %s\n", rawColorToJson(*f.ambient_light).dump().c_str());
+    if (f.ambient_light) std::printf("AMBIENT_LIGHT: %s\n", dumpJ(rawColorToJson(*f.ambient_light)).c_str());
     std::printf("\nmaterials: %zu\n", f.materials.size());
     for (size_t i = 0; i < f.materials.size(); ++i) {
       const raw::Material& m = f.materials[i];
@@ -221,18 +225,18 @@ int run(const std::vector<std::string>& args) {
         std::printf("  \"%s\"", o["name"].get<std::string>().c_str());
         if (o.contains("mesh")) {
           const json& me = o["mesh"];
-          std::printf(": %s points, %s faces, %s uvs, %s smoothing entries, %zu material group(s)", me["points"].dump().c_str(),
-                      me["faces"].dump().c_str(), me["uvs"].dump().c_str(), me["smoothing"].dump().c_str(), me["groups"].size());
-          for (const auto& g : me["groups"]) std::printf(" [\"%s\": %s]", g["material"].get<std::string>().c_str(), g["faces"].dump().c_str());
+          std::printf(": %s points, %s faces, %s uvs, %s smoothing entries, %zu material group(s)", dumpJ(me["points"]).c_str(),
+                      dumpJ(me["faces"]).c_str(), dumpJ(me["uvs"]).c_str(), dumpJ(me["smoothing"]).c_str(), me["groups"].size());
+          for (const auto& g : me["groups"]) std::printf(" [\"%s\": %s]", g["material"].get<std::string>().c_str(), dumpJ(g["faces"]).c_str());
           if (me.contains("MESH_MATRIX")) std::printf(", MESH_MATRIX");
         }
-        if (o.contains("flags")) std::printf(", flags %s", o["flags"].dump().c_str());
+        if (o.contains("flags")) std::printf(", flags %s", dumpJ(o["flags"]).c_str());
         std::printf("\n");
       }
       std::printf("\nlights: %zu\n", lights.size());
-      for (const auto& o : lights) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), o["light"].dump().c_str());
+      for (const auto& o : lights) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["light"]).c_str());
       std::printf("\ncameras: %zu\n", cameras.size());
-      for (const auto& o : cameras) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), o["camera"].dump().c_str());
+      for (const auto& o : cameras) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["camera"]).c_str());
     }
     std::printf("\ndiagnostics: %zu\n", all.items().size());
     for (const auto& d : all.items()) std::printf("  %s\n", d.str().c_str());

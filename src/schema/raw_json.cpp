@@ -14,6 +14,35 @@ namespace p3ds {
 
 using nlohmann::json;
 
+std::string jsonText(std::string_view b) {
+  std::string out;
+  out.reserve(b.size());
+  size_t i = 0;
+  auto cont = [&](size_t k) { return i + k < b.size() && (static_cast<uint8_t>(b[i + k]) & 0xC0) == 0x80; };
+  while (i < b.size()) {
+    const auto c = static_cast<uint8_t>(b[i]);
+    size_t n = 0;  // length of a valid UTF-8 sequence starting at i, 0 if none
+    if (c < 0x80) n = 1;
+    else if (c >= 0xC2 && c <= 0xDF && cont(1)) n = 2;
+    else if (c >= 0xE0 && c <= 0xEF && cont(1) && cont(2)) {
+      const auto c1 = static_cast<uint8_t>(b[i + 1]);
+      if (!(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 >= 0xA0)) n = 3;  // no overlongs, no surrogates
+    } else if (c >= 0xF0 && c <= 0xF4 && cont(1) && cont(2) && cont(3)) {
+      const auto c1 = static_cast<uint8_t>(b[i + 1]);
+      if (!(c == 0xF0 && c1 < 0x90) && !(c == 0xF4 && c1 >= 0x90)) n = 4;
+    }
+    if (n) {
+      out.append(b.substr(i, n));
+      i += n;
+    } else {  // Latin-1: U+0080..U+00FF as two bytes
+      out += static_cast<char>(0xC0 | (c >> 6));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+      ++i;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 // Shortest decimal that reads back as the same float (to_chars is exact for that).
@@ -207,7 +236,7 @@ json rawMapToJson(const raw::MapBlock& m) {
     if (m.amount->kind == raw::Percent::Kind::Int) j["INT_PERCENTAGE"] = m.amount->int_value;
     else j["FLOAT_PERCENTAGE"] = jf(m.amount->float_value);
   }
-  if (m.file) j["MAT_MAPNAME"] = *m.file;
+  if (m.file) j["MAT_MAPNAME"] = jsonText(*m.file);
   if (m.tiling) j["MAT_MAP_TILING"] = *m.tiling;
   if (m.tiling_old) j["MAT_MAP_TILINGOLD"] = *m.tiling_old;
   for (const auto& f : kMapFloats)
@@ -220,7 +249,7 @@ json rawMapToJson(const raw::MapBlock& m) {
 
 json rawMaterialToJson(const raw::Material& m) {
   json j = json::object();
-  if (m.name) j["MAT_NAME"] = *m.name;
+  if (m.name) j["MAT_NAME"] = jsonText(*m.name);
   for (const auto& f : kMatColors)
     if (m.*f.field) j[f.name] = rawColorToJson(*(m.*f.field));
   for (const auto& f : kMatPercents)
@@ -314,7 +343,7 @@ json meshSummary(const raw::Mesh& m) {
   json j = {{"points", m.points.size()}, {"faces", m.faces.size()}, {"uvs", m.uvs.size()},
             {"point_flags", m.point_flags.size()}, {"smoothing", m.smoothing.size()}};
   json groups = json::array();
-  for (const auto& g : m.groups) groups.push_back({{"material", g.material}, {"faces", g.faces.size()}});
+  for (const auto& g : m.groups) groups.push_back({{"material", jsonText(g.material)}, {"faces", g.faces.size()}});
   j["groups"] = groups;
   if (m.matrix) {
     json a = json::array();
@@ -322,7 +351,11 @@ json meshSummary(const raw::Mesh& m) {
     j["MESH_MATRIX"] = a;
   }
   if (m.color) j["MESH_COLOR"] = *m.color;
-  if (!m.boxmap.empty()) j["MSH_BOXMAP"] = m.boxmap;
+  if (!m.boxmap.empty()) {
+    json a = json::array();
+    for (const auto& s : m.boxmap) a.push_back(jsonText(s));
+    j["MSH_BOXMAP"] = a;
+  }
   return j;
 }
 
@@ -368,7 +401,7 @@ json rawFileSummaryToJson(const raw::File& f) {
   j["material_count"] = f.materials.size();
   json objs = json::array();
   for (const auto& o : f.objects) {
-    json jo = {{"name", o.name}};
+    json jo = {{"name", jsonText(o.name)}};
     if (o.flags) jo["flags"] = objectFlagsJson(o.flags);
     if (o.mesh) jo["mesh"] = meshSummary(*o.mesh);
     if (o.light) jo["light"] = lightJson(*o.light);
@@ -377,8 +410,8 @@ json rawFileSummaryToJson(const raw::File& f) {
   }
   j["objects"] = objs;
   if (f.keyframer)
-    j["KFHDR"] = {{"revision", f.keyframer->revision}, {"name", f.keyframer->name}, {"animation_length", f.keyframer->animation_length}};
-  j["writer"] = writerHint(f);
+    j["KFHDR"] = {{"revision", f.keyframer->revision}, {"name", jsonText(f.keyframer->name)}, {"animation_length", f.keyframer->animation_length}};
+  j["writer"] = jsonText(writerHint(f));
   return j;
 }
 

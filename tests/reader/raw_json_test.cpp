@@ -147,3 +147,33 @@ TEST(RawJson, FileSummary) {
 
 }  // namespace
 }  // namespace p3ds::test
+
+namespace p3ds::test {
+namespace {
+
+// Names are bytes: a Latin-1 (3D Studio-era code page) name and a UTF-8 name cut mid-sequence
+// must give valid UTF-8 JSON, so that dump() does not throw (found by the fuzz helper's
+// mutation test, tests/fuzz/regressions/dump_json_latin1_material_name.3ds).
+TEST(RawJson, NamesAreMadeValidUtf8) {
+  EXPECT_EQ(jsonText("plain"), "plain");
+  EXPECT_EQ(jsonText("Mat\xE9riau"), "Mat\xC3\xA9riau");           // Latin-1 é → U+00E9
+  EXPECT_EQ(jsonText("Mat\xC3\xA9riau"), "Mat\xC3\xA9riau");       // valid UTF-8 kept
+  EXPECT_EQ(jsonText("cut\xC3"), "cut\xC3\x83");                   // lone lead byte → U+00C3
+  EXPECT_EQ(jsonText("\xED\xA0\x80"), "\xC3\xAD\xC2\xA0\xC2\x80");  // a surrogate is not UTF-8
+  raw::Material m;
+  m.name = "Mat\xE9riau";
+  raw::MapBlock b;
+  b.file = "\xFF\xFE.PNG";
+  m.maps[0] = b;
+  const nlohmann::json j = rawMaterialToJson(m);
+  EXPECT_NO_THROW((void)j.dump());
+  EXPECT_EQ(j["MAT_NAME"], "Mat\xC3\xA9riau");
+  EXPECT_EQ(j["MAT_TEXMAP"]["MAT_MAPNAME"], "\xC3\xBF\xC3\xBE.PNG");
+  raw::Material back;
+  std::string err;
+  ASSERT_TRUE(rawMaterialFromJson(j, back, err)) << err;
+  EXPECT_EQ(rawMaterialToJson(back), j);
+}
+
+}  // namespace
+}  // namespace p3ds::test
