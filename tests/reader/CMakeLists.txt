@@ -6,7 +6,7 @@ if(NOT TARGET p3ds_schema)
   list(FILTER READER_TEST_SOURCES EXCLUDE REGEX "raw_json_test\\.cpp$")
 endif()
 add_executable(reader_tests ${READER_TEST_SOURCES})
-target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds GTest::gtest_main p3ds::warnings)
+target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds nlohmann_json::nlohmann_json GTest::gtest_main p3ds::warnings)
 if(TARGET p3ds_schema)
   target_link_libraries(reader_tests PRIVATE p3ds::schema)  # raw_json_test.cpp
 endif()
