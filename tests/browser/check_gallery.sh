@@ -55,7 +55,7 @@ fi
 grep -q 'data-image-check="pass"' "$work/dom.html" || { echo "check_gallery: FAIL — page verdict not 'pass'" >&2; exit 1; }
 
 # 2. A screenshot of the page.
-width=1400 height=2400
+width=1400 height=5200  # tall enough for the whole page
 rm -f "$shot"
 if ! timeout 120 "$chrome" "${flags[@]}" --hide-scrollbars --window-size=$width,$height \
     --virtual-time-budget=15000 --screenshot="$shot" "$url" >"$work/chrome-shot.log" 2>&1; then
