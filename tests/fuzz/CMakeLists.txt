@@ -13,7 +13,7 @@ endif()
 # Shared by the tests and the fuzz targets: the mutator, the invariants, the in-process
 # pipelines of `phong3ds dump` / `3ds2gltf`, and the writer3ds fixtures. Pipeline stages whose
 # module exists are compiled in (P3DS_FUZZ_HAVE_<MODULE>).
-add_library(p3ds_fuzz_support STATIC mutate.cpp invariants.cpp pipeline.cpp)
+add_library(p3ds_fuzz_support STATIC mutate.cpp invariants.cpp pipeline.cpp proc.cpp)
 target_include_directories(p3ds_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(p3ds_fuzz_support PUBLIC p3ds::reader glm::glm PRIVATE p3ds::warnings)
 foreach(m scene model schema gltf)
@@ -65,6 +65,17 @@ if(exec_args)
            COMMAND fuzz_mutation_exec ${exec_args} --corpus ${P3DS_CORPUS_DIR} --count ${P3DS_MUTATION_EXEC_COUNT}
                    --seed 1 --timeout 10 --max-stderr-lines 20)
   set_tests_properties(fuzz.mutation_exec PROPERTIES TIMEOUT 900 LABELS mutation)
+endif()
+
+# Paths, outputs and limits through the real programs (hardening_test.cpp).
+if(TARGET 3ds2gltf AND TARGET phong3ds)
+  add_executable(fuzz_hardening_tests hardening_test.cpp)
+  target_link_libraries(fuzz_hardening_tests PRIVATE p3ds_fuzz_support p3ds::core nlohmann_json::nlohmann_json
+                        GTest::gtest GTest::gtest_main p3ds::warnings)
+  target_compile_definitions(fuzz_hardening_tests PRIVATE P3DS_3DS2GLTF_EXE="$<TARGET_FILE:3ds2gltf>"
+                             P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>")
+  add_dependencies(fuzz_hardening_tests 3ds2gltf phong3ds)
+  gtest_discover_tests(fuzz_hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 
 # The writer3ds fixtures as files, to seed the fuzzers (run_fuzz.sh).

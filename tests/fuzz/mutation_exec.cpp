@@ -13,11 +13,6 @@
 //          [--seed S] [--timeout SEC] [--max-stderr-lines L] [--work DIR]
 // Prints a summary (exit codes per program, slowest run, most stderr lines); exits 1 on any
 // failure, listing at most 20 of them with the mutant's seed (replayable with the same args).
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -28,81 +23,20 @@
 #include <fstream>
 #include <map>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "mutate.h"
+#include "proc.h"
 #include "seeds.h"
-
-extern char** environ;
 
 namespace {
 namespace fs = std::filesystem;
-
-struct RunResult {
-  int exit_code = -1;  // -1: killed by a signal
-  int signal = 0;
-  bool timed_out = false;
-  double seconds = 0;
-};
-
-// Runs argv with stdout/stderr to the given files; kills it after timeout seconds.
-RunResult runProcess(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err, double timeout) {
-  RunResult r;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) {
-    std::fprintf(stderr, "cannot start %s: %s\n", args[0], std::strerror(rc));
-    std::exit(1);
-  }
-  int status = 0;
-  auto sleep_for = std::chrono::microseconds(200);
-  for (;;) {
-    pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) break;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (el > timeout) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      r.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(sleep_for);
-    if (sleep_for < std::chrono::milliseconds(5)) sleep_for *= 2;
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  return r;
-}
-
-size_t countLines(const fs::path& p, std::string& first) {
-  std::ifstream in(p);
-  std::string line;
-  size_t n = 0;
-  while (std::getline(in, line)) {
-    if (n == 0) first = line;
-    ++n;
-  }
-  return n;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using p3ds::fuzz::countLines;
+using p3ds::fuzz::RunResult;
+using p3ds::fuzz::runProcess;
+using p3ds::fuzz::slurpText;
 
 }  // namespace
 
@@ -171,8 +105,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> cmd = use_dump ? std::vector<std::string>{phong3ds, "dump", in.string(), "--json"}
                                             : std::vector<std::string>{gltf, in.string(), "-o", out_file.string()};
     RunResult r = runProcess(cmd, so, se, timeout);
+    if (!r.started) {
+      std::fprintf(stderr, "cannot start %s\n", cmd[0].c_str());
+      return 1;
+    }
     std::string first;
-    size_t lines = countLines(se, first);
+    size_t lines = countLines(se, &first);
     Tally& t = tally[prog];
     ++t.runs;
     t.slowest = std::max(t.slowest, r.seconds);
@@ -185,7 +123,7 @@ int main(int argc, char** argv) {
     else if (r.exit_code != 0 && r.exit_code != 2) why = "exit code " + std::to_string(r.exit_code);
     else if (lines > max_lines) why = std::to_string(lines) + " stderr lines (bound " + std::to_string(max_lines) + ")";
     if (why.empty() && use_dump && r.exit_code == 0) {
-      if (!nlohmann::json::accept(slurp(so))) why = "exit 0 but stdout is not one JSON document";
+      if (!nlohmann::json::accept(slurpText(so))) why = "exit 0 but stdout is not one JSON document";
     }
     size_t left = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "out")) ++left;

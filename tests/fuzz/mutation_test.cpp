@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -33,18 +34,26 @@ size_t mutantsFor(const Seed& s, size_t base) {
 // A violation with its numbers and quoted names blanked, to group the failures by kind.
 std::string category(const std::string& v) {
   std::string out;
-  bool quoted = false;
-  for (char c : v) {
+  bool quoted = false, hex = false;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const char c = v[i];
+    const bool digit = c >= '0' && c <= '9';
     if (c == '\'') {
       quoted = !quoted;
       out += c;
     } else if (quoted) {
       continue;
-    } else if (c >= '0' && c <= '9') {
+    } else if (digit || (hex && std::isxdigit(static_cast<unsigned char>(c)))) {
+      if (c == '0' && i + 1 < v.size() && v[i + 1] == 'x') {
+        hex = true;
+        ++i;
+      }
       if (out.empty() || out.back() != '#') out += '#';
+      continue;
     } else {
       out += c;
     }
+    hex = false;
   }
   return out;
 }
@@ -63,7 +72,7 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
   size_t weight = 0;
   for (const auto& s : seeds) weight += mutantsFor(s, 1000);
   const size_t per_seed = std::max<size_t>(1, kInProcessMutants * 1000 / weight);
-  size_t total = 0, recognised = 0, failures = 0;
+  size_t total = 0, recognised = 0, failures = 0, converted = 0;
   std::map<std::string, size_t> by_kind;
   std::map<std::string, std::pair<size_t, std::string>> kinds;  // violation category → count, first example
   double worst = 0;
@@ -77,7 +86,9 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
       p3ds::fuzz::Mutant m = p3ds::fuzz::mutate(seed.bytes, mseed);
       const auto a = std::chrono::steady_clock::now();
       auto d = p3ds::fuzz::dumpPipeline(m.bytes, "mutant.3ds");
-      auto g = p3ds::fuzz::gltfPipeline(m.bytes, "mutant.3ds");
+      // convertFile writes files: every 8th mutant (1 500 of 12 000) goes all the way.
+      auto g = p3ds::fuzz::gltfPipeline(m.bytes, "mutant.3ds", k % 8 == 0);
+      converted += k % 8 == 0 ? 1 : 0;
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       ++total;
       recognised += d.ok ? 1 : 0;
@@ -97,9 +108,10 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
     }
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[mutation] %zu in-process mutants of %zu inputs through %s in %.1f s (%zu recognised as 3DS); "
-              "slowest %.3f s (%s); %zu with broken invariants\n",
-              total, seeds.size(), p3ds::fuzz::pipelineStages().c_str(), elapsed, recognised, worst, worst_name.c_str(), failures);
+  std::printf("[mutation] %zu in-process mutants of %zu inputs through %s in %.1f s (%zu recognised as 3DS, "
+              "%zu through convertFile); slowest %.3f s (%s); %zu with broken invariants\n",
+              total, seeds.size(), p3ds::fuzz::pipelineStages().c_str(), elapsed, recognised, converted, worst,
+              worst_name.c_str(), failures);
   for (const auto& [k, c] : by_kind) std::printf("[mutation]   %-12s %zu\n", k.c_str(), c);
   for (const auto& [cat, ce] : kinds) ADD_FAILURE() << ce.first << " mutants: " << cat << "\n  first: " << ce.second;
   EXPECT_GE(total, kInProcessMutants * 9 / 10);
@@ -115,7 +127,7 @@ TEST(MutationInProcess, EveryTruncationOfTheFixturesKeepsEveryInvariant) {
     for (size_t len = 0; len <= seed.bytes.size(); ++len) {
       std::span<const uint8_t> prefix(seed.bytes.data(), len);
       auto d = p3ds::fuzz::dumpPipeline(prefix, "prefix.3ds");
-      auto g = p3ds::fuzz::gltfPipeline(prefix, "prefix.3ds");
+      auto g = p3ds::fuzz::gltfPipeline(prefix, "prefix.3ds", len % 16 == 0);
       ++n;
       if (!d.violations.empty() || !g.violations.empty()) {
         ADD_FAILURE() << seed.name << " truncated to " << len << " bytes: "

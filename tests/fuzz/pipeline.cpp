@@ -14,10 +14,22 @@
 #if P3DS_FUZZ_HAVE_SCHEMA
 #include <nlohmann/json.hpp>
 
+#include "schema/phong_json.h"
 #include "schema/raw_json.h"
 #endif
 #if P3DS_FUZZ_HAVE_SCENE
 #include "scene/from3ds.h"
+#endif
+#if P3DS_FUZZ_HAVE_GLTF
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gltf/convert.h"
 #endif
 
 namespace p3ds::fuzz {
@@ -88,6 +100,65 @@ void checkScene(const From3dsResult& r, std::vector<std::string>& out) {
 }
 #endif
 
+#if P3DS_FUZZ_HAVE_GLTF
+namespace fs = std::filesystem;
+
+// A private folder for this process: in/ holds the input, out/ must be empty after a failure.
+const fs::path& workDir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("p3ds_fuzz_pipeline_" + std::to_string(::getpid()));
+    fs::create_directories(d / "in");
+    fs::create_directories(d / "out");
+    return d;
+  }();
+  return dir;
+}
+
+// convertFile — the whole of `3ds2gltf IN -o OUT` but the argument parsing — on the bytes, to
+// .gltf and .glb in turn: it must return ok or bad input (never throw), leave the output only on
+// success (parseable JSON for .gltf), and nothing at all on failure.
+void convertChecks(std::span<const uint8_t> bytes, Outcome& o) {
+  static unsigned n = 0;
+  const fs::path in = workDir() / "in" / "mutant.3ds";
+  {
+    std::ofstream f(in, std::ios::binary | std::ios::trunc);
+    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }
+  const bool glb = (n++ % 4) == 3;
+  const fs::path out = workDir() / "out" / (glb ? "mutant.glb" : "mutant.gltf");
+  try {
+    ConvertResult r = convertFile(in, out, ConvertOptions{});
+    o.diagnostics += r.diagnostics.items().size();
+    if (r.code != kExitOk && r.code != kExitBadInput)
+      o.violations.push_back("convertFile returned exit code " + std::to_string(static_cast<int>(r.code)) + ": " + r.error);
+    if (r.code == kExitOk) {
+      std::error_code ec;
+      if (!fs::is_regular_file(out, ec)) o.violations.push_back("convertFile ok without the output");
+      else if (!glb) {
+        std::ifstream f(out, std::ios::binary);
+        std::ostringstream ss;
+        ss << f.rdbuf();
+        const std::string text = ss.str();
+        if (!nlohmann::json::accept(text)) o.violations.push_back("convertFile wrote a .gltf that is not JSON");
+        else o.output += text.substr(0, 64);
+      }
+    } else if (r.error.empty() || r.error.find('\n') != std::string::npos) {
+      o.violations.push_back("convertFile failed without a one-line error");
+    }
+    size_t left = 0;
+    for (const auto& e : fs::directory_iterator(workDir() / "out")) {
+      ++left;
+      (void)e;
+    }
+    if (r.code != kExitOk && left) o.violations.push_back("convertFile failed but left " + std::to_string(left) + " file(s)");
+  } catch (const std::exception& e) {
+    o.violations.push_back(std::string("convertFile threw: ") + e.what());
+  }
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(workDir() / "out", ec)) fs::remove_all(e.path(), ec);
+}
+#endif
+
 void readerChecks(std::span<const uint8_t> bytes, const std::string& filename, ReadResult& full, Outcome& o) {
   full = read3ds(bytes, filename);
   o.ok = full.ok;
@@ -107,6 +178,9 @@ std::string pipelineStages() {
 #endif
 #if P3DS_FUZZ_HAVE_SCENE
   s += "+scene";
+#endif
+#if P3DS_FUZZ_HAVE_GLTF
+  s += "+gltf";
 #endif
   return s;
 }
@@ -138,6 +212,16 @@ Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename
     } catch (const std::exception& e) {
       o.violations.push_back("source_3ds JSON of material #" + std::to_string(i) + " threw: " + e.what());
     }
+    try {  // extras.phong: reading it back gives the same material (SPEC §4)
+      nlohmann::json pj = materialToJson(m);
+      o.output += pj.dump();
+      Diagnostics back_diag;
+      Material back = materialFromJson(pj, back_diag, "phong");
+      if (materialToJson(back) != pj)
+        o.violations.push_back("extras.phong JSON of material #" + std::to_string(i) + " changes on a round trip");
+    } catch (const std::exception& e) {
+      o.violations.push_back("extras.phong JSON of material #" + std::to_string(i) + " threw: " + e.what());
+    }
 #endif
   }
   o.diagnostics += diag.items().size();
@@ -155,7 +239,7 @@ Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename
   return o;
 }
 
-Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename) {
+Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename, bool convert) {
   Outcome o;
   ReadResult full;
   readerChecks(bytes, filename, full, o);
@@ -165,6 +249,11 @@ Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename
   From3dsResult r = sceneFrom3ds(full.file, diag);
   o.diagnostics += diag.items().size();
   checkScene(r, o.violations);
+#endif
+#if P3DS_FUZZ_HAVE_GLTF
+  if (convert) convertChecks(bytes, o);
+#else
+  (void)convert;
 #endif
   return o;
 }

@@ -19,8 +19,10 @@ struct Outcome {
 // read3ds (full and materialsOnly) → mapMaterial per material → JSON of each (schema), as
 // `phong3ds dump --json` does.
 Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename);
-// read3ds → sceneFrom3ds → glTF (in memory), as `3ds2gltf` does.
-Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename);
+// read3ds → sceneFrom3ds (checked), then, when `convert` is set, convertFile — the whole of
+// `3ds2gltf IN -o OUT` but argument parsing — on the bytes written to a private temporary
+// folder (.gltf, every 4th call .glb): ok or bad input, never a throw, output only on success.
+Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename, bool convert = true);
 
 // Which stages are compiled in, e.g. "reader+scene" (for the test log).
 std::string pipelineStages();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "pipeline.h"
 
@@ -14,7 +15,10 @@ namespace fs = std::filesystem;
 
 std::vector<uint8_t> slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string s = ss.str();
+  return {s.begin(), s.end()};
 }
 
 std::vector<fs::path> regressionFiles(const std::string& ext) {

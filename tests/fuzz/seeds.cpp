@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <sstream>
 
 #include "reader/raw3ds.h"
 #include "writer3ds/writer3ds.h"
@@ -205,7 +206,10 @@ std::vector<Seed> corpusFiles(const std::filesystem::path& dir, size_t max_bytes
   for (const auto& p : paths) {
     if (fs::file_size(p, ec) > max_bytes) continue;
     std::ifstream in(p, std::ios::binary);
-    std::vector<uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    std::vector<uint8_t> b(text.begin(), text.end());
     out.push_back({fs::relative(p, dir, ec).generic_string(), std::move(b)});
   }
   return out;
