@@ -140,6 +140,7 @@ bool partRender(Context& c, PartOutput& po) {
       runs.push_back({"uniform", spp, static_cast<double>(spp), med, imageError(r.image, ref.image), 1, 1.0});
     }
     AdaptiveStats last_stats;
+    ImageF last_image;
     for (int mx = cfg.max_adaptive_min; mx <= cfg.max_adaptive; mx *= 2) {
       AdaptiveOptions ao;
       ao.max_spp = mx;
@@ -166,6 +167,7 @@ bool partRender(Context& c, PartOutput& po) {
       }
       runs.push_back({"adaptive", mx, st.mean_spp, median(ts), imageError(r.image, ref.image), st.passes, st.active_fraction_after_min});
       last_stats = st;
+      last_image = r.image;
     }
     std::vector<CurvePoint> u_time, u_spp;
     for (const auto& r : runs)
@@ -221,11 +223,12 @@ bool partRender(Context& c, PartOutput& po) {
       else if (it.name == "swatch") t.notes.push_back("Plots: SVG only (" + why + ").");
     }
     if (writePng(c.out / (stem + "_reference.png"), ref.image).empty()) po.files.push_back(stem + "_reference.png");
+    if (!last_image.empty() && writePng(c.out / (stem + "_adaptive.png"), last_image).empty()) po.files.push_back(stem + "_adaptive.png");
     if (!last_stats.spp.empty() &&
         writePng(c.out / (stem + "_adaptive_spp.png"), sppHeatmap(last_stats, s.image.width, s.image.height, cfg.max_adaptive)).empty())
       po.files.push_back(stem + "_adaptive_spp.png");
   }
-  t.notes.push_back("Images: `render_<scene>_reference.png` (the reference), `render_<scene>_adaptive_spp.png` (samples per "
+  t.notes.push_back("Images: `render_<scene>_reference.png` (the reference), `render_<scene>_adaptive.png` (the adaptive render at the largest max_spp), `render_<scene>_adaptive_spp.png` (samples per "
                     "pixel of the adaptive render at the largest max_spp, log scale, blue few → yellow many).");
   po.tables.push_back(std::move(t));
   return ok;

@@ -82,6 +82,10 @@ bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error) {
     error = "adaptive tolerance must be a finite number ≥ 0";
     return false;
   }
+  if (!(o.spread > 0.0f)) {
+    error = "adaptive spread threshold must be > 0 (use a value above 1 to disable the check)";
+    return false;
+  }
   if (o.neighbour_radius < 0 || o.neighbour_radius > 8) {
     error = "adaptive neighbour_radius out of range [0, 8]";
     return false;
@@ -106,6 +110,9 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   const uint32_t max_spp = static_cast<uint32_t>(o.max_spp);
   const double tol = static_cast<double>(o.tolerance);
   const uint32_t probe_limit = 4u * static_cast<uint32_t>(o.batch_spp * o.min_batches);
+  const uint32_t spread_limit = std::max(probe_limit, max_spp / 4);
+  const double spread_tol = static_cast<double>(o.spread);
+  std::vector<double> spread(count, 0.0);
 
   auto runBatch = [&]() -> bool {
     if (!render_batch(counts, batchSeed(seed, stats.passes), batch)) {
@@ -162,11 +169,30 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
     } else {
       pooled = err;
     }
+    // Spread check: the largest difference between the pixel's mean and a 4-neighbour's.
+    if (spread_limit > probe_limit) {
+      for (size_t y = 0; y < H; ++y)
+        for (size_t x = 0; x < W; ++x) {
+          const size_t i = y * W + x;
+          double sp = 0.0;
+          auto cmp = [&](size_t j) {
+            for (int c = 0; c < 3; ++c)
+              sp = std::max(sp, std::abs(acc[i].csum[c] / acc[i].n - acc[j].csum[c] / acc[j].n));
+          };
+          if (x > 0) cmp(i - 1);
+          if (x + 1 < W) cmp(i + 1);
+          if (y > 0) cmp(i - W);
+          if (y + 1 < H) cmp(i + W);
+          spread[i] = sp;
+        }
+    }
     size_t n_active = 0;
     for (size_t i = 0; i < count; ++i) {
-      // The neighbourhood counts only until the pixel has had probe_limit samples of its own:
-      // a pixel beside a silhouette that stays at e ≈ 0 after that many is not on it.
-      const double e = acc[i].n < probe_limit ? pooled[i] : err[i];
+      // The neighbourhood counts only until the pixel has had probe_limit samples of its own
+      // (spread_limit where the spread check fired): a pixel beside a silhouette that stays at
+      // e ≈ 0 after that many is not on it.
+      const uint32_t limit = spread[i] > spread_tol ? spread_limit : probe_limit;
+      const double e = acc[i].n < limit ? pooled[i] : err[i];
       active[i] = acc[i].n < max_spp && e > tol;
       n_active += active[i];
     }

@@ -17,7 +17,11 @@
 //     not stopped, and a pixel next to a silhouette or a thin line that its own samples missed
 //     is still probed. The neighbourhood counts only while N < 4·batch_spp·min_batches (a
 //     pixel that stays at e ≈ 0 after that many samples of its own is not on the feature);
-//     after that ê = e. A pixel is active when ê > tolerance and N < max_spp.
+//     after that ê = e. Spread check: where the pixel's mean differs from a 4-neighbour's by
+//     more than `spread` (a silhouette, a highlight's edge, a texture edge), that limit is
+//     max(4·batch_spp·min_batches, max_spp/4): every batch of a pixel that an edge crosses only
+//     in a thin sliver can agree by chance (2×2 strata all missing it), and such a pixel must
+//     not stop at e = 0. A pixel is active when ê > tolerance and N < max_spp.
 //  4. An active pixel with e > tolerance gets n = clamp(N·(e/tolerance)² − N, max(batch_spp,
 //     N/2), N) new samples (the count that reaches the tolerance if the error falls as 1/√N,
 //     growing N by ×1.5…×2 per pass: few passes, and re-tested before the cap); one active only
@@ -47,6 +51,7 @@ struct AdaptiveOptions {
   int max_spp = 256;          // cap per pixel, ≥ batch_spp·min_batches, ≤ 4096
   float tolerance = 1.0f / 1024.0f;  // target standard error of a pixel (display units, [0,1] scale)
   int neighbour_radius = 1;   // 0 disables the neighbour check
+  float spread = 0.1f;        // spread-check threshold (display units); > 1 disables it
 };
 
 struct AdaptiveStats {

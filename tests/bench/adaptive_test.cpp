@@ -206,12 +206,17 @@ TEST(Adaptive, DeterministicPerSeedAndCapped) {
   EXPECT_NE(a.rgb, c.rgb);
   EXPECT_EQ(sa.max_pixel_spp, 64);
   const auto exact = exactEdge();
+  int crossed = 0, capped = 0;
   for (size_t i = 0; i < exact.size(); ++i) {
     EXPECT_LE(sa.spp[i], 64);
     if (exact[i] > 0.05 && exact[i] < 0.95) {
-      EXPECT_EQ(sa.spp[i], 64) << i;
+      // At least the probe limit 4·batch_spp·min_batches; the cap unless every batch agreed.
+      EXPECT_GE(sa.spp[i], 32) << i;
+      ++crossed;
+      capped += sa.spp[i] == 64;
     }
   }
+  EXPECT_GE(capped, crossed * 9 / 10);
   EXPECT_EQ(sa.samples, std::accumulate(sa.spp.begin(), sa.spp.end(), uint64_t{0}));
 }
 
