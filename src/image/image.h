@@ -74,7 +74,7 @@ std::string writeImage(const std::filesystem::path& path, const ImageF& image, c
 // float RGB in [0,1] for 8/16-bit files (grey is replicated, alpha dropped). "" on success.
 std::string readImage(const std::filesystem::path& path, ImageF& out);
 
-// Draws `text` (UTF-8) in white-ish `color` into `image` with its baseline-left at (x, y),
+// Draws `text` (UTF-8) in `color` into `image` with its baseline-left at (x, y),
 // font size in pixels, through the plugin's OpenImageIO text rendering. "" on success.
 std::string drawText(ImageF& image, int x, int y, const std::string& text, int font_size, glm::vec3 color);
 
