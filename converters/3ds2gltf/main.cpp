@@ -59,8 +59,9 @@ void printDiagnostics(const Diagnostics& d, bool verbose, bool quiet) {
   for (const Diagnostic& x : d.items()) {
     if (x.severity == Severity::Error || (!quiet && x.severity == Severity::Warning) ||
         (verbose && x.severity == Severity::Info)) {
-      const char* tag = x.severity == Severity::Error ? "error" : x.severity == Severity::Warning ? "warning" : "info";
-      std::fprintf(stderr, "%s: %s\n", tag, x.str().c_str());
+      // Diagnostic::str() already says "warning:" for warnings.
+      const char* tag = x.severity == Severity::Error ? "error: " : x.severity == Severity::Info ? "info: " : "";
+      std::fprintf(stderr, "%s%s\n", tag, x.str().c_str());
     }
   }
 }
