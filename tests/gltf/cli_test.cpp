@@ -110,7 +110,7 @@ TEST_F(Cli, TreeModeCarriesOnPastBadFilesAndExits2) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("failed: "), std::string::npos);
   EXPECT_NE(r.out.find("broken.3ds"), std::string::npos);
-  EXPECT_NE(r.out.find("8 of 9 files converted, 1 failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("9 of 10 files converted, 1 failed"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir_ / "out" / "quad.gltf"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "library.gltf"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "sub" / "QUAD2.gltf"));

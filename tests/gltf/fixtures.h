@@ -151,6 +151,33 @@ inline raw::File phong() {
   return f;
 }
 
+// A faceted strip of 17000 planar quads whose neighbours are not coplanar (z alternates per
+// column): 34000 faces on 34002 points become 4 · 17000 = 68000 vertices — more than 16-bit
+// indices can address, so the glTF needs UNSIGNED_INT indices.
+inline raw::File bigStrip() {
+  raw::File f = baseFile();
+  f.materials.push_back(colorMaterial("steel", {100, 110, 120}));
+  raw::Mesh m;
+  const int quads = 17000;
+  for (int i = 0; i <= quads; ++i) {
+    const float z = static_cast<float>(i % 2);
+    m.points.push_back({static_cast<float>(i), 0.0f, z});
+    m.points.push_back({static_cast<float>(i), 1.0f, z});
+  }
+  for (int i = 0; i < quads; ++i) {
+    const auto a = static_cast<uint16_t>(2 * i), b = static_cast<uint16_t>(2 * i + 2);
+    const auto c = static_cast<uint16_t>(2 * i + 3), d = static_cast<uint16_t>(2 * i + 1);
+    m.faces.push_back({a, b, c, 7});
+    m.faces.push_back({a, c, d, 7});
+  }
+  m.smoothing.assign(m.faces.size(), 0);
+  std::vector<uint16_t> all(m.faces.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<uint16_t>(i);
+  m.groups = {{"steel", all}};
+  f.objects.push_back(meshObject("strip", m));
+  return f;
+}
+
 // A material library (.mli): two materials, no geometry.
 inline raw::File library() {
   raw::File f;
@@ -168,7 +195,7 @@ inline std::vector<uint8_t> checkerPng();
 inline std::vector<std::pair<std::string, raw::File>> all() {
   return {{"quad.3ds", quad()},     {"cube_flat.3ds", cube(0)}, {"cube_smooth.3ds", cube(1)},
           {"axes.3ds", axes()},     {"groups.3ds", groups()},   {"phong.3ds", phong()},
-          {"library.mli", library()}};
+          {"library.mli", library()},  {"big.3ds", bigStrip()}};
 }
 
 namespace detail {

@@ -3,6 +3,7 @@
 // the fixture's own numbers (materials), never copied from the program's output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -235,6 +236,17 @@ TEST_F(GltfTest, GlbEmbedsTheImage) {
   std::vector<uint8_t> png = fixtures::checkerPng();
   ASSERT_EQ(v["byteLength"].get<size_t>(), png.size());
   EXPECT_EQ(0, std::memcmp(&g.bin.at(v.value("byteOffset", size_t{0})), png.data(), png.size()));
+}
+
+TEST_F(GltfTest, MoreThan65535VerticesUse32BitIndices) {
+  testgltf::Gltf g = convertLoad("big.3ds", true);
+  const auto& p = g.doc["meshes"][0]["primitives"][0];
+  EXPECT_EQ(g.doc["accessors"][p["attributes"]["POSITION"].get<size_t>()]["count"], 68000);
+  const auto& ia = g.doc["accessors"][p["indices"].get<size_t>()];
+  EXPECT_EQ(ia["componentType"], 5125);  // UNSIGNED_INT
+  EXPECT_EQ(ia["count"], 3 * 34000);
+  std::vector<double> idx = g.accessor(p["indices"].get<int>());
+  EXPECT_EQ(*std::max_element(idx.begin(), idx.end()), 67999.0);
 }
 
 TEST_F(GltfTest, MaterialLibraryConvertsMaterialsOnly) {

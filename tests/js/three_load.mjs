@@ -51,6 +51,7 @@ const fixtures = {
   axes: { white: [1, 1, 1, 1] },
   groups: { A: [1, 0, 0, 1], B: [0, 1, 0, 1], C: [0, 0, 1, 1], [DEFAULT]: [grey150, grey150, grey150, 1] },
   phong: { shiny: [1, 1, 1, 0.75] },  // textured (checkerboard.png found): factor white; 25 % transparent
+  big: { steel: [b8(100), b8(110), b8(120), 1] },
   library: { lib_a: [b8(200), b8(100), b8(50), 1], lib_b: [b8(10), b8(200), b8(90), 1] },
 };
 
