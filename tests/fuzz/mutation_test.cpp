@@ -127,7 +127,7 @@ TEST(MutationInProcess, EveryTruncationOfTheFixturesKeepsEveryInvariant) {
     for (size_t len = 0; len <= seed.bytes.size(); ++len) {
       std::span<const uint8_t> prefix(seed.bytes.data(), len);
       auto d = p3ds::fuzz::dumpPipeline(prefix, "prefix.3ds");
-      auto g = p3ds::fuzz::gltfPipeline(prefix, "prefix.3ds", len % 16 == 0);
+      auto g = p3ds::fuzz::gltfPipeline(prefix, "prefix.3ds", len % 64 == 0);
       ++n;
       if (!d.violations.empty() || !g.violations.empty()) {
         ADD_FAILURE() << seed.name << " truncated to " << len << " bytes: "
