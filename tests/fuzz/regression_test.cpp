@@ -71,3 +71,37 @@ TEST(FuzzRegressions, DumpJsonCutUtf8ObjectAndMapNames) {
 }
 
 }  // namespace
+
+#if P3DS_FUZZ_HAVE_SCENE
+#include "scene/scene_json.h"
+
+namespace {
+
+// Found by fuzz_scene_json (21:26 UTC, 2026-12-14): a number too large for a double ("1e9990")
+// makes nlohmann::json::parse throw out_of_range (406), not parse_error, and sceneFromJsonText
+// caught only parse_error, so `phong3ds render scene.json` died by std::terminate. It must be a
+// clear error naming the file instead.
+TEST(FuzzRegressions, SceneJsonNumberOverflow1e9990) {
+  const auto bytes = slurp(fs::path(P3DS_FUZZ_REGRESSIONS_DIR) / "scene_json_number_overflow_1e9990.json");
+  const std::string text(bytes.begin(), bytes.end());
+  p3ds::Scene scene;
+  p3ds::Diagnostics diag("overflow.json");
+  bool ok = true;
+  EXPECT_NO_THROW(ok = p3ds::sceneFromJsonText(text, fs::temp_directory_path(), scene, diag));
+  EXPECT_FALSE(ok);
+  EXPECT_TRUE(diag.hasErrors());
+}
+
+// Every committed scene regression: parses or is rejected, never throws.
+TEST(FuzzRegressions, EveryCommittedSceneJsonCrasherIsRejectedCleanly) {
+  for (const auto& p : regressionFiles(".json")) {
+    const auto bytes = slurp(p);
+    p3ds::Scene scene;
+    p3ds::Diagnostics diag(p.filename().string());
+    EXPECT_NO_THROW((void)p3ds::sceneFromJsonText(std::string(bytes.begin(), bytes.end()), fs::temp_directory_path(), scene, diag))
+        << p.filename();
+  }
+}
+
+}  // namespace
+#endif
