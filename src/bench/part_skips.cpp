@@ -26,25 +26,36 @@ struct Measured {
   bool ok = false;
 };
 
-Measured measure(Context& c, const Scene& s, int reps) {
-  Measured m;
-  std::vector<double> ts;
+Measured renderOnce(Context& c, const Scene& s, Measured& m) {
   RenderOptions o;
   o.threads = 1;  // one thread: the A/B difference is not blurred by scheduling
   o.texture_dirs = {c.tmp};
-  for (int k = 0; k < reps; ++k) {
-    RenderResult r;
-    Diagnostics d;
-    if (!render(s, o, r, d)) {
-      for (const auto& item : d.items()) c.diag.add(item.severity, item.offset, item.where, item.message);
-      return m;
-    }
-    ts.push_back(r.stats.seconds);
-    m.stats = r.stats;
+  RenderResult r;
+  Diagnostics d;
+  if (!render(s, o, r, d)) {
+    for (const auto& item : d.items()) c.diag.add(item.severity, item.offset, item.where, item.message);
+    m.ok = false;
+    return m;
   }
-  m.seconds = median(ts);
-  m.ok = true;
+  m.stats = r.stats;
+  m.seconds = r.stats.seconds;
   return m;
+}
+
+// A and B alternately, after one unmeasured run of each (textures, caches), medians.
+std::pair<Measured, Measured> measurePair(Context& c, const Scene& a, const Scene& b, int reps) {
+  Measured ma, mb, tmp;
+  ma.ok = mb.ok = tmp.ok = true;
+  renderOnce(c, a, tmp);
+  renderOnce(c, b, tmp);
+  std::vector<double> ta, tb;
+  for (int k = 0; k < reps && ma.ok && mb.ok; ++k) {
+    ta.push_back(renderOnce(c, a, ma).seconds);
+    tb.push_back(renderOnce(c, b, mb).seconds);
+  }
+  ma.seconds = median(ta);
+  mb.seconds = median(tb);
+  return {ma, mb};
 }
 
 std::string ms(double s) { return fmtNum(s * 1e3, 3); }
@@ -103,10 +114,10 @@ bool partSkips(Context& c, PartOutput& po) {
     b.materials[0].specular_level = 1e-4f;  // as good as invisible, but the lobe is evaluated
     b2.term_specular = false;
     b2.materials[0].specular_level = 1.0f;
-    const Measured ma = measure(c, a, reps), mb = measure(c, b, reps), mc = measure(c, b2, reps);
-    row("specular when Specular Level is 0", "swatch, level 0", "swatch, level 1e-4", ma, mb, "same image to 8 bits");
+    const auto [ma, mb] = measurePair(c, a, b, reps);
+    row("specular when Specular Level is 0", "swatch, level 0", "swatch, level 1e-4", ma, mb, "SpecularPath::None chosen by prepare()");
     Scene full = sized(sw, size, spp);
-    const Measured mf = measure(c, full, reps);
+    const auto [mc, mf] = measurePair(c, b2, full, reps);
     row("specular when the term is not requested", "swatch, level 1, terms ambient+diffuse", "swatch, level 1, all terms", mc, mf, "");
   }
   // 2. Texture lookups only with maps.
@@ -114,7 +125,7 @@ bool partSkips(Context& c, PartOutput& po) {
     Scene a, b;
     if (loadFigureScene(c, "fig4/mid_green.json", size, a) && loadFigureScene(c, "fig4/checker_100.json", size, b)) {
       a = sized(a, size, spp), b = sized(b, size, spp);
-      const Measured ma = measure(c, a, reps), mb = measure(c, b, reps);
+      const auto [ma, mb] = measurePair(c, a, b, reps);
       row("texture lookups without maps", "fig4 mid_green (no map)", "fig4 checker_100 (diffuse map)", ma, mb,
           std::to_string(ma.stats.texture_lookups) + " vs " + std::to_string(mb.stats.texture_lookups) + " lookups");
     } else {
@@ -127,7 +138,7 @@ bool partSkips(Context& c, PartOutput& po) {
     if (loadFigureScene(c, "fig1/all.json", size, f1)) {
       Scene a = sized(f1, size, spp), b = a;
       a.shadows = false;
-      const Measured ma = measure(c, a, reps), mb = measure(c, b, reps);
+      const auto [ma, mb] = measurePair(c, a, b, reps);
       row("shadow rays when shadows are off", "fig1 all, shadows off", "fig1 all, shadows on", ma, mb,
           std::to_string(ma.stats.shadow_rays) + " vs " + std::to_string(mb.stats.shadow_rays) + " shadow rays");
     } else {
@@ -142,7 +153,7 @@ bool partSkips(Context& c, PartOutput& po) {
     far.radius = 0.01f;
     far.material = 0;
     b.objects.push_back(far);
-    const Measured ma = measure(c, a, reps), mb = measure(c, b, reps);
+    const auto [ma, mb] = measurePair(c, a, b, reps);
     row("shadow rays when nothing can occlude", "swatch (one sphere), shadows on", "same + a 0.01 sphere behind the camera", ma, mb,
         std::to_string(ma.stats.shadow_rays) + " vs " + std::to_string(mb.stats.shadow_rays) + " shadow rays");
   }
@@ -155,9 +166,11 @@ bool partSkips(Context& c, PartOutput& po) {
     lb.direction = glm::vec3(0.0f, 0.0f, 1.0f);  // travels toward the camera: N·L < 0 on everything seen
     behind.lights.push_back(lb);
     front.lights.push_back(one.lights[0]);        // the key light twice: the work is done
-    const Measured m1 = measure(c, one, reps), mb = measure(c, behind, reps), mf = measure(c, front, reps);
+    const auto [mb, mf] = measurePair(c, behind, front, reps);
+    const auto [m1, m1b] = measurePair(c, one, behind, reps);
     row("a light behind every visible surface", "swatch, key + a light from behind", "swatch, key + a second front light", mb, mf,
-        "1 light alone: " + ms(m1.seconds) + " ms");
+        "key light alone: " + ms(m1.seconds) + " ms");
+    (void)m1b;
   }
   // 5. Background pixels are not shaded.
   {
@@ -165,7 +178,7 @@ bool partSkips(Context& c, PartOutput& po) {
     empty.objects.clear();
     Scene filled = sized(sw, size, spp);
     filled.camera.eye = glm::vec3(0.0f, 0.0f, 1.6f);  // the sphere covers the whole image
-    const Measured ma = measure(c, empty, reps), mb = measure(c, filled, reps);
+    const auto [ma, mb] = measurePair(c, empty, filled, reps);
     row("shading of background samples", "no objects (all background)", "sphere filling the image", ma, mb,
         std::to_string(ma.stats.shaded_samples) + " vs " + std::to_string(mb.stats.shaded_samples) + " shaded samples");
   }
@@ -173,7 +186,7 @@ bool partSkips(Context& c, PartOutput& po) {
   {
     Scene a = sized(sw, size, spp), b = a;
     a.term_diffuse = a.term_specular = false;
-    const Measured ma = measure(c, a, reps), mb = measure(c, b, reps);
+    const auto [ma, mb] = measurePair(c, a, b, reps);
     row("light loop when only the ambient term is asked", "swatch, terms ambient", "swatch, all terms", ma, mb, "");
   }
   // 7. Mesh chunks skipped by a materials-only read.
@@ -250,10 +263,10 @@ bool partSkips(Context& c, PartOutput& po) {
       }
     }
   }
-  t.notes.push_back("Renders: " + std::to_string(size) + "² at " + std::to_string(spp) + " spp, one thread, median of " +
-                    std::to_string(reps) + " runs of RenderStats::seconds (rendering only).");
-  t.notes.push_back(std::string("In this bench process OpenImageIO is ") + (oiioPluginLoaded() ? "loaded" : "not loaded") +
-                    " after every render and PNG written so far.");
+  t.notes.push_back("Renders: " + std::to_string(size) + "² at " + std::to_string(spp) + " spp, one thread, A and B alternately after one warm-up run "
+                    "each, median of " + std::to_string(reps) + " runs of RenderStats::seconds (rendering only).");
+  t.notes.push_back(std::string("In this bench process the OpenImageIO plugin is ") + (oiioPluginLoaded() ? "loaded" : "not loaded") +
+                    " at the end (figure 4's checker texture is read through it, so the texture row loads it).");
   po.headlines.push_back(std::to_string(t.rows.size()) + " skips measured (table skips.md)");
   po.tables.push_back(std::move(t));
   return ok;
