@@ -3,7 +3,7 @@
 include(GoogleTest)
 set(P3DS_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Real .3ds corpus (optional)")
 
-foreach(dir support reader model schema scene image tracer gltf figures cli fuzz)
+foreach(dir support reader model schema scene image tracer gltf figures bench cli fuzz hardening)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
