@@ -38,6 +38,7 @@
 #include "model/mapping.h"
 #include "model/shading.h"
 #include "schema/phong_json.h"
+#include "schema/raw_json.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -86,6 +87,11 @@ PbrApprox pbrApproximation(const Material& m) {
 
 namespace {
 
+// Names in a .3ds are arbitrary bytes; glTF JSON must be UTF-8 (and nlohmann's dump throws on
+// anything else). Every string goes through schema/raw_json.h jsonText (valid UTF-8 kept, other
+// bytes read as Latin-1).
+std::string utf8(const std::string& s) { return jsonText(s); }
+
 tinygltf::Value toValue(const json& j) {
   switch (j.type()) {
     case json::value_t::null: return tinygltf::Value();
@@ -97,7 +103,7 @@ tinygltf::Value toValue(const json& j) {
       return tinygltf::Value(static_cast<double>(v));
     }
     case json::value_t::number_float: return tinygltf::Value(j.get<double>());
-    case json::value_t::string: return tinygltf::Value(j.get<std::string>());
+    case json::value_t::string: return tinygltf::Value(utf8(j.get<std::string>()));
     case json::value_t::array: {
       tinygltf::Value::Array a;
       a.reserve(j.size());
@@ -106,7 +112,7 @@ tinygltf::Value toValue(const json& j) {
     }
     case json::value_t::object: {
       tinygltf::Value::Object o;
-      for (auto it = j.begin(); it != j.end(); ++it) o.emplace(it.key(), toValue(it.value()));
+      for (auto it = j.begin(); it != j.end(); ++it) o.emplace(utf8(it.key()), toValue(it.value()));
       return tinygltf::Value(std::move(o));
     }
     default: return tinygltf::Value();
@@ -276,7 +282,7 @@ int Builder::addImage(const std::string& name, const std::string& where, const s
   }
   tinygltf::Image img;
   img.mimeType = mime;
-  img.name = look.path->filename().string();
+  img.name = utf8(look.path->filename().string());
   if (opt_.binary) {
     img.bufferView = static_cast<int>(addView(bytes.data(), bytes.size(), 0));
   } else {
@@ -366,7 +372,7 @@ void Builder::addMaterial(size_t i) {
   const std::string where = "material '" + m.name + "'";
   const PbrApprox p = pbrApproximation(m);
   tinygltf::Material g;
-  g.name = m.name;
+  g.name = utf8(m.name);
   auto& pbr = g.pbrMetallicRoughness;
   pbr.baseColorFactor = {p.base_color[0], p.base_color[1], p.base_color[2], p.base_color[3]};
   pbr.metallicFactor = 0.0;
@@ -485,7 +491,7 @@ void Builder::addMesh(size_t mi) {
   }
 
   tinygltf::Mesh mesh;
-  mesh.name = tm.name;
+  mesh.name = utf8(tm.name);
   const int pa = emit3(tm.positions);
   const int na = emit3(tm.normals);
   int ua = -1;
@@ -545,7 +551,7 @@ void Builder::addMesh(size_t mi) {
   ++result_.stats.meshes;
   model_.meshes.push_back(std::move(mesh));
   tinygltf::Node node;
-  node.name = tm.name;
+  node.name = utf8(tm.name);
   node.mesh = static_cast<int>(model_.meshes.size() - 1);
   model_.nodes.push_back(node);
 }
