@@ -55,15 +55,28 @@ struct Args {
   unsigned jobs = 0;
 };
 
+// A damaged file can hold a problem every few bytes: without -v at most kMaxShown lines are
+// printed per file, then one line counting the rest, so a run over thousands of files stays
+// readable.
+constexpr size_t kMaxShown = 10;
+
 void printDiagnostics(const Diagnostics& d, bool verbose, bool quiet) {
+  size_t shown = 0, hidden = 0;
   for (const Diagnostic& x : d.items()) {
     if (x.severity == Severity::Error || (!quiet && x.severity == Severity::Warning) ||
         (verbose && x.severity == Severity::Info)) {
+      if (!verbose && shown == kMaxShown) {
+        ++hidden;
+        continue;
+      }
       // Diagnostic::str() already says "warning:" for warnings.
       const char* tag = x.severity == Severity::Error ? "error: " : x.severity == Severity::Info ? "info: " : "";
       std::fprintf(stderr, "%s%s\n", tag, x.str().c_str());
+      ++shown;
     }
   }
+  if (hidden > 0)
+    std::fprintf(stderr, "%s: %zu more diagnostic(s) not shown (-v shows all)\n", d.file().c_str(), hidden);
 }
 
 void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r) {

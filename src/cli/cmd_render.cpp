@@ -170,6 +170,8 @@ int run(const std::vector<std::string>& args) {
   progress.finish();
   printDiagnostics(diag, quiet, "render");
   if (!ok) return kExitBadInput;
+  // An output never replaces an input: the scene file and every texture the render read.
+  inputs.insert(inputs.end(), result.textures_read.begin(), result.textures_read.end());
   const std::string e = writeRender(output, result, renderMetadata(scene, opt, result.stats), inputs, terms_prefix);
   if (!e.empty()) {
     std::fprintf(stderr, "phong3ds render: cannot write %s\n", e.c_str());

@@ -230,8 +230,9 @@ int run(const std::vector<std::string>& args) {
   opt.threads = threads;
   opt.texture_dirs.emplace_back(source_dir);
   for (const auto& d : texture_dirs) opt.texture_dirs.push_back(d);
-  const std::vector<std::filesystem::path> inputs = input.empty() ? std::vector<std::filesystem::path>{}
-                                                                   : std::vector<std::filesystem::path>{input};
+  // An output never replaces an input: the .3ds and (added after rendering) every texture read.
+  std::vector<std::filesystem::path> inputs = input.empty() ? std::vector<std::filesystem::path>{}
+                                                             : std::vector<std::filesystem::path>{input};
   const std::filesystem::path out_path(output);
   const std::string stem = (out_path.parent_path() / out_path.stem()).string();
   const std::string ext = out_path.extension().string();
@@ -246,6 +247,7 @@ int run(const std::vector<std::string>& args) {
       return kExitBadInput;
     }
     render_ms += results[i].stats.seconds * 1e3;
+    inputs.insert(inputs.end(), results[i].textures_read.begin(), results[i].textures_read.end());
   }
   printDiagnostics(diag, quiet);
 

@@ -118,6 +118,13 @@ bool decodeRows(ReadCursor* cursor, Decoded* d, PngErr* err) {
   png_uint_32 w = 0, h = 0;
   int depth = 0, color = 0;
   png_get_IHDR(png, info, &w, &h, &depth, &color, nullptr, nullptr, nullptr);
+  // Refuse before allocating: a few bytes of IHDR can claim gigabytes of pixels.
+  if (static_cast<long long>(w) * h > P3DS_MAX_READ_PIXELS) {
+    err->message = "image of " + std::to_string(w) + " x " + std::to_string(h) +
+                   " pixels is larger than the limit of 2^26 pixels";
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   if (depth == 16) png_set_strip_16(png);
   if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);

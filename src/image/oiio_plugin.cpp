@@ -65,8 +65,9 @@ __attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int*
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     return fail(err, err_len, "image has no pixels");
-  if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
-    return fail(err, err_len, "image larger than 2^28 pixels");
+  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
+    return fail(err, err_len, "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                                  " pixels is larger than the limit of 2^26 pixels");
   const int nch = spec.nchannels;
   std::vector<float> all(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) * static_cast<size_t>(nch));
   if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, all.data())) return fail(err, err_len, in->geterror());

@@ -7,6 +7,10 @@
 
 #define P3DS_OIIO_PLUGIN_ABI 1
 
+/* Largest image (width x height) read as a texture or EXR: 2^26 pixels (e.g. 8192 x 8192),
+   768 MiB as float RGB. Larger images are refused before any pixel is allocated. */
+#define P3DS_MAX_READ_PIXELS (1LL << 26)
+
 extern "C" {
 
 // ABI version of the plugin (must equal P3DS_OIIO_PLUGIN_ABI).

@@ -264,7 +264,7 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and out_of_range for numbers such as 1e9990
     std::string msg = e.what();
     if (auto p = msg.find("] "); p != std::string::npos) msg = msg.substr(p + 2);
     diag.error("", "invalid JSON: " + msg);

@@ -2,6 +2,7 @@
 // keys (k_mode, k, faceted, wire, exponent_override, invert, alpha_source, name) are
 // documented in phong_json.h and docs/MODEL.md §6.
 #include "schema/phong_json.h"
+#include "schema/raw_json.h"
 
 #include <algorithm>
 #include <charconv>
@@ -149,7 +150,9 @@ class Reader {
 json materialToJson(const Material& m) {
   json j = json::object();
   j["version"] = kPhongJsonVersion;
-  if (!m.name.empty()) j["name"] = m.name;
+  // Names and file names are bytes from a .3ds: made valid UTF-8 (raw_json.h jsonText) so the
+  // JSON can always be serialised.
+  if (!m.name.empty()) j["name"] = jsonText(m.name);
   j["shader"] = shaderName(m.shader);
   j["ambient"] = vec3Json(m.ambient);
   j["diffuse"] = vec3Json(m.diffuse);
@@ -176,7 +179,7 @@ json materialToJson(const Material& m) {
     const auto& t = m.maps[i];
     if (!t) continue;
     json mj = json::object();
-    mj["file"] = t->file;
+    mj["file"] = jsonText(t->file);
     mj["amount"] = shortest(t->amount);
     mj["uv_scale"] = vec2Json(t->uv_scale);
     mj["uv_offset"] = vec2Json(t->uv_offset);

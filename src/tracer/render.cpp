@@ -642,6 +642,7 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
   out.stats.threads = threads;
   out.stats.prepare_seconds = std::chrono::duration<double>(Clock::now() - t_prep).count();
   out.stats.textures_loaded = P->textures.size();
+  out.textures_read = P->textures.paths();
 
   const auto t0 = Clock::now();
   std::atomic<int> next_row{0};

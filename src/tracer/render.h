@@ -76,6 +76,7 @@ struct RenderResult {
                                          // opacity·(diffuse + self-illum), specular; 0 on background
   std::vector<float> coverage;           // with terms: fraction of samples that hit a surface
   RenderStats stats;
+  std::vector<std::filesystem::path> textures_read;  // resolved paths of the textures loaded
 };
 
 // Renders. Returns false (with an error in diag) when the scene cannot be rendered (invalid

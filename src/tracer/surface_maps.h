@@ -31,6 +31,12 @@ class TextureCache {
   // nullptr (and a reason in `error`) when the file cannot be read.
   const MipTexture* get(const std::filesystem::path& path, std::string& error);
   size_t size() const { return textures_.size(); }
+  // The resolved paths of every texture loaded (outputs must never replace one of them).
+  std::vector<std::filesystem::path> paths() const {
+    std::vector<std::filesystem::path> out;
+    for (const auto& [path, tex] : textures_) out.emplace_back(path);
+    return out;
+  }
 
  private:
   std::map<std::string, std::unique_ptr<MipTexture>> textures_;
