@@ -11,7 +11,7 @@ pkgs=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libembree-dev libopenimageio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   lib3ds-dev libassimp-dev assimp-utils
-  chromium fonts-dejavu-core
+  chromium fonts-dejavu-core librsvg2-bin linux-perf
 )
 missing=()
 for p in "${pkgs[@]}"; do
