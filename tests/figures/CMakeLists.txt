@@ -14,7 +14,18 @@ target_link_libraries(figures_tests PRIVATE p3ds::figures GTest::gtest_main p3ds
 target_compile_definitions(figures_tests PRIVATE
   P3DS_FIGURES_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   P3DS_FIGURES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/figures")
-gtest_discover_tests(figures_tests DISCOVERY_TIMEOUT 60)
+if(P3DS_SANITIZE)
+  # These tests draw captions through OpenImageIO in-process (image/ plugin). At exit, with
+  # OpenImageIO's worker threads alive, LeakSanitizer's stop-the-world tracer itself crashes
+  # (signal 11, "LeakSanitizer has encountered a fatal error") after the test has passed: a
+  # sanitizer failure, not a leak. Leak detection is off for this binary only; ASan and UBSan
+  # stay on. Leaks in the figure code paths that do not involve OpenImageIO are still caught by
+  # the other binaries (tracer, image) that exercise them.
+  gtest_discover_tests(figures_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+else()
+  gtest_discover_tests(figures_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Browser check: make a quick gallery with the real program, then open it in headless Chromium.
 # Skipped (exit 77) when chromium is not installed.
