@@ -11,13 +11,30 @@ std::string hexOffset(uint64_t v) {
   return buf;
 }
 
+std::string escapeControl(std::string_view text) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto ch = static_cast<unsigned char>(c);
+    if (ch < 0x20 || ch == 0x7F) {
+      out += "\\x";
+      out += kHex[ch >> 4];
+      out += kHex[ch & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::string Diagnostic::str() const {
-  std::string out = file;
+  std::string out = escapeControl(file);
   if (offset) out += (out.empty() ? "@" : " @") + hexOffset(*offset);
-  if (!where.empty()) out += (out.empty() ? "in " : " in ") + where;
+  if (!where.empty()) out += (out.empty() ? "in " : " in ") + escapeControl(where);
   if (!out.empty()) out += ": ";
   if (severity == Severity::Warning) out += "warning: ";
-  out += message;
+  out += escapeControl(message);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace p3ds {
@@ -20,7 +21,9 @@ struct Diagnostic {
   std::string where;               // chunk path ("M3DMAGIC/MDATA/MAT_ENTRY") or JSON key path
   std::string message;
 
-  // One line: "file @0xOFF in where: message" (parts that are empty are left out).
+  // One line: "file @0xOFF in where: message" (parts that are empty are left out). Names from
+  // the input can hold any byte: control characters in every part are shown as \xNN
+  // (escapeControl), so a diagnostic never spans two lines.
   std::string str() const;
 };
 
@@ -59,5 +62,9 @@ enum ExitCode : int {
 
 // "0x1A2C"
 std::string hexOffset(uint64_t v);
+
+// The text with each control character (bytes 0x00-0x1F and 0x7F) replaced by "\xNN"
+// (upper-case hex); every other byte, UTF-8 included, is kept as it is.
+std::string escapeControl(std::string_view text);
 
 }  // namespace p3ds

@@ -196,20 +196,8 @@ Tiling tilingFromFlags(uint16_t flags) {
 
 Material mapMaterial(const raw::Material& raw, Diagnostics& diag) {
   Material m;
-  // The name is bytes from the file: control characters are escaped so that every diagnostic
-  // stays one line (a fuzzer found a name holding a newline).
-  std::string shown;
-  for (unsigned char ch : raw.name.value_or("")) {
-    if (ch < 0x20 || ch == 0x7F) {
-      static const char* kHex = "0123456789ABCDEF";
-      shown += "\\x";
-      shown += kHex[ch >> 4];
-      shown += kHex[ch & 15];
-    } else {
-      shown += static_cast<char>(ch);
-    }
-  }
-  const Ctx ctx{diag, "MAT_ENTRY[" + shown + "]", raw.offset};
+  // The name is bytes from the file; Diagnostic::str() escapes its control characters.
+  const Ctx ctx{diag, "MAT_ENTRY[" + raw.name.value_or("") + "]", raw.offset};
   if (raw.name) {
     m.name = *raw.name;
   } else {

@@ -405,5 +405,14 @@ TEST(ReaderTruncation, EveryPrefixOfAMaterialLibrary) {
   sweep(w3ds::write3ds(f), {});
 }
 
+// Names are bytes from the file: a material called "a\nb" must not split a diagnostic line, in
+// the location or in the message, while non-ASCII UTF-8 is shown as it is.
+TEST(ReaderMalformed, DiagnosticLinesEscapeControlCharacters) {
+  const Diagnostic d{Severity::Warning, "in\tput.3ds", 0x10, "MAT_ENTRY[a\nb]", "texture 'x\r\x7F\x01' not found (caf\xC3\xA9)"};
+  EXPECT_EQ(d.str(), "in\\x09put.3ds @0x10 in MAT_ENTRY[a\\x0Ab]: warning: texture 'x\\x0D\\x7F\\x01' not found (caf\xC3\xA9)");
+  EXPECT_EQ(escapeControl(std::string_view("\0z", 2)), "\\x00z");
+  EXPECT_EQ(escapeControl("plain"), "plain");
+}
+
 }  // namespace
 }  // namespace p3ds::test
