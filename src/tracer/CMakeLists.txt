@@ -4,7 +4,10 @@ add_library(p3ds_tracer render.cpp embree_accel.cpp surface_maps.cpp presets.cpp
 add_library(p3ds::tracer ALIAS p3ds_tracer)
 target_sources(p3ds_tracer PRIVATE adaptive.cpp)  # adaptive sampler (tracer/adaptive.h, owned by the bench)
 target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm::glm Threads::Threads
-                      PRIVATE embree p3ds::warnings)
+                      PRIVATE ${CMAKE_DL_LIBS} p3ds::warnings)
+# Embree's headers only: embree_accel.cpp dlopen()s libembree3.so.3 when a scene has meshes, so
+# programs that render no mesh (swatches, sphere/box figures) never load Embree and TBB.
+target_include_directories(p3ds_tracer PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
 # scene/scene.h is header-only: the tracer does not link p3ds_scene (JSON, .3ds readers).
 
 # bench_tracer: throughput figures (not a test), only with P3DS_BENCH.

@@ -1,8 +1,16 @@
 // Embree 3 glue, after the Embree tutorials' minimal call sequence (tutorials/minimal/minimal.cpp,
 // v3.13.5): rtcNewDevice → rtcNewScene → rtcNewGeometry(TRIANGLE) → shared vertex/index
 // buffers → rtcCommitGeometry/rtcAttachGeometry → rtcCommitScene, one error callback per device.
+//
+// Embree is not linked: libembree3.so.3 (with TBB) is dlopen()ed the first time a MeshAccel
+// builds meshes. Linking it costs every process ≈ 8 ms of start-up (relocating 43 MB of library
+// and TBB's initialisers) although only scenes with triangle meshes use it: a swatch or a
+// sphere-and-box figure never does (issue 7, "no library loaded that the run does not use").
+// The header still gives every signature: each entry point is looked up by name into a pointer
+// of the declared type (decltype), so a mismatch fails to compile.
 #include "tracer/embree_accel.h"
 
+#include <dlfcn.h>
 #include <embree3/rtcore.h>
 
 #include <cmath>
@@ -12,6 +20,41 @@
 namespace p3ds {
 
 namespace {
+
+#define P3DS_EMBREE_FUNCTIONS(X)                                                                       \
+  X(rtcNewDevice) X(rtcGetDeviceError) X(rtcSetDeviceErrorFunction) X(rtcReleaseDevice) X(rtcNewScene) \
+  X(rtcSetSceneBuildQuality) X(rtcReleaseScene) X(rtcNewGeometry) X(rtcSetSharedGeometryBuffer)        \
+  X(rtcCommitGeometry) X(rtcAttachGeometryByID) X(rtcReleaseGeometry) X(rtcCommitScene)               \
+  X(rtcIntersect1) X(rtcOccluded1) X(rtcIntersect16)
+
+struct EmbreeApi {
+#define P3DS_EMBREE_POINTER(name) decltype(&::name) name = nullptr;
+  P3DS_EMBREE_FUNCTIONS(P3DS_EMBREE_POINTER)
+#undef P3DS_EMBREE_POINTER
+  std::string error;  // why loading failed ("" when loaded)
+};
+
+// The library name Debian's libembree3-3 installs (the soname the linker would have recorded).
+constexpr const char* kEmbreeLibrary = "libembree3.so.3";
+
+const EmbreeApi& embree() {
+  static const EmbreeApi api = [] {
+    EmbreeApi a;
+    void* h = dlopen(kEmbreeLibrary, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      const char* e = dlerror();
+      a.error = std::string("cannot load ") + kEmbreeLibrary + " (Debian package libembree3-3): " + (e ? e : "dlopen failed");
+      return a;
+    }
+#define P3DS_EMBREE_LOOKUP(name)                                                                  \
+    a.name = reinterpret_cast<decltype(a.name)>(dlsym(h, #name));                                 \
+    if (!a.name && a.error.empty()) a.error = std::string(kEmbreeLibrary) + " has no symbol " #name;
+    P3DS_EMBREE_FUNCTIONS(P3DS_EMBREE_LOOKUP)
+#undef P3DS_EMBREE_LOOKUP
+    return a;  // the handle stays open for the life of the process
+  }();
+  return api;
+}
 
 struct ErrorSink {
   std::mutex mu;
@@ -36,8 +79,8 @@ struct MeshAccel::Impl {
   std::vector<std::vector<float>> vertex_copies;
 
   ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
+    if (scene) embree().rtcReleaseScene(scene);
+    if (device) embree().rtcReleaseDevice(device);
   }
 };
 
@@ -48,17 +91,19 @@ bool MeshAccel::empty() const { return !impl_->has_geometry; }
 
 std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
   Impl& m = *impl_;
+  const EmbreeApi& E = embree();
+  if (!E.error.empty()) return "Embree: " + E.error;
   if (!m.device) {
     size_t triangles = 0;
     for (const auto& mesh : meshes) triangles += mesh.indices.size() / 3;
     // Below ~100k triangles a one-thread build is faster than starting Embree's thread pool.
-    m.device = rtcNewDevice(triangles < 100000 ? "threads=1" : nullptr);
-    if (!m.device) return "Embree: cannot create a device (error " + std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")";
-    rtcSetDeviceErrorFunction(m.device, onEmbreeError, &m.errors);
+    m.device = E.rtcNewDevice(triangles < 100000 ? "threads=1" : nullptr);
+    if (!m.device) return "Embree: cannot create a device (error " + std::to_string(static_cast<int>(E.rtcGetDeviceError(nullptr))) + ")";
+    E.rtcSetDeviceErrorFunction(m.device, onEmbreeError, &m.errors);
   }
-  if (m.scene) rtcReleaseScene(m.scene);
-  m.scene = rtcNewScene(m.device);
-  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+  if (m.scene) E.rtcReleaseScene(m.scene);
+  m.scene = E.rtcNewScene(m.device);
+  E.rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
   m.vertex_copies.assign(meshes.size(), {});
   m.has_geometry = false;
   for (size_t i = 0; i < meshes.size(); ++i) {
@@ -67,7 +112,7 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
     if (ntri == 0 || mesh.positions.empty()) {
       continue;  // nothing to attach; geometry ids stay equal to mesh indices (attached by id)
     }
-    RTCGeometry geom = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    RTCGeometry geom = E.rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto& copy = m.vertex_copies[i];
     copy.resize(mesh.positions.size() * 3 + 1);
     for (size_t v = 0; v < mesh.positions.size(); ++v) {
@@ -75,21 +120,22 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
       copy[v * 3 + 1] = mesh.positions[v].y;
       copy[v * 3 + 2] = mesh.positions[v].z;
     }
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, copy.data(), 0, 3 * sizeof(float),
+    E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, copy.data(), 0, 3 * sizeof(float),
                                mesh.positions.size());
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
+    E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
                                3 * sizeof(uint32_t), ntri);
-    rtcCommitGeometry(geom);
-    rtcAttachGeometryByID(m.scene, geom, static_cast<unsigned>(i));
-    rtcReleaseGeometry(geom);
+    E.rtcCommitGeometry(geom);
+    E.rtcAttachGeometryByID(m.scene, geom, static_cast<unsigned>(i));
+    E.rtcReleaseGeometry(geom);
     m.has_geometry = true;
   }
-  rtcCommitScene(m.scene);
+  E.rtcCommitScene(m.scene);
   std::lock_guard<std::mutex> lock(m.errors.mu);
   return m.errors.first;
 }
 
 bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit) const {
+  const EmbreeApi& E = embree();  // loaded: a scene was built
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -107,7 +153,7 @@ bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &ctx, &rh);
+  E.rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   hit.t = rh.ray.tfar;
   hit.mesh = rh.hit.geomID;
@@ -119,6 +165,7 @@ bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit
 }
 
 bool MeshAccel::occluded(const Ray& ray, float t_min, float t_max) const {
+  const EmbreeApi& E = embree();  // loaded: a scene was built
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay r;
@@ -134,11 +181,12 @@ bool MeshAccel::occluded(const Ray& ray, float t_min, float t_max) const {
   r.mask = 0xFFFFFFFFu;
   r.id = 0;
   r.flags = 0;
-  rtcOccluded1(impl_->scene, &ctx, &r);
+  E.rtcOccluded1(impl_->scene, &ctx, &r);
   return r.tfar < 0.0f;  // Embree sets tfar to −inf on a hit
 }
 
 size_t MeshAccel::rawIntersect1(const Ray* rays, size_t n, float t_max) const {
+  const EmbreeApi& E = embree();  // loaded: a scene was built
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   size_t hits = 0;
@@ -158,7 +206,7 @@ size_t MeshAccel::rawIntersect1(const Ray* rays, size_t n, float t_max) const {
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &ctx, &rh);
+    E.rtcIntersect1(impl_->scene, &ctx, &rh);
     hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
   }
   return hits;
@@ -166,6 +214,7 @@ size_t MeshAccel::rawIntersect1(const Ray* rays, size_t n, float t_max) const {
 
 int MeshAccel::intersect16(const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,
                            const float* dy, const float* dz, float t_max, float* t_out) const {
+  const EmbreeApi& E = embree();  // loaded: a scene was built
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   alignas(64) RTCRayHit16 rh;
@@ -188,7 +237,7 @@ int MeshAccel::intersect16(const int* valid, const float* ox, const float* oy, c
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
-  rtcIntersect16(valid, impl_->scene, &ctx, &rh);
+  E.rtcIntersect16(valid, impl_->scene, &ctx, &rh);
   int hits = 0;
   for (int i = 0; i < 16; ++i) {
     const bool h = valid[i] != 0 && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
