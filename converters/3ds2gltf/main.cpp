@@ -60,8 +60,11 @@ struct Args {
 // readable.
 constexpr size_t kMaxShown = 10;
 
-void printDiagnostics(const Diagnostics& d, bool verbose, bool quiet) {
+// Returns true if one of the printed errors reads exactly `error` (the caller then does not print
+// it a second time).
+bool printDiagnostics(const Diagnostics& d, bool verbose, bool quiet, const std::string& error = {}) {
   size_t shown = 0, hidden = 0;
+  bool printed_error = false;
   for (const Diagnostic& x : d.items()) {
     if (x.severity == Severity::Error || (!quiet && x.severity == Severity::Warning) ||
         (verbose && x.severity == Severity::Info)) {
@@ -71,12 +74,15 @@ void printDiagnostics(const Diagnostics& d, bool verbose, bool quiet) {
       }
       // Diagnostic::str() already says "warning:" for warnings.
       const char* tag = x.severity == Severity::Error ? "error: " : x.severity == Severity::Info ? "info: " : "";
-      std::fprintf(stderr, "%s%s\n", tag, x.str().c_str());
+      const std::string line = x.str();
+      std::fprintf(stderr, "%s%s\n", tag, line.c_str());
+      printed_error |= x.severity == Severity::Error && !error.empty() && line == error;
       ++shown;
     }
   }
   if (hidden > 0)
     std::fprintf(stderr, "%s: %zu more diagnostic(s) not shown (-v shows all)\n", d.file().c_str(), hidden);
+  return printed_error;
 }
 
 void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r) {
@@ -241,9 +247,10 @@ int main(int argc, char** argv) {
     return kExitWriteFailed;
   }
   ConvertResult r = convertFile(a.in, a.out, a.conv);
-  printDiagnostics(r.diagnostics, a.verbose, a.quiet);
+  const bool said = printDiagnostics(r.diagnostics, a.verbose, a.quiet, r.error);
   if (r.code != kExitOk) {
-    std::fprintf(stderr, "error: %s\n", r.error.c_str());
+    // A reader error is both the last diagnostic and r.error: one line, not two.
+    if (!said) std::fprintf(stderr, "error: %s\n", r.error.c_str());
     return r.code;
   }
   if (a.verbose) printStats(a.in, a.out, r);

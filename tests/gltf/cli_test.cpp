@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -68,6 +69,38 @@ TEST_F(Cli, MissingOrInvalidInputExit2) {
   p3ds::fixtures::writeBytes(dir_ / "in" / "bad.3ds", {1, 2, 3});
   EXPECT_EQ(run(q(dir_ / "in" / "bad.3ds") + " -o " + q(dir_ / "o.gltf")).code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "o.gltf"));
+}
+
+size_t lines(const std::string& s) { return static_cast<size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST_F(Cli, UnreadableInputIsOneErrorLine) {
+  // An empty file and a file that is not 3DS: exactly one line, naming the file, with or without
+  // -q (the reader's error used to be printed once as a diagnostic and again as the result).
+  p3ds::fixtures::writeBytes(dir_ / "in" / "empty.3ds", {});
+  p3ds::fixtures::writeBytes(dir_ / "in" / "text.3ds", {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '\n'});
+  for (const char* name : {"empty.3ds", "text.3ds"})
+    for (const char* flag : {"-q ", ""}) {
+      CliRun r = run(flag + q(dir_ / "in" / name) + " -o " + q(dir_ / "o.gltf"));
+      EXPECT_EQ(r.code, 2) << name;
+      EXPECT_EQ(lines(r.out), 1u) << name << " " << flag << ":\n" << r.out;
+      EXPECT_EQ(r.out.rfind("error: ", 0), 0u) << r.out;
+      EXPECT_NE(r.out.find(name), std::string::npos) << r.out;
+      EXPECT_FALSE(fs::exists(dir_ / "o.gltf"));
+    }
+}
+
+TEST_F(Cli, TreeModeWithMoreThreadsThanCores) {
+  // Tree mode runs std::thread workers; the executable may be linked fully static, so check
+  // that several threads really run and every output appears.
+  CliRun r = run("-q -j 4 " + q(dir_ / "in") + " -o " + q(dir_ / "out"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  size_t inputs = 0, outputs = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "in")) inputs += e.path().extension() == ".3ds" || e.path().extension() == ".mli";
+  for (const auto& e : fs::directory_iterator(dir_ / "out")) outputs += e.path().extension() == ".gltf";
+  EXPECT_GT(inputs, 3u);
+  EXPECT_EQ(outputs, inputs);
+  CliRun v = run("-j 4 " + q(dir_ / "in") + " -o " + q(dir_ / "out2"));
+  EXPECT_NE(v.out.find("(4 threads)"), std::string::npos) << v.out;
 }
 
 TEST_F(Cli, NeverOverwritesTheInput) {
