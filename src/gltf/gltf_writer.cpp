@@ -25,6 +25,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -180,7 +181,20 @@ class Builder {
   GltfWriteResult run();
 
  private:
-  size_t addView(const void* data, size_t bytes, int target);
+  // The binary buffer is never held whole in memory (a 70k-face file's 5 MB buffer cost a
+  // zero-fill, page faults on first touch and a copy into the file). Each view is produced by
+  // `fill` into a staging block reused from view to view, then: .gltf — written to the .bin at
+  // once; .glb — produced again after the JSON, since the BIN chunk comes last. `direct` views
+  // (bytes already in memory and alive until run() ends) are written from there.
+  using ViewFill = std::function<void(uint8_t*)>;
+  // Adds a buffer view of `bytes` at the next 4-aligned offset. If need_bytes, *produced points
+  // at its bytes until the next addView (for accessor bounds).
+  size_t addView(size_t bytes, int target, const uint8_t* direct, ViewFill fill, bool need_bytes = false,
+                 const uint8_t** produced = nullptr);
+  const uint8_t* produce(size_t bytes, const ViewFill& fill);
+  bool writeGlbViews(AtomicFile& f);
+  size_t binPadded() const { return (bin_size_ + 3) & ~size_t{3}; }
+  fs::path binPath() const { return out_.parent_path() / (out_.stem().string() + ".bin"); }
   int addAccessorVec(size_t view, int type, size_t count, const float* data, int comps);
   int addImage(const std::string& name, const std::string& where, const std::string& channel);
   int addTexture(const TextureMap& map, const std::string& where, const std::string& channel,
@@ -195,19 +209,30 @@ class Builder {
     return false;
   }
 
+  struct PendingView {
+    size_t bytes, pad;  // pad: zero bytes before it (4-byte alignment)
+    const uint8_t* direct;
+    ViewFill fill;
+  };
+
   const Scene& scene_;
   const std::vector<json>& source_;
   fs::path out_;
   const GltfOptions& opt_;
   Diagnostics& diag_;
   tinygltf::Model model_;
-  std::vector<uint8_t> bin_;
+  size_t bin_size_ = 0;                  // end of the last view
+  std::vector<PendingView> views_;       // .glb: views to produce after the JSON
+  std::unique_ptr<AtomicFile> bin_file_;  // .gltf: the .bin, written view by view
+  bool write_ok_ = true;
+  std::unique_ptr<uint8_t[]> stage_;
+  size_t stage_cap_ = 0;
   std::set<std::string> ext_used_;
   std::map<std::string, int> image_by_path_;  // resolved path → image index (or -1: unusable)
   std::map<std::string, std::string> copied_name_;  // output file name → source path
   std::map<int, int> sampler_by_wrap_;
   std::vector<PendingFile> pending_;  // images to commit (gltf)
-  std::vector<std::vector<uint8_t>> image_bytes_;  // glb: image bytes until views are added
+  std::vector<std::vector<uint8_t>> image_bytes_;  // glb: image bytes until the BIN chunk is written
   std::vector<bool> mat_has_texture_;
   std::map<size_t, std::vector<UvAffine>> bakes_;  // material → affines of TEXCOORD_1, _2, ...
   size_t current_material_ = 0;
@@ -215,21 +240,51 @@ class Builder {
   GltfWriteResult result_;
 };
 
-size_t Builder::addView(const void* data, size_t bytes, int target) {
-  while (bin_.size() % 4) bin_.push_back(0);
+size_t Builder::addView(size_t bytes, int target, const uint8_t* direct, ViewFill fill, bool need_bytes,
+                        const uint8_t** produced) {
+  const size_t offset = (bin_size_ + 3) & ~size_t{3};
   tinygltf::BufferView v;
   v.buffer = 0;
-  v.byteOffset = bin_.size();
+  v.byteOffset = offset;
   v.byteLength = bytes;
   v.target = target;
-  if (data) {
-    const auto* p = static_cast<const uint8_t*>(data);
-    bin_.insert(bin_.end(), p, p + bytes);
-  } else {
-    bin_.resize(bin_.size() + bytes);  // filled by the caller
-  }
   model_.bufferViews.push_back(v);
+  const size_t pad = offset - bin_size_;
+  bin_size_ = offset + bytes;
+  const bool stream = !opt_.binary;  // .gltf: the .bin is written now, view by view
+  const uint8_t* data = direct;
+  if (!direct && (stream || need_bytes)) data = produce(bytes, fill);
+  if (produced) *produced = data;
+  if (stream && write_ok_) {
+    static const uint8_t zeros[4] = {0, 0, 0, 0};
+    if (!bin_file_) bin_file_ = std::make_unique<AtomicFile>(binPath(), opt_.inputs);
+    write_ok_ = bin_file_->ok() && (pad == 0 || bin_file_->write(std::span<const uint8_t>(zeros, pad))) &&
+                bin_file_->write(std::span<const uint8_t>(data, bytes));
+  }
+  if (!stream) views_.push_back({bytes, pad, direct, std::move(fill)});
   return model_.bufferViews.size() - 1;
+}
+
+const uint8_t* Builder::produce(size_t bytes, const ViewFill& fill) {
+  if (bytes > stage_cap_) {
+    // Uninitialised on purpose: every byte is written by fill (zeroing first would touch every
+    // page twice).
+    stage_.reset(new uint8_t[bytes]);
+    stage_cap_ = bytes;
+  }
+  fill(stage_.get());
+  return stage_.get();
+}
+
+bool Builder::writeGlbViews(AtomicFile& f) {
+  static const uint8_t zeros[4] = {0, 0, 0, 0};
+  for (const PendingView& v : views_) {
+    if (v.pad && !f.write(std::span<const uint8_t>(zeros, v.pad))) return false;
+    const uint8_t* data = v.direct ? v.direct : produce(v.bytes, v.fill);
+    if (!f.write(std::span<const uint8_t>(data, v.bytes))) return false;
+  }
+  const size_t tail = binPadded() - bin_size_;
+  return tail == 0 || f.write(std::span<const uint8_t>(zeros, tail));
 }
 
 int Builder::addAccessorVec(size_t view, int type, size_t count, const float* data, int comps) {
@@ -284,7 +339,9 @@ int Builder::addImage(const std::string& name, const std::string& where, const s
   img.mimeType = mime;
   img.name = utf8(look.path->filename().string());
   if (opt_.binary) {
-    img.bufferView = static_cast<int>(addView(bytes.data(), bytes.size(), 0));
+    image_bytes_.push_back(std::move(bytes));  // kept until the BIN chunk is written
+    const std::vector<uint8_t>& kept = image_bytes_.back();
+    img.bufferView = static_cast<int>(addView(kept.size(), 0, kept.data(), nullptr));
   } else {
     // Copy next to the output under its own name; a different image of the same name → name_2.ext.
     const fs::path dir = out_.parent_path();
@@ -457,18 +514,24 @@ void Builder::addMesh(size_t mi) {
   const size_t nv = tm.positions.size();
   if (nv == 0 || tm.indices.empty()) return;
   const bool zup = scene_.up_axis == UpAxis::Z;
-  // Attributes are converted straight into the buffer (no temporary copies: big meshes spend
-  // most of their time touching memory).
+  // Attributes are converted from the scene into the staging block as each view is written
+  // (addView): the scene's arrays outlive the Builder, so the fills may run again for .glb.
   auto emit3 = [&](const std::vector<glm::vec3>& src) -> int {
-    size_t view = addView(nullptr, nv * 12, TINYGLTF_TARGET_ARRAY_BUFFER);
-    float* dst = reinterpret_cast<float*>(bin_.data() + model_.bufferViews[view].byteOffset);
-    for (size_t v = 0; v < nv; ++v) {
-      const glm::vec3& a = src[v];
-      dst[v * 3] = a.x;
-      dst[v * 3 + 1] = zup ? a.z : a.y;
-      dst[v * 3 + 2] = zup ? -a.y + 0.0f : a.z;
-    }
-    return addAccessorVec(view, TINYGLTF_TYPE_VEC3, nv, dst, 3);
+    const glm::vec3* s = src.data();
+    const uint8_t* bytes = nullptr;
+    size_t view = addView(
+        nv * 12, TINYGLTF_TARGET_ARRAY_BUFFER, nullptr,
+        [s, nv, zup](uint8_t* out) {
+          float* dst = reinterpret_cast<float*>(out);
+          for (size_t v = 0; v < nv; ++v) {
+            const glm::vec3& a = s[v];
+            dst[v * 3] = a.x;
+            dst[v * 3 + 1] = zup ? a.z : a.y;
+            dst[v * 3 + 2] = zup ? -a.y + 0.0f : a.z;
+          }
+        },
+        true, &bytes);
+    return addAccessorVec(view, TINYGLTF_TYPE_VEC3, nv, reinterpret_cast<const float*>(bytes), 3);
   };
   bool need_uv = !tm.uvs.empty();
   bool zero_uv = false;
@@ -480,31 +543,42 @@ void Builder::addMesh(size_t mi) {
   }
   if (zero_uv)
     diag_.warn("mesh '" + tm.name + "'", "textured material on a mesh without texture coordinates: UVs set to 0");
-  std::vector<float> uv;
-  if (need_uv) {
-    uv.resize(nv * 2, 0.0f);
-    if (!zero_uv)
-      for (size_t v = 0; v < nv; ++v) {
-        uv[v * 2] = tm.uvs[v].x;
-        uv[v * 2 + 1] = 1.0f - tm.uvs[v].y;  // V up (3ds) → V down (glTF)
-      }
-  }
+  // TEXCOORD_0 in glTF's convention: V up (3ds) → V down (glTF); all 0 without source UVs.
+  const glm::vec2* src_uv = zero_uv ? nullptr : tm.uvs.data();
+  auto uv_fill = [src_uv, nv](uint8_t* out) {
+    float* dst = reinterpret_cast<float*>(out);
+    if (!src_uv) {
+      std::fill(dst, dst + nv * 2, 0.0f);
+      return;
+    }
+    for (size_t v = 0; v < nv; ++v) {
+      dst[v * 2] = src_uv[v].x;
+      dst[v * 2 + 1] = 1.0f - src_uv[v].y;
+    }
+  };
 
   tinygltf::Mesh mesh;
   mesh.name = utf8(tm.name);
   const int pa = emit3(tm.positions);
   const int na = emit3(tm.normals);
   int ua = -1;
-  if (need_uv)
-    ua = addAccessorVec(addView(uv.data(), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC2, nv,
-                        uv.data(), 2);
+  if (need_uv) {
+    const uint8_t* bytes = nullptr;
+    size_t view = addView(nv * 8, TINYGLTF_TARGET_ARRAY_BUFFER, nullptr, uv_fill, true, &bytes);
+    ua = addAccessorVec(view, TINYGLTF_TYPE_VEC2, nv, reinterpret_cast<const float*>(bytes), 2);
+  }
   const bool small = nv <= 65535;
   size_t iview;
   if (small) {
-    std::vector<uint16_t> idx(tm.indices.begin(), tm.indices.end());
-    iview = addView(idx.data(), idx.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    const uint32_t* s = tm.indices.data();
+    const size_t ni = tm.indices.size();
+    iview = addView(ni * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, nullptr, [s, ni](uint8_t* out) {
+      uint16_t* dst = reinterpret_cast<uint16_t*>(out);
+      for (size_t k = 0; k < ni; ++k) dst[k] = static_cast<uint16_t>(s[k]);
+    });
   } else {
-    iview = addView(tm.indices.data(), tm.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    iview = addView(tm.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                    reinterpret_cast<const uint8_t*>(tm.indices.data()), nullptr);
   }
   for (const TriMesh::Primitive& pr : tm.primitives) {
     if (pr.index_count == 0) continue;
@@ -528,15 +602,27 @@ void Builder::addMesh(size_t mi) {
         const std::string key = std::to_string(mi) + "/" + std::to_string(pr.material) + "/" + attr;
         auto cached = baked_accessor_.find(key);
         if (cached == baked_accessor_.end()) {
-          std::vector<float> b(nv * 2, 0.0f);
-          if (!tm.uvs.empty())
-            for (size_t v = 0; v < nv; ++v) {
-              glm::dvec2 t = bk->second[k].apply(glm::dvec2(uv[v * 2], uv[v * 2 + 1]));
-              b[v * 2] = static_cast<float>(t.x);
-              b[v * 2 + 1] = static_cast<float>(t.y);
-            }
-          int acc = addAccessorVec(addView(b.data(), b.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_TYPE_VEC2,
-                                   nv, b.data(), 2);
+          // TEXCOORD_0 (glTF convention) through the baked affine; 0 without source UVs.
+          const UvAffine aff = bk->second[k];
+          const glm::vec2* suv = tm.uvs.empty() ? nullptr : tm.uvs.data();
+          const uint8_t* bytes = nullptr;
+          size_t view = addView(
+              nv * 8, TINYGLTF_TARGET_ARRAY_BUFFER, nullptr,
+              [aff, suv, nv](uint8_t* out) {
+                float* dst = reinterpret_cast<float*>(out);
+                for (size_t v = 0; v < nv; ++v) {
+                  if (!suv) {
+                    dst[v * 2] = dst[v * 2 + 1] = 0.0f;
+                    continue;
+                  }
+                  const float u0 = suv[v].x, v0 = 1.0f - suv[v].y;
+                  glm::dvec2 t = aff.apply(glm::dvec2(u0, v0));
+                  dst[v * 2] = static_cast<float>(t.x);
+                  dst[v * 2 + 1] = static_cast<float>(t.y);
+                }
+              },
+              true, &bytes);
+          int acc = addAccessorVec(view, TINYGLTF_TYPE_VEC2, nv, reinterpret_cast<const float*>(bytes), 2);
           cached = baked_accessor_.emplace(key, acc).first;
         }
         p.attributes[attr] = cached->second;
@@ -612,11 +698,6 @@ GltfWriteResult Builder::run() {
   result_.ok = true;
   model_.asset.version = "2.0";
   model_.asset.generator = "phong3ds 3ds2gltf";
-  {
-    size_t bytes = 0;  // reserve the buffer once: no reallocation copies for big meshes
-    for (const TriMesh& tm : scene_.meshes) bytes += tm.positions.size() * 40 + tm.indices.size() * 4 + 64;
-    bin_.reserve(bytes);
-  }
   for (size_t i = 0; i < scene_.materials.size(); ++i) addMaterial(i);
   for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
   addCamera();
@@ -635,33 +716,46 @@ GltfWriteResult Builder::run() {
   }
   model_.extensionsUsed.assign(ext_used_.begin(), ext_used_.end());
 
-  const std::string stem = out_.stem().string();
-  const fs::path bin_path = out_.parent_path() / (stem + ".bin");
-  std::unique_ptr<AtomicFile> bin_file;
-  while (bin_.size() % 4) bin_.push_back(0);
+  const fs::path bin_path = binPath();
+  if (!write_ok_) return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file_->error()), result_;
+  const size_t bin_bytes = binPadded();
+  if (bin_file_ && bin_bytes > bin_size_) {  // .bin: pad to 4 like the byteLength says
+    static const uint8_t zeros[4] = {0, 0, 0, 0};
+    if (!bin_file_->write(std::span<const uint8_t>(zeros, bin_bytes - bin_size_)))
+      return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file_->error()), result_;
+  }
+  if (bin_file_) result_.stats.bytes += bin_bytes;
 
   // tinygltf serialises everything but the buffer: its 2.7 stream writer knows only data: URIs
   // for .gltf, and for .glb it would copy the whole buffer three times (measured: 40 % of the
-  // time on a 5 MB mesh). Buffer 0 is added to the JSON here, and the GLB container is written
-  // directly (glTF 2.0 spec §4.4: header, JSON chunk padded with spaces, BIN chunk).
+  // time on a 5 MB mesh). The one buffer is spliced into the JSON text as its last member
+  // (parsing and re-dumping the whole document cost more than the rest of the JSON work), and
+  // the GLB container is written directly (glTF 2.0 spec §4.4: header, JSON chunk padded with
+  // spaces, BIN chunk).
   tinygltf::TinyGLTF tg;
   tg.SetImageWriter(nullptr, nullptr);
   std::ostringstream os;
-  if (!tg.WriteGltfSceneToStream(&model_, os, opt_.pretty && !opt_.binary, false))
+  const bool pretty = opt_.pretty && !opt_.binary;
+  if (!tg.WriteGltfSceneToStream(&model_, os, pretty, false))
     return fail(kExitWriteFailed, "tinygltf could not serialise the model"), result_;
-  std::string text = os.str();
-  if (!bin_.empty()) {
-    json doc = json::parse(text);
-    json buf = {{"byteLength", bin_.size()}};
-    if (!opt_.binary) buf["uri"] = uriEncode(bin_path.filename().string());
-    doc["buffers"] = json::array({buf});
-    text = doc.dump(opt_.pretty && !opt_.binary ? 2 : -1);
-  }
-  if (!opt_.binary && !bin_.empty()) {
-    bin_file = std::make_unique<AtomicFile>(bin_path, opt_.inputs);
-    if (!bin_file->ok() || !bin_file->write(std::span<const uint8_t>(bin_)))
-      return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file->error()), result_;
-    result_.stats.bytes += bin_.size();
+  std::string text = std::move(os).str();
+  if (bin_bytes > 0) {
+    const size_t close = text.rfind('}');
+    if (close == std::string::npos) return fail(kExitWriteFailed, "tinygltf wrote no JSON object"), result_;
+    std::string buf = pretty ? ",\n  \"buffers\": [\n    {\n      \"byteLength\": " : ",\"buffers\":[{\"byteLength\":";
+    buf += std::to_string(bin_bytes);
+    if (!opt_.binary) {
+      // uriEncode leaves only [A-Za-z0-9-_.~] and %XX: nothing to escape in a JSON string.
+      buf += pretty ? ",\n      \"uri\": \"" : ",\"uri\":\"";
+      buf += uriEncode(bin_path.filename().string());
+      buf += '"';
+    }
+    buf += pretty ? "\n    }\n  ]" : "}]";
+    // The object's last member ends just before the closing brace (and, pretty, its newline).
+    size_t at = close;
+    if (pretty)
+      while (at > 0 && (text[at - 1] == '\n' || text[at - 1] == ' ')) --at;
+    text.insert(at, buf);
   }
   std::string head;  // .glb: header + JSON chunk header (+ JSON, padded) ... BIN chunk header
   if (opt_.binary) {
@@ -669,7 +763,7 @@ GltfWriteResult Builder::run() {
     auto u32 = [](std::string& o, uint32_t v) {
       for (int k = 0; k < 4; ++k) o.push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
     };
-    const uint64_t total = 12 + 8 + text.size() + (bin_.empty() ? 0 : 8 + bin_.size());
+    const uint64_t total = 12 + 8 + text.size() + (bin_bytes == 0 ? 0 : 8 + bin_bytes);
     if (total > UINT32_MAX) return fail(kExitWriteFailed, out_.string() + ": more than 4 GiB, too big for .glb"), result_;
     u32(head, 0x46546C67);  // "glTF"
     u32(head, 2);
@@ -677,20 +771,19 @@ GltfWriteResult Builder::run() {
     u32(head, static_cast<uint32_t>(text.size()));
     u32(head, 0x4E4F534A);  // "JSON"
     text.insert(0, head);
-    if (!bin_.empty()) {
-      u32(text, static_cast<uint32_t>(bin_.size()));
+    if (bin_bytes > 0) {
+      u32(text, static_cast<uint32_t>(bin_bytes));
       u32(text, 0x004E4942);  // "BIN\0"
     }
   }
   AtomicFile main_file(out_, opt_.inputs);
-  if (!main_file.ok() || !main_file.write(text) ||
-      (opt_.binary && !bin_.empty() && !main_file.write(std::span<const uint8_t>(bin_))))
+  if (!main_file.ok() || !main_file.write(text) || (opt_.binary && bin_bytes > 0 && !writeGlbViews(main_file)))
     return fail(kExitWriteFailed, out_.string() + ": " + main_file.error()), result_;
-  result_.stats.bytes += text.size() + (opt_.binary ? bin_.size() : 0);
+  result_.stats.bytes += text.size() + (opt_.binary ? bin_bytes : 0);
   // Commit: images, then .bin, then the .gltf/.glb that refers to them.
   for (auto& p : pending_)
     if (!p.file->commit()) return fail(kExitWriteFailed, p.file->destination().string() + ": " + p.file->error()), result_;
-  if (bin_file && !bin_file->commit()) return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file->error()), result_;
+  if (bin_file_ && !bin_file_->commit()) return fail(kExitWriteFailed, bin_path.string() + ": " + bin_file_->error()), result_;
   if (!main_file.commit()) return fail(kExitWriteFailed, out_.string() + ": " + main_file.error()), result_;
   result_.stats.materials = model_.materials.size();
   return result_;
