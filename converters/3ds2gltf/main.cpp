@@ -1,9 +1,12 @@
 // 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8). One file, or a whole tree in parallel.
 #include <malloc.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -93,6 +96,35 @@ void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r)
                r.gltf_stats.primitives, r.gltf_stats.triangles, r.gltf_stats.vertices, r.gltf_stats.images,
                r.gltf_stats.textures_missing, r.scene_stats.faces_degenerate,
                static_cast<unsigned long long>(r.gltf_stats.bytes), r.seconds * 1000.0);
+}
+
+// Page faults were a quarter of a large conversion's time (perf on the corpus's 1.4 MB
+// apollo.3ds: ~2400 faults of 4 KB, each a trip through the VM's fault path). The heap that
+// conversion needs grows with the input (peak RSS measured at ~7× the file size, plus ~1.5 MB of
+// program), so for a large input grow the heap once to that size, ask for transparent huge
+// pages on it (one fault per 2 MB; no effect where THP is off) and populate it in one call
+// (Linux ≥ 5.14; older kernels just fault as before), then give it back to malloc: with the
+// thresholds set in main it stays mapped and is reused by the conversion's vectors.
+void prefaultHeap(uintmax_t input_bytes) {
+  constexpr uintmax_t kMin = 256 << 10, kMax = uintmax_t{1} << 30;
+  if (input_bytes < kMin) return;  // small files: a few hundred faults at most
+  const size_t bytes = static_cast<size_t>(std::min(input_bytes * 8, kMax));
+  void* p = std::malloc(bytes);
+  if (!p) return;
+  const uintptr_t page = 4096;
+  const uintptr_t a = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
+  const uintptr_t e = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(page - 1);
+  if (e > a) {
+    void* start = reinterpret_cast<void*>(a);
+#ifdef MADV_HUGEPAGE
+    madvise(start, e - a, MADV_HUGEPAGE);
+#endif
+#ifdef MADV_POPULATE_WRITE
+    if (madvise(start, e - a, MADV_POPULATE_WRITE) != 0)
+#endif
+      for (uintptr_t q = a; q < e; q += page) *reinterpret_cast<volatile char*>(q) = 0;
+  }
+  std::free(p);
 }
 
 bool convertible(const fs::path& p) {
@@ -246,6 +278,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s: output is the input; refusing to overwrite it\n", a.out.string().c_str());
     return kExitWriteFailed;
   }
+  if (const uintmax_t size = fs::file_size(a.in, ec); !ec) prefaultHeap(size);
   ConvertResult r = convertFile(a.in, a.out, a.conv);
   const bool said = printDiagnostics(r.diagnostics, a.verbose, a.quiet, r.error);
   if (r.code != kExitOk) {
