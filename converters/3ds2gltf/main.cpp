@@ -106,8 +106,8 @@ void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r)
 // (Linux ≥ 5.14; older kernels just fault as before), then give it back to malloc: with the
 // thresholds set in main it stays mapped and is reused by the conversion's vectors.
 void prefaultHeap(uintmax_t input_bytes) {
-  constexpr uintmax_t kMin = 256 << 10, kMax = uintmax_t{1} << 30;
-  if (input_bytes < kMin) return;  // small files: a few hundred faults at most
+  constexpr uintmax_t kMin = 32 << 10, kMax = uintmax_t{1} << 30;
+  if (input_bytes < kMin) return;  // small files: a few dozen faults at most
   const size_t bytes = static_cast<size_t>(std::min(input_bytes * 8, kMax));
   void* p = std::malloc(bytes);
   if (!p) return;
