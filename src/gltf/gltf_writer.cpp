@@ -29,7 +29,6 @@
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -726,36 +725,36 @@ GltfWriteResult Builder::run() {
   }
   if (bin_file_) result_.stats.bytes += bin_bytes;
 
-  // tinygltf serialises everything but the buffer: its 2.7 stream writer knows only data: URIs
-  // for .gltf, and for .glb it would copy the whole buffer three times (measured: 40 % of the
-  // time on a 5 MB mesh). The one buffer is spliced into the JSON text as its last member
-  // (parsing and re-dumping the whole document cost more than the rest of the JSON work), and
-  // the GLB container is written directly (glTF 2.0 spec §4.4: header, JSON chunk padded with
-  // spaces, BIN chunk).
-  tinygltf::TinyGLTF tg;
-  tg.SetImageWriter(nullptr, nullptr);
-  std::ostringstream os;
+  // tinygltf serialises the model but not the buffer: its 2.7 writers know only data: URIs or
+  // their own files for buffers, and for .glb its stream writer would copy the whole buffer
+  // three times (measured: 40 % of the time on a 5 MB mesh). So we call its serialiser for the
+  // model and the images directly (this file compiles tinygltf's implementation, so its
+  // internal functions are visible here; no ostream, no locale), add the one buffer to the same
+  // JSON document, and write the GLB container ourselves (glTF 2.0 spec §4.4: header, JSON
+  // chunk padded with spaces, BIN chunk). The image step is what WriteGltfSceneToStream does
+  // with no image writer installed: each image keeps its uri (.gltf) or bufferView (.glb).
   const bool pretty = opt_.pretty && !opt_.binary;
-  if (!tg.WriteGltfSceneToStream(&model_, os, pretty, false))
-    return fail(kExitWriteFailed, "tinygltf could not serialise the model"), result_;
-  std::string text = std::move(os).str();
-  if (bin_bytes > 0) {
-    const size_t close = text.rfind('}');
-    if (close == std::string::npos) return fail(kExitWriteFailed, "tinygltf wrote no JSON object"), result_;
-    std::string buf = pretty ? ",\n  \"buffers\": [\n    {\n      \"byteLength\": " : ",\"buffers\":[{\"byteLength\":";
-    buf += std::to_string(bin_bytes);
-    if (!opt_.binary) {
-      // uriEncode leaves only [A-Za-z0-9-_.~] and %XX: nothing to escape in a JSON string.
-      buf += pretty ? ",\n      \"uri\": \"" : ",\"uri\":\"";
-      buf += uriEncode(bin_path.filename().string());
-      buf += '"';
+  std::string text;
+  try {
+    json doc;
+    tinygltf::SerializeGltfModel(&model_, doc);
+    if (!model_.images.empty()) {
+      json images = json::array();
+      for (const tinygltf::Image& im : model_.images) {
+        json o;
+        tinygltf::SerializeGltfImage(im, im.uri, o);
+        images.push_back(std::move(o));
+      }
+      doc["images"] = std::move(images);
     }
-    buf += pretty ? "\n    }\n  ]" : "}]";
-    // The object's last member ends just before the closing brace (and, pretty, its newline).
-    size_t at = close;
-    if (pretty)
-      while (at > 0 && (text[at - 1] == '\n' || text[at - 1] == ' ')) --at;
-    text.insert(at, buf);
+    if (bin_bytes > 0) {
+      json buf = {{"byteLength", bin_bytes}};
+      if (!opt_.binary) buf["uri"] = uriEncode(bin_path.filename().string());
+      doc["buffers"] = json::array({std::move(buf)});
+    }
+    text = doc.dump(pretty ? 2 : -1);
+  } catch (const std::exception& e) {
+    return fail(kExitWriteFailed, out_.string() + ": the glTF JSON could not be written: " + e.what()), result_;
   }
   std::string head;  // .glb: header + JSON chunk header (+ JSON, padded) ... BIN chunk header
   if (opt_.binary) {
