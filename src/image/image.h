@@ -49,12 +49,17 @@ enum class ImageFormat { Png, Exr, Unknown };
 // From the extension, case-insensitive: .png → Png, .exr → Exr, else Unknown.
 ImageFormat imageFormatFor(const std::filesystem::path& path);
 
+// zlib level of every PNG written: 1 encodes a 256² render in ≈ 1.8 ms against ≈ 5.7 ms at
+// zlib's default 6 (reference/performance_floors.md), for larger files (a 256² swatch: 28 KB
+// against 18 KB) — a preview tool's images are written far more often than they are kept.
+inline constexpr int kDefaultPngCompression = 1;
+
 // Writes an 8-bit RGB PNG (zlib level `compression`, 0–9) atomically (core/atomic_file.h),
 // refusing to overwrite any of `inputs`. Returns "" on success, else a one-line reason.
 std::string writePng(const std::filesystem::path& path, const ImageF& image, const ImageMetadata& meta = {},
-                     const std::vector<std::filesystem::path>& inputs = {}, int compression = 6);
+                     const std::vector<std::filesystem::path>& inputs = {}, int compression = kDefaultPngCompression);
 // Encodes a PNG into memory (for tests and for writers that compose files).
-std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out, int compression = 6);
+std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out, int compression = kDefaultPngCompression);
 // Decodes an 8-bit RGB/RGBA/grey PNG into an ImageF (values byte/255) and its text chunks.
 // Returns "" on success. (libpng only; used by tests and by the texture loader for .png files.)
 std::string decodePng(const std::vector<uint8_t>& bytes, ImageF& out, ImageMetadata* meta = nullptr);

@@ -24,6 +24,8 @@
 // Internally the geometry and the power are evaluated in double: x^n multiplies the relative
 // error of x by n (up to 4096 for Blinn at glossiness 1), so float cosines would cost ~1e-3
 // relative error; in double the float result is within a few float ulps of the exact law.
+// (The tracer's float fast path, model/shading_fast.h, trades that for speed where its inputs
+// are float anyway; docs/MODEL.md §7.1.)
 #include <cstdint>
 #include <span>
 

@@ -22,6 +22,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "model/shading.h"
+#include "model/shading_fast.h"
 #include "tracer/embree_accel.h"
 #include "tracer/geometry.h"
 #include "tracer/surface_maps.h"
@@ -74,11 +75,22 @@ inline uint64_t mix64(uint64_t z) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
+// SplitMix64 as a generator: the state advances by the golden gamma and each output is the
+// mix of the state, so successive outputs do not wait on each other; one output gives two
+// 24-bit floats.
 struct Rng {
   uint64_t s;
-  float next() {
-    s = mix64(s);
-    return static_cast<float>(s >> 40) * (1.0f / 16777216.0f);
+  uint64_t next64() {
+    s += 0x9E3779B97F4A7C15ull;
+    uint64_t z = s;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  float next() { return static_cast<float>(next64() >> 40) * (1.0f / 16777216.0f); }
+  glm::vec2 next2() {
+    const uint64_t z = next64();
+    return {static_cast<float>(z >> 40) * (1.0f / 16777216.0f), static_cast<float>((z >> 16) & 0xFFFFFFu) * (1.0f / 16777216.0f)};
   }
 };
 
@@ -96,6 +108,7 @@ struct Hit {
 
 struct MaterialRuntime {
   PreparedMaterial pm;
+  FastMaterial fm;      // the same choices for the float fast path (model/shading_fast.h)
   SurfaceMaps maps;     // texture maps resolved to loaded textures
 };
 
@@ -113,6 +126,7 @@ struct Prepared {
   TermMask terms;
   bool light_loop = true;  // some of diffuse/specular is asked
   bool shadows = false;    // shadow rays are traced
+  bool fast = true;        // shade with model/shading_fast.h (every light colour meets its precondition)
   struct Light {
     bool point;
     glm::vec3 p;  // position (point) or direction TO the light, unit (directional)
@@ -402,10 +416,22 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
   const MaterialRuntime& mr =
       (s.material >= 0 && static_cast<size_t>(s.material) < P.mats.size()) ? P.mats[static_cast<size_t>(s.material)] : P.default_mat;
   const glm::vec3 V = -ray.d;
-  const ShadingPoint sp = makeShadingPoint(s.N, V);
+  // The fast path wants unit vectors: the normal is renormalised (a sphere's local/radius is
+  // unit only to a few ulps), V is a camera or transparency ray's unit direction.
+  const glm::vec3 N = P.fast ? glm::normalize(s.N) : s.N;
+  const float NV = glm::dot(N, V);
+  // The exact law's shading point (double, model/shading.h): always on the exact path, and on
+  // the fast path only for a light it hands back (N·L ≈ 0, or Blinn with L ≈ −V).
+  ShadingPoint sp;
+  bool have_sp = false;
+  auto exactPoint = [&]() -> const ShadingPoint& {
+    if (!have_sp) sp = makeShadingPoint(s.N, V), have_sp = true;
+    return sp;
+  };
+  if (!P.fast) exactPoint();
   HitColors hc = baseColors(mr.pm);
   if (!mr.maps.empty()) {
-    const float footprint = P.footprint_per_t * h.t / std::max(std::abs(static_cast<float>(sp.NV)), 0.2f);
+    const float footprint = P.footprint_per_t * h.t / std::max(std::abs(NV), 0.2f);
     ts.lookups += applySurfaceMaps(mr.maps, s.uv, footprint * s.uv_per_world, hc);
   }
   LightAccum acc;
@@ -440,11 +466,13 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
         const bool self_skip = convex && gl > 0.0f;
         if (occluded(P, sr, dist, h.kind, self_skip ? h.index : -1)) continue;
       }
-      accumulateLight(mr.pm, sp, L, light.C, acc);
+      if (!P.fast || !accumulateLightFast(mr.fm, N, V, NV, L, light.C, acc)) accumulateLight(mr.pm, exactPoint(), L, light.C, acc);
     }
     ts.rejected += acc.rejected;
   }
-  const ShadeResult r = finish(mr.pm, hc, acc, P.ambient, P.terms);
+  const ShadeResult r = !P.fast           ? finish(mr.pm, hc, acc, P.ambient, P.terms)
+                        : mr.maps.empty() ? finishFastUntextured(mr.pm, acc, P.ambient, P.terms)
+                                          : finishFast(mr.pm, hc, acc, P.ambient, P.terms);
   ts.rejected += r.rejected;
   const float op = std::clamp(hc.opacity, 0.0f, 1.0f);
   out.total = r.total;
@@ -474,9 +502,10 @@ void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>&
   if (m * m == spp) {
     const float inv = 1.0f / static_cast<float>(m);
     for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i)
-        pts[static_cast<size_t>(j * m + i)] =
-            glm::vec2((static_cast<float>(i) + rng.next()) * inv, (static_cast<float>(j) + rng.next()) * inv);
+      for (int i = 0; i < m; ++i) {
+        const glm::vec2 u = rng.next2();
+        pts[static_cast<size_t>(j * m + i)] = glm::vec2((static_cast<float>(i) + u.x) * inv, (static_cast<float>(j) + u.y) * inv);
+      }
     return;
   }
   // Latin hypercube: stratum k in x, a shuffled stratum in y.
@@ -519,6 +548,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     MaterialRuntime mr;
     mr.pm = prepare(m);
     if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
+    mr.fm = makeFastMaterial(mr.pm);
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
     return mr;
   };
@@ -543,9 +573,13 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     }
     pl.C = glm::max(l.color, glm::vec3(0.0f));
     if (!(pl.C.x > 0.0f || pl.C.y > 0.0f || pl.C.z > 0.0f)) continue;  // black: nothing to add
+    if (!fastLightOk(pl.C)) P.fast = false;
     P.lights.push_back(pl);
   }
   if (P.lights.empty()) P.light_loop = false;
+  if (options.exact_shading || P.lights.size() > 1000000) P.fast = false;
+  for (int i = 0; i < 3; ++i)
+    if (!(P.ambient[i] >= 0.0f && P.ambient[i] <= 1e30f)) P.fast = false;  // finishFastUntextured's precondition
 
   for (const auto& o : scene.objects) {
     switch (o.type) {

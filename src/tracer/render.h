@@ -28,6 +28,8 @@
 // (model/mapping.h), tiling, bilinear filtering and mip-maps (image/texture.h) with the level of
 // detail from the sample's footprint. Other map channels (bump, reflection, ...) are ignored with
 // a warning.
+// Shading: the float fast path of the law (model/shading_fast.h), or with
+// RenderOptions::exact_shading the double path (model/shading.h); docs/MODEL.md §7.1.
 // Cost is paid only where needed: no specular work when the level is 0 or the specular term is
 // off; no light loop when only ambient is asked; lights behind the surface (N·L ≤ 0) cost one
 // dot product; no shadow rays when shadows are off or nothing can occlude (a single convex
@@ -59,6 +61,10 @@ struct RenderOptions {
   // image.spp, from the same stratified pattern as a uniform render with that count; 0 skips the
   // pixel (left 0 in every output). A size mismatch or a count > 4096 is an error.
   const std::vector<uint16_t>* pixel_spp = nullptr;
+  // Shade with the exact double-precision law (model/shading.h) instead of its float fast path
+  // (model/shading_fast.h, the default; it agrees to ~1e-6 relative, more for large exponents:
+  // docs/MODEL.md). For accuracy comparisons and the benchmark.
+  bool exact_shading = false;
 };
 
 struct RenderStats {
