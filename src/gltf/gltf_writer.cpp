@@ -92,30 +92,44 @@ namespace {
 // bytes read as Latin-1).
 std::string utf8(const std::string& s) { return jsonText(s); }
 
-tinygltf::Value toValue(const json& j) {
+// What storing `j` as a tinygltf::Value and tinygltf's own Value → JSON step (ValueToJson)
+// would make of it, done in place in one pass. The material extras are large (the whole
+// source_3ds reading) and that round trip deep-copied every level several times (measured: most
+// of the JSON time of a 5-material file). Same result, rule by rule: strings and keys through
+// utf8(); integers in int32 range stay integers, others become doubles; nulls (and anything
+// else tinygltf cannot hold) are dropped — returns false — but still take their key (a map
+// emplace: the first key wins after utf8()); an array or object left empty becomes null.
+bool asTinygltfWritesIt(json& j) {
   switch (j.type()) {
-    case json::value_t::null: return tinygltf::Value();
-    case json::value_t::boolean: return tinygltf::Value(j.get<bool>());
+    case json::value_t::boolean:
+    case json::value_t::number_float: return true;
     case json::value_t::number_integer:
     case json::value_t::number_unsigned: {
-      auto v = j.get<int64_t>();
-      if (v >= INT32_MIN && v <= INT32_MAX) return tinygltf::Value(static_cast<int>(v));
-      return tinygltf::Value(static_cast<double>(v));
+      const auto v = j.get<int64_t>();
+      if (v >= INT32_MIN && v <= INT32_MAX) j = static_cast<int>(v);
+      else j = static_cast<double>(v);
+      return true;
     }
-    case json::value_t::number_float: return tinygltf::Value(j.get<double>());
-    case json::value_t::string: return tinygltf::Value(utf8(j.get<std::string>()));
+    case json::value_t::string: j = utf8(j.get_ref<const std::string&>()); return true;
     case json::value_t::array: {
-      tinygltf::Value::Array a;
-      a.reserve(j.size());
-      for (const json& e : j) a.push_back(toValue(e));
-      return tinygltf::Value(std::move(a));
+      json out;  // null until something is kept, as in tinygltf
+      for (json& e : j)
+        if (asTinygltfWritesIt(e)) out.push_back(std::move(e));
+      j = std::move(out);
+      return true;
     }
     case json::value_t::object: {
-      tinygltf::Value::Object o;
-      for (auto it = j.begin(); it != j.end(); ++it) o.emplace(utf8(it.key()), toValue(it.value()));
-      return tinygltf::Value(std::move(o));
+      json out;
+      std::set<std::string> taken;
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        std::string key = utf8(it.key());
+        if (!taken.insert(key).second) continue;
+        if (asTinygltfWritesIt(it.value())) out[key] = std::move(it.value());
+      }
+      j = std::move(out);
+      return true;
     }
-    default: return tinygltf::Value();
+    default: return false;
   }
 }
 
@@ -233,6 +247,7 @@ class Builder {
   std::vector<PendingFile> pending_;  // images to commit (gltf)
   std::vector<std::vector<uint8_t>> image_bytes_;  // glb: image bytes until the BIN chunk is written
   std::vector<bool> mat_has_texture_;
+  std::vector<json> material_extras_;  // materials[i].extras, as tinygltf would write them
   std::map<size_t, std::vector<UvAffine>> bakes_;  // material → affines of TEXCOORD_1, _2, ...
   size_t current_material_ = 0;
   std::map<std::string, int> baked_accessor_;
@@ -501,9 +516,11 @@ void Builder::addMaterial(size_t i) {
   // Exact Phong material.
   json phong = materialToJson(m);
   if (i < source_.size() && source_[i].is_object()) phong["source_3ds"] = source_[i];
-  tinygltf::Value::Object extras;
-  extras["phong"] = toValue(phong);
-  g.extras = tinygltf::Value(std::move(extras));
+  // Added to the JSON document after tinygltf has serialised the model (run()).
+  json extras = json::object();
+  if (asTinygltfWritesIt(phong)) extras["phong"] = std::move(phong);
+  else extras = nullptr;
+  material_extras_.push_back(std::move(extras));
   model_.materials.push_back(std::move(g));
   mat_has_texture_.push_back(has_tex);
 }
@@ -738,6 +755,9 @@ GltfWriteResult Builder::run() {
   try {
     json doc;
     tinygltf::SerializeGltfModel(&model_, doc);
+    if (json* mats = doc.contains("materials") ? &doc["materials"] : nullptr)
+      for (size_t i = 0; i < material_extras_.size() && i < mats->size(); ++i)
+        (*mats)[i]["extras"] = std::move(material_extras_[i]);
     if (!model_.images.empty()) {
       json images = json::array();
       for (const tinygltf::Image& im : model_.images) {
