@@ -1,16 +1,81 @@
 #include "core/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 
 namespace p3ds {
 namespace fs = std::filesystem;
+
+namespace {
+
+// Temporaries that exist right now, for the signal handler: a fixed table (no allocation, no
+// lock in the handler; unlink() is async-signal-safe). A slot is 0 free, 1 being filled,
+// 2 live; the handler removes the live ones. Paths longer than the buffer, or more than
+// kSlots temporaries at once, are not covered (they are still removed on a normal exit path).
+constexpr int kSlots = 256;
+struct TempSlot {
+  std::atomic<int> state{0};
+  char path[PATH_MAX];
+};
+TempSlot g_slots[kSlots];  // zero-initialised static storage: untouched pages cost nothing
+
+extern "C" void removeTemporariesAndReraise(int sig) {
+  const int saved = errno;
+  for (TempSlot& s : g_slots)
+    if (s.state.load(std::memory_order_acquire) == 2) ::unlink(s.path);
+  errno = saved;
+  // The default action, so that the exit status still says "killed by SIGTERM".
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+// On the first temporary: SIGINT, SIGTERM and SIGHUP remove every live temporary and then
+// take their default action. A signal the process ignores (nohup) or already handles is left
+// alone.
+void installCleanupHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      if (::sigaction(sig, nullptr, &old) != 0 || (old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) continue;
+      struct sigaction sa {};
+      sa.sa_handler = removeTemporariesAndReraise;
+      sigemptyset(&sa.sa_mask);
+      for (int other : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&sa.sa_mask, other);
+      ::sigaction(sig, &sa, nullptr);
+    }
+  });
+}
+
+int registerTemporary(const std::string& path) {
+  if (path.size() >= PATH_MAX) return -1;
+  installCleanupHandlers();
+  for (int i = 0; i < kSlots; ++i) {
+    int expected = 0;
+    if (g_slots[i].state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+      std::memcpy(g_slots[i].path, path.c_str(), path.size() + 1);
+      g_slots[i].state.store(2, std::memory_order_release);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void releaseTemporary(int slot) {
+  if (slot >= 0) g_slots[slot].state.store(0, std::memory_order_release);
+}
+
+}  // namespace
 
 bool sameFile(const fs::path& a, const fs::path& b) {
   struct stat sa {}, sb {};
@@ -40,12 +105,14 @@ AtomicFile::AtomicFile(fs::path destination, const std::vector<fs::path>& inputs
     return;
   }
   temp_ = buf.data();
+  slot_ = registerTemporary(temp_.string());
   ::fchmod(fd_, 0644);
 }
 
 AtomicFile::~AtomicFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+  releaseTemporary(slot_);
 }
 
 bool AtomicFile::write(std::span<const uint8_t> bytes) {
@@ -82,6 +149,9 @@ bool AtomicFile::commit() {
     return false;
   }
   committed_ = true;
+  // A signal between the rename and here unlinks a name that no longer exists: harmless.
+  releaseTemporary(slot_);
+  slot_ = -1;
   return true;
 }
 

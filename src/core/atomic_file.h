@@ -4,7 +4,9 @@
 // AtomicFile writes to a temporary file in the destination's folder and renames it into place
 // on commit(); destroyed without commit() it removes the temporary, so an interrupted or failed
 // run leaves the old file (or none). It refuses a destination that is the same file as one of
-// the inputs it was told about (an output never overwrites an input).
+// the inputs it was told about (an output never overwrites an input). SIGINT, SIGTERM and SIGHUP
+// (unless the process ignores or handles them itself) remove every temporary still open before
+// the process dies, so an interrupted run leaves no ".name.tmp-XXXXXX" behind either.
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -29,13 +31,15 @@ class AtomicFile {
 
   bool write(std::span<const uint8_t> bytes);
   bool write(const std::string& text);
-  // fsyncs, closes and renames over the destination. Returns false (and removes the temporary)
-  // if anything failed.
+  // Closes and renames over the destination (no fsync: the rename is atomic for readers; a
+  // power cut may still lose the new data). Returns false (and removes the temporary) if
+  // anything failed.
   bool commit();
 
  private:
   std::filesystem::path dest_, temp_;
   int fd_ = -1;
+  int slot_ = -1;  // entry in the signal handler's table of live temporaries (-1: none)
   bool committed_ = false;
   std::string error_;
 };

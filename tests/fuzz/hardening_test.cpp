@@ -6,6 +6,7 @@
 //   <tmp>/model/ok.png            the one texture that may be used (the control)
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/paths.h"
 #include "proc.h"
 #include "reader/raw3ds.h"
@@ -264,7 +266,34 @@ TEST(HostileOutputs, InterruptedConversionLeavesTheOldOutputOrTheWholeNewOne) {
   }
   std::printf("[hardening] full conversion %.3f s; %zu of 8 runs interrupted by SIGTERM; %zu temporary file(s) left behind\n",
               full.seconds, interrupted, leftovers);
+  EXPECT_EQ(leftovers, 0u) << "an interrupted run left its temporary file behind";
 }
+
+// The mechanism behind the test above, deterministically: a process killed by SIGTERM (or
+// SIGINT) while an AtomicFile is open dies of that signal and leaves neither the output nor
+// its temporary; a committed file survives.
+void killedWhileWriting(int sig) {
+  TempDir t("signal" + std::to_string(sig));
+  const fs::path kept = t.root / "kept.txt", cut = t.root / "cut.txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (!p3ds::writeFileAtomic(kept, std::string("whole")).empty()) _exit(3);
+    p3ds::AtomicFile f(cut);
+    if (!f.ok() || !f.write(std::string("half of it"))) _exit(4);
+    raise(sig);
+    _exit(5);  // not reached: the default action of sig ends the process
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit status " << WEXITSTATUS(status);
+  EXPECT_EQ(WTERMSIG(status), sig);
+  EXPECT_EQ(slurpText(kept), "whole");
+  EXPECT_FALSE(fs::exists(cut));
+  for (const auto& e : fs::directory_iterator(t.root)) EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+TEST(HostileOutputs, SigtermWhileWritingLeavesNoTemporary) { killedWhileWriting(SIGTERM); }
+TEST(HostileOutputs, SigintWhileWritingLeavesNoTemporary) { killedWhileWriting(SIGINT); }
 
 // ---- phong3ds render: outputs and limits -----------------------------------------------------
 
