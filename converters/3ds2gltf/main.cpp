@@ -105,9 +105,17 @@ void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r)
 // pages on it (one fault per 2 MB; no effect where THP is off) and populate it in one call
 // (Linux ≥ 5.14; older kernels just fault as before), then give it back to malloc: with the
 // thresholds set in main it stays mapped and is reused by the conversion's vectors.
-void prefaultHeap(uintmax_t input_bytes) {
-  constexpr uintmax_t kMin = 32 << 10, kMax = uintmax_t{1} << 30;
+// Only for a file that starts like a 3DS or MLI file (first chunk id, little-endian 0x4D4D or
+// 0x3DAA), so a large file of anything else costs no memory; at most 256 MB.
+void prefaultHeap(const fs::path& in, uintmax_t input_bytes) {
+  constexpr uintmax_t kMin = 32 << 10, kMax = uintmax_t{256} << 20;
   if (input_bytes < kMin) return;  // small files: a few dozen faults at most
+  unsigned char magic[2] = {0, 0};
+  FILE* f = std::fopen(in.c_str(), "rb");
+  if (!f) return;
+  const size_t n = std::fread(magic, 1, 2, f);
+  std::fclose(f);
+  if (n != 2 || !((magic[0] == 0x4D && magic[1] == 0x4D) || (magic[0] == 0xAA && magic[1] == 0x3D))) return;
   const size_t bytes = static_cast<size_t>(std::min(input_bytes * 8, kMax));
   void* p = std::malloc(bytes);
   if (!p) return;
@@ -278,7 +286,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s: output is the input; refusing to overwrite it\n", a.out.string().c_str());
     return kExitWriteFailed;
   }
-  if (const uintmax_t size = fs::file_size(a.in, ec); !ec) prefaultHeap(size);
+  if (const uintmax_t size = fs::file_size(a.in, ec); !ec) prefaultHeap(a.in, size);
   ConvertResult r = convertFile(a.in, a.out, a.conv);
   const bool said = printDiagnostics(r.diagnostics, a.verbose, a.quiet, r.error);
   if (r.code != kExitOk) {
