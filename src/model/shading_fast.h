@@ -20,6 +20,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -59,6 +61,43 @@ inline float safePowFast(float x, float n) {
   if (x >= 1.0f) return 1.0f;
   const float e = n * std::log2(x);
   return e < -100.0f ? 0.0f : std::exp2(e);
+}
+
+// log2 and exp2 written out so that a loop over samples vectorises (glibc's vector maths is
+// only declared under -ffast-math). log2: x = m·2^e with m ∈ [√½, √2), log2 m from the atanh
+// series in t = (m − 1)/(m + 1), |t| ≤ 0.172, to t⁹ (truncation < 4e-10); exp2: y = i + f with
+// f ∈ [−½, ½], 2^f by its Taylor series to f⁷ (truncation < 1.1e-8), 2^i put into the exponent
+// bits. Both are within a few float ulps (tests/model/shading_fast_test.cpp).
+[[gnu::always_inline]] inline float log2Poly(float x) {  // x > 0, finite, normal
+  uint32_t bits;
+  std::memcpy(&bits, &x, 4);
+  int e = static_cast<int>((bits >> 23) & 0xFFu) - 127;
+  bits = (bits & 0x007FFFFFu) | 0x3F800000u;  // m ∈ [1, 2)
+  float m;
+  std::memcpy(&m, &bits, 4);
+  const bool big = m > 1.41421356f;
+  m = big ? 0.5f * m : m;
+  e = big ? e + 1 : e;
+  const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+  const float series = t * (2.0f + t2 * (2.0f / 3.0f + t2 * (2.0f / 5.0f + t2 * (2.0f / 7.0f + t2 * (2.0f / 9.0f)))));
+  return static_cast<float>(e) + series * 1.44269504088896341f;  // ln m / ln 2
+}
+[[gnu::always_inline]] inline float exp2Poly(float y) {  // y ∈ [−126, 0]
+  const int ii = static_cast<int>(y - 0.5f);  // y ≤ 0: rounds to nearest (halves down), f ∈ [−½, ½]
+  const float f = (y - static_cast<float>(ii)) * 0.693147180559945309f;  // ln 2
+  const float p =
+      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+  const uint32_t scale_bits = static_cast<uint32_t>(ii + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &scale_bits, 4);
+  return p * scale;
+}
+// safePowFast() without branches, for vectorised loops.
+[[gnu::always_inline]] inline float safePowPoly(float x, float n) {
+  const float xs = std::clamp(x, 1e-30f, 1.0f);  // log2Poly's domain; x ≤ 0 is masked below
+  const float e = n * log2Poly(xs);
+  const float v = exp2Poly(std::max(e, -126.0f));
+  return x >= 1.0f ? 1.0f : (x > 0.0f && e >= -100.0f) ? v : 0.0f;
 }
 
 // One light of one hit: accumulateLight() for unit N, V (NV = N·V), L towards the light (any

@@ -5,6 +5,10 @@ add_library(p3ds::tracer ALIAS p3ds_tracer)
 target_sources(p3ds_tracer PRIVATE adaptive.cpp)  # adaptive sampler (tracer/adaptive.h, owned by the bench)
 target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm::glm Threads::Threads
                       PRIVATE ${CMAKE_DL_LIBS} p3ds::warnings)
+# The packet loops of render.cpp vectorise only when sqrt needs no errno check and a division
+# may be if-converted: neither flag changes a result (IEEE rounding is kept; no code here reads
+# errno or floating-point exception flags).
+target_compile_options(p3ds_tracer PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fno-trapping-math>)
 # Embree's headers only: embree_accel.cpp dlopen()s libembree3.so.3 when a scene has meshes, so
 # programs that render no mesh (swatches, sphere/box figures) never load Embree and TBB.
 target_include_directories(p3ds_tracer PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -5,6 +5,7 @@
 #include "tracer/render.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -106,9 +107,20 @@ struct Hit {
   MeshHit mh;
 };
 
+// A material's untextured fast path folded into constants, for the packet shader: every
+// SpecularPath is lobe = kout·x^n with x = kin·c·soft(N·L), soft = r(2 − r), r = N·L/soften
+// where N·L < soften (soften 0: never), and the pixel is K0 + Kd·Σ(N·L)C + Ks·Σ lobe·C
+// (finishFastUntextured() with the term mask and opacity applied).
+struct PacketForm {
+  float n = 1.0f, kin = 1.0f, kout = 0.0f, soften = 0.0f, inv_soften = 0.0f;
+  float blinn = 0.0f;  // 1: c = N·H, 0: c = R·V
+  glm::vec3 K0{0.0f}, Kd{0.0f}, Ks{0.0f};
+};
+
 struct MaterialRuntime {
   PreparedMaterial pm;
   FastMaterial fm;      // the same choices for the float fast path (model/shading_fast.h)
+  PacketForm form;
   SurfaceMaps maps;     // texture maps resolved to loaded textures
 };
 
@@ -127,6 +139,8 @@ struct Prepared {
   bool light_loop = true;  // some of diffuse/specular is asked
   bool shadows = false;    // shadow rays are traced
   bool fast = true;        // shade with model/shading_fast.h (every light colour meets its precondition)
+  bool packet = false;     // shade analytic hits a packet at a time (shadePacket): fast, no maps, no
+                           // shadows, opaque materials, no term images
   struct Light {
     bool point;
     glm::vec3 p;  // position (point) or direction TO the light, unit (directional)
@@ -490,6 +504,108 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
   return out;
 }
 
+// Shades the analytic hits of one packet (Prepared::packet holds): the light loop runs over the
+// lanes in structure-of-arrays form, which the compiler vectorises, with the branch-free power
+// of model/shading_fast.h. Lanes that hit a mesh are left to shadeHit(). A light that a lane's
+// fast path would hand back (N·L ≈ 0, Blinn with L ≈ −V) is evaluated for that lane by the
+// exact accumulateLight(). Adds each shaded lane's colour to `sum` and returns their count.
+int shadePacket(const Prepared& P, const float* dx, const float* dy, const float* dz, int np, const Hit* hits,
+                bool* done, glm::vec3& sum, ThreadStats& ts) {
+  alignas(64) float nx[kPacket], ny[kPacket], nz[kPacket], qx[kPacket], qy[kPacket], qz[kPacket];
+  alignas(64) float vx[kPacket], vy[kPacket], vz[kPacket], on[kPacket];
+  alignas(64) float n_[kPacket], kin[kPacket], kout[kPacket], soft[kPacket], isoft[kPacket], blinn[kPacket];
+  alignas(64) float dr[kPacket], dg[kPacket], db[kPacket], sr[kPacket], sg[kPacket], sb[kPacket];
+  alignas(64) int32_t hand_back[kPacket];
+  const MaterialRuntime* mat[kPacket];
+  int shaded = 0;
+  for (int k = 0; k < kPacket; ++k) {
+    const bool use = k < np && hits[k].index >= 0 && hits[k].kind != Kind::Mesh;
+    done[k] = use;
+    on[k] = use ? 1.0f : 0.0f;
+    glm::vec3 N(0.0f, 0.0f, 1.0f), Q(0.0f);
+    int material = -1;
+    if (use) {
+      const Hit& h = hits[k];
+      if (h.kind == Kind::Sphere) {
+        const SphereGeom& g = P.spheres[static_cast<size_t>(h.index)];
+        Q = g.center + h.local;
+        N = glm::normalize(h.local);
+        material = P.sphere_mat[static_cast<size_t>(h.index)];
+      } else {
+        const BoxGeom& g = P.boxes[static_cast<size_t>(h.index)];
+        glm::vec3 nl(0.0f);
+        nl[h.axis] = h.sign;
+        Q = g.center + g.R * h.local;
+        N = g.R * nl;
+        material = P.box_mat[static_cast<size_t>(h.index)];
+      }
+      // Face the viewer (both sides are shaded, as in shadeHit).
+      if (N.x * dx[k] + N.y * dy[k] + N.z * dz[k] > 0.0f) N = -N;
+      ++shaded;
+    }
+    const MaterialRuntime& mr =
+        (material >= 0 && static_cast<size_t>(material) < P.mats.size()) ? P.mats[static_cast<size_t>(material)] : P.default_mat;
+    mat[k] = &mr;
+    nx[k] = N.x, ny[k] = N.y, nz[k] = N.z;
+    qx[k] = Q.x, qy[k] = Q.y, qz[k] = Q.z;
+    vx[k] = use ? -dx[k] : 0.0f, vy[k] = use ? -dy[k] : 0.0f, vz[k] = use ? -dz[k] : 1.0f;
+    n_[k] = mr.form.n, kin[k] = mr.form.kin, kout[k] = mr.form.kout;
+    soft[k] = mr.form.soften, isoft[k] = mr.form.inv_soften, blinn[k] = mr.form.blinn;
+    dr[k] = dg[k] = db[k] = sr[k] = sg[k] = sb[k] = 0.0f;
+  }
+  ts.shaded += static_cast<uint64_t>(shaded);
+  if (P.light_loop) {
+    for (size_t j = 0; j < P.lights.size(); ++j) {
+      const Prepared::Light& light = P.lights[j];
+      const float point = light.point ? 1.0f : 0.0f;
+      const float Cr = light.C.x, Cg = light.C.y, Cb = light.C.z;
+      for (int k = 0; k < kPacket; ++k) {
+        // point is 1 or 0 (a multiplication, not a branch: the loop stays vectorisable).
+        const float Lx = light.p.x - point * qx[k], Ly = light.p.y - point * qy[k], Lz = light.p.z - point * qz[k];
+        const float len2 = Lx * Lx + Ly * Ly + Lz * Lz;
+        const bool len_ok = (len2 > 0.0f) & (len2 < FLT_MAX);  // & and |: no short-circuit branches
+        const float inv = 1.0f / std::sqrt(len_ok ? len2 : 1.0f);
+        const float lx = Lx * inv, ly = Ly * inv, lz = Lz * inv;
+        const float NL = nx[k] * lx + ny[k] * ly + nz[k] * lz;
+        const float NV = nx[k] * vx[k] + ny[k] * vy[k] + nz[k] * vz[k];
+        const float hx = lx + vx[k], hy = ly + vy[k], hz = lz + vz[k];
+        const float hl2 = hx * hx + hy * hy + hz * hz;
+        const float c_phong = 2.0f * NL * NV - (lx * vx[k] + ly * vy[k] + lz * vz[k]);
+        const float c_blinn = (NL + NV) / std::sqrt(std::max(hl2, 1e-30f));
+        const bool is_blinn = blinn[k] != 0.0f;
+        const bool back = (on[k] != 0.0f) & (!len_ok | (std::abs(NL) < 1e-4f) | (is_blinn & (hl2 < 1e-4f)));
+        const bool lit = (on[k] != 0.0f) & !back & (NL > 0.0f);
+        const float nl = std::min(NL, 1.0f);
+        const float c = std::min(is_blinn ? c_blinn : c_phong, 1.0f);
+        const float r = std::min(nl * isoft[k], 1.0f);
+        const float sf = nl < soft[k] ? r * (2.0f - r) : 1.0f;
+        const float lobe = kout[k] * safePowPoly(kin[k] * c * sf, n_[k]);
+        const float wd = lit ? nl : 0.0f, ws = (lit & (c > 0.0f)) ? lobe : 0.0f;
+        dr[k] += wd * Cr, dg[k] += wd * Cg, db[k] += wd * Cb;
+        sr[k] += ws * Cr, sg[k] += ws * Cg, sb[k] += ws * Cb;
+        hand_back[k] = back ? 1 : 0;
+      }
+      // The lanes handed back for this light: the exact law (model/shading.h).
+      for (int k = 0; k < kPacket; ++k) {
+        if (!hand_back[k]) continue;
+        const glm::vec3 N(nx[k], ny[k], nz[k]), V(vx[k], vy[k], vz[k]);
+        const glm::vec3 L = light.point ? light.p - glm::vec3(qx[k], qy[k], qz[k]) : light.p;
+        LightAccum acc;
+        accumulateLight(mat[k]->pm, makeShadingPoint(N, V), L, light.C, acc);
+        dr[k] += acc.diffuse.x, dg[k] += acc.diffuse.y, db[k] += acc.diffuse.z;
+        sr[k] += acc.specular.x, sg[k] += acc.specular.y, sb[k] += acc.specular.z;
+        ts.rejected += acc.rejected;
+      }
+    }
+  }
+  for (int k = 0; k < kPacket; ++k) {
+    if (!done[k]) continue;
+    const PacketForm& f = mat[k]->form;
+    sum += f.K0 + f.Kd * glm::vec3(dr[k], dg[k], db[k]) + f.Ks * glm::vec3(sr[k], sg[k], sb[k]);
+  }
+  return shaded;
+}
+
 // Sample positions inside a pixel, in [0,1)².
 void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>& pts) {
   pts.resize(static_cast<size_t>(spp));
@@ -549,6 +665,37 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     mr.pm = prepare(m);
     if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
     mr.fm = makeFastMaterial(mr.pm);
+    PacketForm& f = mr.form;
+    const PreparedMaterial& pm = mr.pm;
+    f.n = static_cast<float>(pm.n);
+    f.blinn = mr.fm.blinn ? 1.0f : 0.0f;
+    switch (pm.path) {
+      case SpecularPath::None: f.kout = 0.0f; break;
+      case SpecularPath::PhongSoften:
+      case SpecularPath::BlinnSoften:
+        f.kout = 1.0f;
+        f.soften = static_cast<float>(pm.soften);
+        f.inv_soften = static_cast<float>(pm.inv_soften);
+        break;
+      case SpecularPath::PhongInside:
+      case SpecularPath::BlinnInside: f.kout = 1.0f, f.kin = static_cast<float>(pm.k); break;
+      case SpecularPath::PhongOutside:
+      case SpecularPath::BlinnOutside: f.kout = static_cast<float>(pm.k); break;
+    }
+    {
+      float scale = 1.0f;
+      glm::vec3 self(0.0f);
+      if (pm.self_illum_mode == SelfIllumMode::Mono) {
+        scale = 1.0f - pm.self_illum;
+        self = pm.self_illum * pm.diffuse;
+      } else if (pm.self_illum_mode == SelfIllumMode::Color) {
+        self = pm.self_illum_color;
+      }
+      const glm::vec3 amb = scale * scene.ambient * pm.ambient;
+      f.K0 = pm.opacity * ((scene.term_ambient ? amb : glm::vec3(0.0f)) + (scene.term_diffuse ? self : glm::vec3(0.0f)));
+      f.Kd = scene.term_diffuse ? pm.opacity * scale * pm.diffuse : glm::vec3(0.0f);
+      f.Ks = scene.term_specular ? pm.level * pm.specular : glm::vec3(0.0f);
+    }
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
     return mr;
   };
@@ -621,6 +768,10 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     P.has_meshes = !P.meshes.empty();
   }
   P.shadows = scene.shadows && P.light_loop && anythingCanOcclude(scene);
+  P.packet = P.fast && !P.any_maps && !P.shadows && !options.terms;
+  for (const auto& m : P.mats)
+    if (m.pm.opacity < 1.0f) P.packet = false;
+  if (P.default_mat.pm.opacity < 1.0f) P.packet = false;
   return true;
 }
 
@@ -714,7 +865,10 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
             dz[k] = d.z;
           }
           nearestPacket(PR, PR.cam.eye, dx, dy, dz, np, packet_hits);
+          bool done[kPacket] = {};
+          if (PR.packet) hits += shadePacket(PR, dx, dy, dz, np, packet_hits, done, sum.total, ts);
           for (int k = 0; k < np; ++k) {
+            if (done[k]) continue;
             if (packet_hits[k].index < 0) {
               sum.total += background(PR, px[k], py[k]);
               continue;
