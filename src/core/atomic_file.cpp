@@ -25,9 +25,10 @@ namespace {
 constexpr int kSlots = 256;
 struct TempSlot {
   std::atomic<int> state{0};
-  char path[PATH_MAX];
+  char path[PATH_MAX] = {};
 };
-TempSlot g_slots[kSlots];  // zero-initialised static storage: untouched pages cost nothing
+// Constant-initialised (zero pages in .bss, no start-up code): untouched pages cost nothing.
+constinit TempSlot g_slots[kSlots];
 
 extern "C" void removeTemporariesAndReraise(int sig) {
   const int saved = errno;

@@ -94,10 +94,16 @@ inline float safePowFast(float x, float n) {
 }
 // safePowFast() without branches, for vectorised loops.
 [[gnu::always_inline]] inline float safePowPoly(float x, float n) {
-  const float xs = std::clamp(x, 1e-30f, 1.0f);  // log2Poly's domain; x ≤ 0 is masked below
+  // xs ∈ [1e-30, 1] (NaN → 1e-30): log2Poly's domain, and v stays finite. x ≥ 1 gives xs = 1,
+  // e = 0 and v = exp2Poly(0) = 1 exactly, so no select is needed for it; x ≤ 0 (or NaN) and
+  // e < −100 are masked by multiplication. v is always computed: were it used only under a
+  // condition, GCC would sink it into a branch and not vectorise the loop at AVX2/AVX-512
+  // widths ("control flow in loop").
+  const float xs = std::min(x > 1e-30f ? x : 1e-30f, 1.0f);
   const float e = n * log2Poly(xs);
   const float v = exp2Poly(std::max(e, -126.0f));
-  return x >= 1.0f ? 1.0f : (x > 0.0f && e >= -100.0f) ? v : 0.0f;
+  const float keep = (x > 0.0f ? 1.0f : 0.0f) * (e >= -100.0f ? 1.0f : 0.0f);
+  return v * keep;
 }
 
 // One light of one hit: accumulateLight() for unit N, V (NV = N·V), L towards the light (any

@@ -8,7 +8,9 @@ target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm:
 # The packet loops of render.cpp vectorise only when sqrt needs no errno check and a division
 # may be if-converted: neither flag changes a result (IEEE rounding is kept; no code here reads
 # errno or floating-point exception flags).
-target_compile_options(p3ds_tracer PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fno-trapping-math>)
+# -ffp-contract=off: the AVX2/AVX-512 clones (tracer/simd.h) would otherwise fuse a·b + c into
+# FMAs and round differently from the baseline code: an image must not depend on the CPU.
+target_compile_options(p3ds_tracer PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fno-trapping-math -ffp-contract=off>)
 # Embree's headers only: embree_accel.cpp dlopen()s libembree3.so.3 when a scene has meshes, so
 # programs that render no mesh (swatches, sphere/box figures) never load Embree and TBB.
 target_include_directories(p3ds_tracer PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -21,6 +21,7 @@
 
 #include "tracer/embree_accel.h"
 #include "tracer/render.h"
+#include "tracer/simd.h"
 
 extern char** environ;
 
@@ -106,7 +107,7 @@ Scene meshScene(int spp) {
 // The analytic floor: the same sphere and axis-aligned box intersected 16 rays at a time in a
 // structure-of-arrays loop that the compiler vectorises (the 99–141 M rays/s row of
 // reference/performance_floors.md). Nearest t only: no hit record, no material.
-uint64_t floorSoA(const std::vector<Ray>& rays, glm::vec3 eye, glm::vec3 sc, float sr, glm::vec3 bc, glm::vec3 bh) {
+P3DS_SIMD_CLONES uint64_t floorSoA(const std::vector<Ray>& rays, glm::vec3 eye, glm::vec3 sc, float sr, glm::vec3 bc, glm::vec3 bh) {
   constexpr int K = 16;
   uint64_t hits = 0;
   alignas(64) float dx[K], dy[K], dz[K], tbest[K];

@@ -26,6 +26,7 @@
 #include "model/shading_fast.h"
 #include "tracer/embree_accel.h"
 #include "tracer/geometry.h"
+#include "tracer/simd.h"
 #include "tracer/surface_maps.h"
 
 namespace p3ds {
@@ -197,7 +198,15 @@ constexpr int kPacket = 16;
 // Nearest hits of up to kPacket rays sharing the origin o (a pixel's camera samples), with
 // t_min = 0: the analytic primitives in structure-of-arrays loops the compiler vectorises
 // (the same formulas as geometry.h), Embree per ray. hits[k].index < 0 means a miss.
-void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx, const float* dy, const float* dz, int n, Hit* hits) {
+P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx_in, const float* dy_in, const float* dz_in, int n,
+                                    Hit* hits) {
+  // All kPacket lanes are intersected (a fixed trip count vectorises at full width); lanes past
+  // n repeat lane 0's direction and are not reported.
+  alignas(64) float dx[kPacket], dy[kPacket], dz[kPacket];
+  for (int k = 0; k < kPacket; ++k) {
+    const int src = k < n ? k : 0;
+    dx[k] = dx_in[src], dy[k] = dy_in[src], dz[k] = dz_in[src];
+  }
   alignas(64) float tb[kPacket];
   alignas(64) int idx[kPacket];
   alignas(64) int kind[kPacket];
@@ -211,7 +220,7 @@ void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx, const float*
     const glm::vec3 f = o - g.center;
     const float c = glm::dot(f, f) - g.r2;
     const int id = static_cast<int>(i);
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < kPacket; ++k) {
       const float b = f.x * dx[k] + f.y * dy[k] + f.z * dz[k];
       const float gx = f.x - b * dx[k], gy = f.y - b * dy[k], gz = f.z - b * dz[k];
       const float disc = g.r2 - (gx * gx + gy * gy + gz * gz);
@@ -231,7 +240,7 @@ void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx, const float*
     const glm::vec3 ol = g.Rt * (o - g.center);
     const glm::mat3& R = g.Rt;
     const int id = static_cast<int>(i);
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < kPacket; ++k) {
       // d' = Rt·d (glm: R[col][row]).
       const float lx = R[0][0] * dx[k] + R[1][0] * dy[k] + R[2][0] * dz[k];
       const float ly = R[0][1] * dx[k] + R[1][1] * dy[k] + R[2][1] * dz[k];
@@ -509,7 +518,7 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
 // of model/shading_fast.h. Lanes that hit a mesh are left to shadeHit(). A light that a lane's
 // fast path would hand back (N·L ≈ 0, Blinn with L ≈ −V) is evaluated for that lane by the
 // exact accumulateLight(). Adds each shaded lane's colour to `sum` and returns their count.
-int shadePacket(const Prepared& P, const float* dx, const float* dy, const float* dz, int np, const Hit* hits,
+P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float* dy, const float* dz, int np, const Hit* hits,
                 bool* done, glm::vec3& sum, ThreadStats& ts) {
   alignas(64) float nx[kPacket], ny[kPacket], nz[kPacket], qx[kPacket], qy[kPacket], qz[kPacket];
   alignas(64) float vx[kPacket], vy[kPacket], vz[kPacket], on[kPacket];
@@ -576,11 +585,14 @@ int shadePacket(const Prepared& P, const float* dx, const float* dy, const float
         const bool back = (on[k] != 0.0f) & (!len_ok | (std::abs(NL) < 1e-4f) | (is_blinn & (hl2 < 1e-4f)));
         const bool lit = (on[k] != 0.0f) & !back & (NL > 0.0f);
         const float nl = std::min(NL, 1.0f);
-        const float c = std::min(is_blinn ? c_blinn : c_phong, 1.0f);
+        // Selections as multiplications by 0/1 where an operand is costly: GCC would otherwise
+        // compute it under a branch, which stops vectorisation at AVX2/AVX-512 widths.
+        const float c = std::min(blinn[k] * c_blinn + (1.0f - blinn[k]) * c_phong, 1.0f);
         const float r = std::min(nl * isoft[k], 1.0f);
         const float sf = nl < soft[k] ? r * (2.0f - r) : 1.0f;
         const float lobe = kout[k] * safePowPoly(kin[k] * c * sf, n_[k]);
-        const float wd = lit ? nl : 0.0f, ws = (lit & (c > 0.0f)) ? lobe : 0.0f;
+        const float mlit = lit ? 1.0f : 0.0f;
+        const float wd = nl * mlit, ws = lobe * (mlit * (c > 0.0f ? 1.0f : 0.0f));
         dr[k] += wd * Cr, dg[k] += wd * Cg, db[k] += wd * Cb;
         sr[k] += ws * Cr, sg[k] += ws * Cg, sb[k] += ws * Cb;
         hand_back[k] = back ? 1 : 0;
