@@ -10,4 +10,12 @@ foreach(lib p3ds_reader p3ds_model p3ds_schema p3ds_scene p3ds_image p3ds_tracer
     target_link_libraries(phong3ds PRIVATE ${lib})
   endif()
 endforeach()
+# libstdc++ and libgcc linked in: resolving the C++ runtime's symbols is most of the dynamic
+# loader's work at start-up (phong3ds --version: 8.3 → 7.0 ms under load). The image
+# plugin, dlopen()ed for EXR and textures, keeps the shared libstdc++ OpenImageIO needs; the
+# two never exchange C++ objects (the plugin ABI is C: image/oiio_plugin_abi.h). Not under the
+# sanitizers or fuzzing (their runtimes expect the shared C++ runtime).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT P3DS_SANITIZE AND NOT P3DS_FUZZ)
+  target_link_options(phong3ds PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 install(TARGETS phong3ds RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
