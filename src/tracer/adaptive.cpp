@@ -113,6 +113,10 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   const uint32_t spread_limit = std::max(probe_limit, max_spp / 4);
   const double spread_tol = static_cast<double>(o.spread);
   std::vector<double> spread(count, 0.0);
+  // Per pixel, kept up to date by runBatch() for the pixels a batch touched (they depend on
+  // that pixel's accumulator only): the clamped mean per channel and the standard error. The
+  // tests below then read them instead of dividing again for every pixel, neighbour and pass.
+  std::vector<double> cmean(count * 3, 0.0), err(count, 0.0);
 
   auto runBatch = [&]() -> bool {
     if (!render_batch(counts, batchSeed(seed, stats.passes), batch)) {
@@ -138,6 +142,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       }
       a.n += n;
       ++a.k;
+      for (int c = 0; c < 3; ++c) cmean[i * 3 + static_cast<size_t>(c)] = a.csum[c] / a.n;
+      err[i] = standardError(a);
     }
     return true;
   };
@@ -147,9 +153,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
 
   bool first_test = true;
   const int r = o.neighbour_radius;
-  std::vector<double> err(count, 0.0), pooled(count, 0.0);
+  std::vector<double> pooled(count, 0.0);
   for (int guard = 0; guard < 4096; ++guard) {
-    for (size_t i = 0; i < count; ++i) err[i] = standardError(acc[i]);
     // Neighbour check: the decision uses max(own e, mean e over the (2r+1)² window). The window
     // mean has ~(2r+1)² times the degrees of freedom of one pixel's estimate (which has k − 1),
     // so a smooth pixel whose two batches agreed by chance is not stopped, and a pixel next to
@@ -176,8 +181,7 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
           const size_t i = y * W + x;
           double sp = 0.0;
           auto cmp = [&](size_t j) {
-            for (int c = 0; c < 3; ++c)
-              sp = std::max(sp, std::abs(acc[i].csum[c] / acc[i].n - acc[j].csum[c] / acc[j].n));
+            for (size_t c = 0; c < 3; ++c) sp = std::max(sp, std::abs(cmean[i * 3 + c] - cmean[j * 3 + c]));
           };
           if (x > 0) cmp(i - 1);
           if (x + 1 < W) cmp(i + 1);

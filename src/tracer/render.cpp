@@ -517,9 +517,10 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
 // lanes in structure-of-arrays form, which the compiler vectorises, with the branch-free power
 // of model/shading_fast.h. Lanes that hit a mesh are left to shadeHit(). A light that a lane's
 // fast path would hand back (N·L ≈ 0, Blinn with L ≈ −V) is evaluated for that lane by the
-// exact accumulateLight(). Adds each shaded lane's colour to `sum` and returns their count.
+// exact accumulateLight(). Writes each shaded lane's colour to colour[k], sets done[k], and
+// returns their count.
 P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float* dy, const float* dz, int np, const Hit* hits,
-                bool* done, glm::vec3& sum, ThreadStats& ts) {
+                bool* done, glm::vec3* colour, ThreadStats& ts) {
   alignas(64) float nx[kPacket], ny[kPacket], nz[kPacket], qx[kPacket], qy[kPacket], qz[kPacket];
   alignas(64) float vx[kPacket], vy[kPacket], vz[kPacket], on[kPacket];
   alignas(64) float n_[kPacket], kin[kPacket], kout[kPacket], soft[kPacket], isoft[kPacket], blinn[kPacket];
@@ -613,7 +614,7 @@ P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float
   for (int k = 0; k < kPacket; ++k) {
     if (!done[k]) continue;
     const PacketForm& f = mat[k]->form;
-    sum += f.K0 + f.Kd * glm::vec3(dr[k], dg[k], db[k]) + f.Ks * glm::vec3(sr[k], sg[k], sb[k]);
+    colour[k] = f.K0 + f.Kd * glm::vec3(dr[k], dg[k], db[k]) + f.Ks * glm::vec3(sr[k], sg[k], sb[k]);
   }
   return shaded;
 }
@@ -853,54 +854,75 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
     ThreadStats& ts = tstats[static_cast<size_t>(tid)];
     std::vector<glm::vec2> pts;
     alignas(64) float px[kPacket], py[kPacket], dx[kPacket], dy[kPacket], dz[kPacket];
+    int lane_x[kPacket];
     Hit packet_hits[kPacket];
+    struct PixelSum {
+      SampleOut sum;
+      int hits = 0;
+    };
+    std::vector<PixelSum> row(static_cast<size_t>(W));
+    int nl = 0;  // lanes filled
+    // Traces and shades the lanes gathered so far. A packet holds consecutive samples of the
+    // row, across pixels: at 1 or 4 samples per pixel (adaptive batches) it is as full as at 16.
+    auto flush = [&]() {
+      if (nl == 0) return;
+      nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, packet_hits);
+      bool done[kPacket] = {};
+      glm::vec3 colour[kPacket];
+      if (PR.packet) shadePacket(PR, dx, dy, dz, nl, packet_hits, done, colour, ts);
+      for (int k = 0; k < nl; ++k) {
+        PixelSum& ps = row[static_cast<size_t>(lane_x[k])];
+        if (done[k]) {
+          ps.sum.total += colour[k];
+          ++ps.hits;
+          continue;
+        }
+        if (packet_hits[k].index < 0) {
+          ps.sum.total += background(PR, px[k], py[k]);
+          continue;
+        }
+        const Ray ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])};
+        const SampleOut s = shadeHit(PR, ray, packet_hits[k], px[k], py[k], 0, ts);
+        ps.sum.total += s.total;
+        ++ps.hits;
+        ps.sum.ambient += s.ambient;
+        ps.sum.diffuse += s.diffuse;
+        ps.sum.specular += s.specular;
+      }
+      nl = 0;
+    };
     for (;;) {
       const int y = next_row.fetch_add(1, std::memory_order_relaxed);
       if (y >= H) break;
+      const size_t row0 = static_cast<size_t>(y) * static_cast<size_t>(W);
       for (int x = 0; x < W; ++x) {
-        const int n = pixel_spp ? (*pixel_spp)[static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x)] : spp;
+        const int n = pixel_spp ? (*pixel_spp)[row0 + static_cast<size_t>(x)] : spp;
+        if (n == 0) continue;
+        row[static_cast<size_t>(x)] = PixelSum{};  // only the pixels sampled (adaptive passes touch few)
+        samplePattern(n, options.seed, x, y, pts);
+        for (const glm::vec2& p : pts) {
+          px[nl] = static_cast<float>(x) + p.x;
+          py[nl] = static_cast<float>(y) + p.y;
+          const glm::vec3 d = rayDir(PR.cam, px[nl], py[nl]);
+          dx[nl] = d.x;
+          dy[nl] = d.y;
+          dz[nl] = d.z;
+          lane_x[nl] = x;
+          if (++nl == kPacket) flush();
+        }
+      }
+      flush();
+      for (int x = 0; x < W; ++x) {
+        const int n = pixel_spp ? (*pixel_spp)[row0 + static_cast<size_t>(x)] : spp;
         if (n == 0) continue;
         const float inv_spp = 1.0f / static_cast<float>(n);
-        samplePattern(n, options.seed, x, y, pts);
-        SampleOut sum;
-        int hits = 0;
-        // The pixel's samples in packets of kPacket camera rays.
-        for (size_t first = 0; first < pts.size(); first += kPacket) {
-          const int np = static_cast<int>(std::min<size_t>(kPacket, pts.size() - first));
-          for (int k = 0; k < np; ++k) {
-            const glm::vec2& p = pts[first + static_cast<size_t>(k)];
-            px[k] = static_cast<float>(x) + p.x;
-            py[k] = static_cast<float>(y) + p.y;
-            const glm::vec3 d = rayDir(PR.cam, px[k], py[k]);
-            dx[k] = d.x;
-            dy[k] = d.y;
-            dz[k] = d.z;
-          }
-          nearestPacket(PR, PR.cam.eye, dx, dy, dz, np, packet_hits);
-          bool done[kPacket] = {};
-          if (PR.packet) hits += shadePacket(PR, dx, dy, dz, np, packet_hits, done, sum.total, ts);
-          for (int k = 0; k < np; ++k) {
-            if (done[k]) continue;
-            if (packet_hits[k].index < 0) {
-              sum.total += background(PR, px[k], py[k]);
-              continue;
-            }
-            const Ray ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])};
-            const SampleOut s = shadeHit(PR, ray, packet_hits[k], px[k], py[k], 0, ts);
-            sum.total += s.total;
-            ++hits;
-            sum.ambient += s.ambient;
-            sum.diffuse += s.diffuse;
-            sum.specular += s.specular;
-          }
-        }
-        out.image.set(x, y, sum.total * inv_spp);
+        const PixelSum& ps = row[static_cast<size_t>(x)];
+        out.image.set(x, y, ps.sum.total * inv_spp);
         if (options.terms) {
-          out.ambient.set(x, y, sum.ambient * inv_spp);
-          out.diffuse.set(x, y, sum.diffuse * inv_spp);
-          out.specular.set(x, y, sum.specular * inv_spp);
-          out.coverage[static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x)] =
-              static_cast<float>(hits) * inv_spp;
+          out.ambient.set(x, y, ps.sum.ambient * inv_spp);
+          out.diffuse.set(x, y, ps.sum.diffuse * inv_spp);
+          out.specular.set(x, y, ps.sum.specular * inv_spp);
+          out.coverage[row0 + static_cast<size_t>(x)] = static_cast<float>(ps.hits) * inv_spp;
         }
       }
       if (options.progress) options.progress->advance(1);
