@@ -71,7 +71,7 @@ ImageF sppHeatmap(const AdaptiveStats& st, int w, int h, int max_spp) {
 
 bool partRender(Context& c, PartOutput& po) {
   Config cfg = c.opt.quick ? Config{64, 48, 256, 32, 16, 32, 1, 1.0f / 1024.0f}
-                           : Config{256, 128, 4096, 256, 16, 256, 3, 1.0f / 1024.0f};
+                           : Config{256, 128, 4096, 256, 16, 256, 5, 1.0f / 1024.0f};
   if (c.opt.render_size > 0) cfg.swatch_size = cfg.figure_size = c.opt.render_size;
   if (c.opt.reference_spp > 0) cfg.ref_spp = std::min(c.opt.reference_spp, 4096);
   auto wanted = [&](const std::string& name) {
@@ -99,12 +99,13 @@ bool partRender(Context& c, PartOutput& po) {
 
   Table t;
   t.title = "Render time against error (uniform stratified vs adaptive)";
-  t.columns = {"scene", "size", "sampler", "spp", "mean spp", "passes", "refined after 2 batches", "time s", "RMSE", "max error",
+  t.columns = {"scene", "size", "sampler", "spp", "mean spp", "passes", "refined after the first test", "time s", "RMSE", "max error",
                "uniform time at this RMSE s", "speed-up at equal RMSE", "sample ratio at equal RMSE"};
   t.notes = {
       "Error: displayed values (clamped to [0,1]) against a uniform " + std::to_string(cfg.ref_spp) +
           "-spp render with another seed; RMSE over all pixels and channels, max error the largest channel difference.",
-      "Adaptive: tracer/adaptive.h, batches of 4 spp, at least 2 batches, tolerance " + fmtNum(cfg.tolerance) +
+      "Adaptive: tracer/adaptive.h, batches of " + std::to_string(AdaptiveOptions{}.batch_spp) + " spp, at least " +
+          std::to_string(AdaptiveOptions{}.min_batches) + " batches, tolerance " + fmtNum(cfg.tolerance) +
           " on the standard error of each pixel, neighbour radius 1; `spp` is its max_spp.",
       "Speed-up at equal RMSE: the uniform time interpolated (log-log) at the adaptive RMSE, over the adaptive time; "
       "sample ratio: the same with samples per pixel instead of seconds (independent of timing noise).",

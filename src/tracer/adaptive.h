@@ -47,7 +47,10 @@ namespace p3ds {
 
 struct AdaptiveOptions {
   int batch_spp = 4;          // samples per pixel in each of the first batches (2×2 jittered grid), 2…4096; a square is best
-  int min_batches = 2;        // batches every pixel gets before it may stop, ≥ 2
+  int min_batches = 3;        // batches every pixel gets before it may stop, ≥ 2. 3, not 2: with
+                              // two batches e has 1 degree of freedom and a pixel whose two batches
+                              // agree by chance stops; on the swatch 3 halves the max error
+                              // (0.033 → 0.019) for the same time at equal RMSE (docs/PERFORMANCE.md)
   int max_spp = 256;          // cap per pixel, ≥ batch_spp·min_batches, ≤ 4096
   float tolerance = 1.0f / 1024.0f;  // target standard error of a pixel (display units, [0,1] scale)
   int neighbour_radius = 1;   // 0 disables the neighbour check

@@ -318,6 +318,7 @@ TEST(AdaptiveTracer, SwatchRefinesTheSilhouetteOnly) {
   EXPECT_EQ(r.stats.primary_rays, st.samples);
   // Sphere silhouette radius in pixels: 90 % of the height (tracer/presets.h).
   const double R = 0.45 * 48, cx = 24, cy = 24;
+  const int floor_spp = ao.batch_spp * ao.min_batches;  // what every pixel gets before the first test
   int bg_far = 0, bg_min = 0, edge = 0, edge_refined = 0;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 48; ++x) {
@@ -325,12 +326,12 @@ TEST(AdaptiveTracer, SwatchRefinesTheSilhouetteOnly) {
       const size_t i = static_cast<size_t>(y * 48 + x);
       if (dist > 2.5) {  // background: exactly constant 0.2
         ++bg_far;
-        bg_min += st.spp[i] == 8;
+        bg_min += st.spp[i] == floor_spp;
         EXPECT_NEAR(r.image.rgb[i * 3], 0.2f, 1e-6f);
       }
       if (std::abs(dist) < 0.3) {
         ++edge;
-        edge_refined += st.spp[i] > 8;
+        edge_refined += st.spp[i] > floor_spp;
       }
     }
   EXPECT_EQ(bg_min, bg_far);
