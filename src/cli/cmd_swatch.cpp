@@ -16,6 +16,7 @@
 #include "model/mapping.h"
 #include "reader/reader.h"
 #include "schema/phong_json.h"
+#include "tracer/adaptive.h"
 #include "tracer/output.h"
 #include "tracer/presets.h"
 #include "tracer/render.h"
@@ -40,7 +41,9 @@ constexpr const char* kHelp =
     "                   diffuse=[0.1,0.55,0.1], shader=blinn); over the material of IN.3ds, or\n"
     "                   over a new 3ds Max Standard material without IN.3ds\n"
     "  --size N         image side in pixels, 8-4096 (default 256)\n"
-    "  --spp N          samples per pixel, 1-4096 (default 16)\n"
+    "  --spp N          samples per pixel, 1-4096 (default 16; with --adaptive the cap, default 256)\n"
+    "  --adaptive       adaptive sampling: more samples only where the image varies, until each\n"
+    "                   pixel's standard error is below 1/1024 or it has the cap (docs/PERFORMANCE.md)\n"
     "  --checker        checkered background (the slot's Background button)\n"
     "  --no-backlight   no back light (the slot's Backlight button off)\n"
     "  --sheet          one contact sheet of every material, names under each swatch\n"
@@ -109,6 +112,7 @@ std::string safeName(const std::string& name) {
 int run(const std::vector<std::string>& args) {
   std::string input, output, only, params;
   bool have_material = false, have_params = false, sheet = false, verbose = false, quiet = false;
+  bool adaptive = false, spp_given = false;
   SwatchOptions so;
   int threads = 0;
   std::vector<std::filesystem::path> texture_dirs;
@@ -135,6 +139,9 @@ int run(const std::vector<std::string>& args) {
       if (!value(v) || !parseInt(v, 8, 4096, so.size)) return usageError("swatch", "--size needs an integer 8-4096");
     } else if (a == "--spp") {
       if (!value(v) || !parseInt(v, 1, 4096, so.spp)) return usageError("swatch", "--spp needs an integer 1-4096");
+      spp_given = true;
+    } else if (a == "--adaptive") {
+      adaptive = true;
     } else if (a == "--threads") {
       if (!value(v) || !parseInt(v, 1, 256, threads)) return usageError("swatch", "--threads needs an integer 1-256");
     } else if (a == "--texture-path") {
@@ -163,6 +170,14 @@ int run(const std::vector<std::string>& args) {
   if (imageFormatFor(output) == ImageFormat::Unknown)
     return usageError("swatch", "output '" + output + "' must end in .png or .exr");
   if (have_material && input.empty()) return usageError("swatch", "--material needs IN.3ds");
+  AdaptiveOptions ao;
+  if (adaptive) {
+    if (spp_given) ao.max_spp = so.spp;
+    const int floor_spp = ao.batch_spp * ao.min_batches;
+    if (ao.max_spp < floor_spp)
+      return usageError("swatch", "--adaptive needs --spp of at least " + std::to_string(floor_spp) + " (its first batches)");
+    so.spp = ao.max_spp;  // the image metadata's spp: the cap
+  }
 
   Diagnostics diag(input.empty() ? "--params" : input);
   std::vector<Material> materials;
@@ -242,7 +257,8 @@ int run(const std::vector<std::string>& args) {
   std::vector<Scene> scenes;
   for (size_t i = 0; i < materials.size(); ++i) {
     scenes.push_back(swatchScene(materials[i], so));
-    if (!render(scenes.back(), opt, results[i], diag)) {
+    AdaptiveStats st;
+    if (adaptive ? !renderAdaptive(scenes.back(), opt, ao, results[i], st, diag) : !render(scenes.back(), opt, results[i], diag)) {
       printDiagnostics(diag, quiet);
       return kExitBadInput;
     }

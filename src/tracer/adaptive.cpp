@@ -245,6 +245,7 @@ bool renderAdaptive(const Scene& scene, const RenderOptions& options, const Adap
                     AdaptiveStats& stats, Diagnostics& diag) {
   const auto t0 = std::chrono::steady_clock::now();
   RenderStats total;
+  std::vector<std::filesystem::path> textures_read;  // every pass reads the same maps
   bool have_threads = false;
   BatchRenderer batch = [&](const std::vector<uint16_t>& counts, uint64_t seed, ImageF& image) -> bool {
     RenderOptions ro = options;
@@ -263,6 +264,7 @@ bool renderAdaptive(const Scene& scene, const RenderOptions& options, const Adap
     total.prepare_seconds += r.stats.prepare_seconds;
     total.textures_loaded = std::max(total.textures_loaded, r.stats.textures_loaded);
     if (!have_threads) total.threads = r.stats.threads, have_threads = true;
+    if (textures_read.empty()) textures_read = r.textures_read;
     return true;
   };
   std::string error;
@@ -274,6 +276,7 @@ bool renderAdaptive(const Scene& scene, const RenderOptions& options, const Adap
   total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stats.seconds = total.seconds;
   out.stats = total;
+  out.textures_read = std::move(textures_read);
   return true;
 }
 

@@ -84,7 +84,8 @@ uint64_t batchSeed(uint64_t seed, int batch);
 
 // The tracer binding: renders scene (scene.image.spp is ignored) with render() and
 // RenderOptions::pixel_spp per pass. out.image gets the adaptive image; out.stats sums the passes
-// (seconds = wall time of all passes). Term images (options.terms) are not produced.
+// (seconds = wall time of all passes); out.textures_read lists the maps read. Term images
+// (options.terms) are not produced.
 bool renderAdaptive(const Scene& scene, const RenderOptions& options, const AdaptiveOptions& adaptive,
                     RenderResult& out, AdaptiveStats& stats, Diagnostics& diag);
 

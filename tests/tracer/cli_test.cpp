@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -111,6 +112,26 @@ TEST(Cli, ExitCodes) {
                 "P3DS_OIIO_PLUGIN=/nonexistent/plugin.so"),
             4);
   EXPECT_FALSE(fs::exists(t.dir / "x.exr"));
+}
+
+// --adaptive: the same swatch as a converged uniform render (within the 8-bit step and the
+// noise the tolerance allows), the background exact, and a cap below the first batches refused.
+TEST(Cli, SwatchAdaptiveAgreesWithAConvergedUniformRender) {
+  Tmp t;
+  const std::string mat = "swatch --params 'specular_level=1,glossiness=0.3' --size 48 ";
+  ASSERT_EQ(run(mat + "--adaptive -o " + (t.dir / "a.png").string()), 0);
+  ASSERT_EQ(run(mat + "--spp 1024 -o " + (t.dir / "u.png").string()), 0);
+  const ImageF a = readPng(t.dir / "a.png"), u = readPng(t.dir / "u.png");
+  ASSERT_EQ(a.width, 48);
+  double sq = 0.0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) {
+    const double d = static_cast<double>(a.rgb[i]) - static_cast<double>(u.rgb[i]);
+    sq += d * d;
+  }
+  EXPECT_LT(std::sqrt(sq / static_cast<double>(a.rgb.size())), 2.0 / 255.0);
+  EXPECT_EQ(a.at(1, 1), glm::vec3(toByte(0.2f) / 255.0f));
+  EXPECT_EQ(run(mat + "--adaptive --spp 4 -o " + (t.dir / "b.png").string()), 1);
+  EXPECT_FALSE(fs::exists(t.dir / "b.png"));
 }
 
 TEST(Cli, SwatchOfACorpusFileOnePerMaterialAndSheet) {
