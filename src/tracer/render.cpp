@@ -619,6 +619,20 @@ P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float
   return shaded;
 }
 
+// rayDir() for a whole packet, in structure-of-arrays form (vectorised; the same arithmetic
+// and rounding as rayDir: GLM's normalize is v · (1/√(v·v))).
+P3DS_SIMD_CLONES void packetDirections(const CameraFrame& c, const float* px, const float* py, float* dx, float* dy, float* dz) {
+  for (int k = 0; k < kPacket; ++k) {
+    const float sx = (2.0f * px[k] * c.inv_w - 1.0f) * c.tan_half * c.aspect;
+    const float sy = (1.0f - 2.0f * py[k] * c.inv_h) * c.tan_half;
+    const float vx = c.f.x + sx * c.r.x + sy * c.u.x;
+    const float vy = c.f.y + sx * c.r.y + sy * c.u.y;
+    const float vz = c.f.z + sx * c.r.z + sy * c.u.z;
+    const float inv = 1.0f / std::sqrt(vx * vx + vy * vy + vz * vz);
+    dx[k] = vx * inv, dy[k] = vy * inv, dz[k] = vz * inv;
+  }
+}
+
 // Sample positions inside a pixel, in [0,1)².
 void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>& pts) {
   pts.resize(static_cast<size_t>(spp));
@@ -627,7 +641,7 @@ void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>&
     return;
   }
   Rng rng{mix64(seed ^ mix64((static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x)))};
-  const int m = static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp))));
+  const int m = static_cast<int>(std::sqrt(static_cast<double>(spp)) + 0.5);  // spp ≥ 2: rounds
   if (m * m == spp) {
     const float inv = 1.0f / static_cast<float>(m);
     for (int j = 0; j < m; ++j)
@@ -866,6 +880,8 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
     // row, across pixels: at 1 or 4 samples per pixel (adaptive batches) it is as full as at 16.
     auto flush = [&]() {
       if (nl == 0) return;
+      for (int k = nl; k < kPacket; ++k) px[k] = px[0], py[k] = py[0];  // defined values in unused lanes
+      packetDirections(PR.cam, px, py, dx, dy, dz);
       nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, packet_hits);
       bool done[kPacket] = {};
       glm::vec3 colour[kPacket];
@@ -903,10 +919,6 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
         for (const glm::vec2& p : pts) {
           px[nl] = static_cast<float>(x) + p.x;
           py[nl] = static_cast<float>(y) + p.y;
-          const glm::vec3 d = rayDir(PR.cam, px[nl], py[nl]);
-          dx[nl] = d.x;
-          dy[nl] = d.y;
-          dz[nl] = d.z;
           lane_x[nl] = x;
           if (++nl == kPacket) flush();
         }
