@@ -246,7 +246,7 @@ bool partRays(Context& c, PartOutput& po) {
   t.notes = {"Image " + std::to_string(size) + "² at " + std::to_string(spp) + " spp for the tracer rows (rays = primary + shadow, time = "
              "rendering only, medians of " + std::to_string(reps) + " runs); the bare loops trace " + std::to_string(n) +
              " camera rays (2×2 jittered per pixel) with no shading.",
-             "The tracer rows include shading (double-precision Phong law) and shadow rays; compare with the floor rows for "
+             "The tracer rows include shading (the float fast path of the Phong law, model/shading_fast.h) and shadow rays; compare with the floor rows for "
              "the cost that is not intersection."};
   po.tables.push_back(std::move(t));
   return ok;

@@ -526,6 +526,7 @@ P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float
   alignas(64) float n_[kPacket], kin[kPacket], kout[kPacket], soft[kPacket], isoft[kPacket], blinn[kPacket];
   alignas(64) float dr[kPacket], dg[kPacket], db[kPacket], sr[kPacket], sg[kPacket], sb[kPacket];
   alignas(64) int32_t hand_back[kPacket];
+  alignas(64) float base[kPacket], wspec[kPacket];
   const MaterialRuntime* mat[kPacket];
   int shaded = 0;
   for (int k = 0; k < kPacket; ++k) {
@@ -591,12 +592,23 @@ P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float
         const float c = std::min(blinn[k] * c_blinn + (1.0f - blinn[k]) * c_phong, 1.0f);
         const float r = std::min(nl * isoft[k], 1.0f);
         const float sf = nl < soft[k] ? r * (2.0f - r) : 1.0f;
-        const float lobe = kout[k] * safePowPoly(kin[k] * c * sf, n_[k]);
         const float mlit = lit ? 1.0f : 0.0f;
-        const float wd = nl * mlit, ws = lobe * (mlit * (c > 0.0f ? 1.0f : 0.0f));
+        const float wd = nl * mlit;
         dr[k] += wd * Cr, dg[k] += wd * Cg, db[k] += wd * Cb;
-        sr[k] += ws * Cr, sg[k] += ws * Cg, sb[k] += ws * Cb;
+        // The lobe's base and weight; the power is taken below, only if some lane needs it.
+        base[k] = kin[k] * c * sf;
+        wspec[k] = kout[k] * (mlit * (c > 0.0f ? 1.0f : 0.0f));
         hand_back[k] = back ? 1 : 0;
+      }
+      // Skipped when no lane has a lit highlight: level 0 (kout 0), the specular term not
+      // asked, or the light behind every surface of the packet.
+      float any = 0.0f;
+      for (int k = 0; k < kPacket; ++k) any = std::max(any, wspec[k]);
+      if (any > 0.0f) {
+        for (int k = 0; k < kPacket; ++k) {
+          const float ws = wspec[k] * safePowPoly(base[k], n_[k]);
+          sr[k] += ws * Cr, sg[k] += ws * Cg, sb[k] += ws * Cb;
+        }
       }
       // The lanes handed back for this light: the exact law (model/shading.h).
       for (int k = 0; k < kPacket; ++k) {
