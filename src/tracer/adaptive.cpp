@@ -154,44 +154,52 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   bool first_test = true;
   const int r = o.neighbour_radius;
   std::vector<double> pooled(count, 0.0);
+  // Only pixels whose inputs changed are tested again: a pixel's decision reads its own
+  // accumulator, the errors in its (2r+1)² window and its 4-neighbours' means, so a pixel with
+  // no changed pixel within max(r, 1) keeps its last decision — inactive, since every active
+  // pixel gets samples. `dirty` marks the window around each pixel the last batch touched; the
+  // tests then cost in proportion to the pixels still being refined, not to the image.
+  const size_t reach = static_cast<size_t>(std::max(r, 1));
+  std::vector<uint8_t> dirty(count, 1);
+  std::vector<size_t> todo;
+  todo.reserve(count);
   for (int guard = 0; guard < 4096; ++guard) {
+    todo.clear();
+    for (size_t i = 0; i < count; ++i)
+      if (dirty[i]) todo.push_back(i);
     // Neighbour check: the decision uses max(own e, mean e over the (2r+1)² window). The window
     // mean has ~(2r+1)² times the degrees of freedom of one pixel's estimate (which has k − 1),
     // so a smooth pixel whose two batches agreed by chance is not stopped, and a pixel next to
     // an edge or a thin line that its own samples missed is probed.
-    if (r > 0) {
-      for (size_t y = 0; y < H; ++y)
-        for (size_t x = 0; x < W; ++x) {
-          const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
-          const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
-          const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
-          double sum = 0.0;
-          for (size_t yy = y0; yy <= y1; ++yy)
-            for (size_t xx = x0; xx <= x1; ++xx) sum += err[yy * W + xx];
-          const double mean = sum / static_cast<double>((y1 - y0 + 1) * (x1 - x0 + 1));
-          pooled[y * W + x] = std::max(err[y * W + x], mean);
-        }
-    } else {
-      pooled = err;
-    }
-    // Spread check: the largest difference between the pixel's mean and a 4-neighbour's.
-    if (spread_limit > probe_limit) {
-      for (size_t y = 0; y < H; ++y)
-        for (size_t x = 0; x < W; ++x) {
-          const size_t i = y * W + x;
-          double sp = 0.0;
-          auto cmp = [&](size_t j) {
-            for (size_t c = 0; c < 3; ++c) sp = std::max(sp, std::abs(cmean[i * 3 + c] - cmean[j * 3 + c]));
-          };
-          if (x > 0) cmp(i - 1);
-          if (x + 1 < W) cmp(i + 1);
-          if (y > 0) cmp(i - W);
-          if (y + 1 < H) cmp(i + W);
-          spread[i] = sp;
-        }
+    for (const size_t i : todo) {
+      const size_t y = i / W, x = i % W;
+      if (r > 0) {
+        const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
+        const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
+        const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
+        double sum = 0.0;
+        for (size_t yy = y0; yy <= y1; ++yy)
+          for (size_t xx = x0; xx <= x1; ++xx) sum += err[yy * W + xx];
+        const double mean = sum / static_cast<double>((y1 - y0 + 1) * (x1 - x0 + 1));
+        pooled[i] = std::max(err[i], mean);
+      } else {
+        pooled[i] = err[i];
+      }
+      // Spread check: the largest difference between the pixel's mean and a 4-neighbour's.
+      if (spread_limit > probe_limit) {
+        double sp = 0.0;
+        auto cmp = [&](size_t j) {
+          for (size_t c = 0; c < 3; ++c) sp = std::max(sp, std::abs(cmean[i * 3 + c] - cmean[j * 3 + c]));
+        };
+        if (x > 0) cmp(i - 1);
+        if (x + 1 < W) cmp(i + 1);
+        if (y > 0) cmp(i - W);
+        if (y + 1 < H) cmp(i + W);
+        spread[i] = sp;
+      }
     }
     size_t n_active = 0;
-    for (size_t i = 0; i < count; ++i) {
+    for (const size_t i : todo) {
       // The neighbourhood counts only until the pixel has had probe_limit samples of its own
       // (spread_limit where the spread check fired): a pixel beside a silhouette that stays at
       // e ≈ 0 after that many is not on it.
@@ -205,11 +213,10 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       first_test = false;
     }
     if (n_active == 0) break;
-    for (size_t i = 0; i < count; ++i) {
-      if (!active[i]) {
-        counts[i] = 0;
-        continue;
-      }
+    std::fill(counts.begin(), counts.end(), uint16_t{0});
+    std::fill(dirty.begin(), dirty.end(), uint8_t{0});
+    for (const size_t i : todo) {
+      if (!active[i]) continue;
       const double N = static_cast<double>(acc[i].n);
       const double e = err[i];
       uint32_t n = static_cast<uint32_t>(o.batch_spp);  // a probe: only the neighbourhood is above tolerance
@@ -222,6 +229,13 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       n = std::min(n, max_spp - acc[i].n);
       n = squareBelow(n, static_cast<uint32_t>(o.batch_spp));
       counts[i] = static_cast<uint16_t>(n);
+      active[i] = 0;  // decided again after this batch, if its window changes
+      // The window this pixel's new samples can change.
+      const size_t y = i / W, x = i % W;
+      const size_t y0 = y >= reach ? y - reach : 0, x0 = x >= reach ? x - reach : 0;
+      const size_t y1 = std::min(H - 1, y + reach), x1 = std::min(W - 1, x + reach);
+      for (size_t yy = y0; yy <= y1; ++yy)
+        for (size_t xx = x0; xx <= x1; ++xx) dirty[yy * W + xx] = 1;
     }
     if (!runBatch()) return false;
   }
