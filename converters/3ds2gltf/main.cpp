@@ -1,6 +1,4 @@
 // 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8). One file, or a whole tree in parallel.
-#include <malloc.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <atomic>
@@ -17,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/diag.h"
+#include "core/heap.h"
 #include "core/paths.h"
 #include "core/progress.h"
 #include "gltf/convert.h"
@@ -104,10 +103,10 @@ void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r)
 // program), so for a large input grow the heap once to that size, ask for transparent huge
 // pages on it (one fault per 2 MB; no effect where THP is off) and populate it in one call
 // (Linux ≥ 5.14; older kernels just fault as before), then give it back to malloc: with the
-// thresholds set in main it stays mapped and is reused by the conversion's vectors.
+// thresholds set in main it stays mapped and is reused by the conversion's vectors (core/heap.h).
 // Only for a file that starts like a 3DS or MLI file (first chunk id, little-endian 0x4D4D or
 // 0x3DAA), so a large file of anything else costs no memory; at most 256 MB.
-void prefaultHeap(const fs::path& in, uintmax_t input_bytes) {
+void prefaultForInput(const fs::path& in, uintmax_t input_bytes) {
   constexpr uintmax_t kMin = 32 << 10, kMax = uintmax_t{256} << 20;
   if (input_bytes < kMin) return;  // small files: a few dozen faults at most
   unsigned char magic[2] = {0, 0};
@@ -116,23 +115,7 @@ void prefaultHeap(const fs::path& in, uintmax_t input_bytes) {
   const size_t n = std::fread(magic, 1, 2, f);
   std::fclose(f);
   if (n != 2 || !((magic[0] == 0x4D && magic[1] == 0x4D) || (magic[0] == 0xAA && magic[1] == 0x3D))) return;
-  const size_t bytes = static_cast<size_t>(std::min(input_bytes * 8, kMax));
-  void* p = std::malloc(bytes);
-  if (!p) return;
-  const uintptr_t page = 4096;
-  const uintptr_t a = (reinterpret_cast<uintptr_t>(p) + page - 1) & ~(page - 1);
-  const uintptr_t e = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(page - 1);
-  if (e > a) {
-    void* start = reinterpret_cast<void*>(a);
-#ifdef MADV_HUGEPAGE
-    madvise(start, e - a, MADV_HUGEPAGE);
-#endif
-#ifdef MADV_POPULATE_WRITE
-    if (madvise(start, e - a, MADV_POPULATE_WRITE) != 0)
-#endif
-      for (uintptr_t q = a; q < e; q += page) *reinterpret_cast<volatile char*>(q) = 0;
-  }
-  std::free(p);
+  prefaultHeap(static_cast<size_t>(std::min(input_bytes * 8, kMax)));
 }
 
 bool convertible(const fs::path& p) {
@@ -227,8 +210,7 @@ int main(int argc, char** argv) {
   // Big vectors (a mesh's points, vertices, the glTF buffer) are allocated and freed in turn;
   // by default glibc maps each one afresh and every page faults again (measured: a quarter of
   // the time on a 70k-face file in a VM). Keep them on the heap so the pages are reused.
-  mallopt(M_MMAP_THRESHOLD, 512 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  keepHeapMapped();
   Args a;
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i) {
@@ -286,7 +268,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s: output is the input; refusing to overwrite it\n", a.out.string().c_str());
     return kExitWriteFailed;
   }
-  if (const uintmax_t size = fs::file_size(a.in, ec); !ec) prefaultHeap(a.in, size);
+  if (const uintmax_t size = fs::file_size(a.in, ec); !ec) prefaultForInput(a.in, size);
   ConvertResult r = convertFile(a.in, a.out, a.conv);
   const bool said = printDiagnostics(r.diagnostics, a.verbose, a.quiet, r.error);
   if (r.code != kExitOk) {

@@ -16,6 +16,7 @@
 #include "model/mapping.h"
 #include "reader/reader.h"
 #include "schema/phong_json.h"
+#include "core/heap.h"
 #include "tracer/adaptive.h"
 #include "tracer/output.h"
 #include "tracer/presets.h"
@@ -252,6 +253,12 @@ int run(const std::vector<std::string>& args) {
   const std::string stem = (out_path.parent_path() / out_path.stem()).string();
   const std::string ext = out_path.extension().string();
 
+  // The float images of every material (and the sheet), the 8-bit rows, PNG and zlib buffers:
+  // taken in one call instead of a page fault at a time (core/heap.h; ~3 ms of a 256² swatch).
+  {
+    const size_t px = static_cast<size_t>(so.size) * static_cast<size_t>(so.size);
+    prefaultHeap((materials.size() + (sheet ? 2 : 0)) * px * 12 + px * 4 + (size_t{512} << 10));
+  }
   double render_ms = 0.0;
   std::vector<RenderResult> results(materials.size());
   std::vector<Scene> scenes;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "core/heap.h"
 #include "core/diag.h"
 #include "p3ds/version.h"
 
@@ -36,6 +37,7 @@ void printHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  p3ds::keepHeapMapped();  // big image buffers reuse pages already faulted in (core/heap.h)
   if (argc < 2) {
     printHelp();
     return p3ds::kExitUsage;

@@ -34,7 +34,9 @@ ImageF::ImageF(int w, int h, glm::vec3 fill) : width(w), height(h) {
 uint8_t toByte(float v) {
   if (!(v > 0.0f)) return 0;  // also NaN
   if (v >= 1.0f) return 255;
-  return static_cast<uint8_t>(std::lround(v * 255.0f));
+  // lround(x) for 0 < x < 255, without the libm call (2 ms of a 256² swatch): x + 0.5 is exact in
+  // double and truncation is floor for positive values, so halves round up as lround does.
+  return static_cast<uint8_t>(static_cast<double>(v * 255.0f) + 0.5);
 }
 
 ImageFormat imageFormatFor(const std::filesystem::path& path) {
@@ -89,6 +91,9 @@ bool encodeRows(std::vector<png_bytep>& rows, int w, int h, std::vector<png_text
   }
   png_set_write_fn(png, out, pngWriteData, pngFlush);
   png_set_compression_level(png, level);
+  // One filter for every row instead of libpng's per-row trial of all five: faster, and for
+  // renders smaller too (a 256² swatch at level 1: 21.6 KB with Up, 28.4 KB adaptive).
+  png_set_filter(png, 0, PNG_FILTER_UP);
   png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (!texts.empty()) png_set_text(png, info, texts.data(), static_cast<int>(texts.size()));

@@ -50,8 +50,9 @@ enum class ImageFormat { Png, Exr, Unknown };
 ImageFormat imageFormatFor(const std::filesystem::path& path);
 
 // zlib level of every PNG written: 1 encodes a 256² render in ≈ 1.8 ms against ≈ 5.7 ms at
-// zlib's default 6 (reference/performance_floors.md), for larger files (a 256² swatch: 28 KB
-// against 18 KB) — a preview tool's images are written far more often than they are kept.
+// zlib's default 6 (reference/performance_floors.md), for larger files (a 256² swatch: 21.6 KB
+// with the Up filter used for every row, against 18 KB) — a preview tool's images are written
+// far more often than they are kept.
 inline constexpr int kDefaultPngCompression = 1;
 
 // Writes an 8-bit RGB PNG (zlib level `compression`, 0–9) atomically (core/atomic_file.h),

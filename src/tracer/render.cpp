@@ -5,6 +5,7 @@
 #include "tracer/render.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <atomic>
 #include <chrono>
@@ -663,9 +664,10 @@ void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>&
       }
     return;
   }
-  // Latin hypercube: stratum k in x, a shuffled stratum in y.
-  std::vector<int> perm(static_cast<size_t>(spp));
-  for (int k = 0; k < spp; ++k) perm[static_cast<size_t>(k)] = k;
+  // Latin hypercube: stratum k in x, a shuffled stratum in y. (The permutation lives on the
+  // stack, spp ≤ 4096: no allocation in a worker thread.)
+  std::array<int16_t, 4096> perm;
+  for (int k = 0; k < spp; ++k) perm[static_cast<size_t>(k)] = static_cast<int16_t>(k);
   for (int k = spp - 1; k > 0; --k) {
     const int r = static_cast<int>(rng.next() * static_cast<float>(k + 1));
     std::swap(perm[static_cast<size_t>(k)], perm[static_cast<size_t>(std::min(r, k))]);
@@ -872,21 +874,28 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
   std::atomic<int> next_row{0};
   std::vector<ThreadStats> tstats(static_cast<size_t>(threads));
   const Prepared& PR = *P;
+  struct PixelSum {
+    SampleOut sum;
+    int hits = 0;
+  };
+  // Every worker's buffers come from this thread's heap: a worker that allocated would make
+  // glibc create an arena for its thread (a 64 MB mapping and fresh page faults) on every render.
+  int max_spp = spp;
+  if (pixel_spp && !pixel_spp->empty()) max_spp = *std::max_element(pixel_spp->begin(), pixel_spp->end());
+  std::vector<std::vector<glm::vec2>> pts_buf(static_cast<size_t>(threads));
+  std::vector<std::vector<PixelSum>> row_buf(static_cast<size_t>(threads), std::vector<PixelSum>(static_cast<size_t>(W)));
+  for (auto& b : pts_buf) b.reserve(static_cast<size_t>(std::max(max_spp, 1)));
   auto worker = [&](int tid) {
 #ifdef P3DS_HAVE_MXCSR
     const unsigned saved = _mm_getcsr();
     _mm_setcsr(saved | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
 #endif
     ThreadStats& ts = tstats[static_cast<size_t>(tid)];
-    std::vector<glm::vec2> pts;
+    std::vector<glm::vec2>& pts = pts_buf[static_cast<size_t>(tid)];
     alignas(64) float px[kPacket], py[kPacket], dx[kPacket], dy[kPacket], dz[kPacket];
     int lane_x[kPacket];
     Hit packet_hits[kPacket];
-    struct PixelSum {
-      SampleOut sum;
-      int hits = 0;
-    };
-    std::vector<PixelSum> row(static_cast<size_t>(W));
+    std::vector<PixelSum>& row = row_buf[static_cast<size_t>(tid)];
     int nl = 0;  // lanes filled
     // Traces and shades the lanes gathered so far. A packet holds consecutive samples of the
     // row, across pixels: at 1 or 4 samples per pixel (adaptive batches) it is as full as at 16.
