@@ -177,18 +177,24 @@ inline glm::vec3 finite(glm::vec3 v) {  // toFiniteFloat(): NaN → 0, ±overflo
 namespace fast_detail {
 // The arithmetic of finish() on inputs already clean; `checked` says whether the outputs may
 // overflow (they cannot when every input is in range and light colours are ≤ 1e30).
-[[gnu::always_inline]] inline ShadeResult combine(const PreparedMaterial& pm, glm::vec3 amb_col, glm::vec3 dif_col, glm::vec3 spe_col, float level,
-                           float opacity, float si, glm::vec3 ambient_light, glm::vec3 acc_d, glm::vec3 acc_s, TermMask terms,
-                           bool checked) {
-  ShadeResult r;
-  float scale = 1.0f;
-  glm::vec3 self(0.0f);
+// finish()'s step 4 in float: mono self-illumination si shows si·diffuse and dims ambient and
+// diffuse by (1 − si); the colour mode adds its colour and dims nothing.
+inline void selfIllumination(const PreparedMaterial& pm, float si, glm::vec3 dif_col, float& scale, glm::vec3& self) {
   if (pm.self_illum_mode == SelfIllumMode::Mono) {
     scale = 1.0f - si;
     self = si * dif_col;
   } else if (pm.self_illum_mode == SelfIllumMode::Color) {
     self = pm.self_illum_color;
   }
+}
+
+[[gnu::always_inline]] inline ShadeResult combine(const PreparedMaterial& pm, glm::vec3 amb_col, glm::vec3 dif_col, glm::vec3 spe_col, float level,
+                           float opacity, float si, glm::vec3 ambient_light, glm::vec3 acc_d, glm::vec3 acc_s, TermMask terms,
+                           bool checked) {
+  ShadeResult r;
+  float scale = 1.0f;
+  glm::vec3 self(0.0f);
+  selfIllumination(pm, si, dif_col, scale, self);
   const glm::vec3 A = scale * ambient_light * amb_col;
   const glm::vec3 D = scale * acc_d * dif_col;
   const glm::vec3 S = level * acc_s * spe_col;
@@ -212,6 +218,24 @@ namespace fast_detail {
   return r;
 }
 }  // namespace fast_detail
+
+// A material's untextured shading folded into three constants: the pixel is
+// K0 + Kd·Σ(N·L)·C + Ks·Σ lobe·C (per channel), what finishFastUntextured() gives with its term
+// mask and opacity applied. For the tracer's packet path, which sums the lights in SoA form.
+struct UntexturedTerms {
+  glm::vec3 K0{0.0f}, Kd{0.0f}, Ks{0.0f};
+};
+inline UntexturedTerms untexturedTerms(const PreparedMaterial& pm, glm::vec3 scene_ambient, TermMask terms) {
+  float scale = 1.0f;
+  glm::vec3 self(0.0f);
+  fast_detail::selfIllumination(pm, pm.self_illum, pm.diffuse, scale, self);
+  UntexturedTerms t;
+  const glm::vec3 amb = scale * scene_ambient * pm.ambient;
+  t.K0 = pm.opacity * ((terms.ambient ? amb : glm::vec3(0.0f)) + (terms.diffuse ? self : glm::vec3(0.0f)));
+  t.Kd = terms.diffuse ? pm.opacity * scale * pm.diffuse : glm::vec3(0.0f);
+  t.Ks = terms.specular ? pm.level * pm.specular : glm::vec3(0.0f);
+  return t;
+}
 
 // finish() in float (same cleaning, same rules, same outputs).
 inline ShadeResult finishFast(const PreparedMaterial& pm, const HitColors& hc, const LightAccum& acc, glm::vec3 scene_ambient,

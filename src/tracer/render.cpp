@@ -112,7 +112,7 @@ struct Hit {
 // A material's untextured fast path folded into constants, for the packet shader: every
 // SpecularPath is lobe = kout·x^n with x = kin·c·soft(N·L), soft = r(2 − r), r = N·L/soften
 // where N·L < soften (soften 0: never), and the pixel is K0 + Kd·Σ(N·L)C + Ks·Σ lobe·C
-// (finishFastUntextured() with the term mask and opacity applied).
+// (model/shading_fast.h untexturedTerms()).
 struct PacketForm {
   float n = 1.0f, kin = 1.0f, kout = 0.0f, soften = 0.0f, inv_soften = 0.0f;
   float blinn = 0.0f;  // 1: c = N·H, 0: c = R·V
@@ -723,20 +723,8 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
       case SpecularPath::PhongOutside:
       case SpecularPath::BlinnOutside: f.kout = static_cast<float>(pm.k); break;
     }
-    {
-      float scale = 1.0f;
-      glm::vec3 self(0.0f);
-      if (pm.self_illum_mode == SelfIllumMode::Mono) {
-        scale = 1.0f - pm.self_illum;
-        self = pm.self_illum * pm.diffuse;
-      } else if (pm.self_illum_mode == SelfIllumMode::Color) {
-        self = pm.self_illum_color;
-      }
-      const glm::vec3 amb = scale * scene.ambient * pm.ambient;
-      f.K0 = pm.opacity * ((scene.term_ambient ? amb : glm::vec3(0.0f)) + (scene.term_diffuse ? self : glm::vec3(0.0f)));
-      f.Kd = scene.term_diffuse ? pm.opacity * scale * pm.diffuse : glm::vec3(0.0f);
-      f.Ks = scene.term_specular ? pm.level * pm.specular : glm::vec3(0.0f);
-    }
+    const UntexturedTerms t = untexturedTerms(pm, scene.ambient, TermMask{scene.term_ambient, scene.term_diffuse, scene.term_specular});
+    f.K0 = t.K0, f.Kd = t.Kd, f.Ks = t.Ks;
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
     return mr;
   };
