@@ -67,21 +67,8 @@ float toFiniteFloat(double v) {
   return static_cast<float>(std::clamp(v, -static_cast<double>(FLT_MAX), static_cast<double>(FLT_MAX)));
 }
 
-// Replaces a non-finite component by 0 (counting it) and clamps to [lo, hi].
-float cleanScalar(float v, float lo, float hi, uint32_t& rejected) {
-  if (!std::isfinite(v)) {
-    ++rejected;
-    return 0.0f;
-  }
-  return std::clamp(v, lo, hi);
-}
-glm::vec3 cleanColor(glm::vec3 v, uint32_t& rejected) {
-  return {cleanScalar(v.x, 0.0f, 1.0f, rejected), cleanScalar(v.y, 0.0f, 1.0f, rejected), cleanScalar(v.z, 0.0f, 1.0f, rejected)};
-}
-glm::vec3 cleanAccum(glm::vec3 v, uint32_t& rejected) {
-  return {cleanScalar(v.x, 0.0f, FLT_MAX, rejected), cleanScalar(v.y, 0.0f, FLT_MAX, rejected),
-          cleanScalar(v.z, 0.0f, FLT_MAX, rejected)};
-}
+glm::vec3 cleanColor(glm::vec3 v, uint32_t& rejected) { return cleanVec(v, 0.0f, 1.0f, rejected); }
+glm::vec3 cleanAccum(glm::vec3 v, uint32_t& rejected) { return cleanVec(v, 0.0f, FLT_MAX, rejected); }
 
 bool isBlinn(SpecularPath p) {
   return p == SpecularPath::BlinnSoften || p == SpecularPath::BlinnInside || p == SpecularPath::BlinnOutside;

@@ -26,6 +26,8 @@
 // relative error; in double the float result is within a few float ulps of the exact law.
 // (The tracer's float fast path, model/shading_fast.h, trades that for speed where its inputs
 // are float anyway; docs/MODEL.md §7.1.)
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 
@@ -164,6 +166,20 @@ double softenFactor(double r);
 // x^n for x ∈ [0,1], n ≥ 1: exp2(n·log2 x), flushed to exactly 0 below 2^-100 so neither
 // the power nor the colour products after it produce denormals; x ≤ 0 or NaN → 0.
 double safePow(double x, double n);
+
+// ---- input cleaning (finish() and its float twin finishFast() in shading_fast.h) ----------
+
+// v if finite, clamped to [lo, hi]; a NaN or infinite v gives 0 and is counted in `rejected`.
+inline float cleanScalar(float v, float lo, float hi, uint32_t& rejected) {
+  if (!std::isfinite(v)) {
+    ++rejected;
+    return 0.0f;
+  }
+  return std::clamp(v, lo, hi);
+}
+inline glm::vec3 cleanVec(glm::vec3 v, float lo, float hi, uint32_t& rejected) {
+  return {cleanScalar(v.x, lo, hi, rejected), cleanScalar(v.y, lo, hi, rejected), cleanScalar(v.z, lo, hi, rejected)};
+}
 
 // ---- reference -----------------------------------------------------------------------------
 

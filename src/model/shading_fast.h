@@ -30,10 +30,13 @@
 
 namespace p3ds {
 
+// Every SpecularPath in one form: lobe = kout·x^n with x = kin·c·soft(N·L), where
+// soft = r(2 − r), r = N·L/soften, applies only where N·L < soften (soften is 0, i.e. never,
+// outside the *Soften paths): Soften kin = kout = 1; Inside kin = k; Outside kout = k; None kout = 0.
 struct FastMaterial {
   SpecularPath path = SpecularPath::None;
   bool blinn = false;
-  float n = 1.0f, soften = 0.0f, inv_soften = 0.0f, k = 1.0f;
+  float n = 1.0f, soften = 0.0f, inv_soften = 0.0f, kin = 1.0f, kout = 0.0f;
 };
 
 inline FastMaterial makeFastMaterial(const PreparedMaterial& pm) {
@@ -42,9 +45,19 @@ inline FastMaterial makeFastMaterial(const PreparedMaterial& pm) {
   f.blinn = pm.path == SpecularPath::BlinnSoften || pm.path == SpecularPath::BlinnInside ||
             pm.path == SpecularPath::BlinnOutside;
   f.n = static_cast<float>(pm.n);
-  f.soften = static_cast<float>(pm.soften);
-  f.inv_soften = static_cast<float>(pm.inv_soften);
-  f.k = static_cast<float>(pm.k);
+  switch (pm.path) {
+    case SpecularPath::None: break;
+    case SpecularPath::PhongSoften:
+    case SpecularPath::BlinnSoften:
+      f.kout = 1.0f;
+      f.soften = static_cast<float>(pm.soften);
+      f.inv_soften = static_cast<float>(pm.inv_soften);
+      break;
+    case SpecularPath::PhongInside:
+    case SpecularPath::BlinnInside: f.kout = 1.0f, f.kin = static_cast<float>(pm.k); break;
+    case SpecularPath::PhongOutside:
+    case SpecularPath::BlinnOutside: f.kout = static_cast<float>(pm.k); break;
+  }
   return f;
 }
 
@@ -132,42 +145,17 @@ inline float safePowFast(float x, float n) {
   acc.diffuse += nl * C;  // 2.
   if (!(c > 0.0f)) return true;
   c = std::min(c, 1.0f);
-  float lobe;
-  switch (fm.path) {
-    case SpecularPath::PhongSoften:
-    case SpecularPath::BlinnSoften:
-      if (nl < fm.soften) {
-        const float r = std::min(nl * fm.inv_soften, 1.0f);
-        c *= r * (2.0f - r);
-      }
-      lobe = safePowFast(c, fm.n);
-      break;
-    case SpecularPath::PhongInside:
-    case SpecularPath::BlinnInside:
-      lobe = safePowFast(fm.k * c, fm.n);
-      break;
-    case SpecularPath::PhongOutside:
-    case SpecularPath::BlinnOutside:
-      lobe = fm.k * safePowFast(c, fm.n);
-      break;
-    default:
-      return true;
+  float x = fm.kin * c;  // the same products as the path-by-path form: kin or kout is 1 where unused
+  if (nl < fm.soften) {
+    const float r = std::min(nl * fm.inv_soften, 1.0f);
+    x *= r * (2.0f - r);
   }
+  const float lobe = fm.kout * safePowFast(x, fm.n);
   if (lobe > 0.0f) acc.specular += lobe * C;
   return true;
 }
 
 namespace fast_detail {
-inline float clean(float v, float lo, float hi, uint32_t& rejected) {
-  if (!std::isfinite(v)) {
-    ++rejected;
-    return 0.0f;
-  }
-  return std::clamp(v, lo, hi);
-}
-inline glm::vec3 clean(glm::vec3 v, float lo, float hi, uint32_t& rejected) {
-  return {clean(v.x, lo, hi, rejected), clean(v.y, lo, hi, rejected), clean(v.z, lo, hi, rejected)};
-}
 inline glm::vec3 finite(glm::vec3 v) {  // toFiniteFloat(): NaN → 0, ±overflow → ±FLT_MAX
   for (int i = 0; i < 3; ++i) v[i] = std::isnan(v[i]) ? 0.0f : std::clamp(v[i], -FLT_MAX, FLT_MAX);
   return v;
@@ -240,17 +228,16 @@ inline UntexturedTerms untexturedTerms(const PreparedMaterial& pm, glm::vec3 sce
 // finish() in float (same cleaning, same rules, same outputs).
 inline ShadeResult finishFast(const PreparedMaterial& pm, const HitColors& hc, const LightAccum& acc, glm::vec3 scene_ambient,
                               TermMask terms = {}) {
-  using fast_detail::clean;
   uint32_t rej = 0;
-  const glm::vec3 amb_col = clean(hc.ambient, 0.0f, 1.0f, rej);
-  const glm::vec3 dif_col = clean(hc.diffuse, 0.0f, 1.0f, rej);
-  const glm::vec3 spe_col = clean(hc.specular, 0.0f, 1.0f, rej);
-  const float level = clean(hc.level, 0.0f, 9.99f, rej);
+  const glm::vec3 amb_col = cleanVec(hc.ambient, 0.0f, 1.0f, rej);
+  const glm::vec3 dif_col = cleanVec(hc.diffuse, 0.0f, 1.0f, rej);
+  const glm::vec3 spe_col = cleanVec(hc.specular, 0.0f, 1.0f, rej);
+  const float level = cleanScalar(hc.level, 0.0f, 9.99f, rej);
   const float opacity = std::isfinite(hc.opacity) ? std::clamp(hc.opacity, 0.0f, 1.0f) : (++rej, 1.0f);
-  const float si = clean(hc.self_illum, 0.0f, 1.0f, rej);
-  const glm::vec3 ambient_light = clean(scene_ambient, 0.0f, FLT_MAX, rej);
-  const glm::vec3 acc_d = clean(acc.diffuse, 0.0f, FLT_MAX, rej);
-  const glm::vec3 acc_s = clean(acc.specular, 0.0f, FLT_MAX, rej);
+  const float si = cleanScalar(hc.self_illum, 0.0f, 1.0f, rej);
+  const glm::vec3 ambient_light = cleanVec(scene_ambient, 0.0f, FLT_MAX, rej);
+  const glm::vec3 acc_d = cleanVec(acc.diffuse, 0.0f, FLT_MAX, rej);
+  const glm::vec3 acc_s = cleanVec(acc.specular, 0.0f, FLT_MAX, rej);
   ShadeResult r = fast_detail::combine(pm, amb_col, dif_col, spe_col, level, opacity, si, ambient_light, acc_d, acc_s, terms, true);
   r.rejected = rej;
   return r;

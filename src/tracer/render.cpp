@@ -109,20 +109,10 @@ struct Hit {
   MeshHit mh;
 };
 
-// A material's untextured fast path folded into constants, for the packet shader: every
-// SpecularPath is lobe = kout·x^n with x = kin·c·soft(N·L), soft = r(2 − r), r = N·L/soften
-// where N·L < soften (soften 0: never), and the pixel is K0 + Kd·Σ(N·L)C + Ks·Σ lobe·C
-// (model/shading_fast.h untexturedTerms()).
-struct PacketForm {
-  float n = 1.0f, kin = 1.0f, kout = 0.0f, soften = 0.0f, inv_soften = 0.0f;
-  float blinn = 0.0f;  // 1: c = N·H, 0: c = R·V
-  glm::vec3 K0{0.0f}, Kd{0.0f}, Ks{0.0f};
-};
-
 struct MaterialRuntime {
   PreparedMaterial pm;
   FastMaterial fm;      // the same choices for the float fast path (model/shading_fast.h)
-  PacketForm form;
+  UntexturedTerms terms;  // the packet path's pixel: K0 + Kd·Σ(N·L)C + Ks·Σ lobe·C (shading_fast.h)
   SurfaceMaps maps;     // texture maps resolved to loaded textures
 };
 
@@ -199,15 +189,9 @@ constexpr int kPacket = 16;
 // Nearest hits of up to kPacket rays sharing the origin o (a pixel's camera samples), with
 // t_min = 0: the analytic primitives in structure-of-arrays loops the compiler vectorises
 // (the same formulas as geometry.h), Embree per ray. hits[k].index < 0 means a miss.
-P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx_in, const float* dy_in, const float* dz_in, int n,
-                                    Hit* hits) {
-  // All kPacket lanes are intersected (a fixed trip count vectorises at full width); lanes past
-  // n repeat lane 0's direction and are not reported.
-  alignas(64) float dx[kPacket], dy[kPacket], dz[kPacket];
-  for (int k = 0; k < kPacket; ++k) {
-    const int src = k < n ? k : 0;
-    dx[k] = dx_in[src], dy[k] = dy_in[src], dz[k] = dz_in[src];
-  }
+// All kPacket lanes are intersected (a fixed trip count vectorises at full width), so the
+// callers give kPacket finite directions; lanes past n are not reported.
+P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx, const float* dy, const float* dz, int n, Hit* hits) {
   alignas(64) float tb[kPacket];
   alignas(64) int idx[kPacket];
   alignas(64) int kind[kPacket];
@@ -561,8 +545,8 @@ P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float
     nx[k] = N.x, ny[k] = N.y, nz[k] = N.z;
     qx[k] = Q.x, qy[k] = Q.y, qz[k] = Q.z;
     vx[k] = use ? -dx[k] : 0.0f, vy[k] = use ? -dy[k] : 0.0f, vz[k] = use ? -dz[k] : 1.0f;
-    n_[k] = mr.form.n, kin[k] = mr.form.kin, kout[k] = mr.form.kout;
-    soft[k] = mr.form.soften, isoft[k] = mr.form.inv_soften, blinn[k] = mr.form.blinn;
+    n_[k] = mr.fm.n, kin[k] = mr.fm.kin, kout[k] = mr.fm.kout;
+    soft[k] = mr.fm.soften, isoft[k] = mr.fm.inv_soften, blinn[k] = mr.fm.blinn ? 1.0f : 0.0f;
     dr[k] = dg[k] = db[k] = sr[k] = sg[k] = sb[k] = 0.0f;
   }
   ts.shaded += static_cast<uint64_t>(shaded);
@@ -626,7 +610,7 @@ P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float
   }
   for (int k = 0; k < kPacket; ++k) {
     if (!done[k]) continue;
-    const PacketForm& f = mat[k]->form;
+    const UntexturedTerms& f = mat[k]->terms;
     colour[k] = f.K0 + f.Kd * glm::vec3(dr[k], dg[k], db[k]) + f.Ks * glm::vec3(sr[k], sg[k], sb[k]);
   }
   return shaded;
@@ -706,25 +690,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     mr.pm = prepare(m);
     if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
     mr.fm = makeFastMaterial(mr.pm);
-    PacketForm& f = mr.form;
-    const PreparedMaterial& pm = mr.pm;
-    f.n = static_cast<float>(pm.n);
-    f.blinn = mr.fm.blinn ? 1.0f : 0.0f;
-    switch (pm.path) {
-      case SpecularPath::None: f.kout = 0.0f; break;
-      case SpecularPath::PhongSoften:
-      case SpecularPath::BlinnSoften:
-        f.kout = 1.0f;
-        f.soften = static_cast<float>(pm.soften);
-        f.inv_soften = static_cast<float>(pm.inv_soften);
-        break;
-      case SpecularPath::PhongInside:
-      case SpecularPath::BlinnInside: f.kout = 1.0f, f.kin = static_cast<float>(pm.k); break;
-      case SpecularPath::PhongOutside:
-      case SpecularPath::BlinnOutside: f.kout = static_cast<float>(pm.k); break;
-    }
-    const UntexturedTerms t = untexturedTerms(pm, scene.ambient, TermMask{scene.term_ambient, scene.term_diffuse, scene.term_specular});
-    f.K0 = t.K0, f.Kd = t.Kd, f.Ks = t.Ks;
+    mr.terms = untexturedTerms(mr.pm, scene.ambient, TermMask{scene.term_ambient, scene.term_diffuse, scene.term_specular});
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
     return mr;
   };
@@ -1004,10 +970,11 @@ uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int 
     Hit hs[kPacket];
     for (size_t i = begin; i < end; i += kPacket) {
       const int np = static_cast<int>(std::min<size_t>(kPacket, end - i));
-      for (int k = 0; k < np; ++k) {
-        dx[k] = rays[i + static_cast<size_t>(k)].d.x;
-        dy[k] = rays[i + static_cast<size_t>(k)].d.y;
-        dz[k] = rays[i + static_cast<size_t>(k)].d.z;
+      for (int k = 0; k < kPacket; ++k) {
+        const size_t r = i + static_cast<size_t>(k < np ? k : 0);  // lanes past np repeat the first ray
+        dx[k] = rays[r].d.x;
+        dy[k] = rays[r].d.y;
+        dz[k] = rays[r].d.z;
       }
       nearestPacket(*P, rays[i].o, dx, dy, dz, np, hs);
       for (int k = 0; k < np; ++k) count += hs[k].index >= 0 ? 1 : 0;
