@@ -163,48 +163,24 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
         around[fill[m.faces[f].c]++] = static_cast<uint32_t>(f);
       }
   }
-  // Corner angles, once per live face (a, b, c order).
-  std::vector<std::array<double, 3>> angles(nf);
-  for (size_t f = 0; f < nf; ++f) {
-    if (!alive[f]) continue;
-    const raw::Face& F = m.faces[f];
-    dvec3 a(m.points[F.a]), b(m.points[F.b]), c(m.points[F.c]);
-    angles[f] = {cornerAngle(a, b, c), cornerAngle(b, c, a), cornerAngle(c, a, b)};
-  }
+  // Angle of face g at its corner p (a, b or c), computed where a sum needs it: each corner's
+  // angle is used once per distinct smoothing mask at its point (usually exactly once), and
+  // corners no smoothed sum reaches need none.
   auto corner_angle = [&](size_t g, uint32_t p) {
     const raw::Face& G = m.faces[g];
-    return angles[g][p == G.a ? 0 : p == G.b ? 1 : 2];
+    const dvec3 a(m.points[G.a]), b(m.points[G.b]), c(m.points[G.c]);
+    return p == G.a ? cornerAngle(a, b, c) : p == G.b ? cornerAngle(b, c, a) : cornerAngle(c, a, b);
   };
 
-  // Material → primitive slot, in order of first use.
+  // Material → primitive slot, in order of first use (by face index); the default material is
+  // added to the scene at the first live face that needs it. Counting first lets each face's
+  // indices go straight to their place in tm.indices.
   std::vector<int> prim_materials;
-  std::vector<std::vector<uint32_t>> prim_indices;
-  auto prim_for = [&](int mi) -> size_t {
-    for (size_t i = 0; i < prim_materials.size(); ++i)
-      if (prim_materials[i] == mi) return i;
-    prim_materials.push_back(mi);
-    prim_indices.emplace_back();
-    return prim_materials.size() - 1;
-  };
-
-  TriMesh tm;
-  tm.name = obj.name;
-  tm.matrix = m.matrix;
-  // Output vertices of each point, as a chain (head per point, next per vertex): a point has
-  // only a few distinct normals, so a linear scan beats hashing and allocates nothing per vertex.
-  constexpr uint32_t kNone = UINT32_MAX;
-  std::vector<uint32_t> head(np, kNone), next;
-  next.reserve(nf * 3);
-  tm.positions.reserve(nf * 3);
-  tm.normals.reserve(nf * 3);
-  if (use_uvs) tm.uvs.reserve(nf * 3);
-  tm.indices.reserve(nf * 3);
-  bool bad_uv = false;
+  std::vector<uint32_t> prim_count;
+  std::vector<uint32_t> slot_of(nf, 0);
   size_t tris = 0;
   for (size_t f = 0; f < nf; ++f) {
     if (!alive[f]) continue;
-    const raw::Face& F = m.faces[f];
-    const uint32_t mask = smooth_of(f);
     int mi = material_of(f);
     if (mi < 0) {
       if (default_material < 0) {
@@ -217,56 +193,113 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
       mi = default_material;
       ++out.stats.default_material_faces;
     }
-    std::vector<uint32_t>& idx = prim_indices[prim_for(mi)];
-    const uint32_t corners[3] = {F.a, F.b, F.c};
-    for (uint32_t p : corners) {
-      dvec3 n = fn[f];
-      if (mask != 0) {
-        n = dvec3(0.0);
-        for (uint32_t k = start[p]; k < start[p + 1]; ++k) {
-          uint32_t g = around[k];
-          if (g == f || (smooth_of(g) & mask) != 0) n += corner_angle(g, p) * fn[g];
-        }
-        double l = glm::length(n);
-        if (!(l > 1e-12) || !std::isfinite(l)) n = fn[f];
-      }
-      glm::vec3 nf32 = toUnitFloat(n);
-      const uint32_t bx = floatBits(nf32.x), by = floatBits(nf32.y), bz = floatBits(nf32.z);
-      uint32_t vid = head[p];
-      for (; vid != kNone; vid = next[vid]) {
-        const glm::vec3& o = tm.normals[vid];
-        if (floatBits(o.x) == bx && floatBits(o.y) == by && floatBits(o.z) == bz) break;
-      }
-      if (vid == kNone) {
-        vid = static_cast<uint32_t>(tm.positions.size());
-        next.push_back(head[p]);
-        head[p] = vid;
-        tm.positions.push_back(m.points[p]);
-        tm.normals.push_back(nf32);
-        if (use_uvs) {
-          glm::vec2 uv = m.uvs[p];
-          if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
-            uv = glm::vec2(0.0f);
-            bad_uv = true;
-          }
-          tm.uvs.push_back(uv);
-        }
-      }
-      idx.push_back(vid);
+    size_t s = 0;
+    while (s < prim_materials.size() && prim_materials[s] != mi) ++s;
+    if (s == prim_materials.size()) {
+      prim_materials.push_back(mi);
+      prim_count.push_back(0);
     }
+    ++prim_count[s];
+    slot_of[f] = static_cast<uint32_t>(s);
     ++tris;
   }
-  if (bad_uv) diag.warn(where + "/TEX_VERTS", "non-finite texture coordinates replaced by 0");
   if (tris == 0) return;
 
-  for (size_t i = 0; i < prim_materials.size(); ++i) {
-    TriMesh::Primitive pr;
-    pr.material = prim_materials[i];
-    pr.first_index = static_cast<uint32_t>(tm.indices.size());
-    pr.index_count = static_cast<uint32_t>(prim_indices[i].size());
-    tm.indices.insert(tm.indices.end(), prim_indices[i].begin(), prim_indices[i].end());
-    tm.primitives.push_back(pr);
+  TriMesh tm;
+  tm.name = obj.name;
+  tm.matrix = m.matrix;
+  std::vector<uint32_t> cursor(prim_materials.size());
+  {
+    uint32_t first = 0;
+    for (size_t i = 0; i < prim_materials.size(); ++i) {
+      TriMesh::Primitive pr;
+      pr.material = prim_materials[i];
+      pr.first_index = first;
+      pr.index_count = prim_count[i] * 3;
+      cursor[i] = first;
+      first += pr.index_count;
+      tm.primitives.push_back(pr);
+    }
   }
+  tm.indices.resize(tris * 3);
+  // Output vertices of each point, as a chain (head per point, next per vertex): a point has
+  // only a few distinct normals, so a linear scan beats hashing and allocates nothing per vertex.
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> head(np, kNone), next;
+  // Smoothed corners: the normal at (point p, face f) is the sum over the faces g around p with
+  // mask_g & mask_f ≠ 0 — g = f included, as mask_f & mask_f ≠ 0 — so it depends on (p, mask_f)
+  // only, and so does the vertex it maps to (one vertex per distinct normal at a point). Each
+  // (p, mask) is summed once and its vertex remembered (a chain per point, like head/next): the
+  // result is the vertex the per-corner sum would find, without summing the neighbourhood again
+  // at every corner (a fan centre of valence k cost k² before). Not remembered: a zero sum, whose
+  // fallback is the corner's own face normal.
+  struct SmoothHit {
+    uint32_t mask, vid, next;
+  };
+  std::vector<uint32_t> smooth_head(np, kNone);
+  std::vector<SmoothHit> smooth_hits;
+  next.reserve(np + np / 2);
+  tm.positions.reserve(np + np / 2);
+  tm.normals.reserve(np + np / 2);
+  if (use_uvs) tm.uvs.reserve(np + np / 2);
+  bool bad_uv = false;
+  auto vertex_for = [&](uint32_t p, const glm::vec3& nf32) -> uint32_t {
+    const uint32_t bx = floatBits(nf32.x), by = floatBits(nf32.y), bz = floatBits(nf32.z);
+    for (uint32_t vid = head[p]; vid != kNone; vid = next[vid]) {
+      const glm::vec3& o = tm.normals[vid];
+      if (floatBits(o.x) == bx && floatBits(o.y) == by && floatBits(o.z) == bz) return vid;
+    }
+    const uint32_t vid = static_cast<uint32_t>(tm.positions.size());
+    next.push_back(head[p]);
+    head[p] = vid;
+    tm.positions.push_back(m.points[p]);
+    tm.normals.push_back(nf32);
+    if (use_uvs) {
+      glm::vec2 uv = m.uvs[p];
+      if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
+        uv = glm::vec2(0.0f);
+        bad_uv = true;
+      }
+      tm.uvs.push_back(uv);
+    }
+    return vid;
+  };
+  for (size_t f = 0; f < nf; ++f) {
+    if (!alive[f]) continue;
+    const raw::Face& F = m.faces[f];
+    const uint32_t mask = smooth_of(f);
+    uint32_t* idx = tm.indices.data() + cursor[slot_of[f]];
+    cursor[slot_of[f]] += 3;
+    const uint32_t corners[3] = {F.a, F.b, F.c};
+    if (mask == 0) {
+      const glm::vec3 nf32 = toUnitFloat(fn[f]);
+      for (int k = 0; k < 3; ++k) idx[k] = vertex_for(corners[k], nf32);
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t p = corners[k];
+      uint32_t h = smooth_head[p];
+      while (h != kNone && smooth_hits[h].mask != mask) h = smooth_hits[h].next;
+      if (h != kNone) {
+        idx[k] = smooth_hits[h].vid;
+        continue;
+      }
+      dvec3 n(0.0);
+      for (uint32_t j = start[p]; j < start[p + 1]; ++j) {
+        const uint32_t g = around[j];
+        if ((smooth_of(g) & mask) != 0) n += corner_angle(g, p) * fn[g];
+      }
+      const double l = glm::length(n);
+      if (!(l > 1e-12) || !std::isfinite(l)) {
+        idx[k] = vertex_for(p, toUnitFloat(fn[f]));
+        continue;
+      }
+      idx[k] = vertex_for(p, toUnitFloat(n));
+      smooth_hits.push_back({mask, idx[k], smooth_head[p]});
+      smooth_head[p] = static_cast<uint32_t>(smooth_hits.size() - 1);
+    }
+  }
+  if (bad_uv) diag.warn(where + "/TEX_VERTS", "non-finite texture coordinates replaced by 0");
   out.stats.triangles += tris;
   out.stats.vertices += tm.positions.size();
   ++out.stats.meshes;
