@@ -1,20 +1,27 @@
 #pragma once
-// Page faults are expensive in a VM (measured here: ~10 µs each through the guest's fault path),
-// and a fresh process touches every page of its big buffers once. These helpers let a program
-// that knows roughly how much heap it will use take those pages in one system call.
+// A fresh page costs a great deal in a VM: measured on the project's 2-core VM, writing 1 MB of
+// freshly allocated memory takes ~3–4 ms with 4 KB pages (a fault per page through guest and
+// host) and ~0.15 ms with 2 MB transparent huge pages. A short-lived program (a swatch, one
+// conversion) touches a few MB, so this decides a good part of its run time.
 #include <cstddef>
 
 namespace p3ds {
 
-// glibc: keep big allocations on the heap (no mmap per vector, no trimming), so that pages once
-// touched are reused by the next buffer instead of being unmapped and faulted again. Call once,
-// early in main(). No effect on other C libraries.
+// glibc, call once, early in main():
+// - big allocations stay on the heap (no mmap per vector, no trimming), so pages once touched
+//   are reused by the next buffer instead of being unmapped and faulted again;
+// - the heap grows once by 64 MB of address space, advised for transparent huge pages
+//   (MADV_HUGEPAGE; THP in "madvise" or "always" mode), and the program's allocations start at
+//   its first 2 MB boundary (the part below it is set aside untouched), so the memory they
+//   touch comes in huge pages where the kernel has them.
+// Address space is not memory: only touched pages count, now 2 MB at a time. No effect with
+// other C libraries or under sanitizers (which replace malloc).
 void keepHeapMapped();
 
-// Grows the heap by `bytes`, asks for transparent huge pages on it (where THP is enabled),
-// populates it in one call (MADV_POPULATE_WRITE, Linux ≥ 5.14; else by touching each page) and
-// gives it back to malloc, which then hands the same pages to the program's buffers. Use after
-// keepHeapMapped(). At most 1 GiB; 0 does nothing.
+// Takes the pages of the next `bytes` of heap in one system call (MADV_POPULATE_WRITE, Linux
+// ≥ 5.14; else by touching each page) and gives them back to malloc, which hands them to the
+// program's buffers. Does nothing when keepHeapMapped() set up huge pages (populating part of a
+// 2 MB extent would map it with small pages). At most 1 GiB; 0 does nothing.
 void prefaultHeap(size_t bytes);
 
 }  // namespace p3ds
