@@ -259,25 +259,27 @@ bool renderAdaptive(const Scene& scene, const RenderOptions& options, const Adap
                     AdaptiveStats& stats, Diagnostics& diag) {
   const auto t0 = std::chrono::steady_clock::now();
   RenderStats total;
-  std::vector<std::filesystem::path> textures_read;  // every pass reads the same maps
+  std::vector<std::filesystem::path> textures_read;  // the maps, read once by prepare()
   bool have_threads = false;
+  // One preparation (geometry, Embree, textures) and one set of worker threads for every pass.
+  Renderer renderer;
+  RenderOptions ro = options;
+  ro.terms = false;
+  if (!renderer.prepare(scene, ro, diag)) return false;
+  RenderResult r;  // its image is reused pass after pass (swapped with the driver's)
   BatchRenderer batch = [&](const std::vector<uint16_t>& counts, uint64_t seed, ImageF& image) -> bool {
-    RenderOptions ro = options;
-    ro.terms = false;
-    ro.progress = nullptr;
-    ro.seed = seed;
-    ro.pixel_spp = &counts;
-    RenderResult r;
-    if (!render(scene, ro, r, diag)) return false;
-    image = std::move(r.image);
+    if (!renderer.run(seed, &counts, nullptr, r, diag)) return false;
+    std::swap(image, r.image);
     total.primary_rays += r.stats.primary_rays;
     total.shadow_rays += r.stats.shadow_rays;
     total.shaded_samples += r.stats.shaded_samples;
     total.texture_lookups += r.stats.texture_lookups;
     total.rejected += r.stats.rejected;
-    total.prepare_seconds += r.stats.prepare_seconds;
     total.textures_loaded = std::max(total.textures_loaded, r.stats.textures_loaded);
-    if (!have_threads) total.threads = r.stats.threads, have_threads = true;
+    if (!have_threads) {
+      total.threads = r.stats.threads, have_threads = true;
+      total.prepare_seconds = r.stats.prepare_seconds;  // once: the passes share the preparation
+    }
     if (textures_read.empty()) textures_read = r.textures_read;
     return true;
   };

@@ -10,9 +10,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #if defined(__SSE__) || defined(__x86_64__)
@@ -185,26 +188,39 @@ bool nearest(const Prepared& P, const Ray& ray, float t_min, Hit& hit) {
 }
 
 constexpr int kPacket = 16;
+constexpr int32_t kLaneSphere = 0, kLaneBox = 1, kLaneMesh = 2;
+
+// The nearest hits of one packet, in structure-of-arrays form: what the vector loops of
+// nearestPacket() and shadePacket() read and write. index < 0 is a miss.
+struct PacketHits {
+  alignas(64) float t[kPacket];
+  alignas(64) int32_t index[kPacket];  // sphere / box / mesh index
+  alignas(64) int32_t kind[kPacket];   // kLaneSphere, kLaneBox, kLaneMesh
+  MeshHit mesh[kPacket];               // Embree's hit, for the lanes of kind kLaneMesh
+};
 
 // Nearest hits of up to kPacket rays sharing the origin o (a pixel's camera samples), with
 // t_min = 0: the analytic primitives in structure-of-arrays loops the compiler vectorises
-// (the same formulas as geometry.h), Embree per ray. hits[k].index < 0 means a miss.
-// All kPacket lanes are intersected (a fixed trip count vectorises at full width), so the
-// callers give kPacket finite directions; lanes past n are not reported.
-P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float* dx, const float* dy, const float* dz, int n, Hit* hits) {
+// (the same formulas as geometry.h), Embree per ray. All kPacket lanes are intersected (a
+// fixed trip count vectorises at full width), so the callers give kPacket finite directions;
+// lanes past n are not reported.
+P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float* __restrict dx, const float* __restrict dy,
+                                    const float* __restrict dz, int n, PacketHits& __restrict ph) {
+  // Local arrays, copied out at the end: GCC if-converts (and so vectorises) the conditional
+  // updates below only on storage it knows it may read and write unconditionally.
   alignas(64) float tb[kPacket];
-  alignas(64) int idx[kPacket];
-  alignas(64) int kind[kPacket];
+  alignas(64) int32_t idx[kPacket];
+  alignas(64) int32_t kind[kPacket];
   for (int k = 0; k < kPacket; ++k) {
     tb[k] = std::numeric_limits<float>::infinity();
     idx[k] = -1;
-    kind[k] = 0;
+    kind[k] = kLaneSphere;
   }
   for (size_t i = 0; i < P.spheres.size(); ++i) {
     const SphereGeom& g = P.spheres[i];
     const glm::vec3 f = o - g.center;
     const float c = glm::dot(f, f) - g.r2;
-    const int id = static_cast<int>(i);
+    const int32_t id = static_cast<int32_t>(i);
     for (int k = 0; k < kPacket; ++k) {
       const float b = f.x * dx[k] + f.y * dy[k] + f.z * dz[k];
       const float gx = f.x - b * dx[k], gy = f.y - b * dy[k], gz = f.z - b * dz[k];
@@ -217,14 +233,14 @@ P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float*
       const bool hit = disc >= 0.0f && q != 0.0f && t > 0.0f && t < tb[k];
       tb[k] = hit ? t : tb[k];
       idx[k] = hit ? id : idx[k];
-      kind[k] = hit ? 0 : kind[k];
+      kind[k] = hit ? kLaneSphere : kind[k];
     }
   }
   for (size_t i = 0; i < P.boxes.size(); ++i) {
     const BoxGeom& g = P.boxes[i];
     const glm::vec3 ol = g.Rt * (o - g.center);
     const glm::mat3& R = g.Rt;
-    const int id = static_cast<int>(i);
+    const int32_t id = static_cast<int32_t>(i);
     for (int k = 0; k < kPacket; ++k) {
       // d' = Rt·d (glm: R[col][row]).
       const float lx = R[0][0] * dx[k] + R[1][0] * dy[k] + R[2][0] * dz[k];
@@ -240,46 +256,55 @@ P3DS_SIMD_CLONES void nearestPacket(const Prepared& P, glm::vec3 o, const float*
       const bool hit = tn <= tf && t > 0.0f && t < tb[k];
       tb[k] = hit ? t : tb[k];
       idx[k] = hit ? id : idx[k];
-      kind[k] = hit ? 1 : kind[k];
+      kind[k] = hit ? kLaneBox : kind[k];
     }
   }
-  for (int k = 0; k < n; ++k) {
-    Hit& h = hits[k];
-    h.index = -1;
-    h.t = std::numeric_limits<float>::infinity();
-    const Ray ray{o, glm::vec3(dx[k], dy[k], dz[k])};
-    if (idx[k] >= 0) {
-      h.t = tb[k];
-      h.index = idx[k];
-      if (kind[k] == 0) {
-        h.kind = Kind::Sphere;
-        h.local = (o - P.spheres[static_cast<size_t>(idx[k])].center) + h.t * ray.d;
-      } else {
-        h.kind = Kind::Box;
-        const BoxGeom& g = P.boxes[static_cast<size_t>(idx[k])];
-        h.local = g.Rt * (o - g.center) + h.t * (g.Rt * ray.d);
-        // The face hit: the axis where the point is closest to the slab, relative to its size.
-        float best = -1.0f;
-        for (int a = 0; a < 3; ++a) {
-          const float r = std::abs(h.local[a]) / g.half[a];
-          if (r > best) {
-            best = r;
-            h.axis = a;
-          }
-        }
-        h.sign = h.local[h.axis] >= 0.0f ? 1.0f : -1.0f;
-      }
-    }
-    if (P.has_meshes) {
-      MeshHit mh;
-      if (P.meshes.intersect(ray, 0.0f, h.t, mh)) {
-        h.t = mh.t;
-        h.kind = Kind::Mesh;
-        h.index = static_cast<int>(mh.mesh);
-        h.mh = mh;
+  for (int k = 0; k < kPacket; ++k) {
+    ph.t[k] = tb[k];
+    ph.index[k] = idx[k];
+    ph.kind[k] = kind[k];
+  }
+  if (P.has_meshes) {
+    for (int k = 0; k < n; ++k) {
+      const Ray ray{o, glm::vec3(dx[k], dy[k], dz[k])};
+      MeshHit& mh = ph.mesh[k];
+      if (P.meshes.intersect(ray, 0.0f, ph.t[k], mh)) {
+        ph.t[k] = mh.t;
+        ph.index[k] = static_cast<int32_t>(mh.mesh);
+        ph.kind[k] = kLaneMesh;
       }
     }
   }
+}
+
+// Lane k of a packet as the Hit that shadeHit() reads (a hit lane: ph.index[k] ≥ 0).
+Hit laneHit(const Prepared& P, glm::vec3 o, const float* dx, const float* dy, const float* dz, const PacketHits& ph, int k) {
+  Hit h;
+  h.t = ph.t[k];
+  h.index = ph.index[k];
+  const glm::vec3 d(dx[k], dy[k], dz[k]);
+  if (ph.kind[k] == kLaneSphere) {
+    h.kind = Kind::Sphere;
+    h.local = (o - P.spheres[static_cast<size_t>(h.index)].center) + h.t * d;
+  } else if (ph.kind[k] == kLaneBox) {
+    h.kind = Kind::Box;
+    const BoxGeom& g = P.boxes[static_cast<size_t>(h.index)];
+    h.local = g.Rt * (o - g.center) + h.t * (g.Rt * d);
+    // The face hit: the axis where the point is closest to the slab, relative to its size.
+    float best = -1.0f;
+    for (int a = 0; a < 3; ++a) {
+      const float r = std::abs(h.local[a]) / g.half[a];
+      if (r > best) {
+        best = r;
+        h.axis = a;
+      }
+    }
+    h.sign = h.local[h.axis] >= 0.0f ? 1.0f : -1.0f;
+  } else {
+    h.kind = Kind::Mesh;
+    h.mh = ph.mesh[k];
+  }
+  return h;
 }
 
 // Any surface in (0, t_max) except the convex primitive `skip_kind/skip_index`.
@@ -498,127 +523,222 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
   return out;
 }
 
-// Shades the analytic hits of one packet (Prepared::packet holds): the light loop runs over the
-// lanes in structure-of-arrays form, which the compiler vectorises, with the branch-free power
-// of model/shading_fast.h. Lanes that hit a mesh are left to shadeHit(). A light that a lane's
-// fast path would hand back (N·L ≈ 0, Blinn with L ≈ −V) is evaluated for that lane by the
-// exact accumulateLight(). Writes each shaded lane's colour to colour[k], sets done[k], and
-// returns their count.
-P3DS_SIMD_CLONES int shadePacket(const Prepared& P, const float* dx, const float* dy, const float* dz, int np, const Hit* hits,
-                bool* done, glm::vec3* colour, ThreadStats& ts) {
+// The per-lane state of shadePacket(), in structure-of-arrays form.
+struct PacketLanes {
   alignas(64) float nx[kPacket], ny[kPacket], nz[kPacket], qx[kPacket], qy[kPacket], qz[kPacket];
   alignas(64) float vx[kPacket], vy[kPacket], vz[kPacket], on[kPacket];
-  alignas(64) float n_[kPacket], kin[kPacket], kout[kPacket], soft[kPacket], isoft[kPacket], blinn[kPacket];
+  alignas(64) float n[kPacket], kin[kPacket], kout[kPacket], soft[kPacket], isoft[kPacket], blinn[kPacket];
   alignas(64) float dr[kPacket], dg[kPacket], db[kPacket], sr[kPacket], sg[kPacket], sb[kPacket];
-  alignas(64) int32_t hand_back[kPacket];
   alignas(64) float base[kPacket], wspec[kPacket];
-  const MaterialRuntime* mat[kPacket];
+  alignas(64) int32_t hand_back[kPacket], mi[kPacket];
+};
+
+// One light over the lanes: the diffuse sum, and each lane's lobe base and weight (the power
+// is taken by the caller, only if some lane needs it). kPoint: L = p − Q per lane, else the
+// light's direction, normalised once (the same operations, so the same value, as per lane).
+// kBlinn: some lane's material is Blinn; without one, the half-vector cosine is not computed
+// (it would be multiplied by 0). Returns nonzero when some lane must be handed back to the
+// exact law. Inlined into each SIMD clone of shadePacket (a call would lose the clone's ISA).
+template <bool kPoint, bool kBlinn>
+[[gnu::always_inline]] inline int32_t lightLanes(PacketLanes& S, const Prepared::Light& light) {
+  const float Cr = light.C.x, Cg = light.C.y, Cb = light.C.z;
+  float dlx = 0.0f, dly = 0.0f, dlz = 0.0f;
+  bool dir_ok = true;
+  if (!kPoint) {
+    const float len2 = light.p.x * light.p.x + light.p.y * light.p.y + light.p.z * light.p.z;
+    dir_ok = (len2 > 0.0f) & (len2 < FLT_MAX);
+    const float inv = 1.0f / std::sqrt(dir_ok ? len2 : 1.0f);
+    dlx = light.p.x * inv, dly = light.p.y * inv, dlz = light.p.z * inv;
+  }
+  int32_t any_back = 0;
+  for (int k = 0; k < kPacket; ++k) {
+    float lx = dlx, ly = dly, lz = dlz;
+    bool len_ok = dir_ok;
+    if (kPoint) {
+      const float Lx = light.p.x - S.qx[k], Ly = light.p.y - S.qy[k], Lz = light.p.z - S.qz[k];
+      const float len2 = Lx * Lx + Ly * Ly + Lz * Lz;
+      len_ok = (len2 > 0.0f) & (len2 < FLT_MAX);  // & and |: no short-circuit branches
+      const float inv = 1.0f / std::sqrt(len_ok ? len2 : 1.0f);
+      lx = Lx * inv, ly = Ly * inv, lz = Lz * inv;
+    }
+    const float vx = S.vx[k], vy = S.vy[k], vz = S.vz[k];
+    const float NL = S.nx[k] * lx + S.ny[k] * ly + S.nz[k] * lz;
+    const float NV = S.nx[k] * vx + S.ny[k] * vy + S.nz[k] * vz;
+    const float c_phong = 2.0f * NL * NV - (lx * vx + ly * vy + lz * vz);
+    float c = std::min(c_phong, 1.0f);
+    bool blinn_bad = false;
+    if (kBlinn) {
+      const float hx = lx + vx, hy = ly + vy, hz = lz + vz;
+      const float hl2 = hx * hx + hy * hy + hz * hz;
+      const float c_blinn = (NL + NV) / std::sqrt(std::max(hl2, 1e-30f));
+      // Selections as multiplications by 0/1 where an operand is costly: GCC would otherwise
+      // compute it under a branch, which stops vectorisation at AVX2/AVX-512 widths.
+      c = std::min(S.blinn[k] * c_blinn + (1.0f - S.blinn[k]) * c_phong, 1.0f);
+      blinn_bad = (S.blinn[k] != 0.0f) & (hl2 < 1e-4f);
+    }
+    const bool on = S.on[k] != 0.0f;
+    const bool back = on & (!len_ok | (std::abs(NL) < 1e-4f) | blinn_bad);
+    const bool lit = on & !back & (NL > 0.0f);
+    const float nl = std::min(NL, 1.0f);
+    const float r = std::min(nl * S.isoft[k], 1.0f);
+    const float sf = nl < S.soft[k] ? r * (2.0f - r) : 1.0f;
+    const float mlit = lit ? 1.0f : 0.0f;
+    const float wd = nl * mlit;
+    S.dr[k] += wd * Cr, S.dg[k] += wd * Cg, S.db[k] += wd * Cb;
+    S.base[k] = S.kin[k] * c * sf;
+    S.wspec[k] = S.kout[k] * (mlit * (c > 0.0f ? 1.0f : 0.0f));
+    S.hand_back[k] = back ? 1 : 0;
+    any_back |= S.hand_back[k];
+  }
+  return any_back;
+}
+
+// Shades the analytic hits of one packet (Prepared::packet holds): the normals, hit points and
+// per-lane material constants are set up object by object in vector loops (a lane takes an
+// object's values where it hit that object), and the light loop runs over the lanes in
+// structure-of-arrays form with the branch-free power of model/shading_fast.h. The arithmetic
+// is laneHit() + surfaceAt() + accumulateLightFast()'s, operation for operation, so a lane
+// shades as the per-hit path would. Lanes that hit a mesh are left to shadeHit(). A light that
+// a lane's fast path would hand back (N·L ≈ 0, Blinn with L ≈ −V) is evaluated for that lane by
+// the exact accumulateLight(). Writes each shaded lane's colour to (cr, cg, cb)[k], sets
+// done[k], and returns their count.
+P3DS_SIMD_CLONES int shadePacket(const Prepared& P, glm::vec3 o, const float* __restrict dx, const float* __restrict dy,
+                                 const float* __restrict dz, int np, const PacketHits& __restrict ph, bool* __restrict done,
+                                 float* __restrict cr, float* __restrict cg, float* __restrict cb, ThreadStats& ts) {
+  PacketLanes S;
+  alignas(64) float k0r[kPacket], k0g[kPacket], k0b[kPacket], kdr[kPacket], kdg[kPacket], kdb[kPacket];
+  alignas(64) float ksr[kPacket], ksg[kPacket], ksb[kPacket];
+  const float* __restrict t = ph.t;
+  const int32_t* __restrict index = ph.index;
+  const int32_t* __restrict kind = ph.kind;
+  const int nmat = static_cast<int>(P.mats.size());
+  // A material slot that is not one of the scene's gives the default material (index −1).
+  auto slot = [nmat](int m) { return (m >= 0 && m < nmat) ? m : -1; };
   int shaded = 0;
   for (int k = 0; k < kPacket; ++k) {
-    const bool use = k < np && hits[k].index >= 0 && hits[k].kind != Kind::Mesh;
-    done[k] = use;
-    on[k] = use ? 1.0f : 0.0f;
-    glm::vec3 N(0.0f, 0.0f, 1.0f), Q(0.0f);
-    int material = -1;
-    if (use) {
-      const Hit& h = hits[k];
-      if (h.kind == Kind::Sphere) {
-        const SphereGeom& g = P.spheres[static_cast<size_t>(h.index)];
-        Q = g.center + h.local;
-        N = glm::normalize(h.local);
-        material = P.sphere_mat[static_cast<size_t>(h.index)];
-      } else {
-        const BoxGeom& g = P.boxes[static_cast<size_t>(h.index)];
-        glm::vec3 nl(0.0f);
-        nl[h.axis] = h.sign;
-        Q = g.center + g.R * h.local;
-        N = g.R * nl;
-        material = P.box_mat[static_cast<size_t>(h.index)];
-      }
-      // Face the viewer (both sides are shaded, as in shadeHit).
-      if (N.x * dx[k] + N.y * dy[k] + N.z * dz[k] > 0.0f) N = -N;
-      ++shaded;
+    const bool use = (k < np) & (index[k] >= 0) & (kind[k] != kLaneMesh);
+    S.on[k] = use ? 1.0f : 0.0f;
+    shaded += use ? 1 : 0;
+    S.nx[k] = 0.0f, S.ny[k] = 0.0f, S.nz[k] = 1.0f;
+    S.qx[k] = 0.0f, S.qy[k] = 0.0f, S.qz[k] = 0.0f;
+    S.mi[k] = -1;
+  }
+  for (size_t i = 0; i < P.spheres.size(); ++i) {
+    const SphereGeom& g = P.spheres[i];
+    const glm::vec3 f = o - g.center;
+    const int32_t id = static_cast<int32_t>(i), m = slot(P.sphere_mat[i]);
+    for (int k = 0; k < kPacket; ++k) {
+      const bool sel = (S.on[k] != 0.0f) & (kind[k] == kLaneSphere) & (index[k] == id);
+      // local = (o − c) + t·d; Q = c + local; N = normalize(local).
+      const float lx = f.x + t[k] * dx[k], ly = f.y + t[k] * dy[k], lz = f.z + t[k] * dz[k];
+      const float inv = 1.0f / std::sqrt(lx * lx + ly * ly + lz * lz);
+      S.nx[k] = sel ? lx * inv : S.nx[k], S.ny[k] = sel ? ly * inv : S.ny[k], S.nz[k] = sel ? lz * inv : S.nz[k];
+      S.qx[k] = sel ? g.center.x + lx : S.qx[k], S.qy[k] = sel ? g.center.y + ly : S.qy[k];
+      S.qz[k] = sel ? g.center.z + lz : S.qz[k];
+      S.mi[k] = sel ? m : S.mi[k];
     }
-    const MaterialRuntime& mr =
-        (material >= 0 && static_cast<size_t>(material) < P.mats.size()) ? P.mats[static_cast<size_t>(material)] : P.default_mat;
-    mat[k] = &mr;
-    nx[k] = N.x, ny[k] = N.y, nz[k] = N.z;
-    qx[k] = Q.x, qy[k] = Q.y, qz[k] = Q.z;
-    vx[k] = use ? -dx[k] : 0.0f, vy[k] = use ? -dy[k] : 0.0f, vz[k] = use ? -dz[k] : 1.0f;
-    n_[k] = mr.fm.n, kin[k] = mr.fm.kin, kout[k] = mr.fm.kout;
-    soft[k] = mr.fm.soften, isoft[k] = mr.fm.inv_soften, blinn[k] = mr.fm.blinn ? 1.0f : 0.0f;
-    dr[k] = dg[k] = db[k] = sr[k] = sg[k] = sb[k] = 0.0f;
+  }
+  for (size_t i = 0; i < P.boxes.size(); ++i) {
+    const BoxGeom& g = P.boxes[i];
+    const glm::vec3 ol = g.Rt * (o - g.center);
+    const glm::mat3& Rt = g.Rt;
+    const glm::mat3& R = g.R;
+    const int32_t id = static_cast<int32_t>(i), m = slot(P.box_mat[i]);
+    for (int k = 0; k < kPacket; ++k) {
+      const bool sel = (S.on[k] != 0.0f) & (kind[k] == kLaneBox) & (index[k] == id);
+      // local = Rt·(o − c) + t·(Rt·d)
+      const float ldx = Rt[0][0] * dx[k] + Rt[1][0] * dy[k] + Rt[2][0] * dz[k];
+      const float ldy = Rt[0][1] * dx[k] + Rt[1][1] * dy[k] + Rt[2][1] * dz[k];
+      const float ldz = Rt[0][2] * dx[k] + Rt[1][2] * dy[k] + Rt[2][2] * dz[k];
+      const float lx = ol.x + t[k] * ldx, ly = ol.y + t[k] * ldy, lz = ol.z + t[k] * ldz;
+      // The face: the axis where |local| / half is largest (the first of equals).
+      const float r0 = std::abs(lx) / g.half.x, r1 = std::abs(ly) / g.half.y, r2 = std::abs(lz) / g.half.z;
+      float best = -1.0f;
+      int32_t axis = 0;
+      axis = r0 > best ? 0 : axis, best = r0 > best ? r0 : best;
+      axis = r1 > best ? 1 : axis, best = r1 > best ? r1 : best;
+      axis = r2 > best ? 2 : axis;
+      const float la = axis == 0 ? lx : (axis == 1 ? ly : lz);
+      const float sign = la >= 0.0f ? 1.0f : -1.0f;
+      const float ex = axis == 0 ? sign : 0.0f, ey = axis == 1 ? sign : 0.0f, ez = axis == 2 ? sign : 0.0f;
+      // Q = c + R·local; N = R·(sign · e_axis)
+      const float Qx = g.center.x + (R[0][0] * lx + R[1][0] * ly + R[2][0] * lz);
+      const float Qy = g.center.y + (R[0][1] * lx + R[1][1] * ly + R[2][1] * lz);
+      const float Qz = g.center.z + (R[0][2] * lx + R[1][2] * ly + R[2][2] * lz);
+      const float Nx = R[0][0] * ex + R[1][0] * ey + R[2][0] * ez;
+      const float Ny = R[0][1] * ex + R[1][1] * ey + R[2][1] * ez;
+      const float Nz = R[0][2] * ex + R[1][2] * ey + R[2][2] * ez;
+      S.nx[k] = sel ? Nx : S.nx[k], S.ny[k] = sel ? Ny : S.ny[k], S.nz[k] = sel ? Nz : S.nz[k];
+      S.qx[k] = sel ? Qx : S.qx[k], S.qy[k] = sel ? Qy : S.qy[k], S.qz[k] = sel ? Qz : S.qz[k];
+      S.mi[k] = sel ? m : S.mi[k];
+    }
+  }
+  for (int k = 0; k < kPacket; ++k) {
+    // Face the viewer (both sides are shaded, as in shadeHit).
+    const bool use = S.on[k] != 0.0f;
+    const bool flip = use & (S.nx[k] * dx[k] + S.ny[k] * dy[k] + S.nz[k] * dz[k] > 0.0f);
+    S.nx[k] = flip ? -S.nx[k] : S.nx[k], S.ny[k] = flip ? -S.ny[k] : S.ny[k], S.nz[k] = flip ? -S.nz[k] : S.nz[k];
+    S.vx[k] = use ? -dx[k] : 0.0f, S.vy[k] = use ? -dy[k] : 0.0f, S.vz[k] = use ? -dz[k] : 1.0f;
+    S.dr[k] = S.dg[k] = S.db[k] = S.sr[k] = S.sg[k] = S.sb[k] = 0.0f;
+  }
+  // The lanes' lobe and pixel constants (a gather from the materials).
+  float any_blinn = 0.0f;
+  for (int k = 0; k < kPacket; ++k) {
+    const MaterialRuntime& mr = S.mi[k] >= 0 ? P.mats[static_cast<size_t>(S.mi[k])] : P.default_mat;
+    const FastMaterial& fm = mr.fm;
+    S.n[k] = fm.n, S.kin[k] = fm.kin, S.kout[k] = fm.kout;
+    S.soft[k] = fm.soften, S.isoft[k] = fm.inv_soften, S.blinn[k] = fm.blinn ? 1.0f : 0.0f;
+    any_blinn = std::max(any_blinn, S.blinn[k] * S.on[k]);
+    const UntexturedTerms& f = mr.terms;
+    k0r[k] = f.K0.x, k0g[k] = f.K0.y, k0b[k] = f.K0.z;
+    kdr[k] = f.Kd.x, kdg[k] = f.Kd.y, kdb[k] = f.Kd.z;
+    ksr[k] = f.Ks.x, ksg[k] = f.Ks.y, ksb[k] = f.Ks.z;
   }
   ts.shaded += static_cast<uint64_t>(shaded);
   if (P.light_loop) {
     for (size_t j = 0; j < P.lights.size(); ++j) {
       const Prepared::Light& light = P.lights[j];
-      const float point = light.point ? 1.0f : 0.0f;
+      const int32_t any_back = light.point ? (any_blinn != 0.0f ? lightLanes<true, true>(S, light) : lightLanes<true, false>(S, light))
+                                           : (any_blinn != 0.0f ? lightLanes<false, true>(S, light) : lightLanes<false, false>(S, light));
       const float Cr = light.C.x, Cg = light.C.y, Cb = light.C.z;
-      for (int k = 0; k < kPacket; ++k) {
-        // point is 1 or 0 (a multiplication, not a branch: the loop stays vectorisable).
-        const float Lx = light.p.x - point * qx[k], Ly = light.p.y - point * qy[k], Lz = light.p.z - point * qz[k];
-        const float len2 = Lx * Lx + Ly * Ly + Lz * Lz;
-        const bool len_ok = (len2 > 0.0f) & (len2 < FLT_MAX);  // & and |: no short-circuit branches
-        const float inv = 1.0f / std::sqrt(len_ok ? len2 : 1.0f);
-        const float lx = Lx * inv, ly = Ly * inv, lz = Lz * inv;
-        const float NL = nx[k] * lx + ny[k] * ly + nz[k] * lz;
-        const float NV = nx[k] * vx[k] + ny[k] * vy[k] + nz[k] * vz[k];
-        const float hx = lx + vx[k], hy = ly + vy[k], hz = lz + vz[k];
-        const float hl2 = hx * hx + hy * hy + hz * hz;
-        const float c_phong = 2.0f * NL * NV - (lx * vx[k] + ly * vy[k] + lz * vz[k]);
-        const float c_blinn = (NL + NV) / std::sqrt(std::max(hl2, 1e-30f));
-        const bool is_blinn = blinn[k] != 0.0f;
-        const bool back = (on[k] != 0.0f) & (!len_ok | (std::abs(NL) < 1e-4f) | (is_blinn & (hl2 < 1e-4f)));
-        const bool lit = (on[k] != 0.0f) & !back & (NL > 0.0f);
-        const float nl = std::min(NL, 1.0f);
-        // Selections as multiplications by 0/1 where an operand is costly: GCC would otherwise
-        // compute it under a branch, which stops vectorisation at AVX2/AVX-512 widths.
-        const float c = std::min(blinn[k] * c_blinn + (1.0f - blinn[k]) * c_phong, 1.0f);
-        const float r = std::min(nl * isoft[k], 1.0f);
-        const float sf = nl < soft[k] ? r * (2.0f - r) : 1.0f;
-        const float mlit = lit ? 1.0f : 0.0f;
-        const float wd = nl * mlit;
-        dr[k] += wd * Cr, dg[k] += wd * Cg, db[k] += wd * Cb;
-        // The lobe's base and weight; the power is taken below, only if some lane needs it.
-        base[k] = kin[k] * c * sf;
-        wspec[k] = kout[k] * (mlit * (c > 0.0f ? 1.0f : 0.0f));
-        hand_back[k] = back ? 1 : 0;
-      }
       // Skipped when no lane has a lit highlight: level 0 (kout 0), the specular term not
       // asked, or the light behind every surface of the packet.
       float any = 0.0f;
-      for (int k = 0; k < kPacket; ++k) any = std::max(any, wspec[k]);
+      for (int k = 0; k < kPacket; ++k) any = std::max(any, S.wspec[k]);
       if (any > 0.0f) {
         for (int k = 0; k < kPacket; ++k) {
-          const float ws = wspec[k] * safePowPoly(base[k], n_[k]);
-          sr[k] += ws * Cr, sg[k] += ws * Cg, sb[k] += ws * Cb;
+          const float ws = S.wspec[k] * safePowPoly(S.base[k], S.n[k]);
+          S.sr[k] += ws * Cr, S.sg[k] += ws * Cg, S.sb[k] += ws * Cb;
         }
       }
       // The lanes handed back for this light: the exact law (model/shading.h).
-      for (int k = 0; k < kPacket; ++k) {
-        if (!hand_back[k]) continue;
-        const glm::vec3 N(nx[k], ny[k], nz[k]), V(vx[k], vy[k], vz[k]);
-        const glm::vec3 L = light.point ? light.p - glm::vec3(qx[k], qy[k], qz[k]) : light.p;
+      for (int k = 0; any_back != 0 && k < kPacket; ++k) {
+        if (!S.hand_back[k]) continue;
+        const glm::vec3 N(S.nx[k], S.ny[k], S.nz[k]), V(S.vx[k], S.vy[k], S.vz[k]);
+        const glm::vec3 L = light.point ? light.p - glm::vec3(S.qx[k], S.qy[k], S.qz[k]) : light.p;
         LightAccum acc;
-        accumulateLight(mat[k]->pm, makeShadingPoint(N, V), L, light.C, acc);
-        dr[k] += acc.diffuse.x, dg[k] += acc.diffuse.y, db[k] += acc.diffuse.z;
-        sr[k] += acc.specular.x, sg[k] += acc.specular.y, sb[k] += acc.specular.z;
+        const MaterialRuntime& mr = S.mi[k] >= 0 ? P.mats[static_cast<size_t>(S.mi[k])] : P.default_mat;
+        accumulateLight(mr.pm, makeShadingPoint(N, V), L, light.C, acc);
+        S.dr[k] += acc.diffuse.x, S.dg[k] += acc.diffuse.y, S.db[k] += acc.diffuse.z;
+        S.sr[k] += acc.specular.x, S.sg[k] += acc.specular.y, S.sb[k] += acc.specular.z;
         ts.rejected += acc.rejected;
       }
     }
   }
+  // The pixel: (K0 + Kd·D) + Ks·S with the material's UntexturedTerms.
   for (int k = 0; k < kPacket; ++k) {
-    if (!done[k]) continue;
-    const UntexturedTerms& f = mat[k]->terms;
-    colour[k] = f.K0 + f.Kd * glm::vec3(dr[k], dg[k], db[k]) + f.Ks * glm::vec3(sr[k], sg[k], sb[k]);
+    done[k] = S.on[k] != 0.0f;
+    cr[k] = (k0r[k] + kdr[k] * S.dr[k]) + ksr[k] * S.sr[k];
+    cg[k] = (k0g[k] + kdg[k] * S.dg[k]) + ksg[k] * S.sg[k];
+    cb[k] = (k0b[k] + kdb[k] * S.db[k]) + ksb[k] * S.sb[k];
   }
   return shaded;
 }
 
 // rayDir() for a whole packet, in structure-of-arrays form (vectorised; the same arithmetic
 // and rounding as rayDir: GLM's normalize is v · (1/√(v·v))).
-P3DS_SIMD_CLONES void packetDirections(const CameraFrame& c, const float* px, const float* py, float* dx, float* dy, float* dz) {
+P3DS_SIMD_CLONES void packetDirections(const CameraFrame& c, const float* __restrict px, const float* __restrict py,
+                                       float* __restrict dx, float* __restrict dy, float* __restrict dz) {
   for (int k = 0; k < kPacket; ++k) {
     const float sx = (2.0f * px[k] * c.inv_w - 1.0f) * c.tan_half * c.aspect;
     const float sy = (1.0f - 2.0f * py[k] * c.inv_h) * c.tan_half;
@@ -777,9 +897,96 @@ CameraRay cameraRay(const CameraDesc& cam, int width, int height, float x, float
   return {f.eye, rayDir(f, x, y)};
 }
 
-bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag) {
+namespace {
+
+struct PixelSum {
+  SampleOut sum;
+  int hits = 0;
+};
+
+// Worker threads that live as long as their Renderer: a run() hands every thread the same job
+// (a function of the thread's index) and waits until all have returned. Thread 0 is the caller.
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads) {
+    for (int t = 1; t < threads; ++t) threads_.emplace_back([this, t] { loop(t); });
+  }
+  ~WorkerPool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    start_.notify_all();
+    for (auto& th : threads_) th.join();
+  }
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  void run(const std::function<void(int)>& job) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      job_ = &job;
+      pending_ = static_cast<int>(threads_.size());
+      ++generation_;
+    }
+    start_.notify_all();
+    job(0);
+    std::unique_lock<std::mutex> lock(m_);
+    done_.wait(lock, [this] { return pending_ == 0; });
+    job_ = nullptr;
+  }
+
+ private:
+  void loop(int tid) {
+    uint64_t seen = 0;
+    for (;;) {
+      const std::function<void(int)>* job;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        job = job_;
+      }
+      (*job)(tid);
+      std::lock_guard<std::mutex> lock(m_);
+      if (--pending_ == 0) done_.notify_one();
+    }
+  }
+
+  std::vector<std::thread> threads_;
+  std::mutex m_;
+  std::condition_variable start_, done_;
+  const std::function<void(int)>* job_ = nullptr;
+  uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  const Scene* scene = nullptr;
+  RenderOptions options;  // as prepared (threads, terms, texture folders, exact shading)
+  Prepared P;
+  int threads = 1;
+  double prepare_seconds = 0.0;
+  // Every worker's buffers, allocated here by the preparing thread: a worker that allocated
+  // would make glibc create an arena for its thread (a 64 MB mapping and fresh page faults).
+  std::vector<std::vector<glm::vec2>> pts_buf;
+  std::vector<std::vector<PixelSum>> row_buf;
+  std::vector<ThreadStats> tstats;
+  std::unique_ptr<WorkerPool> pool;  // created on the first run
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+
+bool Renderer::prepare(const Scene& scene, const RenderOptions& options, Diagnostics& diag) {
   using Clock = std::chrono::steady_clock;
   const auto t_prep = Clock::now();
+  impl_ = std::make_unique<Impl>();
+  Impl& I = *impl_;
   const int W = scene.image.width, H = scene.image.height, spp = scene.image.spp;
   if (W <= 0 || H <= 0 || static_cast<long long>(W) * H > (1LL << 26)) {
     diag.error("image", "image size " + std::to_string(W) + "×" + std::to_string(H) + " out of range");
@@ -789,7 +996,36 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
     diag.error("image.spp", "samples per pixel " + std::to_string(spp) + " out of range [1, 4096]");
     return false;
   }
-  const std::vector<uint16_t>* pixel_spp = options.pixel_spp;
+  const glm::vec3 view = scene.camera.target - scene.camera.eye;
+  if (!(glm::length(view) > 0.0f) || !(glm::length(glm::cross(view, scene.camera.up)) > 0.0f)) {
+    diag.error("camera", "degenerate camera (eye = target, or up parallel to the view)");
+    return false;
+  }
+  if (!prepareScene(scene, options, I.P, diag)) return false;
+  I.scene = &scene;
+  I.options = options;
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, 256);
+  I.threads = std::min(threads, H);
+  I.pts_buf.assign(static_cast<size_t>(I.threads), {});
+  for (auto& b : I.pts_buf) b.reserve(4096);
+  I.row_buf.assign(static_cast<size_t>(I.threads), std::vector<PixelSum>(static_cast<size_t>(W)));
+  I.tstats.assign(static_cast<size_t>(I.threads), ThreadStats{});
+  I.prepare_seconds = std::chrono::duration<double>(Clock::now() - t_prep).count();
+  return true;
+}
+
+bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progress* progress, RenderResult& out,
+                   Diagnostics& diag) {
+  using Clock = std::chrono::steady_clock;
+  Impl& I = *impl_;
+  if (!I.scene) {
+    diag.error("render", "Renderer::run() before a successful prepare()");
+    return false;
+  }
+  const Scene& scene = *I.scene;
+  const RenderOptions& options = I.options;
+  const int W = scene.image.width, H = scene.image.height, spp = scene.image.spp;
   if (pixel_spp) {
     if (pixel_spp->size() != static_cast<size_t>(W) * static_cast<size_t>(H)) {
       diag.error("pixel_spp", "per-pixel sample counts do not match the image size");
@@ -800,56 +1036,36 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
       return false;
     }
   }
-  const glm::vec3 view = scene.camera.target - scene.camera.eye;
-  if (!(glm::length(view) > 0.0f) || !(glm::length(glm::cross(view, scene.camera.up)) > 0.0f)) {
-    diag.error("camera", "degenerate camera (eye = target, or up parallel to the view)");
-    return false;
-  }
-  auto P = std::make_unique<Prepared>();
-  if (!prepareScene(scene, options, *P, diag)) return false;
-
-  out = RenderResult{};
-  out.image = ImageF(W, H);
+  // The image is reused when it has the size already (adaptive passes): only the pixels sampled
+  // are written.
+  if (out.image.width != W || out.image.height != H) out.image = ImageF(W, H);
   if (options.terms) {
     out.ambient = ImageF(W, H);
     out.diffuse = ImageF(W, H);
     out.specular = ImageF(W, H);
     out.coverage.assign(static_cast<size_t>(W) * static_cast<size_t>(H), 0.0f);
   }
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, 256);
-  threads = std::min(threads, H);
-  out.stats.threads = threads;
-  out.stats.prepare_seconds = std::chrono::duration<double>(Clock::now() - t_prep).count();
-  out.stats.textures_loaded = P->textures.size();
-  out.textures_read = P->textures.paths();
+  out.stats = RenderStats{};
+  out.stats.threads = I.threads;
+  out.stats.prepare_seconds = I.prepare_seconds;
+  out.stats.textures_loaded = I.P.textures.size();
+  out.textures_read = I.P.textures.paths();
+  for (auto& ts : I.tstats) ts = ThreadStats{};
 
   const auto t0 = Clock::now();
   std::atomic<int> next_row{0};
-  std::vector<ThreadStats> tstats(static_cast<size_t>(threads));
-  const Prepared& PR = *P;
-  struct PixelSum {
-    SampleOut sum;
-    int hits = 0;
-  };
-  // Every worker's buffers come from this thread's heap: a worker that allocated would make
-  // glibc create an arena for its thread (a 64 MB mapping and fresh page faults) on every render.
-  int max_spp = spp;
-  if (pixel_spp && !pixel_spp->empty()) max_spp = *std::max_element(pixel_spp->begin(), pixel_spp->end());
-  std::vector<std::vector<glm::vec2>> pts_buf(static_cast<size_t>(threads));
-  std::vector<std::vector<PixelSum>> row_buf(static_cast<size_t>(threads), std::vector<PixelSum>(static_cast<size_t>(W)));
-  for (auto& b : pts_buf) b.reserve(static_cast<size_t>(std::max(max_spp, 1)));
-  auto worker = [&](int tid) {
+  const Prepared& PR = I.P;
+  std::function<void(int)> worker = [&](int tid) {
 #ifdef P3DS_HAVE_MXCSR
     const unsigned saved = _mm_getcsr();
     _mm_setcsr(saved | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
 #endif
-    ThreadStats& ts = tstats[static_cast<size_t>(tid)];
-    std::vector<glm::vec2>& pts = pts_buf[static_cast<size_t>(tid)];
+    ThreadStats& ts = I.tstats[static_cast<size_t>(tid)];
+    std::vector<glm::vec2>& pts = I.pts_buf[static_cast<size_t>(tid)];
     alignas(64) float px[kPacket], py[kPacket], dx[kPacket], dy[kPacket], dz[kPacket];
     int lane_x[kPacket];
-    Hit packet_hits[kPacket];
-    std::vector<PixelSum>& row = row_buf[static_cast<size_t>(tid)];
+    PacketHits ph;
+    std::vector<PixelSum>& row = I.row_buf[static_cast<size_t>(tid)];
     int nl = 0;  // lanes filled
     // Traces and shades the lanes gathered so far. A packet holds consecutive samples of the
     // row, across pixels: at 1 or 4 samples per pixel (adaptive batches) it is as full as at 16.
@@ -857,23 +1073,23 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
       if (nl == 0) return;
       for (int k = nl; k < kPacket; ++k) px[k] = px[0], py[k] = py[0];  // defined values in unused lanes
       packetDirections(PR.cam, px, py, dx, dy, dz);
-      nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, packet_hits);
+      nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, ph);
       bool done[kPacket] = {};
-      glm::vec3 colour[kPacket];
-      if (PR.packet) shadePacket(PR, dx, dy, dz, nl, packet_hits, done, colour, ts);
+      alignas(64) float cr[kPacket], cg[kPacket], cb[kPacket];
+      if (PR.packet) shadePacket(PR, PR.cam.eye, dx, dy, dz, nl, ph, done, cr, cg, cb, ts);
       for (int k = 0; k < nl; ++k) {
         PixelSum& ps = row[static_cast<size_t>(lane_x[k])];
         if (done[k]) {
-          ps.sum.total += colour[k];
+          ps.sum.total += glm::vec3(cr[k], cg[k], cb[k]);
           ++ps.hits;
           continue;
         }
-        if (packet_hits[k].index < 0) {
+        if (ph.index[k] < 0) {
           ps.sum.total += background(PR, px[k], py[k]);
           continue;
         }
         const Ray ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])};
-        const SampleOut s = shadeHit(PR, ray, packet_hits[k], px[k], py[k], 0, ts);
+        const SampleOut s = shadeHit(PR, ray, laneHit(PR, PR.cam.eye, dx, dy, dz, ph, k), px[k], py[k], 0, ts);
         ps.sum.total += s.total;
         ++ps.hits;
         ps.sum.ambient += s.ambient;
@@ -890,7 +1106,7 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
         const int n = pixel_spp ? (*pixel_spp)[row0 + static_cast<size_t>(x)] : spp;
         if (n == 0) continue;
         row[static_cast<size_t>(x)] = PixelSum{};  // only the pixels sampled (adaptive passes touch few)
-        samplePattern(n, options.seed, x, y, pts);
+        samplePattern(n, seed, x, y, pts);
         for (const glm::vec2& p : pts) {
           px[nl] = static_cast<float>(x) + p.x;
           py[nl] = static_cast<float>(y) + p.y;
@@ -912,23 +1128,25 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
           out.coverage[row0 + static_cast<size_t>(x)] = static_cast<float>(ps.hits) * inv_spp;
         }
       }
-      if (options.progress) options.progress->advance(1);
+      if (progress) progress->advance(1);
     }
 #ifdef P3DS_HAVE_MXCSR
     _mm_setcsr(saved);
 #endif
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& th : pool) th.join();
+  if (I.threads == 1) {
+    worker(0);
+  } else {
+    if (!I.pool) I.pool = std::make_unique<WorkerPool>(I.threads);
+    I.pool->run(worker);
+  }
   out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   out.stats.primary_rays = static_cast<uint64_t>(W) * static_cast<uint64_t>(H) * static_cast<uint64_t>(spp);
   if (pixel_spp) {
     out.stats.primary_rays = 0;
     for (uint16_t n : *pixel_spp) out.stats.primary_rays += n;
   }
-  for (const auto& ts : tstats) {
+  for (const auto& ts : I.tstats) {
     out.stats.shadow_rays += ts.shadow_rays;
     out.stats.shaded_samples += ts.shaded;
     out.stats.texture_lookups += ts.lookups;
@@ -937,6 +1155,13 @@ bool render(const Scene& scene, const RenderOptions& options, RenderResult& out,
   if (out.stats.rejected > 0)
     diag.warn("shading", std::to_string(out.stats.rejected) + " non-finite shading inputs were replaced by 0");
   return true;
+}
+
+bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag) {
+  Renderer r;
+  if (!r.prepare(scene, options, diag)) return false;
+  out = RenderResult{};
+  return r.run(options.seed, options.pixel_spp, options.progress, out, diag);
 }
 
 std::vector<Ray> cameraRays(const Scene& scene, uint64_t seed) {
@@ -967,7 +1192,7 @@ uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int 
     uint64_t count = 0;
     // Packets of rays with a common origin, as render() traces a pixel's samples.
     alignas(64) float dx[kPacket], dy[kPacket], dz[kPacket];
-    Hit hs[kPacket];
+    PacketHits ph;
     for (size_t i = begin; i < end; i += kPacket) {
       const int np = static_cast<int>(std::min<size_t>(kPacket, end - i));
       for (int k = 0; k < kPacket; ++k) {
@@ -976,8 +1201,8 @@ uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int 
         dy[k] = rays[r].d.y;
         dz[k] = rays[r].d.z;
       }
-      nearestPacket(*P, rays[i].o, dx, dy, dz, np, hs);
-      for (int k = 0; k < np; ++k) count += hs[k].index >= 0 ? 1 : 0;
+      nearestPacket(*P, rays[i].o, dx, dy, dz, np, ph);
+      for (int k = 0; k < np; ++k) count += ph.index[k] >= 0 ? 1 : 0;
     }
     hits[static_cast<size_t>(tid) * 8] = count;
   };

@@ -36,6 +36,7 @@
 // object); no texture lookups without maps; background samples are never shaded.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,32 @@ struct RenderResult {
 // Renders. Returns false (with an error in diag) when the scene cannot be rendered (invalid
 // image size, Embree failure); texture problems are warnings.
 bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag);
+
+// A scene prepared once for any number of renders of it — the adaptive sampler's passes: the
+// geometry, Embree's structure, the materials and their textures are built by prepare(), the
+// worker threads are started by the first run() and live as long as the Renderer, and each
+// run() renders with its own seed and per-pixel sample counts. render() is prepare() + run().
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Checks and prepares `scene` with `options` (threads, terms, texture folders, exact shading;
+  // its seed, pixel_spp and progress are run()'s). The scene is kept by reference: it must
+  // outlive the Renderer and not change. False, with an error in diag, as render().
+  bool prepare(const Scene& scene, const RenderOptions& options, Diagnostics& diag);
+  // One render, as render() with RenderOptions::seed, ::pixel_spp and ::progress given here.
+  // out.image is reused when it has the image's size already: then only the pixels sampled are
+  // written (with pixel_spp, pixels of count 0 keep what they held). The term images, with
+  // options.terms, are always fresh.
+  bool run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progress* progress, RenderResult& out, Diagnostics& diag);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // For the benchmark: the scene's camera rays (W·H·spp, stratified as render() does, row by row).
 std::vector<Ray> cameraRays(const Scene& scene, uint64_t seed = kDefaultSeed);
