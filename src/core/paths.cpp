@@ -3,6 +3,9 @@
 // reading outside the folders the user allowed (SPEC §3, last paragraph).
 #include "core/paths.h"
 
+#include <dirent.h>
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <system_error>
 
@@ -34,20 +37,43 @@ bool isRegularFile(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
-// Names of the entries of dir, sorted (byte order) so that choices are deterministic.
+// Names of the entries of dir ("." and ".." left out), sorted (byte order) so that choices are
+// deterministic. readdir rather than std::filesystem::directory_iterator: the iterator builds
+// and splits a path per entry (measured: most of a small conversion's lookup cost).
 std::vector<std::string> listDir(const fs::path& dir) {
   std::vector<std::string> names;
-  std::error_code ec;
-  fs::directory_iterator it(dir, ec), end;
-  for (; !ec && it != end; it.increment(ec)) names.push_back(it->path().filename().string());
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return names;
+  while (const dirent* e = ::readdir(d)) {
+    const char* n = e->d_name;
+    if (n[0] == '.' && (n[1] == '\0' || (n[1] == '.' && n[2] == '\0'))) continue;
+    names.emplace_back(n);
+  }
+  ::closedir(d);
   std::sort(names.begin(), names.end());
   return names;
 }
 
+// The listings one resolveTexture call has made: stages 2 and 3 look at the same folders, and
+// stage 3 tries two predicates on each, so each folder is read once per call (not across calls:
+// a folder may change between conversions of a tree).
+class DirCache {
+ public:
+  const std::vector<std::string>& names(const fs::path& dir) {
+    for (const auto& [d, n] : dirs_)
+      if (d == dir.native()) return n;
+    dirs_.emplace_back(dir.native(), listDir(dir));
+    return dirs_.back().second;
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::vector<std::string>>> dirs_;
+};
+
 // Matches one component in dir by a predicate; returns the on-disk name.
 template <class Pred>
-std::optional<std::string> findIn(const fs::path& dir, Pred pred) {
-  for (const std::string& n : listDir(dir))
+std::optional<std::string> findIn(DirCache& cache, const fs::path& dir, Pred pred) {
+  for (const std::string& n : cache.names(dir))
     if (pred(n)) return n;
   return std::nullopt;
 }
@@ -80,6 +106,23 @@ bool inside(const fs::path& file, const fs::path& folder) {
   auto [dit, fit] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
   // d may end with an empty component when it had a trailing separator.
   return dit == d.end() || (std::next(dit) == d.end() && dit->empty());
+}
+
+// What `folder / names...` (names: on-disk names, none "." or "..") is, found with one lstat
+// per name instead of canonicalising both paths (a readlink per component of each, ~20 system
+// calls): when no name is a symbolic link, the canonical path of the file is the canonical
+// folder followed by the names, so it is inside the folder, and lstat's type is stat's.
+enum class Found { Missing, NotRegular, Regular, Symlink };
+Found lookThrough(const fs::path& folder, const std::vector<std::string>& names) {
+  std::string q = folder.native();
+  struct stat st {};
+  for (const std::string& n : names) {
+    if (!q.empty() && q.back() != '/') q.push_back('/');
+    q += n;
+    if (::lstat(q.c_str(), &st) != 0) return Found::Missing;
+    if (S_ISLNK(st.st_mode)) return Found::Symlink;
+  }
+  return S_ISREG(st.st_mode) ? Found::Regular : Found::NotRegular;
 }
 
 }  // namespace
@@ -132,24 +175,36 @@ TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>&
 
   // Stage 1: as written. Stage 2: case-insensitive per component. Stage 3: like 2, with the last
   // component also matched by its 8.3 form.
+  DirCache cache;
+  std::vector<std::string> used;  // the on-disk name of each component
   for (int stage = 1; stage <= 3; ++stage) {
     for (const fs::path& folder : folders) {
       fs::path p = folder;
+      used.clear();
       bool ok = true;
       for (size_t i = 0; i < comps.size() && ok; ++i) {
         const std::string& c = comps[i];
         bool last = i + 1 == comps.size();
         if (stage == 1) {
           p /= c;
+          used.push_back(c);
           continue;
         }
-        auto hit = findIn(p, [&](const std::string& n) { return equalsNoCase(n, c); });
-        if (!hit && stage == 3 && last) hit = findIn(p, [&](const std::string& n) { return match83(c, n); });
+        auto hit = findIn(cache, p, [&](const std::string& n) { return equalsNoCase(n, c); });
+        if (!hit && stage == 3 && last) hit = findIn(cache, p, [&](const std::string& n) { return match83(c, n); });
         if (!hit) ok = false;
-        else p /= *hit;
+        else {
+          p /= *hit;
+          used.push_back(*hit);
+        }
       }
-      if (!ok || !isRegularFile(p)) continue;
-      if (!inside(p, folder)) {
+      if (!ok) continue;
+      const Found found = lookThrough(folder, used);
+      if (found == Found::Missing || found == Found::NotRegular) continue;
+      // A symbolic link on the way: where it leads decides (stat follows it, then both paths
+      // are canonicalised).
+      if (found == Found::Symlink && !isRegularFile(p)) continue;
+      if (found == Found::Symlink && !inside(p, folder)) {
         r.refused = true;
         r.message = "texture '" + std::string(name) + "' resolves outside its folder (symbolic link); refused";
         return r;
