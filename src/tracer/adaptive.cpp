@@ -117,6 +117,10 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   // that pixel's accumulator only): the clamped mean per channel and the standard error. The
   // tests below then read them instead of dividing again for every pixel, neighbour and pass.
   std::vector<double> cmean(count * 3, 0.0), err(count, 0.0);
+  // The pixels of the next batch (counts > 0): every pixel for the first batches, then the
+  // active ones. Each pass costs in proportion to them, not to the image.
+  std::vector<uint32_t> sampled(count);
+  for (size_t i = 0; i < count; ++i) sampled[i] = static_cast<uint32_t>(i);
 
   auto runBatch = [&]() -> bool {
     if (!render_batch(counts, batchSeed(seed, stats.passes), batch)) {
@@ -128,7 +132,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       return false;
     }
     ++stats.passes;
-    for (size_t i = 0; i < count; ++i) {
+    for (const uint32_t ii : sampled) {
+      const size_t i = ii;
       const uint16_t n = counts[i];
       if (n == 0) continue;
       PixelAcc& a = acc[i];
@@ -157,21 +162,21 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   // Only pixels whose inputs changed are tested again: a pixel's decision reads its own
   // accumulator, the errors in its (2r+1)² window and its 4-neighbours' means, so a pixel with
   // no changed pixel within max(r, 1) keeps its last decision — inactive, since every active
-  // pixel gets samples. `dirty` marks the window around each pixel the last batch touched; the
-  // tests then cost in proportion to the pixels still being refined, not to the image.
+  // pixel gets samples. `todo` lists the windows around the pixels the last batch touched (each
+  // pixel once: `stamp`); the tests then cost in proportion to the pixels still being refined,
+  // not to the image.
   const size_t reach = static_cast<size_t>(std::max(r, 1));
-  std::vector<uint8_t> dirty(count, 1);
-  std::vector<size_t> todo;
-  todo.reserve(count);
+  std::vector<uint32_t> todo(sampled), next_todo;  // every pixel is tested after the first batches
+  next_todo.reserve(count);
+  std::vector<uint32_t> stamp(count, 0);  // pass in which a pixel was last put on next_todo
+  uint32_t epoch = 0;
   for (int guard = 0; guard < 4096; ++guard) {
-    todo.clear();
-    for (size_t i = 0; i < count; ++i)
-      if (dirty[i]) todo.push_back(i);
     // Neighbour check: the decision uses max(own e, mean e over the (2r+1)² window). The window
     // mean has ~(2r+1)² times the degrees of freedom of one pixel's estimate (which has k − 1),
     // so a smooth pixel whose two batches agreed by chance is not stopped, and a pixel next to
     // an edge or a thin line that its own samples missed is probed.
-    for (const size_t i : todo) {
+    for (const uint32_t ii : todo) {
+      const size_t i = ii;
       const size_t y = i / W, x = i % W;
       if (r > 0) {
         const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
@@ -199,7 +204,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       }
     }
     size_t n_active = 0;
-    for (const size_t i : todo) {
+    for (const uint32_t ii : todo) {
+      const size_t i = ii;
       // The neighbourhood counts only until the pixel has had probe_limit samples of its own
       // (spread_limit where the spread check fired): a pixel beside a silhouette that stays at
       // e ≈ 0 after that many is not on it.
@@ -213,9 +219,12 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       first_test = false;
     }
     if (n_active == 0) break;
-    std::fill(counts.begin(), counts.end(), uint16_t{0});
-    std::fill(dirty.begin(), dirty.end(), uint8_t{0});
-    for (const size_t i : todo) {
+    for (const uint32_t i : sampled) counts[i] = 0;
+    sampled.clear();
+    next_todo.clear();
+    ++epoch;
+    for (const uint32_t ii : todo) {
+      const size_t i = ii;
       if (!active[i]) continue;
       const double N = static_cast<double>(acc[i].n);
       const double e = err[i];
@@ -229,14 +238,21 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       n = std::min(n, max_spp - acc[i].n);
       n = squareBelow(n, static_cast<uint32_t>(o.batch_spp));
       counts[i] = static_cast<uint16_t>(n);
+      sampled.push_back(ii);
       active[i] = 0;  // decided again after this batch, if its window changes
-      // The window this pixel's new samples can change.
+      // The window this pixel's new samples can change: tested again after the batch.
       const size_t y = i / W, x = i % W;
       const size_t y0 = y >= reach ? y - reach : 0, x0 = x >= reach ? x - reach : 0;
       const size_t y1 = std::min(H - 1, y + reach), x1 = std::min(W - 1, x + reach);
       for (size_t yy = y0; yy <= y1; ++yy)
-        for (size_t xx = x0; xx <= x1; ++xx) dirty[yy * W + xx] = 1;
+        for (size_t xx = x0; xx <= x1; ++xx) {
+          const size_t j = yy * W + xx;
+          if (stamp[j] == epoch) continue;
+          stamp[j] = epoch;
+          next_todo.push_back(static_cast<uint32_t>(j));
+        }
     }
+    todo.swap(next_todo);
     if (!runBatch()) return false;
   }
 

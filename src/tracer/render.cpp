@@ -750,6 +750,26 @@ P3DS_SIMD_CLONES void packetDirections(const CameraFrame& c, const float* __rest
   }
 }
 
+// The m×m jittered grid of samplePattern(): sample k = j·m + i in cell (i, j), jittered by
+// Rng{s0}'s k-th output (SplitMix64 is a counter hash, output k = mix(s0 + (k+1)·γ), so the
+// outputs are computed independently — in vector lanes — and equal the sequential ones).
+P3DS_SIMD_CLONES void jitteredGrid(uint64_t s0, int m, glm::vec2* pts) {
+  const int n = m * m;  // ≤ 4096
+  alignas(64) float ux[4096], uy[4096];
+  for (int k = 0; k < n; ++k) {
+    uint64_t z = s0 + static_cast<uint64_t>(k + 1) * 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    // Both values are below 2^24: exact as int32, whose conversion vectorises.
+    ux[k] = static_cast<float>(static_cast<int32_t>(z >> 40)) * (1.0f / 16777216.0f);
+    uy[k] = static_cast<float>(static_cast<int32_t>((z >> 16) & 0xFFFFFFu)) * (1.0f / 16777216.0f);
+  }
+  const float inv = 1.0f / static_cast<float>(m);
+  for (int j = 0, k = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i, ++k) pts[k] = glm::vec2((static_cast<float>(i) + ux[k]) * inv, (static_cast<float>(j) + uy[k]) * inv);
+}
+
 // Sample positions inside a pixel, in [0,1)².
 void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>& pts) {
   pts.resize(static_cast<size_t>(spp));
@@ -760,12 +780,7 @@ void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>&
   Rng rng{mix64(seed ^ mix64((static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x)))};
   const int m = static_cast<int>(std::sqrt(static_cast<double>(spp)) + 0.5);  // spp ≥ 2: rounds
   if (m * m == spp) {
-    const float inv = 1.0f / static_cast<float>(m);
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i) {
-        const glm::vec2 u = rng.next2();
-        pts[static_cast<size_t>(j * m + i)] = glm::vec2((static_cast<float>(i) + u.x) * inv, (static_cast<float>(j) + u.y) * inv);
-      }
+    jitteredGrid(rng.s, m, pts.data());
     return;
   }
   // Latin hypercube: stratum k in x, a shuffled stratum in y. (The permutation lives on the
@@ -1102,6 +1117,17 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
       const int y = next_row.fetch_add(1, std::memory_order_relaxed);
       if (y >= H) break;
       const size_t row0 = static_cast<size_t>(y) * static_cast<size_t>(W);
+      if (pixel_spp) {
+        // A row without samples (most rows of a late adaptive pass) is skipped after one
+        // vectorised pass over its counts.
+        const uint16_t* c = pixel_spp->data() + row0;
+        uint16_t any = 0;
+        for (int x = 0; x < W; ++x) any |= c[x];
+        if (any == 0) {
+          if (progress) progress->advance(1);
+          continue;
+        }
+      }
       for (int x = 0; x < W; ++x) {
         const int n = pixel_spp ? (*pixel_spp)[row0 + static_cast<size_t>(x)] : spp;
         if (n == 0) continue;
