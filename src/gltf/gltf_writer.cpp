@@ -13,6 +13,12 @@
 // tinygltf 2.7 (Debian) ships its implementation as a shared library built with stb_image; we
 // compile our own copy here without any image codec (images are copied or embedded as bytes,
 // never decoded), so nothing else in the process needs stb.
+// POSIX I/O first: tiny_gltf.h includes nlohmann/json.hpp under "visibility push(hidden)", and
+// a libc function first declared there would be a hidden (unlinkable) reference.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #define TINYGLTF_IMPLEMENTATION
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
@@ -23,6 +29,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -92,6 +99,12 @@ namespace {
 // bytes read as Latin-1).
 std::string utf8(const std::string& s) { return jsonText(s); }
 
+bool isAscii(const std::string& s) {
+  for (char c : s)
+    if (static_cast<unsigned char>(c) >= 0x80) return false;
+  return true;
+}
+
 // What storing `j` as a tinygltf::Value and tinygltf's own Value → JSON step (ValueToJson)
 // would make of it, done in place in one pass. The material extras are large (the whole
 // source_3ds reading) and that round trip deep-copied every level several times (measured: most
@@ -99,6 +112,9 @@ std::string utf8(const std::string& s) { return jsonText(s); }
 // utf8(); integers in int32 range stay integers, others become doubles; nulls (and anything
 // else tinygltf cannot hold) are dropped — returns false — but still take their key (a map
 // emplace: the first key wins after utf8()); an array or object left empty becomes null.
+// Done in place (no copy of a level): utf8() leaves valid UTF-8 as it is, so an ASCII string or
+// key needs no work, and an object whose keys are all unchanged keeps its order and cannot have
+// two keys made equal; only an object with a key utf8() changes is rebuilt.
 bool asTinygltfWritesIt(json& j) {
   switch (j.type()) {
     case json::value_t::boolean:
@@ -110,15 +126,36 @@ bool asTinygltfWritesIt(json& j) {
       else j = static_cast<double>(v);
       return true;
     }
-    case json::value_t::string: j = utf8(j.get_ref<const std::string&>()); return true;
+    case json::value_t::string: {
+      const std::string& s = j.get_ref<const std::string&>();
+      if (!isAscii(s)) j = utf8(s);
+      return true;
+    }
     case json::value_t::array: {
-      json out;  // null until something is kept, as in tinygltf
-      for (json& e : j)
-        if (asTinygltfWritesIt(e)) out.push_back(std::move(e));
-      j = std::move(out);
+      json::array_t& a = j.get_ref<json::array_t&>();
+      size_t kept = 0;
+      for (size_t i = 0; i < a.size(); ++i)
+        if (asTinygltfWritesIt(a[i])) {
+          if (kept != i) a[kept] = std::move(a[i]);
+          ++kept;
+        }
+      a.erase(a.begin() + static_cast<std::ptrdiff_t>(kept), a.end());
+      if (a.empty()) j = nullptr;  // null until something is kept, as in tinygltf
       return true;
     }
     case json::value_t::object: {
+      json::object_t& o = j.get_ref<json::object_t&>();
+      bool keys_kept = true;
+      for (const auto& kv : o)
+        if (!isAscii(kv.first) && utf8(kv.first) != kv.first) keys_kept = false;
+      if (keys_kept) {
+        for (auto it = o.begin(); it != o.end();) {
+          if (asTinygltfWritesIt(it->second)) ++it;
+          else it = o.erase(it);
+        }
+        if (o.empty()) j = nullptr;
+        return true;
+      }
       json out;
       std::set<std::string> taken;
       for (auto it = j.begin(); it != j.end(); ++it) {
@@ -179,6 +216,42 @@ const char* imageMime(const std::vector<uint8_t>& b) {
   if (b.size() >= 8 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') return "image/png";
   if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "image/jpeg";
   return nullptr;
+}
+
+// An image's bytes with open/fstat/read: core's readFile goes through an std::ifstream, whose
+// first use in a process sets up the locale (facets, messages) — a cost of the same order as a
+// small conversion's whole writer. Same messages as readFile.
+bool readImageFile(const fs::path& path, std::vector<uint8_t>& out, std::string& error, uint64_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    error = errno == EISDIR ? "is a directory" : std::string("cannot open: ") + std::strerror(errno);
+    return false;
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+    error = S_ISDIR(st.st_mode) ? "is a directory" : "cannot read";
+    ::close(fd);
+    return false;
+  }
+  if (static_cast<uint64_t>(st.st_size) > max_bytes) {
+    error = "file of " + std::to_string(st.st_size) + " bytes is larger than the limit of " + std::to_string(max_bytes);
+    ::close(fd);
+    return false;
+  }
+  out.resize(static_cast<size_t>(st.st_size));
+  size_t got = 0;
+  while (got < out.size()) {
+    const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    got += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  if (got != out.size()) {
+    error = "cannot read";
+    return false;
+  }
+  return true;
 }
 
 struct PendingFile {
@@ -335,7 +408,7 @@ int Builder::addImage(const std::string& name, const std::string& where, const s
 
   std::vector<uint8_t> bytes;
   std::string err;
-  if (!readFile(*look.path, bytes, err, uint64_t{1} << 30)) {
+  if (!readImageFile(*look.path, bytes, err, uint64_t{1} << 30)) {
     diag_.warn(where, "texture '" + name + "': " + err + "; " + channel + " map left out");
     ++result_.stats.textures_missing;
     image_by_path_[key] = -1;
