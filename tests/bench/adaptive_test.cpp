@@ -303,6 +303,61 @@ TEST(AdaptiveTracer, PixelSppIsHonoured) {
   EXPECT_TRUE(d2.hasErrors());
 }
 
+// The adaptive passes share one Renderer (one preparation, one worker pool): a run must not
+// depend on the runs before it, and a reused image keeps the pixels a run does not sample.
+TEST(AdaptiveTracer, RendererRunsAreIndependentAndKeepUnsampledPixels) {
+  SwatchOptions so;
+  so.size = 24;
+  so.spp = 4;
+  Scene s = swatchScene(green(), so);
+  RenderOptions ro;
+  ro.threads = 2;
+  Diagnostics d;
+  Renderer renderer;
+  ASSERT_TRUE(renderer.prepare(s, ro, d));
+  RenderResult a;
+  ASSERT_TRUE(renderer.run(7, nullptr, nullptr, a, d));
+  RenderOptions fresh = ro;
+  fresh.seed = 7;
+  RenderResult ref;
+  ASSERT_TRUE(render(s, fresh, ref, d));
+  EXPECT_EQ(a.image.rgb, ref.image.rgb);
+  EXPECT_EQ(a.stats.primary_rays, 24u * 24u * 4u);
+
+  // A sparse run into the same result: sampled pixels as a fresh render with those counts,
+  // the others untouched.
+  std::vector<uint16_t> counts(24 * 24, 0);
+  for (size_t i = 0; i < counts.size(); i += 5) counts[i] = static_cast<uint16_t>(9);
+  const std::vector<float> before = a.image.rgb;
+  ASSERT_TRUE(renderer.run(11, &counts, nullptr, a, d));
+  RenderOptions sparse = ro;
+  sparse.seed = 11;
+  sparse.pixel_spp = &counts;
+  RenderResult b;
+  ASSERT_TRUE(render(s, sparse, b, d));
+  EXPECT_EQ(a.stats.primary_rays, std::accumulate(counts.begin(), counts.end(), uint64_t{0}));
+  for (size_t i = 0; i < counts.size(); ++i)
+    for (size_t c = 0; c < 3; ++c) {
+      if (counts[i] > 0) {
+        EXPECT_EQ(a.image.rgb[i * 3 + c], b.image.rgb[i * 3 + c]) << i;
+      } else {
+        EXPECT_EQ(a.image.rgb[i * 3 + c], before[i * 3 + c]) << i;
+      }
+    }
+  // And the first run again, after the sparse one: the same image and counters.
+  RenderResult again;
+  ASSERT_TRUE(renderer.run(7, nullptr, nullptr, again, d));
+  EXPECT_EQ(again.image.rgb, ref.image.rgb);
+  EXPECT_EQ(again.stats.primary_rays, 24u * 24u * 4u);
+  EXPECT_EQ(again.stats.shaded_samples, ref.stats.shaded_samples);
+  // run() before prepare() is an error, not a crash.
+  Renderer unprepared;
+  Diagnostics d2;
+  RenderResult x;
+  EXPECT_FALSE(unprepared.run(1, nullptr, nullptr, x, d2));
+  EXPECT_TRUE(d2.hasErrors());
+}
+
 TEST(AdaptiveTracer, SwatchRefinesTheSilhouetteOnly) {
   SwatchOptions so;
   so.size = 48;
