@@ -24,14 +24,16 @@ namespace p3ds {
 
 namespace {
 
-constexpr uintptr_t kHuge = uintptr_t{2} << 20;  // x86-64's transparent huge page
 constexpr uintptr_t kPage = 4096;
+bool g_huge_heap = false;  // keepHeapMapped() advised huge pages on the heap
 
+#if defined(__GLIBC__) && !defined(P3DS_FOREIGN_MALLOC)
+constexpr uintptr_t kHuge = uintptr_t{2} << 20;  // x86-64's transparent huge page
 // The part of the heap below its first 2 MB boundary: allocated once and never touched, so that
 // every later allocation comes from the huge-page part. Reachable from here, so leak checkers
 // do not count it.
 void* volatile g_heap_head = nullptr;  // volatile: the store (and so the malloc) must stay
-bool g_huge_heap = false;  // keepHeapMapped() advised huge pages on the heap
+#endif
 
 }  // namespace
 
