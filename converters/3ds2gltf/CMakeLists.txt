@@ -4,6 +4,12 @@ if(NOT TARGET p3ds_gltf)
 endif()
 add_executable(3ds2gltf main.cpp)
 target_link_libraries(3ds2gltf PRIVATE p3ds::gltf p3ds::core Threads::Threads p3ds::warnings)
+# A smaller program maps and faults in fewer pages at start-up (its text is touched here and
+# there, 64 KB of fault-around at a time): drop the sections nothing calls (measured: text 3.33 MB
+# -> 2.78 MB with the static runtime's own sections alone).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+  target_link_options(3ds2gltf PRIVATE -Wl,--gc-sections)
+endif()
 install(TARGETS 3ds2gltf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Start-up dominates small conversions. Measured on the corpus's 5 KB cube (posix_spawn + wait4,
 # tests/gltf/spawn_time.c): dynamic 8.3 ms, -static-libstdc++ 5–6 ms, fully static 4–5 ms; the

@@ -12,3 +12,8 @@ foreach(lib p3ds_scene p3ds_model p3ds_schema p3ds_reader)
     target_link_libraries(p3ds_gltf PUBLIC ${lib})
   endif()
 endforeach()
+# One section per function and object, so that the programs' --gc-sections link drops what they
+# do not call (tinygltf's loader and file-system callbacks, unused nlohmann instantiations).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(p3ds_gltf PRIVATE -ffunction-sections -fdata-sections)
+endif()
