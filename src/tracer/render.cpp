@@ -919,8 +919,13 @@ struct PixelSum {
   int hits = 0;
 };
 
-// Worker threads that live as long as their Renderer: a run() hands every thread the same job
-// (a function of the thread's index) and waits until all have returned. Thread 0 is the caller.
+// Worker threads that live as long as their Renderer: run() hands every thread the same job (a
+// function of the thread's index, which takes work from a shared counter until none is left)
+// and returns when the job is done. Thread 0 is the caller. A thread that wakes up only after
+// the caller has finished the job (its core was busy) does not join it: run() waits only for
+// the threads that entered the job, so a late thread never delays a pass — with many short
+// passes (adaptive sampling) on a loaded machine, waiting for each would cost a time slice per
+// pass.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads) {
@@ -941,13 +946,14 @@ class WorkerPool {
     {
       std::lock_guard<std::mutex> lock(m_);
       job_ = &job;
-      pending_ = static_cast<int>(threads_.size());
+      open_ = true;
       ++generation_;
     }
     start_.notify_all();
     job(0);
     std::unique_lock<std::mutex> lock(m_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    open_ = false;  // from now on a thread that wakes up skips this job
+    done_.wait(lock, [this] { return in_job_ == 0; });
     job_ = nullptr;
   }
 
@@ -961,11 +967,13 @@ class WorkerPool {
         start_.wait(lock, [&] { return stop_ || generation_ != seen; });
         if (stop_) return;
         seen = generation_;
+        if (!open_) continue;
         job = job_;
+        ++in_job_;
       }
       (*job)(tid);
       std::lock_guard<std::mutex> lock(m_);
-      if (--pending_ == 0) done_.notify_one();
+      if (--in_job_ == 0) done_.notify_one();
     }
   }
 
@@ -974,7 +982,8 @@ class WorkerPool {
   std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
   uint64_t generation_ = 0;
-  int pending_ = 0;
+  int in_job_ = 0;
+  bool open_ = false;
   bool stop_ = false;
 };
 
