@@ -119,6 +119,8 @@ P3DS_SIMD_CLONES uint64_t floorSoA(const std::vector<Ray>& rays, glm::vec3 eye, 
       dy[k] = rays[base + static_cast<size_t>(k)].d.y;
       dz[k] = rays[base + static_cast<size_t>(k)].d.z;
     }
+    // One loop per primitive, as the tracer's nearestPacket: a fused loop keeps too many values
+    // live and spills (it ran 25 % slower than the tracer itself).
     for (int k = 0; k < K; ++k) {
       const float b = fx * dx[k] + fy * dy[k] + fz * dz[k];
       const float gx = fx - b * dx[k], gy = fy - b * dy[k], gz = fz - b * dz[k];
@@ -126,15 +128,17 @@ P3DS_SIMD_CLONES uint64_t floorSoA(const std::vector<Ray>& rays, glm::vec3 eye, 
       const float sq = std::sqrt(std::max(disc, 0.0f));
       const float q = b > 0.0f ? -b - sq : -b + sq;
       const float t0 = ff / q;
-      const float ts = (disc >= 0.0f && t0 > 0.0f) ? t0 : 1e30f;
+      tbest[k] = ((disc >= 0.0f) & (t0 > 0.0f)) ? t0 : 1e30f;  // & : no branch, the loop vectorises
+    }
+    for (int k = 0; k < K; ++k) {
       const float ix = 1.0f / dx[k], iy = 1.0f / dy[k], iz = 1.0f / dz[k];
       const float ax = (-bh.x - ox) * ix, bx = (bh.x - ox) * ix;
       const float ay = (-bh.y - oy) * iy, by = (bh.y - oy) * iy;
       const float az = (-bh.z - oz) * iz, bz = (bh.z - oz) * iz;
       const float tn = std::max(std::max(std::min(ax, bx), std::min(ay, by)), std::min(az, bz));
       const float tf = std::min(std::min(std::max(ax, bx), std::max(ay, by)), std::max(az, bz));
-      const float tb = (tn <= tf && tn > 0.0f) ? tn : 1e30f;
-      tbest[k] = std::min(ts, tb);
+      const float tb = ((tn <= tf) & (tn > 0.0f)) ? tn : 1e30f;
+      tbest[k] = std::min(tbest[k], tb);
     }
     for (int k = 0; k < K; ++k) hits += tbest[k] < 1e30f ? 1u : 0u;
   }
