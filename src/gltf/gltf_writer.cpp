@@ -374,6 +374,23 @@ bool Builder::writeGlbViews(AtomicFile& f) {
   return tail == 0 || f.write(std::span<const uint8_t>(zeros, tail));
 }
 
+// Bounds of `count` tuples of C floats. Kept in float: every value is a float, so the float
+// minimum and maximum are exactly the double ones the accessor stores (same comparisons, same
+// choice between −0 and +0), at a fraction of the cost.
+template <int C>
+void floatBounds(const float* data, size_t count, double* mn_out, double* mx_out) {
+  float mn[C], mx[C];
+  for (int c = 0; c < C; ++c) mn[c] = INFINITY, mx[c] = -INFINITY;
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < C; ++c) {
+      const float v = data[i * C + static_cast<size_t>(c)];
+      assert(std::isfinite(v));
+      mn[c] = std::min(mn[c], v);
+      mx[c] = std::max(mx[c], v);
+    }
+  for (int c = 0; c < C; ++c) mn_out[c] = static_cast<double>(mn[c]), mx_out[c] = static_cast<double>(mx[c]);
+}
+
 int Builder::addAccessorVec(size_t view, int type, size_t count, const float* data, int comps) {
   tinygltf::Accessor a;
   a.bufferView = static_cast<int>(view);
@@ -381,17 +398,23 @@ int Builder::addAccessorVec(size_t view, int type, size_t count, const float* da
   a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
   a.count = count;
   a.type = type;
-  std::vector<double> mn(static_cast<size_t>(comps), INFINITY), mx(static_cast<size_t>(comps), -INFINITY);
-  for (size_t i = 0; i < count; ++i)
-    for (int c = 0; c < comps; ++c) {
-      double v = static_cast<double>(data[i * static_cast<size_t>(comps) + static_cast<size_t>(c)]);
-      assert(std::isfinite(v));
-      mn[static_cast<size_t>(c)] = std::min(mn[static_cast<size_t>(c)], v);
-      mx[static_cast<size_t>(c)] = std::max(mx[static_cast<size_t>(c)], v);
-    }
-  a.minValues = mn;
-  a.maxValues = mx;
-  model_.accessors.push_back(a);
+  std::vector<double> mn(static_cast<size_t>(comps)), mx(static_cast<size_t>(comps));
+  if (comps == 3) floatBounds<3>(data, count, mn.data(), mx.data());
+  else if (comps == 2) floatBounds<2>(data, count, mn.data(), mx.data());
+  else {
+    std::fill(mn.begin(), mn.end(), INFINITY);
+    std::fill(mx.begin(), mx.end(), -INFINITY);
+    for (size_t i = 0; i < count; ++i)
+      for (int c = 0; c < comps; ++c) {
+        double v = static_cast<double>(data[i * static_cast<size_t>(comps) + static_cast<size_t>(c)]);
+        assert(std::isfinite(v));
+        mn[static_cast<size_t>(c)] = std::min(mn[static_cast<size_t>(c)], v);
+        mx[static_cast<size_t>(c)] = std::max(mx[static_cast<size_t>(c)], v);
+      }
+  }
+  a.minValues = std::move(mn);
+  a.maxValues = std::move(mx);
+  model_.accessors.push_back(std::move(a));
   return static_cast<int>(model_.accessors.size() - 1);
 }
 
@@ -612,11 +635,16 @@ void Builder::addMesh(size_t mi) {
         nv * 12, TINYGLTF_TARGET_ARRAY_BUFFER, nullptr,
         [s, nv, zup](uint8_t* out) {
           float* dst = reinterpret_cast<float*>(out);
+          if (!zup) {
+            static_assert(sizeof(glm::vec3) == 12, "glm::vec3 is three packed floats");
+            std::memcpy(dst, s, nv * 12);
+            return;
+          }
           for (size_t v = 0; v < nv; ++v) {
             const glm::vec3& a = s[v];
             dst[v * 3] = a.x;
-            dst[v * 3 + 1] = zup ? a.z : a.y;
-            dst[v * 3 + 2] = zup ? -a.y + 0.0f : a.z;
+            dst[v * 3 + 1] = a.z;
+            dst[v * 3 + 2] = -a.y + 0.0f;
           }
         },
         true, &bytes);

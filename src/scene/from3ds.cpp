@@ -238,10 +238,12 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
   };
   std::vector<uint32_t> smooth_head(np, kNone);
   std::vector<SmoothHit> smooth_hits;
-  next.reserve(np + np / 2);
-  tm.positions.reserve(np + np / 2);
-  tm.normals.reserve(np + np / 2);
-  if (use_uvs) tm.uvs.reserve(np + np / 2);
+  // At most one vertex per corner: reserving that (address space; pages are only taken where
+  // written) means no reallocation and copy as the arrays grow.
+  next.reserve(tris * 3);
+  tm.positions.reserve(tris * 3);
+  tm.normals.reserve(tris * 3);
+  if (use_uvs) tm.uvs.reserve(tris * 3);
   bool bad_uv = false;
   auto vertex_for = [&](uint32_t p, const glm::vec3& nf32) -> uint32_t {
     const uint32_t bx = floatBits(nf32.x), by = floatBits(nf32.y), bz = floatBits(nf32.z);
