@@ -46,11 +46,7 @@ int run(const std::vector<std::string>& args) {
   for (const auto& a : args) o.command_line += " " + a;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) return false;
-      out = args[++i];
-      return true;
-    };
+    auto value = [&](std::string& out) { return nextArg(args, i, out); };
     std::string v;
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);

@@ -34,26 +34,15 @@ const char* kHelp =
     "skipped with a warning. Exit: 0 ok, 1 usage, 2 invalid scene file, 3 render or text\n"
     "rendering unavailable, 4 output not written.\n";
 
-bool parseInt(const std::string& s, int lo, int hi, int& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (*end != '\0' || v < lo || v > hi) return false;
-  out = static_cast<int>(v);
-  return true;
-}
-
 int run(const std::vector<std::string>& args) {
+  using p3ds::cli::nextArg;
+  using p3ds::cli::parseInt;
   using p3ds::cli::usageError;
   p3ds::figures::FiguresOptions opt;
   bool verbose = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= args.size()) return false;
-      v = args[++i];
-      return true;
-    };
+    auto value = [&](std::string& out) { return nextArg(args, i, out); };
     std::string v;
     if (a == "-h" || a == "--help") {
       std::fputs(kHelp, stdout);
@@ -95,12 +84,7 @@ int run(const std::vector<std::string>& args) {
   p3ds::Diagnostics diag;
   p3ds::figures::FiguresStats stats;
   const int rc = p3ds::figures::runFigures(opt, stats, diag);
-  for (const auto& d : diag.items()) {
-    if (opt.quiet && d.severity != p3ds::Severity::Error) continue;
-    // Diagnostic::str() already says "warning:" for warnings.
-    std::fprintf(stderr, "phong3ds figures: %s%s\n", d.severity == p3ds::Severity::Error ? "error: " : "",
-                 d.str().c_str());
-  }
+  p3ds::cli::printDiagnostics("figures", diag, opt.quiet);
   if (verbose)
     std::fprintf(stderr,
                  "phong3ds figures: %d panels, %lld samples, render %.2f s, total %.2f s, %d files written, "

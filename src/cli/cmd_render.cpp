@@ -46,22 +46,6 @@ constexpr const char* kHelp =
     "\n"
     "exit codes: 0 ok, 1 usage error, 2 unreadable or invalid input, 4 output not written\n";
 
-bool parseInt(const std::string& s, long long lo, long long hi, int& out) {
-  long long v = 0;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || v < lo || v > hi) return false;
-  out = static_cast<int>(v);
-  return true;
-}
-
-void printDiagnostics(const Diagnostics& diag, bool quiet, const char* cmd) {
-  for (const auto& d : diag.items()) {
-    if (quiet && d.severity != Severity::Error) continue;
-    if (d.severity == Severity::Info) continue;
-    std::fprintf(stderr, "phong3ds %s: %s%s\n", cmd, d.severity == Severity::Error ? "error: " : "", d.str().c_str());
-  }
-}
-
 int run(const std::vector<std::string>& args) {
   std::string input, output, terms_prefix;
   int threads = 0, spp = 0, width = 0, height = 0;
@@ -70,11 +54,7 @@ int run(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> texture_dirs;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= args.size()) return false;
-      v = args[++i];
-      return true;
-    };
+    auto value = [&](std::string& out) { return nextArg(args, i, out); };
     std::string v;
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
@@ -127,14 +107,14 @@ int run(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> inputs{input};
   if (ext == ".json") {
     if (!readSceneJson(input, scene, diag)) {
-      printDiagnostics(diag, quiet, "render");
+      printDiagnostics("render", diag, quiet);
       return kExitBadInput;
     }
   } else {
     ReadResult rr = read3dsFile(input);
     if (!rr.ok) {
       diag.append(rr.diagnostics);
-      printDiagnostics(diag, false, "render");
+      printDiagnostics("render", diag, false);
       if (!diag.hasErrors()) std::fprintf(stderr, "phong3ds render: %s: not a .3ds/.mli file\n", input.c_str());
       return kExitBadInput;
     }
@@ -168,7 +148,7 @@ int run(const std::vector<std::string>& args) {
   RenderResult result;
   const bool ok = render(scene, opt, result, diag);
   progress.finish();
-  printDiagnostics(diag, quiet, "render");
+  printDiagnostics("render", diag, quiet);
   if (!ok) return kExitBadInput;
   // An output never replaces an input: the scene file and every texture the render read.
   inputs.insert(inputs.end(), result.textures_read.begin(), result.textures_read.end());

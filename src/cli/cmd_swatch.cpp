@@ -57,14 +57,6 @@ constexpr const char* kHelp =
     "exit codes: 0 ok, 1 usage error, 2 unreadable or invalid input (or no such material),\n"
     "            4 output not written\n";
 
-bool parseInt(const std::string& s, long long lo, long long hi, int& out) {
-  long long v = 0;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || v < lo || v > hi) return false;
-  out = static_cast<int>(v);
-  return true;
-}
-
 // 'a=1,b=[1,2,3],shader=blinn' → {"a": 1, "b": [1,2,3], "shader": "blinn"}; commas inside
 // brackets do not split. Returns false with a reason on a malformed item.
 bool parseParams(const std::string& text, json& out, std::string& err) {
@@ -97,13 +89,6 @@ bool parseParams(const std::string& text, json& out, std::string& err) {
   return true;
 }
 
-void printDiagnostics(const Diagnostics& diag, bool quiet) {
-  for (const auto& d : diag.items()) {
-    if (d.severity == Severity::Info || (quiet && d.severity != Severity::Error)) continue;
-    std::fprintf(stderr, "phong3ds swatch: %s%s\n", d.severity == Severity::Error ? "error: " : "", d.str().c_str());
-  }
-}
-
 std::string safeName(const std::string& name) {
   std::string s;
   for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
@@ -119,11 +104,7 @@ int run(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> texture_dirs;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= args.size()) return false;
-      v = args[++i];
-      return true;
-    };
+    auto value = [&](std::string& out) { return nextArg(args, i, out); };
     std::string v;
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
@@ -187,7 +168,7 @@ int run(const std::vector<std::string>& args) {
     ReadResult rr = read3dsFile(input, ReadOptions::materialsOnly());
     diag.append(rr.diagnostics);
     if (!rr.ok) {
-      printDiagnostics(diag, false);
+      printDiagnostics("swatch", diag, false);
       if (!diag.hasErrors()) std::fprintf(stderr, "phong3ds swatch: %s: not a .3ds/.mli file\n", input.c_str());
       return kExitBadInput;
     }
@@ -233,7 +214,7 @@ int run(const std::vector<std::string>& args) {
       Diagnostics pd("--params");
       Material merged = materialFromJson(j, pd, "--params");
       if (pd.hasErrors()) {
-        printDiagnostics(pd, false);
+        printDiagnostics("swatch", pd, false);
         return kExitUsage;
       }
       diag.append(pd);
@@ -266,13 +247,13 @@ int run(const std::vector<std::string>& args) {
     scenes.push_back(swatchScene(materials[i], so));
     AdaptiveStats st;
     if (adaptive ? !renderAdaptive(scenes.back(), opt, ao, results[i], st, diag) : !render(scenes.back(), opt, results[i], diag)) {
-      printDiagnostics(diag, quiet);
+      printDiagnostics("swatch", diag, quiet);
       return kExitBadInput;
     }
     render_ms += results[i].stats.seconds * 1e3;
     inputs.insert(inputs.end(), results[i].textures_read.begin(), results[i].textures_read.end());
   }
-  printDiagnostics(diag, quiet);
+  printDiagnostics("swatch", diag, quiet);
 
   if (sheet || materials.size() == 1) {
     RenderResult combined;

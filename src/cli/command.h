@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/diag.h"
+
 namespace p3ds::cli {
 
 struct Command {
@@ -24,5 +26,15 @@ struct Registrar {
 
 // Prints "phong3ds <cmd>: <message>" to stderr and returns kExitUsage.
 int usageError(const std::string& cmd, const std::string& message);
+
+// The argument loops' shared steps. nextArg: the value after option args[i] — moves i onto it
+// and returns true, or returns false when args[i] is the last argument.
+bool nextArg(const std::vector<std::string>& args, size_t& i, std::string& value);
+// A decimal integer in [lo, hi], the whole string (no sign other than '-', no spaces, no
+// trailing characters); false otherwise, out untouched.
+bool parseInt(const std::string& s, long long lo, long long hi, int& out);
+// Prints diag's warnings and errors to stderr, one line each, "phong3ds <cmd>: [error: ]…";
+// with quiet only the errors. Info lines are not printed.
+void printDiagnostics(const std::string& cmd, const Diagnostics& diag, bool quiet);
 
 }  // namespace p3ds::cli
