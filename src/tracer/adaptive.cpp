@@ -10,6 +10,8 @@
 // Accumulators are double: sums of up to 4096 squared means must not cancel.
 #include "tracer/adaptive.h"
 
+#include "tracer/splitmix.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,12 +21,6 @@ namespace p3ds {
 
 namespace {
 
-inline uint64_t splitmix(uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 struct PixelAcc {
   double sum[3] = {0, 0, 0};    // Σ n_b·m_b (unclamped: the output mean)
@@ -63,7 +59,7 @@ uint32_t squareBelow(uint32_t n, uint32_t floor) {
 
 }  // namespace
 
-uint64_t batchSeed(uint64_t seed, int batch) { return splitmix(seed + static_cast<uint64_t>(batch) * 0x632BE59BD9B4E019ull); }
+uint64_t batchSeed(uint64_t seed, int batch) { return splitMix64(seed + static_cast<uint64_t>(batch) * 0x632BE59BD9B4E019ull); }
 
 bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error) {
   if (o.batch_spp < 2 || o.batch_spp > 4096) {

@@ -31,6 +31,7 @@
 #include "tracer/embree_accel.h"
 #include "tracer/geometry.h"
 #include "tracer/simd.h"
+#include "tracer/splitmix.h"
 #include "tracer/surface_maps.h"
 
 namespace p3ds {
@@ -74,24 +75,15 @@ inline glm::vec3 rayDir(const CameraFrame& c, float x, float y) {
   return glm::normalize(c.f + sx * c.r + sy * c.u);
 }
 
-// SplitMix64 (Steele, Lea & Flood 2014) as a hash; floats from the top 24 bits.
-inline uint64_t mix64(uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-// SplitMix64 as a generator: the state advances by the golden gamma and each output is the
+// SplitMix64 (tracer/splitmix.h) as a generator: the state advances by the golden gamma and each output is the
 // mix of the state, so successive outputs do not wait on each other; one output gives two
 // 24-bit floats.
 struct Rng {
   uint64_t s;
   uint64_t next64() {
-    s += 0x9E3779B97F4A7C15ull;
-    uint64_t z = s;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
+    const uint64_t z = splitMix64(s);
+    s += kSplitMixGamma;
+    return z;
   }
   float next() { return static_cast<float>(next64() >> 40) * (1.0f / 16777216.0f); }
   glm::vec2 next2() {
@@ -757,10 +749,7 @@ P3DS_SIMD_CLONES void jitteredGrid(uint64_t s0, int m, glm::vec2* pts) {
   const int n = m * m;  // ≤ 4096
   alignas(64) float ux[4096], uy[4096];
   for (int k = 0; k < n; ++k) {
-    uint64_t z = s0 + static_cast<uint64_t>(k + 1) * 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
+    const uint64_t z = splitMix64(s0 + static_cast<uint64_t>(k) * kSplitMixGamma);
     // Both values are below 2^24: exact as int32, whose conversion vectorises.
     ux[k] = static_cast<float>(static_cast<int32_t>(z >> 40)) * (1.0f / 16777216.0f);
     uy[k] = static_cast<float>(static_cast<int32_t>((z >> 16) & 0xFFFFFFu)) * (1.0f / 16777216.0f);
@@ -777,7 +766,7 @@ void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>&
     pts[0] = glm::vec2(0.5f);
     return;
   }
-  Rng rng{mix64(seed ^ mix64((static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x)))};
+  Rng rng{splitMix64(seed ^ splitMix64((static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x)))};
   const int m = static_cast<int>(std::sqrt(static_cast<double>(spp)) + 0.5);  // spp ≥ 2: rounds
   if (m * m == spp) {
     jitteredGrid(rng.s, m, pts.data());
