@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
 
+#include "core/paths.h"
 #include "fixtures.h"
 #include "gltf/convert.h"
 #include "gltf/gltf_writer.h"
@@ -375,3 +377,53 @@ TEST(GltfFormulas, SrgbAndRoughness) {
 }
 
 }  // namespace
+
+// resolveTexture's fast checks (one lstat per component instead of canonical paths): a link
+// that stays inside the folder is still followed, a link that leaves it is refused, a file
+// standing where a folder is needed is not found, and each stage still finds what it finds.
+TEST(TextureLookup, LinksInsideFollowedOutsideRefusedFilesAreNotFolders) {
+  const fs::path root = fs::temp_directory_path() / ("p3ds_gltf_lookup_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const fs::path model = root / "model";
+  fs::create_directories(model / "Maps");
+  auto touch = [](const fs::path& p) { std::FILE* f = std::fopen(p.c_str(), "wb"); ASSERT_TRUE(f); std::fputs("x", f); std::fclose(f); };
+  touch(model / "Maps" / "Wood.png");
+  touch(model / "plain.png");
+  touch(root / "outside.png");
+  fs::create_symlink(model / "plain.png", model / "inner_link.png");  // stays inside
+  fs::create_symlink(root / "outside.png", model / "outer_link.png"); // leaves the folder
+  fs::create_directory_symlink(model / "Maps", model / "maplink");   // folder link inside
+  const std::vector<fs::path> folders = {model};
+
+  TextureLookup a = resolveTexture("plain.png", folders);  // stage 1, no link
+  ASSERT_TRUE(a.path.has_value());
+  EXPECT_EQ(*a.path, model / "plain.png");
+  EXPECT_TRUE(a.message.empty());
+
+  TextureLookup b = resolveTexture("maps\\WOOD.PNG", folders);  // stage 2, two components
+  ASSERT_TRUE(b.path.has_value());
+  EXPECT_EQ(*b.path, model / "Maps" / "Wood.png");
+  EXPECT_NE(b.message.find("case-insensitively"), std::string::npos);
+
+  TextureLookup c = resolveTexture("inner_link.png", folders);  // a link, but inside
+  ASSERT_TRUE(c.path.has_value());
+  EXPECT_FALSE(c.refused);
+
+  TextureLookup d = resolveTexture("maplink/Wood.png", folders);  // a folder link, inside
+  ASSERT_TRUE(d.path.has_value());
+  EXPECT_FALSE(d.refused);
+
+  TextureLookup e = resolveTexture("outer_link.png", folders);  // leaves the folder
+  EXPECT_FALSE(e.path.has_value());
+  EXPECT_TRUE(e.refused);
+
+  TextureLookup f = resolveTexture("plain.png/Wood.png", folders);  // a file is not a folder
+  EXPECT_FALSE(f.path.has_value());
+  EXPECT_FALSE(f.refused);
+
+  TextureLookup g = resolveTexture("Maps", folders);  // a folder is not an image
+  EXPECT_FALSE(g.path.has_value());
+  EXPECT_FALSE(g.refused);
+
+  fs::remove_all(root);
+}
