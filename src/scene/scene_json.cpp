@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "reader/reader.h"
 #include "scene/from3ds.h"
+#include "schema/json_checks.h"
 #include "schema/phong_json.h"
 
 namespace p3ds {
@@ -20,45 +21,12 @@ namespace {
 
 using nlohmann::json;
 
-class Checker {
+class Checker : public JsonChecks {
  public:
-  explicit Checker(Diagnostics& diag) : diag_(diag) {}
-  bool ok() const { return ok_; }
-  void error(const std::string& where, const std::string& msg) {
-    diag_.error(where, msg);
-    ok_ = false;
-  }
-  Diagnostics& diag() { return diag_; }
-
-  static std::string typeName(const json& v) {
-    if (v.is_null()) return "null";
-    if (v.is_boolean()) return "a boolean";
-    if (v.is_number()) return "a number";
-    if (v.is_string()) return "a string";
-    if (v.is_array()) return "an array";
-    return "an object";
-  }
-
-  bool object(const json& v, const std::string& where) {
-    if (v.is_object()) return true;
-    error(where, "expected an object, got " + typeName(v));
-    return false;
-  }
+  explicit Checker(Diagnostics& diag) : JsonChecks(diag) {}
   // Reports every key not in `allowed`.
   void keys(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      bool known = false;
-      for (const char* a : allowed)
-        if (it.key() == a) known = true;
-      if (!known) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        error(join(where, it.key()), "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-  static std::string join(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
+    allowOnly(obj, where, allowed);
   }
   bool number(const json& v, const std::string& where, float& out, double lo, double hi, bool lo_open = false) {
     if (!v.is_number()) {
@@ -86,22 +54,6 @@ class Checker {
     out = static_cast<int>(d);
     return true;
   }
-  bool boolean(const json& v, const std::string& where, bool& out) {
-    if (!v.is_boolean()) {
-      error(where, "expected true or false, got " + typeName(v));
-      return false;
-    }
-    out = v.get<bool>();
-    return true;
-  }
-  bool string(const json& v, const std::string& where, std::string& out) {
-    if (!v.is_string()) {
-      error(where, "expected a string, got " + typeName(v));
-      return false;
-    }
-    out = v.get<std::string>();
-    return true;
-  }
   bool vec3(const json& v, const std::string& where, glm::vec3& out, double lo = -1e30, double hi = 1e30,
             bool lo_open = false) {
     if (!v.is_array() || v.size() != 3) {
@@ -124,8 +76,6 @@ class Checker {
     if (!s.empty() && s.back() == '.') s.pop_back();
     return s;
   }
-  Diagnostics& diag_;
-  bool ok_ = true;
 };
 
 void readCamera(Checker& c, const json& j, CameraDesc& cam) {

@@ -3,6 +3,7 @@
 // documented in phong_json.h and docs/MODEL.md §6.
 #include "schema/phong_json.h"
 #include "schema/raw_json.h"
+#include "schema/json_checks.h"
 
 #include <algorithm>
 #include <charconv>
@@ -48,44 +49,10 @@ const char* tilingName(Tiling t) {
   return "wrap";
 }
 
-std::string typeName(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
-  }
-}
-
-class Reader {
+class Reader : public JsonChecks {
  public:
-  Reader(Diagnostics& d) : diag_(d) {}
+  explicit Reader(Diagnostics& d) : JsonChecks(d) {}
 
-  static std::string join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
-
-  void error(const std::string& where, const std::string& msg) { diag_.error(where, msg); }
-
-  bool object(const json& v, const std::string& where) {
-    if (v.is_object()) return true;
-    error(where, "expected an object, got " + typeName(v));
-    return false;
-  }
-  void allowOnly(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || it.key() == a;
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        error(join(where, it.key()), "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
   // A number as float: a finite double outside float's range becomes ±FLT_MAX-ish ±inf, which
   // sanitizeMaterial clamps with a warning.
   bool number(const json& v, const std::string& where, float& out) {
@@ -94,22 +61,6 @@ class Reader {
       return false;
     }
     out = static_cast<float>(v.get<double>());
-    return true;
-  }
-  bool boolean(const json& v, const std::string& where, bool& out) {
-    if (!v.is_boolean()) {
-      error(where, "expected true or false, got " + typeName(v));
-      return false;
-    }
-    out = v.get<bool>();
-    return true;
-  }
-  bool string(const json& v, const std::string& where, std::string& out) {
-    if (!v.is_string()) {
-      error(where, "expected a string, got " + typeName(v));
-      return false;
-    }
-    out = v.get<std::string>();
     return true;
   }
   template <int N>
@@ -141,8 +92,6 @@ class Reader {
     return true;
   }
 
- private:
-  Diagnostics& diag_;
 };
 
 }  // namespace
@@ -207,7 +156,7 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
   if (j.contains("version")) {
     const json& v = j["version"];
     if (!v.is_number_integer() && !v.is_number_unsigned()) {
-      r.error(key("version"), "expected an integer, got " + (v.is_number() ? v.dump() : typeName(v)));
+      r.error(key("version"), "expected an integer, got " + (v.is_number() ? v.dump() : JsonChecks::typeName(v)));
     } else if (v.get<long long>() != kPhongJsonVersion) {
       r.error(key("version"), "unsupported extras.phong version " + v.dump() + " (this program reads version " +
                                   std::to_string(kPhongJsonVersion) + ")");
@@ -246,7 +195,7 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
     } else if (v.is_number()) {
       r.number(v, key("self_illum"), m.self_illum);
     } else {
-      r.error(key("self_illum"), "expected a number (mono) or an array of 3 numbers (colour), got " + typeName(v));
+      r.error(key("self_illum"), "expected a number (mono) or an array of 3 numbers (colour), got " + JsonChecks::typeName(v));
     }
   }
   if (j.contains("opacity")) r.number(j["opacity"], key("opacity"), m.opacity);
