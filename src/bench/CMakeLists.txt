@@ -6,7 +6,7 @@ endif()
 add_library(p3ds_bench bench.cpp metrics.cpp svg_plot.cpp scenes.cpp part_render.cpp part_parse.cpp
             part_convert.cpp part_rays.cpp part_skips.cpp)
 add_library(p3ds::bench ALIAS p3ds_bench)
-target_link_libraries(p3ds_bench PUBLIC p3ds::core p3ds::image p3ds::tracer p3ds::reader p3ds::writer3ds p3ds::model glm::glm
+target_link_libraries(p3ds_bench PUBLIC p3ds::core p3ds::image p3ds::tracer p3ds::scene p3ds::reader p3ds::writer3ds p3ds::model glm::glm
                       PRIVATE Threads::Threads p3ds::warnings)
 # Figure scenes, the checker texture and the SVG rasteriser come from the figures module.
 if(TARGET p3ds_figures)

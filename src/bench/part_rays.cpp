@@ -13,6 +13,7 @@
 #include "bench/parts.h"
 #include "bench/scenes.h"
 #include "tracer/embree_accel.h"
+#include "scene/mesh_shapes.h"
 #include "tracer/geometry.h"
 #include "tracer/render.h"
 
@@ -53,46 +54,10 @@ Scene floorScene(int size, int spp) {
   return s;
 }
 
-// A UV sphere of 2·rings·(segments) triangles (minus the poles' degenerate ones) and a box.
-TriMesh sphereMesh(glm::vec3 c, float r, int rings, int segments) {
-  TriMesh m;
-  m.name = "sphere";
-  for (int i = 0; i <= rings; ++i) {
-    const float th = kPiF * static_cast<float>(i) / static_cast<float>(rings);
-    for (int j = 0; j <= segments; ++j) {
-      const float ph = 2.0f * kPiF * static_cast<float>(j) / static_cast<float>(segments);
-      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      m.positions.push_back(c + r * n);
-      m.normals.push_back(n);
-    }
-  }
-  const auto idx = [&](int i, int j) { return static_cast<uint32_t>(i * (segments + 1) + j); };
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < segments; ++j) {
-      if (i > 0) m.indices.insert(m.indices.end(), {idx(i, j), idx(i + 1, j), idx(i, j + 1)});
-      if (i < rings - 1) m.indices.insert(m.indices.end(), {idx(i, j + 1), idx(i + 1, j), idx(i + 1, j + 1)});
-    }
-  m.primitives.push_back({0, 0, static_cast<uint32_t>(m.indices.size())});
-  return m;
-}
-
-TriMesh boxMesh(glm::vec3 c, glm::vec3 size) {
-  TriMesh m;
-  m.name = "box";
-  const glm::vec3 h = 0.5f * size;
-  for (int k = 0; k < 8; ++k)
-    m.positions.push_back(c + glm::vec3((k & 1) ? h.x : -h.x, (k & 2) ? h.y : -h.y, (k & 4) ? h.z : -h.z));
-  const uint32_t f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  for (auto& t : f) m.indices.insert(m.indices.end(), {t[0], t[1], t[2]});
-  m.primitives.push_back({0, 0, 36});
-  return m;
-}
-
 Scene meshScene(const Scene& analytic) {
   Scene s = analytic;
   s.objects.clear();
-  s.meshes = {sphereMesh(glm::vec3(0, 1, 0), 1.0f, 100, 100), boxMesh(glm::vec3(0, -0.25f, 0), glm::vec3(5, 0.5f, 5))};
+  s.meshes = {uvSphereMesh(glm::vec3(0, 1, 0), 1.0f, 100, 100), boxMesh(glm::vec3(0, -0.25f, 0), glm::vec3(5, 0.5f, 5))};
   for (int i = 0; i < 2; ++i) {
     ObjectDesc o;
     o.type = ObjectDesc::Type::Mesh;

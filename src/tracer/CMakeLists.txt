@@ -19,7 +19,7 @@ target_include_directories(p3ds_tracer PRIVATE $<TARGET_PROPERTY:embree,INTERFAC
 # bench_tracer: throughput figures (not a test), only with P3DS_BENCH.
 if(P3DS_BENCH)
   add_executable(bench_tracer bench_tracer.cpp)
-  target_link_libraries(bench_tracer PRIVATE p3ds_tracer p3ds::warnings)
+  target_link_libraries(bench_tracer PRIVATE p3ds_tracer p3ds_scene p3ds::warnings)  # scene: mesh_shapes
   # The swatch timing runs the phong3ds of the same build (defined later, in src/cli).
   target_compile_definitions(bench_tracer PRIVATE
       $<$<TARGET_EXISTS:phong3ds>:P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>">)

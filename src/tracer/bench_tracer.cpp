@@ -21,6 +21,7 @@
 
 #include "tracer/embree_accel.h"
 #include "tracer/render.h"
+#include "scene/mesh_shapes.h"
 #include "tracer/simd.h"
 
 extern char** environ;
@@ -59,42 +60,10 @@ Scene floorsScene(int spp) {
   return s;
 }
 
-TriMesh sphereMesh(glm::vec3 c, float r, int seg) {
-  TriMesh m;
-  for (int j = 0; j <= seg; ++j)
-    for (int i = 0; i <= 2 * seg; ++i) {
-      const double th = M_PI * j / seg, ph = M_PI * i / seg;
-      const glm::vec3 n(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::cos(th)),
-                        static_cast<float>(std::sin(th) * std::sin(ph)));
-      m.positions.push_back(c + r * n);
-      m.normals.push_back(n);
-    }
-  const uint32_t row = static_cast<uint32_t>(2 * seg + 1);
-  for (uint32_t j = 0; j < static_cast<uint32_t>(seg); ++j)
-    for (uint32_t i = 0; i < static_cast<uint32_t>(2 * seg); ++i) {
-      const uint32_t a = j * row + i, b = a + 1, cc = a + row, d = cc + 1;
-      if (j != 0) m.indices.insert(m.indices.end(), {a, cc, b});
-      if (j != static_cast<uint32_t>(seg) - 1) m.indices.insert(m.indices.end(), {b, cc, d});
-    }
-  m.primitives.push_back({0, 0, static_cast<uint32_t>(m.indices.size())});
-  return m;
-}
-
-TriMesh boxMesh(glm::vec3 c, glm::vec3 size) {
-  TriMesh m;
-  const glm::vec3 h = 0.5f * size;
-  for (int k = 0; k < 8; ++k)
-    m.positions.push_back(c + glm::vec3((k & 1) ? h.x : -h.x, (k & 2) ? h.y : -h.y, (k & 4) ? h.z : -h.z));
-  m.normals.assign(8, glm::vec3(0, 1, 0));
-  m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-  m.primitives.push_back({0, 0, 36});
-  return m;
-}
-
 Scene meshScene(int spp) {
   Scene s = floorsScene(spp);
   s.objects.clear();
-  s.meshes = {sphereMesh({0, 1, 0}, 1.0f, 70), boxMesh({0, -0.25f, 0}, {5, 0.5f, 5})};
+  s.meshes = {uvSphereMesh({0, 1, 0}, 1.0f, 70, 140), boxMesh({0, -0.25f, 0}, {5, 0.5f, 5})};
   for (int i = 0; i < 2; ++i) {
     ObjectDesc o;
     o.type = ObjectDesc::Type::Mesh;

@@ -1,6 +1,6 @@
 file(GLOB P3DS_TRACER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tracer_tests ${P3DS_TRACER_TESTS})
-target_link_libraries(tracer_tests PRIVATE p3ds::tracer p3ds::image p3ds::model GTest::gtest_main p3ds::warnings)
+target_link_libraries(tracer_tests PRIVATE p3ds::tracer p3ds::scene p3ds::image p3ds::model GTest::gtest_main p3ds::warnings)
 target_compile_definitions(tracer_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
 # cli_test.cpp runs the phong3ds commands this module provides (render, swatch).
 if(TARGET phong3ds)

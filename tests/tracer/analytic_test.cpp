@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "image/image.h"
+#include "scene/mesh_shapes.h"
 #include "tracer/presets.h"
 #include "tracer/render.h"
 
@@ -316,29 +317,6 @@ TEST(Analytic, SingleConvexObjectTracesNoShadowRays) {
 }
 
 // A UV sphere as a triangle mesh with smooth (exact) normals, for the mesh tests.
-TriMesh uvSphere(glm::vec3 c, float rad, int seg) {
-  TriMesh m;
-  m.name = "sphere";
-  for (int j = 0; j <= seg; ++j)
-    for (int i = 0; i <= 2 * seg; ++i) {
-      const double th = M_PI * j / seg, ph = M_PI * i / seg;
-      const glm::vec3 n(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::cos(th)),
-                        static_cast<float>(std::sin(th) * std::sin(ph)));
-      m.positions.push_back(c + rad * n);
-      m.normals.push_back(n);
-      m.uvs.emplace_back(static_cast<float>(i) / static_cast<float>(2 * seg), 1.0f - static_cast<float>(j) / static_cast<float>(seg));
-    }
-  const uint32_t row = static_cast<uint32_t>(2 * seg + 1);
-  for (uint32_t j = 0; j < static_cast<uint32_t>(seg); ++j)
-    for (uint32_t i = 0; i < static_cast<uint32_t>(2 * seg); ++i) {
-      const uint32_t a = j * row + i, b = a + 1, cc = a + row, d = cc + 1;
-      if (j != 0) m.indices.insert(m.indices.end(), {a, cc, b});
-      if (j != static_cast<uint32_t>(seg) - 1) m.indices.insert(m.indices.end(), {b, cc, d});
-    }
-  m.primitives.push_back({0, 0, static_cast<uint32_t>(m.indices.size())});
-  return m;
-}
-
 TEST(Analytic, NoShadowAcneOnSpheresRestingOnABox) {
   // An analytic sphere and a mesh sphere resting on a box, light from above-left: on the
   // spheres, every pixel with N·L > 0.2 (well away from the terminator, where a mesh may
@@ -346,7 +324,7 @@ TEST(Analytic, NoShadowAcneOnSpheresRestingOnABox) {
   Scene s = twoObjects(true);
   s.objects[0].center = {-1.1f, 1.0f, 0};
   s.lights[0].direction = glm::normalize(glm::vec3(0.5f, -1.0f, -0.3f));
-  s.meshes.push_back(uvSphere({1.1f, 1.0f, 0}, 1.0f, 48));
+  s.meshes.push_back(uvSphereMesh({1.1f, 1.0f, 0}, 1.0f, 48, 96));
   ObjectDesc mo;
   mo.type = ObjectDesc::Type::Mesh;
   mo.mesh = 0;
@@ -431,7 +409,7 @@ TEST(Analytic, MeshSphereMatchesTheAnalyticSphere) {
   Scene a = sphereScene(law, glm::vec3(-glm::normalize(glm::vec3(-1, 1, 1))), 96);
   Scene m = a;
   m.objects.clear();
-  m.meshes.push_back(uvSphere({0, 0, 0}, 1.0f, 96));
+  m.meshes.push_back(uvSphereMesh({0, 0, 0}, 1.0f, 96, 192));
   ObjectDesc mo;
   mo.type = ObjectDesc::Type::Mesh;
   mo.mesh = 0;
