@@ -34,7 +34,7 @@ glm::vec3 clamp01(glm::vec3 v, glm::vec3 fallback) {
 // square to 2e-90 .. 1.2e77, well inside double's normal range, so no pre-scaling is needed.
 bool normalize3(glm::vec3 v, double out[3]) {
   if (!finite3(v)) return false;
-  const double x = v.x, y = v.y, z = v.z;
+  const double x = static_cast<double>(v.x), y = static_cast<double>(v.y), z = static_cast<double>(v.z);
   const double len2 = x * x + y * y + z * z;
   if (!(len2 > 0.0)) return false;
   const double inv = 1.0 / std::sqrt(len2);
@@ -51,7 +51,7 @@ double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * 
 using LD = long double;
 bool normalizeLD(glm::vec3 v, LD out[3]) {
   if (!finite3(v)) return false;
-  const LD x = v.x, y = v.y, z = v.z;
+  const LD x = static_cast<LD>(v.x), y = static_cast<LD>(v.y), z = static_cast<LD>(v.z);
   const LD len = std::sqrt(x * x + y * y + z * z);
   if (!(len > 0)) return false;
   out[0] = x / len;
@@ -213,7 +213,7 @@ PreparedMaterial prepare(const Material& m) {
     case KMode::Soften:
       if (soften > 0.0f) {
         pm.path = blinn ? SpecularPath::BlinnSoften : SpecularPath::PhongSoften;
-        pm.soften = soften;
+        pm.soften = static_cast<double>(soften);
         pm.inv_soften = 1.0 / static_cast<double>(soften);
       } else {
         pm.path = blinn ? SpecularPath::BlinnInside : SpecularPath::PhongInside;  // k = 1
@@ -222,11 +222,11 @@ PreparedMaterial prepare(const Material& m) {
       break;
     case KMode::InsideConst:
       pm.path = blinn ? SpecularPath::BlinnInside : SpecularPath::PhongInside;
-      pm.k = clampf(m.k, 0.0f, 1.0f, 1.0f);
+      pm.k = static_cast<double>(clampf(m.k, 0.0f, 1.0f, 1.0f));
       break;
     case KMode::OutsideConst:
       pm.path = blinn ? SpecularPath::BlinnOutside : SpecularPath::PhongOutside;
-      pm.k = clampf(m.k, 0.0f, 1.0f, 1.0f);
+      pm.k = static_cast<double>(clampf(m.k, 0.0f, 1.0f, 1.0f));
       break;
   }
   return pm;
@@ -247,7 +247,7 @@ double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::
     ++acc.rejected;
     return 0.0;
   }
-  double c3[3] = {C.x, C.y, C.z};
+  double c3[3] = {static_cast<double>(C.x), static_cast<double>(C.y), static_cast<double>(C.z)};
   for (double& ch : c3) {
     if (!std::isfinite(ch) || ch < 0.0) {  // NaN, Inf or a negative ("dark") light: contributes 0
       ++acc.rejected;
