@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -51,10 +50,15 @@ TEST(Pipeline, WritesEveryFigureAndAGalleryThatLinksOnlyExistingFiles) {
     for (const auto& p : fig.panels) EXPECT_EQ(slurp(o / "scenes" / p.scene), std::string(*embeddedScene(p.scene)));
 
   const std::string html = slurp(o / "index.html");
-  const std::regex link_re(R"re((?:src|href)="([^"#]+)")re");
+  // Every src="…" and href="…" whose value has no '#' (a scan, not std::regex: GCC 12 warns
+  // falsely, -Wmaybe-uninitialized, inside <regex>).
   std::set<std::string> links;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), link_re); it != std::sregex_iterator(); ++it)
-    links.insert((*it)[1]);
+  for (const std::string attr : {"src=\"", "href=\""})
+    for (size_t p = html.find(attr); p != std::string::npos; p = html.find(attr, p + 1)) {
+      const size_t b = p + attr.size(), e = html.find_first_of("\"#", b);
+      if (e == std::string::npos) break;
+      if (html[e] == '"' && e > b) links.insert(html.substr(b, e - b));
+    }
   EXPECT_GE(links.size(), 20u);
   for (const auto& l : links) {
     EXPECT_NE(l.front(), '/') << l;

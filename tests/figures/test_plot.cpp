@@ -86,8 +86,13 @@ TEST(Fig2Plot, HandWorkedValues) {
 
 TEST(Fig2Plot, AxesTicksAndLabels) {
   const CosPowerPlot plot = makeCosPowerPlot();
-  for (int t = 0; t <= 90; t += 15)
-    EXPECT_NE(plot.svg.find(">" + std::to_string(t) + "\u00B0</text>"), std::string::npos) << t;
+  for (int t = 0; t <= 90; t += 15) {
+    // Appended, not "a" + s + "b": GCC 12 warns falsely (-Wrestrict) on that operator+ chain.
+    std::string label = ">";
+    label += std::to_string(t);
+    label += "\u00B0</text>";
+    EXPECT_NE(plot.svg.find(label), std::string::npos) << t;
+  }
   for (const char* v : {">0.0<", ">0.2<", ">0.4<", ">0.6<", ">0.8<", ">1.0<"})
     EXPECT_NE(plot.svg.find(v), std::string::npos) << v;
   EXPECT_NE(plot.svg.find("\u03B8 (degrees)"), std::string::npos);
