@@ -11,6 +11,9 @@ install(TARGETS p3ds_oiio_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pho
 add_library(p3ds_image image.cpp texture.cpp)
 add_library(p3ds::image ALIAS p3ds_image)
 target_link_libraries(p3ds_image PUBLIC p3ds::core glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS} p3ds::warnings)
+# No floating-point traps are ever enabled in the project: without this GCC keeps float compares
+# under branches and does not vectorise the pixel loops (toBytes: "control flow in loop").
+target_compile_options(p3ds_image PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
 # Where the installed plugin sits relative to the installed executable, and where the built one is.
 file(RELATIVE_PATH P3DS_PLUGIN_REL_DIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}"
      "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/phong3ds")

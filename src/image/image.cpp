@@ -36,7 +36,17 @@ uint8_t toByte(float v) {
   if (v >= 1.0f) return 255;
   // lround(x) for 0 < x < 255, without the libm call (2 ms of a 256² swatch): x + 0.5 is exact in
   // double and truncation is floor for positive values, so halves round up as lround does.
+  // (In float, x + 0.5 can round up to the next integer: x = 0.5 − 2⁻²⁵ would give 1, not 0.)
   return static_cast<uint8_t>(static_cast<double>(v * 255.0f) + 0.5);
+}
+
+void toBytes(const float* __restrict in, uint8_t* __restrict out, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    const float v = in[i];
+    const float c = v > 0.0f ? std::min(v, 1.0f) : 0.0f;  // [0, 1]; NaN → 0
+    // c = 1 gives 255.5 → 255; otherwise toByte's rounding.
+    out[i] = static_cast<uint8_t>(static_cast<int32_t>(static_cast<double>(c * 255.0f) + 0.5));
+  }
 }
 
 ImageFormat imageFormatFor(const std::filesystem::path& path) {
@@ -157,7 +167,7 @@ std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vecto
   if (image.empty()) return "empty image";
   const size_t w = static_cast<size_t>(image.width), h = static_cast<size_t>(image.height);
   std::vector<uint8_t> pixels(w * h * 3);
-  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = toByte(image.rgb[i]);
+  toBytes(image.rgb.data(), pixels.data(), pixels.size());
   std::vector<png_bytep> rows(h);
   for (size_t y = 0; y < h; ++y) rows[y] = pixels.data() + y * w * 3;
   // PNG keywords are 1–79 Latin-1 characters; ours are ASCII.

@@ -44,6 +44,9 @@ using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 // The 8-bit value of a display-space channel: clamp to [0,1], ×255, round to nearest.
 // NaN gives 0 (no NaN reaches a file, SPEC §6).
 uint8_t toByte(float v);
+// toByte() of each of n values, written as selects so that the loop vectorises (a call per
+// channel was ~6 % of a 1-spp swatch).
+void toBytes(const float* in, uint8_t* out, size_t n);
 
 enum class ImageFormat { Png, Exr, Unknown };
 // From the extension, case-insensitive: .png → Png, .exr → Exr, else Unknown.

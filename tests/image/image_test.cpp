@@ -8,6 +8,9 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <vector>
+#include <limits>
+#include <cstring>
 
 #include "core/atomic_file.h"
 #include "image/image.h"
@@ -34,6 +37,32 @@ TEST(ToByte, ClampScaleRound) {
   EXPECT_EQ(toByte(0.4f / 255.0f), 0);
   EXPECT_EQ(toByte(0.6f / 255.0f), 1);
   EXPECT_EQ(toByte(200.49f / 255.0f), 200);
+}
+
+// The vectorised conversion agrees with lround(clamp(v)·255) — computed here in double, as
+// the reference — on 2.8 M floats spread over [0, 1] and on the values outside it.
+TEST(ToByte, ArrayConversionMatchesRoundingOfEveryValue) {
+  std::vector<float> in;
+  for (uint32_t bits = 0; bits <= 0x3F800000u; bits += 389) {
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    in.push_back(f);
+  }
+  for (int k = 0; k <= 255; ++k) {  // the halves between bytes, and their float neighbours
+    const float h = (static_cast<float>(k) + 0.5f) / 255.0f;
+    in.insert(in.end(), {h, std::nextafter(h, 0.0f), std::nextafter(h, 1.0f)});
+  }
+  in.insert(in.end(), {-0.0f, -1e-30f, -5.0f, 1.0f, 1.0000001f, 3e38f, std::numeric_limits<float>::infinity(),
+                       -std::numeric_limits<float>::infinity(), std::nanf(""), 0.49999997f / 255.0f});
+  std::vector<uint8_t> out(in.size());
+  toBytes(in.data(), out.data(), in.size());
+  size_t bad = 0;
+  for (size_t i = 0; i < in.size(); ++i) {
+    const float v = in[i];
+    const long want = !(v > 0.0f) ? 0 : (v >= 1.0f ? 255 : std::lround(static_cast<double>(v * 255.0f)));
+    if (out[i] != want || out[i] != toByte(v)) ++bad;
+  }
+  EXPECT_EQ(bad, 0u) << "of " << in.size();
 }
 
 TEST(Png, RoundTripWithTextChunks) {
