@@ -113,6 +113,7 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   // that pixel's accumulator only): the clamped mean per channel and the standard error. The
   // tests below then read them instead of dividing again for every pixel, neighbour and pass.
   std::vector<double> cmean(count * 3, 0.0), err(count, 0.0);
+  const uint32_t min_k = static_cast<uint32_t>(o.min_batches);
   // The pixels of the next batch (counts > 0): every pixel for the first batches, then the
   // active ones. Each pass costs in proportion to them, not to the image.
   std::vector<uint32_t> sampled(count);
@@ -143,6 +144,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       }
       a.n += n;
       ++a.k;
+      // Read only from the first test on, when every pixel has had its first batches.
+      if (a.k < min_k) continue;
       for (int c = 0; c < 3; ++c) cmean[i * 3 + static_cast<size_t>(c)] = a.csum[c] / a.n;
       err[i] = standardError(a);
     }

@@ -769,7 +769,16 @@ void samplePattern(int spp, uint64_t seed, int x, int y, std::vector<glm::vec2>&
   Rng rng{splitMix64(seed ^ splitMix64((static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x)))};
   const int m = static_cast<int>(std::sqrt(static_cast<double>(spp)) + 0.5);  // spp ≥ 2: rounds
   if (m * m == spp) {
-    jitteredGrid(rng.s, m, pts.data());
+    if (spp >= 16) {  // vector lanes pay from 16 samples on; below, the loop set-up costs more
+      jitteredGrid(rng.s, m, pts.data());
+      return;
+    }
+    const float inv = 1.0f / static_cast<float>(m);
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) {
+        const glm::vec2 u = rng.next2();  // the same values as jitteredGrid's
+        pts[static_cast<size_t>(j * m + i)] = glm::vec2((static_cast<float>(i) + u.x) * inv, (static_cast<float>(j) + u.y) * inv);
+      }
     return;
   }
   // Latin hypercube: stratum k in x, a shuffled stratum in y. (The permutation lives on the
