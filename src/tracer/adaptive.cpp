@@ -13,6 +13,7 @@
 #include "tracer/splitmix.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -90,7 +91,12 @@ bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error) {
 }
 
 bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const BatchRenderer& render_batch, uint64_t seed,
-                    ImageF& out, AdaptiveStats& stats, std::string& error) {
+                    ImageF& out, AdaptiveStats& stats, std::string& error, const ParallelFor* parallel) {
+  // body(begin, end) over [0, n): through `parallel` when given, else here.
+  auto forRange = [parallel](size_t n, const std::function<void(size_t, size_t)>& body) {
+    if (parallel && n > 0) (*parallel)(n, body);
+    else if (n > 0) body(0, n);
+  };
   const auto t0 = std::chrono::steady_clock::now();
   stats = AdaptiveStats{};
   if (!validAdaptiveOptions(o, error)) return false;
@@ -129,8 +135,9 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       return false;
     }
     ++stats.passes;
-    for (const uint32_t ii : sampled) {
-      const size_t i = ii;
+    forRange(sampled.size(), [&](size_t begin, size_t end) {
+    for (size_t s_i = begin; s_i < end; ++s_i) {
+      const size_t i = sampled[s_i];
       const uint16_t n = counts[i];
       if (n == 0) continue;
       PixelAcc& a = acc[i];
@@ -149,6 +156,7 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       for (int c = 0; c < 3; ++c) cmean[i * 3 + static_cast<size_t>(c)] = a.csum[c] / a.n;
       err[i] = standardError(a);
     }
+    });
     return true;
   };
 
@@ -174,8 +182,11 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
     // mean has ~(2r+1)² times the degrees of freedom of one pixel's estimate (which has k − 1),
     // so a smooth pixel whose two batches agreed by chance is not stopped, and a pixel next to
     // an edge or a thin line that its own samples missed is probed.
-    for (const uint32_t ii : todo) {
-      const size_t i = ii;
+    std::atomic<size_t> n_active{0};
+    forRange(todo.size(), [&](size_t begin, size_t end) {
+    size_t n_here = 0;
+    for (size_t t = begin; t < end; ++t) {
+      const size_t i = todo[t];
       const size_t y = i / W, x = i % W;
       if (r > 0) {
         const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
@@ -201,23 +212,21 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
         if (y + 1 < H) cmp(i + W);
         spread[i] = sp;
       }
-    }
-    size_t n_active = 0;
-    for (const uint32_t ii : todo) {
-      const size_t i = ii;
       // The neighbourhood counts only until the pixel has had probe_limit samples of its own
       // (spread_limit where the spread check fired): a pixel beside a silhouette that stays at
       // e ≈ 0 after that many is not on it.
       const uint32_t limit = spread[i] > spread_tol ? spread_limit : probe_limit;
       const double e = acc[i].n < limit ? pooled[i] : err[i];
       active[i] = acc[i].n < max_spp && e > tol;
-      n_active += active[i];
+      n_here += active[i];
     }
+    n_active += n_here;
+    });
     if (first_test) {
-      stats.active_fraction_after_min = static_cast<double>(n_active) / static_cast<double>(count);
+      stats.active_fraction_after_min = static_cast<double>(n_active.load()) / static_cast<double>(count);
       first_test = false;
     }
-    if (n_active == 0) break;
+    if (n_active.load() == 0) break;
     for (const uint32_t i : sampled) counts[i] = 0;
     sampled.clear();
     next_todo.clear();
@@ -300,7 +309,8 @@ bool renderAdaptive(const Scene& scene, const RenderOptions& options, const Adap
   };
   std::string error;
   out = RenderResult{};
-  if (!adaptiveSample(scene.image.width, scene.image.height, adaptive, batch, options.seed, out.image, stats, error)) {
+  const ParallelFor parallel = [&renderer](size_t n, const std::function<void(size_t, size_t)>& body) { renderer.parallelFor(n, body); };
+  if (!adaptiveSample(scene.image.width, scene.image.height, adaptive, batch, options.seed, out.image, stats, error, &parallel)) {
     if (!error.empty() && error != "batch render failed") diag.error("adaptive", error);
     return false;
   }

@@ -72,12 +72,20 @@ struct AdaptiveStats {
 // W×H. Returns false on failure (the driver stops and returns false).
 using BatchRenderer = std::function<bool(const std::vector<uint16_t>& counts, uint64_t seed, ImageF& out)>;
 
+// Runs body(begin, end) over disjoint ranges that cover [0, n), possibly on several threads at
+// once, and returns when all are done. The driver's per-pixel loops use it when given one
+// (renderAdaptive passes the Renderer's worker pool); each range writes only its own pixels.
+using ParallelFor = std::function<void(size_t n, const std::function<void(size_t begin, size_t end)>& body)>;
+
 // Checks options (false and a reason in `error` when out of range).
 bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error);
 
 // The driver (rule above). `seed` seeds batch b with mixSeed(seed, b). out gets the W×H means.
+// With `parallel`, the per-pixel loops (accumulating a batch, the tests) run through it; the
+// result is the same either way.
 bool adaptiveSample(int width, int height, const AdaptiveOptions& options, const BatchRenderer& render_batch,
-                    uint64_t seed, ImageF& out, AdaptiveStats& stats, std::string& error);
+                    uint64_t seed, ImageF& out, AdaptiveStats& stats, std::string& error,
+                    const ParallelFor* parallel = nullptr);
 
 // The seed of batch b (a SplitMix64 step of seed + b): distinct batches get independent patterns.
 uint64_t batchSeed(uint64_t seed, int batch);

@@ -923,7 +923,9 @@ struct PixelSum {
 // the caller has finished the job (its core was busy) does not join it: run() waits only for
 // the threads that entered the job, so a late thread never delays a pass — with many short
 // passes (adaptive sampling) on a loaded machine, waiting for each would cost a time slice per
-// pass.
+// pass. Between jobs a worker first spins for up to kSpin (polling the generation), then
+// sleeps: the adaptive sampler starts a job every few hundred microseconds, and a sleeping
+// vCPU takes far longer than that to wake in a VM.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads) {
@@ -932,7 +934,7 @@ class WorkerPool {
   ~WorkerPool() {
     {
       std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
+      stop_.store(true);
     }
     start_.notify_all();
     for (auto& th : threads_) th.join();
@@ -945,7 +947,7 @@ class WorkerPool {
       std::lock_guard<std::mutex> lock(m_);
       job_ = &job;
       open_ = true;
-      ++generation_;
+      generation_.fetch_add(1, std::memory_order_release);
     }
     start_.notify_all();
     job(0);
@@ -956,15 +958,25 @@ class WorkerPool {
   }
 
  private:
+  static constexpr std::chrono::microseconds kSpin{1000};
+
   void loop(int tid) {
     uint64_t seen = 0;
     for (;;) {
+      // Spin first: a job that follows within kSpin is taken without a sleep and a wake-up.
+      const auto until = std::chrono::steady_clock::now() + kSpin;
+      for (int i = 0; generation_.load(std::memory_order_acquire) == seen && !stop_.load(std::memory_order_relaxed); ++i) {
+#ifdef P3DS_HAVE_MXCSR
+        _mm_pause();
+#endif
+        if ((i & 63) == 63 && std::chrono::steady_clock::now() > until) break;
+      }
       const std::function<void(int)>* job;
       {
         std::unique_lock<std::mutex> lock(m_);
-        start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
+        start_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
+        if (stop_.load()) return;
+        seen = generation_.load();
         if (!open_) continue;
         job = job_;
         ++in_job_;
@@ -978,11 +990,11 @@ class WorkerPool {
   std::vector<std::thread> threads_;
   std::mutex m_;
   std::condition_variable start_, done_;
-  const std::function<void(int)>* job_ = nullptr;
-  uint64_t generation_ = 0;
-  int in_job_ = 0;
-  bool open_ = false;
-  bool stop_ = false;
+  const std::function<void(int)>* job_ = nullptr;  // guarded by m_
+  int in_job_ = 0;                                 // guarded by m_
+  bool open_ = false;                              // guarded by m_
+  std::atomic<uint64_t> generation_{0};            // written under m_, polled without it
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace
@@ -1188,6 +1200,28 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
   if (out.stats.rejected > 0)
     diag.warn("shading", std::to_string(out.stats.rejected) + " non-finite shading inputs were replaced by 0");
   return true;
+}
+
+void Renderer::parallelFor(size_t n, const std::function<void(size_t, size_t)>& body) {
+  Impl& I = *impl_;
+  // Chunks taken from a counter, so that a thread that joins late (or never) leaves nothing
+  // undone; ~4 chunks per thread keep both busy to the end.
+  const size_t threads = static_cast<size_t>(std::max(I.threads, 1));
+  const size_t chunk = std::max<size_t>(1024, n / (4 * threads) + 1);
+  if (threads == 1 || n <= chunk) {
+    if (n > 0) body(0, n);
+    return;
+  }
+  std::atomic<size_t> next{0};
+  std::function<void(int)> job = [&](int) {
+    for (;;) {
+      const size_t b = next.fetch_add(chunk, std::memory_order_relaxed);
+      if (b >= n) break;
+      body(b, std::min(n, b + chunk));
+    }
+  };
+  if (!I.pool) I.pool = std::make_unique<WorkerPool>(I.threads);
+  I.pool->run(job);
 }
 
 bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag) {

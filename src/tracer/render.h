@@ -36,6 +36,7 @@
 // object); no texture lookups without maps; background samples are never shaded.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -110,6 +111,10 @@ class Renderer {
   // written (with pixel_spp, pixels of count 0 keep what they held). The term images, with
   // options.terms, are always fresh.
   bool run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progress* progress, RenderResult& out, Diagnostics& diag);
+  // body(begin, end) over disjoint chunks covering [0, n), on the worker threads and the caller
+  // (the adaptive sampler's per-pixel loops, between runs); returns when all are done. After
+  // a successful prepare() only.
+  void parallelFor(size_t n, const std::function<void(size_t begin, size_t end)>& body);
 
  private:
   struct Impl;
