@@ -110,7 +110,7 @@ bool partRender(Context& c, PartOutput& po) {
       "Speed-up at equal RMSE: the uniform time interpolated (log-log) at the adaptive RMSE, over the adaptive time; "
       "sample ratio: the same with samples per pixel instead of seconds (independent of timing noise).",
       "Threads: " + std::string(c.opt.threads > 0 ? std::to_string(c.opt.threads) : "all cores") +
-          "; times are medians of " + std::to_string(cfg.reps) + " runs below 1 s."};
+          "; times are medians of " + std::to_string(cfg.reps) + " runs below 1 s, taken in rounds (every configuration once per round), so that a drift of the machine's speed reaches uniform and adaptive alike."};
 
   for (auto& it : items) {
     const Scene& s = it.scene;
@@ -121,54 +121,58 @@ bool partRender(Context& c, PartOutput& po) {
       ok = false;
       continue;
     }
-    std::vector<Run> runs;
-    for (int spp = 1; spp <= cfg.max_uniform; spp *= 2) {
-      RenderResult r;
-      bool good = true;
-      double first = 0;
-      const double sec = timeMedian(1, [&] { good = renderUniform(c, s, spp, kDefaultSeed, r); });
-      first = sec;
-      double med = first;
-      if (good && first < 1.0 && cfg.reps > 1) {
-        std::vector<double> ts = {first};
-        for (int k = 1; k < cfg.reps; ++k) ts.push_back(timeMedian(1, [&] { good = renderUniform(c, s, spp, kDefaultSeed, r) && good; }));
-        med = median(ts);
-      }
-      if (!good) {
-        ok = false;
-        break;
-      }
-      runs.push_back({"uniform", spp, static_cast<double>(spp), med, imageError(r.image, ref.image), 1, 1.0});
-    }
-    AdaptiveStats last_stats;
-    ImageF last_image;
-    for (int mx = cfg.max_adaptive_min; mx <= cfg.max_adaptive; mx *= 2) {
-      AdaptiveOptions ao;
-      ao.max_spp = mx;
-      ao.tolerance = cfg.tolerance;
-      RenderOptions o;
-      o.threads = c.opt.threads;
-      o.texture_dirs = {c.tmp};
+    // Every configuration (each uniform spp, each adaptive cap) is timed once per round, and
+    // the rounds repeat: a drift of the machine's speed during the part (another tenant on the
+    // host, the CPU's clock) then reaches uniform and adaptive alike instead of one block of
+    // them. A configuration whose first run took ≥ 1 s is not repeated.
+    struct Slot {
+      bool adaptive;
+      int spp;  // uniform spp or adaptive max_spp
+      std::vector<double> ts;
       RenderResult r;
       AdaptiveStats st;
-      std::vector<double> ts;
-      bool good = true;
-      for (int k = 0; k < cfg.reps && good; ++k) {
+    };
+    std::vector<Slot> slots;
+    for (int spp = 1; spp <= cfg.max_uniform; spp *= 2) slots.push_back({false, spp, {}, {}, {}});
+    for (int mx = cfg.max_adaptive_min; mx <= cfg.max_adaptive; mx *= 2) slots.push_back({true, mx, {}, {}, {}});
+    bool good = true;
+    for (int round = 0; round < std::max(cfg.reps, 1) && good; ++round)
+      for (Slot& sl : slots) {
+        if (!good) break;
+        if (round > 0 && sl.ts.front() >= 1.0) continue;
+        if (!sl.adaptive) {
+          sl.ts.push_back(timeMedian(1, [&] { good = renderUniform(c, s, sl.spp, kDefaultSeed, sl.r); }));
+          continue;
+        }
+        AdaptiveOptions ao;
+        ao.max_spp = sl.spp;
+        ao.tolerance = cfg.tolerance;
+        RenderOptions o;
+        o.threads = c.opt.threads;
+        o.texture_dirs = {c.tmp};
         Diagnostics d;
         const auto t0 = std::chrono::steady_clock::now();
-        good = renderAdaptive(s, o, ao, r, st, d);
-        ts.push_back(secondsSince(t0));
+        good = renderAdaptive(s, o, ao, sl.r, sl.st, d);
+        sl.ts.push_back(secondsSince(t0));
         if (!good)
           for (const auto& item : d.items()) c.diag.add(item.severity, item.offset, item.where, item.message);
-        if (ts.back() >= 1.0) break;
       }
-      if (!good) {
-        ok = false;
-        break;
+    if (!good) {
+      ok = false;
+      continue;
+    }
+    std::vector<Run> runs;
+    AdaptiveStats last_stats;
+    ImageF last_image;
+    for (Slot& sl : slots) {
+      if (!sl.adaptive) {
+        runs.push_back({"uniform", sl.spp, static_cast<double>(sl.spp), median(sl.ts), imageError(sl.r.image, ref.image), 1, 1.0});
+        continue;
       }
-      runs.push_back({"adaptive", mx, st.mean_spp, median(ts), imageError(r.image, ref.image), st.passes, st.active_fraction_after_min});
-      last_stats = st;
-      last_image = r.image;
+      runs.push_back({"adaptive", sl.spp, sl.st.mean_spp, median(sl.ts), imageError(sl.r.image, ref.image), sl.st.passes,
+                      sl.st.active_fraction_after_min});
+      last_stats = sl.st;
+      last_image = sl.r.image;
     }
     std::vector<CurvePoint> u_time, u_spp;
     for (const auto& r : runs)
