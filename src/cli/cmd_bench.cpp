@@ -15,7 +15,7 @@ constexpr const char* kHelp =
     "\n"
     "Measures speed against accuracy and writes tables (Markdown, TSV) and plots (SVG, and PNG\n"
     "when rsvg-convert or Chromium is installed) into DIR, with everything in DIR/summary.md.\n"
-    "Parts (default: all; 400 s measured on 2 shared cores, see docs/PERFORMANCE.md; --quick: ~20 s):\n"
+    "Parts (default: all; 31.5 s measured on the idle 2-core machine, see docs/PERFORMANCE.md; --quick: ~5 s):\n"
     "  render   time against error at 1…256 spp, uniform stratified vs adaptive sampling, for\n"
     "           the swatch and one scene of each figure; error against a 4096-spp reference\n"
     "  parse    materials-only vs full parse: a >= 100 MB generated file and the corpus, MB/s\n"
