@@ -10,18 +10,17 @@
 // Accumulators are double: sums of up to 4096 squared means must not cancel.
 #include "tracer/adaptive.h"
 
-#include "tracer/splitmix.h"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <string>
 
+#include "tracer/splitmix.h"
+
 namespace p3ds {
 
 namespace {
-
 
 struct PixelAcc {
   double sum[3] = {0, 0, 0};    // Σ n_b·m_b (unclamped: the output mean)
@@ -136,26 +135,26 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
     }
     ++stats.passes;
     forRange(sampled.size(), [&](size_t begin, size_t end) {
-    for (size_t s_i = begin; s_i < end; ++s_i) {
-      const size_t i = sampled[s_i];
-      const uint16_t n = counts[i];
-      if (n == 0) continue;
-      PixelAcc& a = acc[i];
-      const double w = static_cast<double>(n);
-      for (int c = 0; c < 3; ++c) {
-        const double m = static_cast<double>(batch.rgb[i * 3 + static_cast<size_t>(c)]);
-        const double mc = clamp01(std::isfinite(m) ? m : 0.0);
-        a.sum[c] += w * m;
-        a.csum[c] += w * mc;
-        a.csq[c] += w * mc * mc;
+      for (size_t s_i = begin; s_i < end; ++s_i) {
+        const size_t i = sampled[s_i];
+        const uint16_t n = counts[i];
+        if (n == 0) continue;
+        PixelAcc& a = acc[i];
+        const double w = static_cast<double>(n);
+        for (int c = 0; c < 3; ++c) {
+          const double m = static_cast<double>(batch.rgb[i * 3 + static_cast<size_t>(c)]);
+          const double mc = clamp01(std::isfinite(m) ? m : 0.0);
+          a.sum[c] += w * m;
+          a.csum[c] += w * mc;
+          a.csq[c] += w * mc * mc;
+        }
+        a.n += n;
+        ++a.k;
+        // Read only from the first test on, when every pixel has had its first batches.
+        if (a.k < min_k) continue;
+        for (int c = 0; c < 3; ++c) cmean[i * 3 + static_cast<size_t>(c)] = a.csum[c] / a.n;
+        err[i] = standardError(a);
       }
-      a.n += n;
-      ++a.k;
-      // Read only from the first test on, when every pixel has had its first batches.
-      if (a.k < min_k) continue;
-      for (int c = 0; c < 3; ++c) cmean[i * 3 + static_cast<size_t>(c)] = a.csum[c] / a.n;
-      err[i] = standardError(a);
-    }
     });
     return true;
   };
@@ -184,43 +183,43 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
     // an edge or a thin line that its own samples missed is probed.
     std::atomic<size_t> n_active{0};
     forRange(todo.size(), [&](size_t begin, size_t end) {
-    size_t n_here = 0;
-    for (size_t t = begin; t < end; ++t) {
-      const size_t i = todo[t];
-      const size_t y = i / W, x = i % W;
-      if (r > 0) {
-        const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
-        const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
-        const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
-        double sum = 0.0;
-        for (size_t yy = y0; yy <= y1; ++yy)
-          for (size_t xx = x0; xx <= x1; ++xx) sum += err[yy * W + xx];
-        const double mean = sum / static_cast<double>((y1 - y0 + 1) * (x1 - x0 + 1));
-        pooled[i] = std::max(err[i], mean);
-      } else {
-        pooled[i] = err[i];
+      size_t n_here = 0;
+      for (size_t t = begin; t < end; ++t) {
+        const size_t i = todo[t];
+        const size_t y = i / W, x = i % W;
+        if (r > 0) {
+          const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
+          const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
+          const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
+          double sum = 0.0;
+          for (size_t yy = y0; yy <= y1; ++yy)
+            for (size_t xx = x0; xx <= x1; ++xx) sum += err[yy * W + xx];
+          const double mean = sum / static_cast<double>((y1 - y0 + 1) * (x1 - x0 + 1));
+          pooled[i] = std::max(err[i], mean);
+        } else {
+          pooled[i] = err[i];
+        }
+        // Spread check: the largest difference between the pixel's mean and a 4-neighbour's.
+        if (spread_limit > probe_limit) {
+          double sp = 0.0;
+          auto cmp = [&](size_t j) {
+            for (size_t c = 0; c < 3; ++c) sp = std::max(sp, std::abs(cmean[i * 3 + c] - cmean[j * 3 + c]));
+          };
+          if (x > 0) cmp(i - 1);
+          if (x + 1 < W) cmp(i + 1);
+          if (y > 0) cmp(i - W);
+          if (y + 1 < H) cmp(i + W);
+          spread[i] = sp;
+        }
+        // The neighbourhood counts only until the pixel has had probe_limit samples of its own
+        // (spread_limit where the spread check fired): a pixel beside a silhouette that stays at
+        // e ≈ 0 after that many is not on it.
+        const uint32_t limit = spread[i] > spread_tol ? spread_limit : probe_limit;
+        const double e = acc[i].n < limit ? pooled[i] : err[i];
+        active[i] = acc[i].n < max_spp && e > tol;
+        n_here += active[i];
       }
-      // Spread check: the largest difference between the pixel's mean and a 4-neighbour's.
-      if (spread_limit > probe_limit) {
-        double sp = 0.0;
-        auto cmp = [&](size_t j) {
-          for (size_t c = 0; c < 3; ++c) sp = std::max(sp, std::abs(cmean[i * 3 + c] - cmean[j * 3 + c]));
-        };
-        if (x > 0) cmp(i - 1);
-        if (x + 1 < W) cmp(i + 1);
-        if (y > 0) cmp(i - W);
-        if (y + 1 < H) cmp(i + W);
-        spread[i] = sp;
-      }
-      // The neighbourhood counts only until the pixel has had probe_limit samples of its own
-      // (spread_limit where the spread check fired): a pixel beside a silhouette that stays at
-      // e ≈ 0 after that many is not on it.
-      const uint32_t limit = spread[i] > spread_tol ? spread_limit : probe_limit;
-      const double e = acc[i].n < limit ? pooled[i] : err[i];
-      active[i] = acc[i].n < max_spp && e > tol;
-      n_here += active[i];
-    }
-    n_active += n_here;
+      n_active += n_here;
     });
     if (first_test) {
       stats.active_fraction_after_min = static_cast<double>(n_active.load()) / static_cast<double>(count);
