@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -19,16 +18,30 @@ struct ParsedCurve {
 };
 
 // Independent reading of the SVG text: every <path class="curve" data-n=".." d="M x,y L x,y ...">.
+// (A plain scan, not std::regex: GCC 12 warns falsely, -Wmaybe-uninitialized, inside <regex>.)
 std::vector<ParsedCurve> parseCurves(const std::string& svg) {
   std::vector<ParsedCurve> out;
-  const std::regex path_re(R"re(<path class="curve" data-n="([0-9.]+)"[^>]* d="([^"]*)")re");
-  const std::regex pt_re(R"re([ML](-?[0-9.]+),(-?[0-9.]+))re");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re); it != std::sregex_iterator(); ++it) {
+  const std::string open = "<path class=\"curve\" data-n=\"";
+  for (size_t p = svg.find(open); p != std::string::npos; p = svg.find(open, p + 1)) {
+    const size_t n0 = p + open.size(), n1 = svg.find('"', n0), tag_end = svg.find('>', n0);
+    const size_t d0 = svg.find(" d=\"", n0);
+    if (n1 == std::string::npos || d0 == std::string::npos || d0 > tag_end) continue;
+    const size_t d1 = svg.find('"', d0 + 4);
+    if (d1 == std::string::npos) break;
     ParsedCurve c;
-    c.n = std::stod((*it)[1]);
-    const std::string d = (*it)[2];
-    for (auto p = std::sregex_iterator(d.begin(), d.end(), pt_re); p != std::sregex_iterator(); ++p)
-      c.pixels.push_back({std::stod((*p)[1]), std::stod((*p)[2])});
+    c.n = std::stod(svg.substr(n0, n1 - n0));
+    // "M x,y L x,y ...": a command letter, then two numbers split by a comma.
+    const std::string d = svg.substr(d0 + 4, d1 - (d0 + 4));
+    for (size_t k = 0; k < d.size(); ++k) {
+      if (d[k] != 'M' && d[k] != 'L') continue;
+      size_t used = 0;
+      const double x = std::stod(d.substr(k + 1), &used);
+      const size_t comma = k + 1 + used;
+      if (comma >= d.size() || d[comma] != ',') continue;
+      const double y = std::stod(d.substr(comma + 1), &used);
+      c.pixels.push_back({x, y});
+      k = comma + used;
+    }
     out.push_back(std::move(c));
   }
   return out;
@@ -41,7 +54,9 @@ TEST(Fig2Plot, SvgHasTheSevenCurvesOfSpec5) {
   const double expected[] = {1, 2, 4, 8, 32, 128, 1024};
   for (size_t i = 0; i < 7; ++i) EXPECT_EQ(curves[i].n, expected[i]);
   for (double n : expected) {
-    const std::string entry = "n = " + std::to_string(static_cast<int>(n)) + "</text>";
+    std::string entry = "n = ";  // appended: GCC 12 warns falsely (-Wrestrict) on an operator+ chain
+    entry += std::to_string(static_cast<int>(n));
+    entry += "</text>";
     EXPECT_NE(plot.svg.find(entry), std::string::npos) << "legend entry " << entry;
   }
 }

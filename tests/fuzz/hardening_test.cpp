@@ -66,7 +66,9 @@ std::vector<uint8_t> modelWithMaps(const std::vector<std::string>& map_names) {
   f.m3d_version = 3;
   for (size_t i = 0; i < map_names.size(); ++i) {
     p3ds::raw::Material m;
-    m.name = "m" + std::to_string(i);
+    std::string name = "m";  // appended: GCC 12 warns falsely (-Wrestrict) on "m" + std::string
+    name += std::to_string(i);
+    m.name = name;
     p3ds::raw::MapBlock b;
     b.chunk_id = 0xA200;
     b.amount = p3ds::raw::Percent{p3ds::raw::Percent::Kind::Int, 100, 0.0f};
@@ -81,7 +83,9 @@ std::vector<uint8_t> modelWithMaps(const std::vector<std::string>& map_names) {
   o.mesh->uvs = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   for (uint16_t i = 0; i < map_names.size(); ++i) {
     o.mesh->faces.push_back({0, 1, 2, 7});
-    o.mesh->groups.push_back({"m" + std::to_string(i), {i}});
+    std::string group = "m";
+    group += std::to_string(i);
+    o.mesh->groups.push_back({group, {i}});
   }
   f.objects.push_back(o);
   return p3ds::w3ds::write3ds(f);

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
 #include "gltf/convert.h"
 #include "gltf_read.h"
@@ -64,15 +63,18 @@ TEST(UvTransform, UVTransformTestFilesMatch3dsMaxLookup) {
     // The file name's own statement, where the transform was not baked.
     const std::string name = e.path().filename().string();
     if (tc == 0 && name.find("mirror") == std::string::npos) {
-      std::smatch mm;
       if (name.find("ScaleUV2x") != std::string::npos) {
         ASSERT_TRUE(kt.is_object());
         EXPECT_NEAR(std::abs(kt["scale"][0].get<double>()), 2.0, 1e-6);
         EXPECT_NEAR(std::abs(kt["scale"][1].get<double>()), 2.0, 1e-6);
       }
-      if (std::regex_search(name, mm, std::regex("Rotate(-?[0-9]+)"))) {
+      // "Rotate<degrees>" in the file name (a scan, not std::regex: GCC 12 warns falsely inside it).
+      if (const size_t at = name.find("Rotate"); at != std::string::npos) {
+        size_t used = 0;
+        const double deg = static_cast<double>(std::stol(name.substr(at + 6), &used));  // integer degrees: "Rotate45.3DS" is 45
+        ASSERT_GT(used, 0u);
         ASSERT_TRUE(kt.is_object());
-        EXPECT_NEAR(std::abs(kt.value("rotation", 0.0)), std::abs(std::stod(mm[1])) * 3.14159265358979323846 / 180.0, 1e-5);
+        EXPECT_NEAR(std::abs(kt.value("rotation", 0.0)), std::abs(deg) * 3.14159265358979323846 / 180.0, 1e-5);
       }
     }
     ++files;
