@@ -516,9 +516,9 @@ int Builder::addTexture(const TextureMap& map, const std::string& where, const s
     if (!(near(k->offset.x, 0) && near(k->offset.y, 0) && near(k->rotation, 0) && near(k->scale.x, 1) &&
           near(k->scale.y, 1))) {
       tinygltf::Value::Object o;
-      o["offset"] = numArray({k->offset.x, k->offset.y});
+      o["offset"] = numArray({static_cast<double>(k->offset.x), static_cast<double>(k->offset.y)});
       if (k->rotation != 0.0f) o["rotation"] = tinygltf::Value(static_cast<double>(k->rotation));
-      o["scale"] = numArray({k->scale.x, k->scale.y});
+      o["scale"] = numArray({static_cast<double>(k->scale.x), static_cast<double>(k->scale.y)});
       info.extensions["KHR_texture_transform"] = tinygltf::Value(std::move(o));
       ext_used_.insert("KHR_texture_transform");
     }
@@ -541,9 +541,9 @@ void Builder::addMaterial(size_t i) {
   tinygltf::Material g;
   g.name = utf8(m.name);
   auto& pbr = g.pbrMetallicRoughness;
-  pbr.baseColorFactor = {p.base_color[0], p.base_color[1], p.base_color[2], p.base_color[3]};
+  pbr.baseColorFactor = {static_cast<double>(p.base_color[0]), static_cast<double>(p.base_color[1]), static_cast<double>(p.base_color[2]), static_cast<double>(p.base_color[3])};
   pbr.metallicFactor = 0.0;
-  pbr.roughnessFactor = p.roughness;
+  pbr.roughnessFactor = static_cast<double>(p.roughness);
   bool has_tex = false;
 
   if (const auto& d = m.map(MapChannel::Diffuse)) {
@@ -552,7 +552,7 @@ void Builder::addMaterial(size_t i) {
       // 3ds Max: diffuse = lerp(colour, texel, amount); glTF: texel × factor. At amount 1 the
       // texel replaces the colour, so the factor is white (× 1 − si for mono self-illum).
       const float dim = m.self_illum_color ? 1.0f : 1.0f - clamp01(m.self_illum);
-      pbr.baseColorFactor[0] = pbr.baseColorFactor[1] = pbr.baseColorFactor[2] = dim;
+      pbr.baseColorFactor[0] = pbr.baseColorFactor[1] = pbr.baseColorFactor[2] = static_cast<double>(dim);
       if (d->amount < 0.999f)
         diag_.warn(where, "diffuse map amount " + std::to_string(d->amount) +
                               " < 1 cannot be expressed in glTF (texture × factor); texture used at full strength");
@@ -560,13 +560,13 @@ void Builder::addMaterial(size_t i) {
   }
   g.alphaMode = p.blend ? "BLEND" : "OPAQUE";
   g.doubleSided = m.two_sided;
-  g.emissiveFactor = {p.emissive[0], p.emissive[1], p.emissive[2]};
+  g.emissiveFactor = {static_cast<double>(p.emissive[0]), static_cast<double>(p.emissive[1]), static_cast<double>(p.emissive[2])};
   if (const auto& si = m.map(MapChannel::SelfIllum)) {
     tinygltf::TextureInfo ti;
     if (addTexture(*si, where, "self-illumination", ti) >= 0) {
       has_tex = true;
       g.emissiveTexture = ti;
-      for (int k = 0; k < 3; ++k) g.emissiveFactor[static_cast<size_t>(k)] = lin(clamp01(m.diffuse[k]));
+      for (int k = 0; k < 3; ++k) g.emissiveFactor[static_cast<size_t>(k)] = static_cast<double>(lin(clamp01(m.diffuse[k])));
       diag_.warn(where, "self-illumination map approximated as emissiveTexture × diffuse colour");
     }
   }
@@ -575,7 +575,7 @@ void Builder::addMaterial(size_t i) {
   {
     tinygltf::Value::Object spec;
     spec["specularFactor"] = tinygltf::Value(static_cast<double>(p.specular_factor));
-    spec["specularColorFactor"] = numArray({p.specular_color[0], p.specular_color[1], p.specular_color[2]});
+    spec["specularColorFactor"] = numArray({static_cast<double>(p.specular_color[0]), static_cast<double>(p.specular_color[1]), static_cast<double>(p.specular_color[2])});
     if (const auto& sm = m.map(MapChannel::Specular)) {
       tinygltf::TextureInfo ti;
       if (addTexture(*sm, where, "specular", ti) >= 0) {

@@ -21,6 +21,8 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
+// The same for a float (widened exactly), so that callers need no cast.
+std::string fmt(float v) { return fmt(static_cast<double>(v)); }
 
 struct Ctx {
   Diagnostics& diag;
@@ -61,7 +63,7 @@ glm::vec3 mapColor(const std::optional<raw::ColorChunk>& cc, glm::vec3 fallback,
 
 // A percentage → fraction, clamped to [lo, hi] with a warning; NaN → fallback.
 float mapFraction(const raw::Percent& p, float lo_f, float hi_f, float fallback, const char* chunk, const Ctx& ctx) {
-  const double f = p.fraction(), lo = lo_f, hi = hi_f;
+  const double f = p.fraction(), lo = static_cast<double>(lo_f), hi = static_cast<double>(hi_f);
   if (std::isnan(f)) {
     ctx.warn(chunk, "percentage is NaN; using the default " + fmt(static_cast<double>(fallback)));
     return fallback;
@@ -304,7 +306,7 @@ UvAffine uvAffine(const TextureMap& map) {
   // t = S·Rot(W)·(uv − c − O) + c, then ×2 about the origin for mirror.
   const double W = static_cast<double>(map.uv_rotation_deg) * std::numbers::pi / 180.0;
   const double cw = std::cos(W), sw = std::sin(W);
-  const double su = map.uv_scale.x, sv = map.uv_scale.y;
+  const double su = static_cast<double>(map.uv_scale.x), sv = static_cast<double>(map.uv_scale.y);
   const double k = map.tiling == Tiling::Mirror ? 2.0 : 1.0;
   UvAffine m;
   m.a = k * su * cw;
