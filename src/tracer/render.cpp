@@ -1010,7 +1010,12 @@ struct Renderer::Impl {
   std::vector<std::vector<glm::vec2>> pts_buf;
   std::vector<std::vector<PixelSum>> row_buf;
   std::vector<ThreadStats> tstats;
-  std::unique_ptr<WorkerPool> pool;  // created on the first run
+  std::unique_ptr<WorkerPool> pool_;  // created by the first parallel job
+
+  WorkerPool& pool() {
+    if (!pool_) pool_ = std::make_unique<WorkerPool>(threads);
+    return *pool_;
+  }
 };
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
@@ -1182,8 +1187,7 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
   if (I.threads == 1) {
     worker(0);
   } else {
-    if (!I.pool) I.pool = std::make_unique<WorkerPool>(I.threads);
-    I.pool->run(worker);
+    I.pool().run(worker);
   }
   out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   out.stats.primary_rays = static_cast<uint64_t>(W) * static_cast<uint64_t>(H) * static_cast<uint64_t>(spp);
@@ -1220,8 +1224,7 @@ void Renderer::parallelFor(size_t n, const std::function<void(size_t, size_t)>& 
       body(b, std::min(n, b + chunk));
     }
   };
-  if (!I.pool) I.pool = std::make_unique<WorkerPool>(I.threads);
-  I.pool->run(job);
+  I.pool().run(job);
 }
 
 bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag) {
