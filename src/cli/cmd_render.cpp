@@ -36,6 +36,9 @@ constexpr const char* kHelp =
     "  --size W[xH]       image size, 1-16384 per side (overrides the scene; .3ds default 512)\n"
     "  --seed N           sample jitter seed (default 981)\n"
     "  --no-shadows       no shadow rays\n"
+    "  --force-two-sided  draw both sides of every mesh face (3ds Max's \"Force 2-Sided\"); by\n"
+    "                     default a face whose material is not 2-sided is seen from its front\n"
+    "                     only, as 3ds Max renders it (flipped or open meshes show holes)\n"
     "  --terms-out PREFIX also write PREFIX_ambient, PREFIX_diffuse and PREFIX_specular images\n"
     "                     (same format as -o; 0 where no surface is hit)\n"
     "  --texture-path DIR another folder where texture maps may be found (repeatable; the\n"
@@ -50,7 +53,7 @@ int run(const std::vector<std::string>& args) {
   std::string input, output, terms_prefix;
   int threads = 0, spp = 0, width = 0, height = 0;
   long long seed = static_cast<long long>(kDefaultSeed);
-  bool verbose = false, quiet = false, no_shadows = false;
+  bool verbose = false, quiet = false, no_shadows = false, force_two_sided = false;
   std::vector<std::filesystem::path> texture_dirs;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -78,6 +81,8 @@ int run(const std::vector<std::string>& args) {
       seed = s32;
     } else if (a == "--no-shadows") {
       no_shadows = true;
+    } else if (a == "--force-two-sided") {
+      force_two_sided = true;
     } else if (a == "--terms-out") {
       if (!value(terms_prefix) || terms_prefix.empty()) return usageError("render", "--terms-out needs a prefix");
     } else if (a == "--texture-path") {
@@ -139,6 +144,7 @@ int run(const std::vector<std::string>& args) {
   opt.threads = threads;
   opt.seed = static_cast<uint64_t>(seed);
   opt.terms = !terms_prefix.empty();
+  opt.force_two_sided = force_two_sided;
   if (!texture_dirs.empty()) {
     opt.texture_dirs.emplace_back(scene.source_dir);
     for (const auto& d : texture_dirs) opt.texture_dirs.push_back(d);

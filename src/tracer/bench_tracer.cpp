@@ -173,7 +173,8 @@ int main(int argc, char** argv) {
   const double tm = rate("tracer, Embree meshes (sphere+box), 1 thread",
                          [&](double& s) { return tracePrimaryRays(meshes, rays, 1, s); });
   MeshAccel raw;
-  if (std::string e = raw.build(meshes.meshes); !e.empty()) {
+  // The same one-sided faces as the tracer's, so both do the same work.
+  if (std::string e = raw.build(meshes.meshes, oneSidedTriangles(meshes)); !e.empty()) {
     std::fprintf(stderr, "Embree: %s\n", e.c_str());
     return 2;
   }

@@ -13,6 +13,9 @@
 #include <dlfcn.h>
 #include <embree3/rtcore.h>
 
+#include <glm/geometric.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -25,7 +28,8 @@ namespace {
   X(rtcNewDevice) X(rtcGetDeviceError) X(rtcSetDeviceErrorFunction) X(rtcReleaseDevice) X(rtcNewScene) \
   X(rtcSetSceneBuildQuality) X(rtcReleaseScene) X(rtcNewGeometry) X(rtcSetSharedGeometryBuffer)        \
   X(rtcCommitGeometry) X(rtcAttachGeometryByID) X(rtcReleaseGeometry) X(rtcCommitScene)               \
-  X(rtcIntersect1) X(rtcOccluded1) X(rtcIntersect16)
+  X(rtcIntersect1) X(rtcOccluded1) X(rtcIntersect16) X(rtcSetGeometryUserData)                        \
+  X(rtcSetGeometryIntersectFilterFunction)
 
 struct EmbreeApi {
 #define P3DS_EMBREE_POINTER(name) decltype(&::name) name = nullptr;
@@ -67,6 +71,32 @@ void onEmbreeError(void* user, RTCError code, const char* str) {
   if (sink->first.empty()) sink->first = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
 }
 
+// The triangles of one mesh that are seen from the front only (MeshAccel::build).
+struct OneSided {
+  const TriMesh* mesh = nullptr;
+  std::vector<uint8_t> flags;  // per triangle, a copy: the caller's may go
+};
+
+// Intersection filter: rejects a hit on a one-sided triangle seen from behind, so the ray goes
+// on to whatever lies beyond it. The front normal comes from the positions (winding), not from
+// the hit's Ng, whose orientation is Embree's convention and not the file's.
+void skipBackFaces(const RTCFilterFunctionNArguments* args) {
+  const auto* os = static_cast<const OneSided*>(args->geometryUserPtr);
+  const TriMesh& m = *os->mesh;
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const unsigned tri = RTCHitN_primID(args->hit, args->N, i);
+    if (!os->flags[tri]) continue;
+    const glm::vec3& p0 = m.positions[m.indices[3 * size_t{tri}]];
+    const glm::vec3& p1 = m.positions[m.indices[3 * size_t{tri} + 1]];
+    const glm::vec3& p2 = m.positions[m.indices[3 * size_t{tri} + 2]];
+    const glm::vec3 front = glm::cross(p1 - p0, p2 - p0);
+    const glm::vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                      RTCRayN_dir_z(args->ray, args->N, i));
+    if (glm::dot(front, d) > 0.0f) args->valid[i] = 0;
+  }
+}
+
 }  // namespace
 
 struct MeshAccel::Impl {
@@ -77,6 +107,7 @@ struct MeshAccel::Impl {
   // Embree reads vertex buffers with 16-byte loads: the last vertex needs 4 bytes of padding
   // past its end (rtcSetSharedGeometryBuffer's contract), so positions are copied padded.
   std::vector<std::vector<float>> vertex_copies;
+  std::vector<OneSided> one_sided;  // the filters' user data, one per mesh (addresses stay put)
 
   ~Impl() {
     if (scene) embree().rtcReleaseScene(scene);
@@ -89,8 +120,12 @@ MeshAccel::~MeshAccel() = default;
 
 bool MeshAccel::empty() const { return !impl_->has_geometry; }
 
-std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
+std::string MeshAccel::build(const std::vector<TriMesh>& meshes, const std::vector<std::vector<uint8_t>>& one_sided) {
   Impl& m = *impl_;
+  for (size_t i = 0; i < one_sided.size() && i < meshes.size(); ++i)
+    if (!one_sided[i].empty() && one_sided[i].size() != meshes[i].indices.size() / 3)
+      return "one-sided flags for " + std::to_string(one_sided[i].size()) + " triangles given for mesh " + std::to_string(i) +
+             ", which has " + std::to_string(meshes[i].indices.size() / 3);
   const EmbreeApi& E = embree();
   if (!E.error.empty()) return "Embree: " + E.error;
   if (!m.device) {
@@ -105,6 +140,7 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
   m.scene = E.rtcNewScene(m.device);
   E.rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
   m.vertex_copies.assign(meshes.size(), {});
+  m.one_sided.assign(meshes.size(), {});
   m.has_geometry = false;
   for (size_t i = 0; i < meshes.size(); ++i) {
     const TriMesh& mesh = meshes[i];
@@ -124,6 +160,13 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes) {
                                mesh.positions.size());
     E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
                                3 * sizeof(uint32_t), ntri);
+    if (i < one_sided.size()) {
+      if (std::any_of(one_sided[i].begin(), one_sided[i].end(), [](uint8_t f) { return f != 0; })) {
+        m.one_sided[i] = OneSided{&mesh, one_sided[i]};
+        E.rtcSetGeometryUserData(geom, &m.one_sided[i]);
+        E.rtcSetGeometryIntersectFilterFunction(geom, skipBackFaces);
+      }
+    }
     E.rtcCommitGeometry(geom);
     E.rtcAttachGeometryByID(m.scene, geom, static_cast<unsigned>(i));
     E.rtcReleaseGeometry(geom);

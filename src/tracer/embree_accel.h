@@ -2,6 +2,7 @@
 // Triangle meshes through Embree 3: the only part of the project that includes Embree
 // (embree_accel.cpp). One device per MeshAccel with one error callback; one triangle geometry
 // per TriMesh, geometry id = index in the vector given.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,7 +31,12 @@ class MeshAccel {
 
   // Builds the acceleration structure; the meshes must outlive this object (buffers are shared,
   // not copied). Returns "" on success, else the Embree error.
-  std::string build(const std::vector<TriMesh>& meshes);
+  // `one_sided[i][t]` nonzero: triangle t of mesh i is seen from its front only. intersect()
+  // passes through it from behind, as 3ds Max renders a face whose material is not 2-sided (the
+  // front is the side its vertices wind counter-clockwise around: (p1 − p0) × (p2 − p0)).
+  // occluded() still counts both sides. A mesh without an entry, or with an empty one, is seen
+  // from both sides. Checked in an Embree intersection filter on those meshes only.
+  std::string build(const std::vector<TriMesh>& meshes, const std::vector<std::vector<uint8_t>>& one_sided = {});
   bool empty() const;
 
   // Nearest hit with t in (t_min, t_max).

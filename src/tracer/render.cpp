@@ -888,7 +888,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
   for (const auto& o : scene.objects)
     if (o.type == ObjectDesc::Type::Mesh) any_mesh_object = true;
   if (any_mesh_object && !scene.meshes.empty()) {
-    std::string e = P.meshes.build(scene.meshes);
+    std::string e = P.meshes.build(scene.meshes, options.force_two_sided ? std::vector<std::vector<uint8_t>>{} : oneSidedTriangles(scene));
     if (!e.empty()) {
       diag.error("meshes", e);
       return false;
@@ -1225,6 +1225,23 @@ void Renderer::parallelFor(size_t n, const std::function<void(size_t, size_t)>& 
     }
   };
   I.pool().run(job);
+}
+
+std::vector<std::vector<uint8_t>> oneSidedTriangles(const Scene& scene) {
+  const bool default_one_sided = !Material{}.two_sided;
+  std::vector<std::vector<uint8_t>> out(scene.meshes.size());
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const TriMesh& m = scene.meshes[i];
+    std::vector<uint8_t> f(m.indices.size() / 3, default_one_sided ? 1 : 0);
+    for (const auto& p : m.primitives) {
+      const bool known = p.material >= 0 && static_cast<size_t>(p.material) < scene.materials.size();
+      const uint8_t one = (known ? !scene.materials[static_cast<size_t>(p.material)].two_sided : default_one_sided) ? 1 : 0;
+      const size_t end = std::min(f.size(), (size_t{p.first_index} + p.index_count) / 3);
+      for (size_t t = p.first_index / 3; t < end; ++t) f[t] = one;
+    }
+    if (std::find(f.begin(), f.end(), uint8_t{1}) != f.end()) out[i] = std::move(f);
+  }
+  return out;
 }
 
 bool render(const Scene& scene, const RenderOptions& options, RenderResult& out, Diagnostics& diag) {
