@@ -7,6 +7,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "figures/tables.h"  // htmlEscape
+
 namespace p3ds::figures {
 
 std::vector<double> defaultExponents() { return {1, 2, 4, 8, 32, 128, 1024}; }
@@ -22,20 +24,6 @@ namespace {
 
 const char* const kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string formatExponent(double n) {
   char buf[32];
@@ -141,7 +129,7 @@ CosPowerPlot makeCosPowerPlot(const std::vector<double>& exponents, int samples,
     s << "  <line x1=\"" << svgNumber(lx) << "\" y1=\"" << svgNumber(y) << "\" x2=\"" << svgNumber(lx + 30)
       << "\" y2=\"" << svgNumber(y) << "\" stroke=\"" << p.curves[i].color << "\" stroke-width=\"3\"/>\n"
       << "  <text x=\"" << svgNumber(lx + 38) << "\" y=\"" << svgNumber(y + 5) << "\">"
-      << escapeXml("n = " + formatExponent(p.curves[i].n)) << "</text>\n";
+      << htmlEscape("n = " + formatExponent(p.curves[i].n)) << "</text>\n";
   }
   s << "</g>\n</svg>\n";
   p.svg = s.str();

@@ -177,10 +177,10 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes, const std::vect
   return m.errors.first;
 }
 
-bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit) const {
-  const EmbreeApi& E = embree();  // loaded: a scene was built
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
+namespace {
+
+// The ray (t in [t_min, t_max]) and an empty hit, as rtcIntersect1 takes them.
+RTCRayHit rayHit(const Ray& ray, float t_min, float t_max) {
   RTCRayHit rh;
   rh.ray.org_x = ray.o.x;
   rh.ray.org_y = ray.o.y;
@@ -196,6 +196,16 @@ bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+bool MeshAccel::intersect(const Ray& ray, float t_min, float t_max, MeshHit& hit) const {
+  const EmbreeApi& E = embree();  // loaded: a scene was built
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh = rayHit(ray, t_min, t_max);
   E.rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   hit.t = rh.ray.tfar;
@@ -234,21 +244,7 @@ size_t MeshAccel::rawIntersect1(const Ray* rays, size_t n, float t_max) const {
   rtcInitIntersectContext(&ctx);
   size_t hits = 0;
   for (size_t i = 0; i < n; ++i) {
-    RTCRayHit rh;
-    rh.ray.org_x = rays[i].o.x;
-    rh.ray.org_y = rays[i].o.y;
-    rh.ray.org_z = rays[i].o.z;
-    rh.ray.dir_x = rays[i].d.x;
-    rh.ray.dir_y = rays[i].d.y;
-    rh.ray.dir_z = rays[i].d.z;
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = t_max;
-    rh.ray.time = 0.0f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rh = rayHit(rays[i], 0.0f, t_max);
     E.rtcIntersect1(impl_->scene, &ctx, &rh);
     hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
   }
