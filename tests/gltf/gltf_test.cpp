@@ -18,6 +18,7 @@
 #include "gltf_read.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
+#include "support/material_checks.h"
 
 namespace fs = std::filesystem;
 using namespace p3ds;
@@ -259,45 +260,9 @@ TEST_F(GltfTest, MaterialLibraryConvertsMaterialsOnly) {
   EXPECT_NEAR(g.doc["materials"][1]["extensions"]["KHR_materials_specular"]["specularFactor"].get<double>(), 0.4, 1e-6);
 }
 
-// Canonical materials compared field by field.
-void expectSameMaterial(const Material& a, const Material& b, const std::string& ctx) {
-  SCOPED_TRACE(ctx + " material '" + a.name + "'");
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.shader, b.shader);
-  EXPECT_EQ(a.ambient, b.ambient);
-  EXPECT_EQ(a.diffuse, b.diffuse);
-  EXPECT_EQ(a.specular, b.specular);
-  EXPECT_EQ(a.specular_level, b.specular_level);
-  EXPECT_EQ(a.glossiness, b.glossiness);
-  EXPECT_EQ(a.exponent_override, b.exponent_override);
-  EXPECT_EQ(a.soften, b.soften);
-  EXPECT_EQ(a.k_mode, b.k_mode);
-  EXPECT_EQ(a.k, b.k);
-  EXPECT_EQ(a.self_illum, b.self_illum);
-  EXPECT_EQ(a.self_illum_color, b.self_illum_color);
-  EXPECT_EQ(a.opacity, b.opacity);
-  EXPECT_EQ(a.two_sided, b.two_sided);
-  EXPECT_EQ(a.faceted, b.faceted);
-  EXPECT_EQ(a.wire, b.wire);
-  for (size_t c = 0; c < kMapChannelCount; ++c) {
-    SCOPED_TRACE(mapChannelName(static_cast<MapChannel>(c)));
-    ASSERT_EQ(a.maps[c].has_value(), b.maps[c].has_value());
-    if (!a.maps[c]) continue;
-    const TextureMap &x = *a.maps[c], &y = *b.maps[c];
-    EXPECT_EQ(x.file, y.file);
-    EXPECT_EQ(x.amount, y.amount);
-    EXPECT_EQ(x.uv_scale, y.uv_scale);
-    EXPECT_EQ(x.uv_offset, y.uv_offset);
-    EXPECT_EQ(x.uv_rotation_deg, y.uv_rotation_deg);
-    EXPECT_EQ(x.tiling, y.tiling);
-    EXPECT_EQ(x.blur, y.blur);
-    EXPECT_EQ(x.invert, y.invert);
-    EXPECT_EQ(x.alpha_source, y.alpha_source);
-  }
-}
-
 // Converts `in`, reads extras.phong back, compares with the mapping of the raw file.
 void roundTrip(const fs::path& in, const fs::path& out) {
+  SCOPED_TRACE(in.string());
   ConvertResult r = convertFile(in, out, {});
   ASSERT_EQ(r.code, kExitOk) << r.error;
   ReadResult rr = read3dsFile(in);
@@ -309,12 +274,12 @@ void roundTrip(const fs::path& in, const fs::path& out) {
   ASSERT_EQ(back.size(), expected) << in;
   for (size_t i = 0; i < rr.file.materials.size(); ++i) {
     Diagnostics d;
-    expectSameMaterial(mapMaterial(rr.file.materials[i], d), back[i], in.string());
+    checks::expectSameMaterial(mapMaterial(rr.file.materials[i], d), back[i]);
   }
   if (expected > rr.file.materials.size()) {
     Material def;
     def.name = kDefaultMaterialName;
-    expectSameMaterial(def, back.back(), in.string());
+    checks::expectSameMaterial(def, back.back());
   }
 }
 

@@ -6,45 +6,12 @@
 #include "core/diag.h"
 #include "model/shading.h"
 #include "schema/phong_json.h"
+#include "support/material_checks.h"
 
 namespace p3ds {
 namespace {
 
 using nlohmann::json;
-
-void expectSame(const Material& a, const Material& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.shader, b.shader);
-  EXPECT_EQ(a.ambient, b.ambient);
-  EXPECT_EQ(a.diffuse, b.diffuse);
-  EXPECT_EQ(a.specular, b.specular);
-  EXPECT_EQ(a.specular_level, b.specular_level);
-  EXPECT_EQ(a.glossiness, b.glossiness);
-  EXPECT_EQ(a.exponent_override, b.exponent_override);
-  EXPECT_EQ(a.soften, b.soften);
-  EXPECT_EQ(a.k_mode, b.k_mode);
-  EXPECT_EQ(a.k, b.k);
-  EXPECT_EQ(a.self_illum, b.self_illum);
-  EXPECT_EQ(a.self_illum_color, b.self_illum_color);
-  EXPECT_EQ(a.opacity, b.opacity);
-  EXPECT_EQ(a.two_sided, b.two_sided);
-  EXPECT_EQ(a.faceted, b.faceted);
-  EXPECT_EQ(a.wire, b.wire);
-  for (size_t i = 0; i < kMapChannelCount; ++i) {
-    ASSERT_EQ(a.maps[i].has_value(), b.maps[i].has_value()) << i;
-    if (!a.maps[i]) continue;
-    const TextureMap &x = *a.maps[i], &y = *b.maps[i];
-    EXPECT_EQ(x.file, y.file);
-    EXPECT_EQ(x.amount, y.amount);
-    EXPECT_EQ(x.uv_scale, y.uv_scale);
-    EXPECT_EQ(x.uv_offset, y.uv_offset);
-    EXPECT_EQ(x.uv_rotation_deg, y.uv_rotation_deg);
-    EXPECT_EQ(x.tiling, y.tiling);
-    EXPECT_EQ(x.blur, y.blur);
-    EXPECT_EQ(x.invert, y.invert);
-    EXPECT_EQ(x.alpha_source, y.alpha_source);
-  }
-}
 
 TEST(PhongJson, WritesSpecKeys) {
   // SPEC §4's keys, with the values of a material worked by hand: glossiness 0.3 → exponent 8.
@@ -115,7 +82,7 @@ TEST(PhongJson, RoundTripRandomMaterials) {
     const json j = materialToJson(m);
     const Material back = materialFromJson(json::parse(j.dump()), d, "m");
     EXPECT_EQ(d.items().size(), 0u) << (d.items().empty() ? "" : d.items()[0].str());
-    expectSame(m, back);
+    checks::expectSameMaterial(m, back);
     // And the JSON of the read-back material is the same text.
     EXPECT_EQ(materialToJson(back).dump(), j.dump());
   }
@@ -141,7 +108,7 @@ TEST(PhongJson, SceneMaterialOfSpecSection7) {
 TEST(PhongJson, MissingKeysTakeMaxDefaults) {
   Diagnostics d;
   const Material m = materialFromJson(json::object(), d, "materials.x");
-  expectSame(m, Material());
+  checks::expectSameMaterial(m, Material());
   EXPECT_TRUE(d.items().empty());
 }
 
