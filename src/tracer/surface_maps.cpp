@@ -82,10 +82,14 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
   s.specular = bind(m.map(MapChannel::Specular), "specular", dirs, cache, diag, where);
   s.level = bind(m.map(MapChannel::SpecularLevel), "specular_level", dirs, cache, diag, where);
   s.opacity = bind(m.map(MapChannel::Opacity), "opacity", dirs, cache, diag, where);
+  // Mono self-illumination only: in colour mode the map would stand for the colour, which the
+  // shading law takes from the material (model/shading.h).
+  if (!m.self_illum_color) s.self_illum = bind(m.map(MapChannel::SelfIllum), "self_illum", dirs, cache, diag, where);
   std::string ignored;
-  for (MapChannel c : {MapChannel::Glossiness, MapChannel::Bump, MapChannel::SelfIllum, MapChannel::Reflection,
-                       MapChannel::Texture2})
+  for (MapChannel c : {MapChannel::Glossiness, MapChannel::Bump, MapChannel::Reflection, MapChannel::Texture2})
     if (m.map(c) && !m.map(c)->file.empty()) ignored += (ignored.empty() ? "" : ", ") + std::string(mapChannelName(c));
+  if (m.self_illum_color && m.map(MapChannel::SelfIllum) && !m.map(MapChannel::SelfIllum)->file.empty())
+    ignored += (ignored.empty() ? "" : ", ") + std::string("self_illum (colour mode)");
   if (!ignored.empty()) diag.warn(where + "/maps", "not rendered by the previewer: " + ignored);
   return s;
 }
@@ -108,6 +112,11 @@ unsigned applySurfaceMaps(const SurfaceMaps& maps, glm::vec2 uv, float uv_footpr
   if (maps.opacity) {
     if (auto c = lookup(maps.opacity, uv, uv_footprint))
       hc.opacity = blendScalarMap(hc.opacity, monoOf(*c), maps.opacity.params.amount);
+    ++n;
+  }
+  if (maps.self_illum) {
+    if (auto c = lookup(maps.self_illum, uv, uv_footprint))
+      hc.self_illum = blendScalarMap(hc.self_illum, monoOf(*c), maps.self_illum.params.amount);
     ++n;
   }
   return n;

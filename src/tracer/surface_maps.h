@@ -4,9 +4,10 @@
 //
 // Channels used by the previewer, combined as model/mapping.h says: diffuse and specular
 // (blendColorMap), specular_level (modulateLevel with the texel's monoOf: SPEC §3, the
-// shininess map modulates the level) and opacity (blendScalarMap). Bump, reflection,
-// self-illum, glossiness and texture2 maps are not rendered (one warning per material). A map
-// whose file cannot be found or read is dropped with a warning naming it.
+// shininess map modulates the level), opacity and mono self-illumination (blendScalarMap).
+// Bump, reflection, glossiness and texture2 maps, and a self-illum map in colour mode, are not
+// rendered (one warning per material). A map whose file cannot be found or read is dropped
+// with a warning naming it.
 // UVs go through the map's transform and tiling (model/mapping.h textureLookupUv); a Clamp map
 // outside [0,1]² leaves the base value. Filtering: bilinear + mip-maps, the level of detail
 // from the sample's footprint scaled by the transform's |det A|^½.
@@ -52,8 +53,8 @@ struct BoundMap {
 };
 
 struct SurfaceMaps {
-  BoundMap diffuse, specular, level, opacity;
-  bool empty() const { return !diffuse && !specular && !level && !opacity; }
+  BoundMap diffuse, specular, level, opacity, self_illum;
+  bool empty() const { return !diffuse && !specular && !level && !opacity && !self_illum; }
 };
 
 SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,

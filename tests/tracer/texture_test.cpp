@@ -99,6 +99,48 @@ TEST(Texture, DiffuseMapTexelsAtTexelCentres) {
   EXPECT_NEAR(half.z, 0.5f * (static_cast<float>(toByte(0.2f)) / 255.0f) + 0.5f, 1e-5f);
 }
 
+TEST(Texture, SelfIllumMapShowsTheDiffuseColourWithoutLight) {
+  // Mono self-illumination si shows si·diffuse and dims the lit terms by (1 − si)
+  // (model/shading.h). With no light at all, a pixel is exactly si·diffuse, si the map's mono
+  // value blended with the base 0 by the amount.
+  TempDir dir;
+  ImageF tex(4, 4);
+  auto grey = [](int k, int r) { return static_cast<float>(17 * (4 * r + k)) / 255.0f; };  // exact bytes
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) tex.set(k, r, glm::vec3(grey(k, r)));
+  ASSERT_EQ(writePng(dir.path / "glow.png", tex), "");
+  Scene s = quadScene(12, dir.path.string(), "unused.png");
+  s.lights.clear();
+  Material& m = s.materials[0];
+  m.map(MapChannel::Diffuse).reset();
+  m.diffuse = glm::vec3(0.2f, 0.4f, 0.8f);
+  TextureMap map;
+  map.file = "glow.png";
+  map.amount = 1.0f;
+  m.map(MapChannel::SelfIllum) = map;
+  for (float amount : {1.0f, 0.5f}) {
+    m.map(MapChannel::SelfIllum)->amount = amount;
+    RenderResult r;
+    Diagnostics diag;
+    ASSERT_TRUE(render(s, RenderOptions{}, r, diag));
+    for (const auto& d : diag.items()) ADD_FAILURE() << d.str();
+    for (int rr = 0; rr < 4; ++rr)
+      for (int k = 0; k < 4; ++k) {
+        const float si = amount * grey(k, rr);
+        const glm::vec3 got = r.image.at(3 * k + 1, 3 * rr + 1);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], si * m.diffuse[c], 1e-6f) << amount << ": " << k << "," << rr;
+      }
+  }
+  // In colour mode the map is not rendered: a warning, and the colour alone shows.
+  m.self_illum_color = glm::vec3(0.25f, 0.5f, 0.75f);
+  RenderResult r;
+  Diagnostics diag;
+  ASSERT_TRUE(render(s, RenderOptions{}, r, diag));
+  ASSERT_EQ(diag.count(Severity::Warning), 1u);
+  EXPECT_NE(diag.items()[0].str().find("self_illum (colour mode)"), std::string::npos) << diag.items()[0].str();
+  EXPECT_EQ(r.image.at(1, 1), *m.self_illum_color);
+}
+
 TEST(Texture, MipMapsAverageAMinifiedChecker) {
   TempDir dir;
   ImageF tex(64, 64);
