@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #if defined(__SSE__) || defined(__x86_64__)
@@ -109,6 +110,8 @@ struct MaterialRuntime {
   FastMaterial fm;      // the same choices for the float fast path (model/shading_fast.h)
   UntexturedTerms terms;  // the packet path's pixel: K0 + Kd·Σ(N·L)C + Ks·Σ lobe·C (shading_fast.h)
   SurfaceMaps maps;     // texture maps resolved to loaded textures
+  Shader shader = Shader::Phong;  // with a glossiness map: n = specularExponent(shader, g at the hit)
+  float glossiness = 0.0f;
 };
 
 struct Prepared {
@@ -455,9 +458,25 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
   };
   if (!P.fast) exactPoint();
   HitColors hc = baseColors(mr.pm);
+  // The material as shaded here: the prepared one, or with a glossiness map a copy with this
+  // hit's exponent (docs/MODEL.md §5.1).
+  const PreparedMaterial* pm = &mr.pm;
+  const FastMaterial* fm = &mr.fm;
+  PreparedMaterial pm_hit;
+  FastMaterial fm_hit;
   if (!mr.maps.empty()) {
     const float footprint = P.footprint_per_t * h.t / std::max(std::abs(NV), 0.2f);
     ts.lookups += applySurfaceMaps(mr.maps, s.uv, footprint * s.uv_per_world, hc);
+    if (mr.maps.glossiness && mr.pm.path != SpecularPath::None) {
+      ++ts.lookups;
+      if (const std::optional<float> g = glossinessAt(mr.maps, s.uv, footprint * s.uv_per_world, mr.glossiness)) {
+        pm_hit = mr.pm;
+        pm_hit.n = std::max(specularExponent(mr.shader, *g), 1.0);
+        fm_hit = makeFastMaterial(pm_hit);
+        pm = &pm_hit;
+        fm = &fm_hit;
+      }
+    }
   }
   LightAccum acc;
   if (P.light_loop) {
@@ -491,13 +510,13 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
         const bool self_skip = convex && gl > 0.0f;
         if (occluded(P, sr, dist, h.kind, self_skip ? h.index : -1)) continue;
       }
-      if (!P.fast || !accumulateLightFast(mr.fm, N, V, NV, L, light.C, acc)) accumulateLight(mr.pm, exactPoint(), L, light.C, acc);
+      if (!P.fast || !accumulateLightFast(*fm, N, V, NV, L, light.C, acc)) accumulateLight(*pm, exactPoint(), L, light.C, acc);
     }
     ts.rejected += acc.rejected;
   }
-  const ShadeResult r = !P.fast           ? finish(mr.pm, hc, acc, P.ambient, P.terms)
-                        : mr.maps.empty() ? finishFastUntextured(mr.pm, acc, P.ambient, P.terms)
-                                          : finishFast(mr.pm, hc, acc, P.ambient, P.terms);
+  const ShadeResult r = !P.fast           ? finish(*pm, hc, acc, P.ambient, P.terms)
+                        : mr.maps.empty() ? finishFastUntextured(*pm, acc, P.ambient, P.terms)
+                                          : finishFast(*pm, hc, acc, P.ambient, P.terms);
   ts.rejected += r.rejected;
   const float op = std::clamp(hc.opacity, 0.0f, 1.0f);
   out.total = r.total;
@@ -825,6 +844,8 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     mr.fm = makeFastMaterial(mr.pm);
     mr.terms = untexturedTerms(mr.pm, scene.ambient, TermMask{scene.term_ambient, scene.term_diffuse, scene.term_specular});
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
+    mr.shader = m.shader;
+    mr.glossiness = m.glossiness;
     return mr;
   };
   for (size_t i = 0; i < scene.materials.size(); ++i)

@@ -28,10 +28,10 @@
 // Opacity < 1 lets what is behind show through: colour = own + (1 − opacity)·behind
 // (up to 4 layers); the term images hold the front surface only. Shadows are opaque: a
 // transparent surface casts a full shadow (our choice: the preview has no coloured shadows).
-// Texture maps (diffuse, specular, specular_level, opacity, mono self-illum): the map's UV
-// transform (model/mapping.h), tiling, bilinear filtering and mip-maps (image/texture.h) with the
-// level of detail from the sample's footprint. Other map channels (bump, reflection, ...) are
-// ignored with a warning.
+// Texture maps (diffuse, specular, specular_level, opacity, mono self-illum, glossiness: the
+// hit's own exponent): the map's UV transform (model/mapping.h), tiling, bilinear filtering and
+// mip-maps (image/texture.h) with the level of detail from the sample's footprint. Bump,
+// reflection and texture2 maps are ignored with a warning.
 // Shading: the float fast path of the law (model/shading_fast.h), or with
 // RenderOptions::exact_shading the double path (model/shading.h); docs/MODEL.md §7.1.
 // Cost is paid only where needed: no specular work when the level is 0 or the specular term is

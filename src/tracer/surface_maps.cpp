@@ -85,8 +85,12 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
   // Mono self-illumination only: in colour mode the map would stand for the colour, which the
   // shading law takes from the material (model/shading.h).
   if (!m.self_illum_color) s.self_illum = bind(m.map(MapChannel::SelfIllum), "self_illum", dirs, cache, diag, where);
+  // Under an exponent override the glossiness does not set n, so neither does its map.
+  if (!m.exponent_override) s.glossiness = bind(m.map(MapChannel::Glossiness), "glossiness", dirs, cache, diag, where);
   std::string ignored;
-  for (MapChannel c : {MapChannel::Glossiness, MapChannel::Bump, MapChannel::Reflection, MapChannel::Texture2})
+  if (m.exponent_override && m.map(MapChannel::Glossiness) && !m.map(MapChannel::Glossiness)->file.empty())
+    ignored += "glossiness (exponent override)";
+  for (MapChannel c : {MapChannel::Bump, MapChannel::Reflection, MapChannel::Texture2})
     if (m.map(c) && !m.map(c)->file.empty()) ignored += (ignored.empty() ? "" : ", ") + std::string(mapChannelName(c));
   if (m.self_illum_color && m.map(MapChannel::SelfIllum) && !m.map(MapChannel::SelfIllum)->file.empty())
     ignored += (ignored.empty() ? "" : ", ") + std::string("self_illum (colour mode)");
@@ -120,6 +124,13 @@ unsigned applySurfaceMaps(const SurfaceMaps& maps, glm::vec2 uv, float uv_footpr
     ++n;
   }
   return n;
+}
+
+std::optional<float> glossinessAt(const SurfaceMaps& maps, glm::vec2 uv, float uv_footprint, float base) {
+  if (!maps.glossiness) return std::nullopt;
+  const std::optional<glm::vec3> c = lookup(maps.glossiness, uv, uv_footprint);
+  if (!c) return std::nullopt;
+  return blendScalarMap(base, monoOf(*c), maps.glossiness.params.amount);
 }
 
 }  // namespace p3ds

@@ -4,16 +4,18 @@
 //
 // Channels used by the previewer, combined as model/mapping.h says: diffuse and specular
 // (blendColorMap), specular_level (modulateLevel with the texel's monoOf: SPEC §3, the
-// shininess map modulates the level), opacity and mono self-illumination (blendScalarMap).
-// Bump, reflection, glossiness and texture2 maps, and a self-illum map in colour mode, are not
-// rendered (one warning per material). A map whose file cannot be found or read is dropped
-// with a warning naming it.
+// shininess map modulates the level), opacity and mono self-illumination (blendScalarMap), and
+// glossiness (blendScalarMap; the caller turns it into the hit's exponent, docs/MODEL.md §5.1).
+// Bump, reflection and texture2 maps, a self-illum map in colour mode and a glossiness map
+// under an exponent override are not rendered (one warning per material). A map whose file
+// cannot be found or read is dropped with a warning naming it.
 // UVs go through the map's transform and tiling (model/mapping.h textureLookupUv); a Clamp map
 // outside [0,1]² leaves the base value. Filtering: bilinear + mip-maps, the level of detail
 // from the sample's footprint scaled by the transform's |det A|^½.
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,8 +55,8 @@ struct BoundMap {
 };
 
 struct SurfaceMaps {
-  BoundMap diffuse, specular, level, opacity, self_illum;
-  bool empty() const { return !diffuse && !specular && !level && !opacity && !self_illum; }
+  BoundMap diffuse, specular, level, opacity, self_illum, glossiness;
+  bool empty() const { return !diffuse && !specular && !level && !opacity && !self_illum && !glossiness; }
 };
 
 SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,
@@ -63,5 +65,9 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
 // Applies the maps at uv; uv_footprint is the sample's footprint in UV units (before the map's
 // scale). Returns the number of texture lookups.
 unsigned applySurfaceMaps(const SurfaceMaps& maps, glm::vec2 uv, float uv_footprint, HitColors& hc);
+
+// The glossiness at uv: the material's `base` blended with the glossiness map's mono value by
+// its amount; nullopt without a glossiness map or where a clamped one does not reach.
+std::optional<float> glossinessAt(const SurfaceMaps& maps, glm::vec2 uv, float uv_footprint, float base);
 
 }  // namespace p3ds

@@ -141,6 +141,48 @@ TEST(Texture, SelfIllumMapShowsTheDiffuseColourWithoutLight) {
   EXPECT_EQ(r.image.at(1, 1), *m.self_illum_color);
 }
 
+TEST(Texture, GlossinessMapSetsTheExponentPerHit) {
+  // Specular only (black diffuse, no ambient), soften 0: a pixel is level · specular · (R·V)^n
+  // with R = N = L = +z (light and quad head-on) and V the reversed camera ray, so R·V = −d_z.
+  // n = 2^(10 g) with g the base glossiness blended with the map's mono value by the amount.
+  TempDir dir;
+  ImageF tex(4, 4);
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) tex.set(k, r, glm::vec3(153.0f / 255.0f));  // 0.6 exactly in a byte
+  ASSERT_EQ(writePng(dir.path / "gloss.png", tex), "");
+  Scene s = quadScene(12, dir.path.string(), "unused.png");
+  Material& m = s.materials[0];
+  m.map(MapChannel::Diffuse).reset();
+  m.diffuse = glm::vec3(0.0f);
+  m.specular = glm::vec3(0.9f, 0.8f, 0.7f);
+  m.specular_level = 1.5f;
+  m.soften = 0.0f;
+  m.glossiness = 0.2f;
+  auto expectExponent = [&](double n, const char* what) {
+    RenderResult r;
+    Diagnostics diag;
+    ASSERT_TRUE(render(s, RenderOptions{}, r, diag)) << what;
+    for (const auto& d : diag.items()) ADD_FAILURE() << what << ": " << d.str();
+    for (int j : {0, 5, 11})
+      for (int i : {0, 3, 6, 11}) {
+        const CameraRay cr = cameraRay(s.camera, 12, 12, static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f);
+        const double rv = -static_cast<double>(cr.direction.z);
+        for (int c = 0; c < 3; ++c) {
+          const double want = 1.5 * static_cast<double>(m.specular[c]) * std::pow(rv, n);
+          EXPECT_NEAR(r.image.at(i, j)[c], want, 2e-5 * want + 1e-7) << what << " at " << i << "," << j;
+        }
+      }
+  };
+  expectExponent(4.0, "no map: n = 2^2");
+  TextureMap map;
+  map.file = "gloss.png";
+  map.amount = 1.0f;
+  m.map(MapChannel::Glossiness) = map;
+  expectExponent(64.0, "map 0.6 at 100 %: n = 2^6");
+  m.map(MapChannel::Glossiness)->amount = 0.5f;
+  expectExponent(16.0, "map 0.6 at 50 % over 0.2: g = 0.4, n = 2^4");
+}
+
 TEST(Texture, MipMapsAverageAMinifiedChecker) {
   TempDir dir;
   ImageF tex(64, 64);
