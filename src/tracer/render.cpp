@@ -121,6 +121,10 @@ struct Prepared {
   std::vector<int> sphere_mat;
   std::vector<BoxGeom> boxes;
   std::vector<int> box_mat;
+  // Per sphere / box: its material is not 2-sided (and no force_two_sided), so a ray that meets
+  // it from inside (a transparency ray, a camera inside) passes through, as 3ds Max renders.
+  std::vector<uint8_t> sphere_one_sided, box_one_sided;
+  bool eye_in_one_sided = false;  // the camera is inside one: camera rays take nearest(), not packets
   MeshAccel meshes;
   bool has_meshes = false;
   std::vector<MaterialRuntime> mats;
@@ -149,6 +153,7 @@ bool nearest(const Prepared& P, const Ray& ray, float t_min, Hit& hit) {
   glm::vec3 local;
   for (size_t i = 0; i < P.spheres.size(); ++i) {
     if (intersectSphere(P.spheres[i], ray, t_min, hit.t, t, local)) {
+      if (P.sphere_one_sided[i] && glm::dot(local, ray.d) > 0.0f) continue;  // its inner side
       hit.t = t;
       hit.kind = Kind::Sphere;
       hit.index = static_cast<int>(i);
@@ -160,6 +165,7 @@ bool nearest(const Prepared& P, const Ray& ray, float t_min, Hit& hit) {
   float sign;
   for (size_t i = 0; i < P.boxes.size(); ++i) {
     if (intersectBox(P.boxes[i], ray, t_min, hit.t, t, local, axis, sign)) {
+      if (P.box_one_sided[i] && sign * (P.boxes[i].Rt * ray.d)[axis] > 0.0f) continue;  // its inner side
       hit.t = t;
       hit.kind = Kind::Box;
       hit.index = static_cast<int>(i);
@@ -921,6 +927,28 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
   for (const auto& m : P.mats)
     if (m.pm.opacity < 1.0f) P.packet = false;
   if (P.default_mat.pm.opacity < 1.0f) P.packet = false;
+  // One-sided spheres and boxes. The packet intersection takes whatever a camera ray meets
+  // first, so a camera inside one of them traces its rays one by one (nearest()).
+  auto oneSided = [&](int material) {
+    if (options.force_two_sided) return false;
+    const bool known = material >= 0 && static_cast<size_t>(material) < scene.materials.size();
+    return !(known ? scene.materials[static_cast<size_t>(material)].two_sided : Material{}.two_sided);
+  };
+  const glm::vec3 eye = scene.camera.eye;
+  P.sphere_one_sided.assign(P.spheres.size(), 0);
+  for (size_t i = 0; i < P.spheres.size(); ++i) {
+    P.sphere_one_sided[i] = oneSided(P.sphere_mat[i]) ? 1 : 0;
+    const glm::vec3 e = eye - P.spheres[i].center;
+    if (P.sphere_one_sided[i] && glm::dot(e, e) <= P.spheres[i].r2) P.eye_in_one_sided = true;
+  }
+  P.box_one_sided.assign(P.boxes.size(), 0);
+  for (size_t i = 0; i < P.boxes.size(); ++i) {
+    P.box_one_sided[i] = oneSided(P.box_mat[i]) ? 1 : 0;
+    const glm::vec3 e = glm::abs(P.boxes[i].Rt * (eye - P.boxes[i].center));
+    if (P.box_one_sided[i] && e.x <= P.boxes[i].half.x && e.y <= P.boxes[i].half.y && e.z <= P.boxes[i].half.z)
+      P.eye_in_one_sided = true;
+  }
+  if (P.eye_in_one_sided) P.packet = false;
   return true;
 }
 
@@ -1133,6 +1161,19 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
       if (nl == 0) return;
       for (int k = nl; k < kPacket; ++k) px[k] = px[0], py[k] = py[0];  // defined values in unused lanes
       packetDirections(PR.cam, px, py, dx, dy, dz);
+      if (PR.eye_in_one_sided) {
+        for (int k = 0; k < nl; ++k) {
+          const SampleOut s = traceSample(PR, Ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])}, px[k], py[k], 0, ts);
+          PixelSum& ps = row[static_cast<size_t>(lane_x[k])];
+          ps.sum.total += s.total;
+          ps.hits += s.hit ? 1 : 0;
+          ps.sum.ambient += s.ambient;
+          ps.sum.diffuse += s.diffuse;
+          ps.sum.specular += s.specular;
+        }
+        nl = 0;
+        return;
+      }
       nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, ph);
       bool done[kPacket] = {};
       alignas(64) float cr[kPacket], cg[kPacket], cb[kPacket];

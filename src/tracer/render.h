@@ -15,12 +15,13 @@
 //
 // Surfaces: spheres have spherical UVs (u = 0.5 + atan2(x, z)/2π, v = 0.5 + asin(y/r)/π in
 // the sphere's frame, Y up); each box face maps its full extent to [0,1]²; meshes interpolate
-// their UVs. Sides, as 3ds Max renders them: a mesh triangle whose material is not 2-sided is
-// seen from its front only (the side its vertices wind counter-clockwise around); from behind a
-// ray passes through it, so a flipped or open mesh shows the holes 3ds Max (and a glTF viewer,
-// doubleSided false) would show. A 2-sided material, or RenderOptions::force_two_sided (3ds
-// Max's "Force 2-Sided"), shades both sides, the normal turned to the viewer. Spheres and boxes
-// are closed: seen from inside, their inner side is shaded. Shadows are cast by both sides.
+// their UVs. Sides, as 3ds Max renders them: a surface whose material is not 2-sided is seen
+// from its front only — a mesh triangle from the side its vertices wind counter-clockwise
+// around, a sphere or box from outside; from behind a ray passes through it, so a flipped or
+// open mesh shows the holes 3ds Max (and a glTF viewer, doubleSided false) would show, and a
+// transparent one-sided sphere shows no inner wall. A 2-sided material, or
+// RenderOptions::force_two_sided (3ds Max's "Force 2-Sided"), shades both sides, the normal
+// turned to the viewer. Shadows are cast by both sides.
 // Lights: point (L = position − P) and directional (L = −direction), no attenuation. With
 // scene.shadows, a light is blocked by any surface between the point and the light (hard
 // shadows); shadow rays start off the surface along the geometric normal (offset
@@ -71,7 +72,7 @@ struct RenderOptions {
   // (model/shading_fast.h, the default; it agrees to ~1e-6 relative, more for large exponents:
   // docs/MODEL.md). For accuracy comparisons and the benchmark.
   bool exact_shading = false;
-  // Both sides of every mesh triangle are seen, whatever the material's two_sided says (3ds Max's
+  // Both sides of every surface are seen, whatever the material's two_sided says (3ds Max's
   // "Force 2-Sided" render option).
   bool force_two_sided = false;
 };

@@ -1,5 +1,6 @@
-// Which side of a mesh face is seen: 3ds Max renders a face whose material is not 2-sided from
-// its front only (the side its vertices wind counter-clockwise around), unless "Force 2-Sided".
+// Which side of a surface is seen: 3ds Max renders a face whose material is not 2-sided from
+// its front only (the side its vertices wind counter-clockwise around; a sphere or box from
+// outside), unless "Force 2-Sided".
 // Quads seen head-on, lit head-on: a drawn quad's pixels equal its diffuse colour exactly
 // (N·L = 1, no ambient, no specular); an undrawn one leaves the background, or what is behind.
 #include <gtest/gtest.h>
@@ -120,6 +121,69 @@ TEST(Sides, ARayGoesThroughABackFaceToWhatIsBehind) {
   // Made 2-sided, the nearer quad hides the farther one.
   one.materials[0].two_sided = true;
   expectAll(one, {}, red, "two-sided in front");
+}
+
+// Closed primitives: a transparent sphere or box (opacity ½) seen head-on at the image centre,
+// lit head-on. Colour = own + (1 − opacity)·behind with own = ½·D at N·L = 1. One-sided: the
+// ray behind the front meets the inner wall from behind and goes on to the background:
+// ½D + ½bg. Two-sided: the inner wall (normal turned to the viewer, N·L = 1) is one more layer:
+// ½D + ½(½D + ½bg).
+TEST(Sides, TransparentSphereAndBoxShowTheirInnerWallOnlyWhenTwoSided) {
+  const glm::vec3 D(0.6f, 0.3f, 0.9f);
+  for (ObjectDesc::Type type : {ObjectDesc::Type::Sphere, ObjectDesc::Type::Box}) {
+    Scene s = headOn();
+    s.camera.eye = {0, 0, 5};
+    s.camera.fov_deg = 30;
+    s.image.width = s.image.height = 9;  // the centre pixel's ray is the axis
+    Material m = matte(D, false);
+    m.opacity = 0.5f;
+    s.materials.push_back(m);
+    ObjectDesc o;
+    o.type = type;
+    o.radius = 1.0f;
+    o.size = glm::vec3(2.0f);
+    o.material = 0;
+    s.objects.push_back(o);
+    for (bool two : {false, true}) {
+      s.materials[0].two_sided = two;
+      RenderResult r;
+      Diagnostics d;
+      ASSERT_TRUE(render(s, {}, r, d));
+      const glm::vec3 want = two ? 0.5f * D + 0.5f * (0.5f * D + 0.5f * kBackground) : 0.5f * D + 0.5f * kBackground;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(r.image.at(4, 4)[c], want[c], 1e-5f) << (type == ObjectDesc::Type::Sphere ? "sphere" : "box") << " two_sided " << two;
+    }
+  }
+}
+
+// A camera inside an opaque one-sided sphere sees through it; made 2-sided (or forced), it sees
+// the inner wall, lit from the centre by a point light at the eye (N·L = 1 where the ray meets
+// the wall head-on: the centre pixel).
+TEST(Sides, CameraInsideASphere) {
+  const glm::vec3 D(0.3f, 0.6f, 0.2f);
+  Scene s = headOn();
+  s.camera.eye = {0, 0, 0};
+  s.camera.target = {0, 0, -1};
+  s.image.width = s.image.height = 9;
+  s.lights[0].type = LightDesc::Type::Point;
+  s.lights[0].position = {0, 0, 0};
+  s.materials.push_back(matte(D, false));
+  ObjectDesc o;
+  o.type = ObjectDesc::Type::Sphere;
+  o.radius = 3.0f;
+  o.material = 0;
+  s.objects.push_back(o);
+  RenderResult r;
+  Diagnostics d;
+  ASSERT_TRUE(render(s, {}, r, d));
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(r.image.at(4, 4)[c], kBackground[c]);
+  RenderOptions force;
+  force.force_two_sided = true;
+  ASSERT_TRUE(render(s, force, r, d));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.image.at(4, 4)[c], D[c], 1e-5f);
+  s.materials[0].two_sided = true;
+  ASSERT_TRUE(render(s, {}, r, d));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(r.image.at(4, 4)[c], D[c], 1e-5f);
 }
 
 TEST(Sides, OneSidedTrianglesFollowTheMaterials) {
