@@ -147,6 +147,13 @@ struct Prepared {
   bool any_maps = false;  // some material has a bound map: UVs are computed
 };
 
+// The material of slot `material` (the default material for a slot that is not one of the
+// scene's, as surfaceAt() shades it) is seen from the front only.
+bool oneSidedMaterial(const Scene& scene, int material) {
+  const bool known = material >= 0 && static_cast<size_t>(material) < scene.materials.size();
+  return !(known ? scene.materials[static_cast<size_t>(material)].two_sided : Material{}.two_sided);
+}
+
 bool nearest(const Prepared& P, const Ray& ray, float t_min, Hit& hit) {
   bool any = false;
   float t;
@@ -929,11 +936,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
   if (P.default_mat.pm.opacity < 1.0f) P.packet = false;
   // One-sided spheres and boxes. The packet intersection takes whatever a camera ray meets
   // first, so a camera inside one of them traces its rays one by one (nearest()).
-  auto oneSided = [&](int material) {
-    if (options.force_two_sided) return false;
-    const bool known = material >= 0 && static_cast<size_t>(material) < scene.materials.size();
-    return !(known ? scene.materials[static_cast<size_t>(material)].two_sided : Material{}.two_sided);
-  };
+  auto oneSided = [&](int material) { return !options.force_two_sided && oneSidedMaterial(scene, material); };
   const glm::vec3 eye = scene.camera.eye;
   P.sphere_one_sided.assign(P.spheres.size(), 0);
   for (size_t i = 0; i < P.spheres.size(); ++i) {
@@ -1290,14 +1293,12 @@ void Renderer::parallelFor(size_t n, const std::function<void(size_t, size_t)>& 
 }
 
 std::vector<std::vector<uint8_t>> oneSidedTriangles(const Scene& scene) {
-  const bool default_one_sided = !Material{}.two_sided;
   std::vector<std::vector<uint8_t>> out(scene.meshes.size());
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     const TriMesh& m = scene.meshes[i];
-    std::vector<uint8_t> f(m.indices.size() / 3, default_one_sided ? 1 : 0);
+    std::vector<uint8_t> f(m.indices.size() / 3, oneSidedMaterial(scene, -1) ? 1 : 0);
     for (const auto& p : m.primitives) {
-      const bool known = p.material >= 0 && static_cast<size_t>(p.material) < scene.materials.size();
-      const uint8_t one = (known ? !scene.materials[static_cast<size_t>(p.material)].two_sided : default_one_sided) ? 1 : 0;
+      const uint8_t one = oneSidedMaterial(scene, p.material) ? 1 : 0;
       const size_t end = std::min(f.size(), (size_t{p.first_index} + p.index_count) / 3);
       for (size_t t = p.first_index / 3; t < end; ++t) f[t] = one;
     }
