@@ -160,12 +160,10 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes, const std::vect
                                mesh.positions.size());
     E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
                                3 * sizeof(uint32_t), ntri);
-    if (i < one_sided.size()) {
-      if (std::any_of(one_sided[i].begin(), one_sided[i].end(), [](uint8_t f) { return f != 0; })) {
-        m.one_sided[i] = OneSided{&mesh, one_sided[i]};
-        E.rtcSetGeometryUserData(geom, &m.one_sided[i]);
-        E.rtcSetGeometryIntersectFilterFunction(geom, skipBackFaces);
-      }
+    if (i < one_sided.size() && std::any_of(one_sided[i].begin(), one_sided[i].end(), [](uint8_t f) { return f != 0; })) {
+      m.one_sided[i] = OneSided{&mesh, one_sided[i]};
+      E.rtcSetGeometryUserData(geom, &m.one_sided[i]);
+      E.rtcSetGeometryIntersectFilterFunction(geom, skipBackFaces);
     }
     E.rtcCommitGeometry(geom);
     E.rtcAttachGeometryByID(m.scene, geom, static_cast<unsigned>(i));
