@@ -120,12 +120,13 @@ MeshAccel::~MeshAccel() = default;
 
 bool MeshAccel::empty() const { return !impl_->has_geometry; }
 
-std::string MeshAccel::build(const std::vector<TriMesh>& meshes, const std::vector<std::vector<uint8_t>>& one_sided) {
+std::string MeshAccel::build(const std::vector<TriMesh>& meshes,
+                             const std::vector<std::vector<uint8_t>>& one_sided) {
   Impl& m = *impl_;
   for (size_t i = 0; i < one_sided.size() && i < meshes.size(); ++i)
     if (!one_sided[i].empty() && one_sided[i].size() != meshes[i].indices.size() / 3)
-      return "one-sided flags for " + std::to_string(one_sided[i].size()) + " triangles given for mesh " + std::to_string(i) +
-             ", which has " + std::to_string(meshes[i].indices.size() / 3);
+      return "one-sided flags for " + std::to_string(one_sided[i].size()) + " triangles given for mesh " +
+             std::to_string(i) + ", which has " + std::to_string(meshes[i].indices.size() / 3);
   const EmbreeApi& E = embree();
   if (!E.error.empty()) return "Embree: " + E.error;
   if (!m.device) {
@@ -160,7 +161,8 @@ std::string MeshAccel::build(const std::vector<TriMesh>& meshes, const std::vect
                                mesh.positions.size());
     E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
                                3 * sizeof(uint32_t), ntri);
-    if (i < one_sided.size() && std::any_of(one_sided[i].begin(), one_sided[i].end(), [](uint8_t f) { return f != 0; })) {
+    if (i < one_sided.size() &&
+        std::any_of(one_sided[i].begin(), one_sided[i].end(), [](uint8_t f) { return f != 0; })) {
       m.one_sided[i] = OneSided{&mesh, one_sided[i]};
       E.rtcSetGeometryUserData(geom, &m.one_sided[i]);
       E.rtcSetGeometryIntersectFilterFunction(geom, skipBackFaces);

@@ -36,7 +36,8 @@ class MeshAccel {
   // front is the side its vertices wind counter-clockwise around: (p1 − p0) × (p2 − p0)).
   // occluded() still counts both sides. A mesh without an entry, or with an empty one, is seen
   // from both sides. Checked in an Embree intersection filter on those meshes only.
-  std::string build(const std::vector<TriMesh>& meshes, const std::vector<std::vector<uint8_t>>& one_sided = {});
+  std::string build(const std::vector<TriMesh>& meshes,
+                    const std::vector<std::vector<uint8_t>>& one_sided = {});
   bool empty() const;
 
   // Nearest hit with t in (t_min, t_max).

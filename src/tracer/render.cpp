@@ -482,7 +482,8 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
     ts.lookups += applySurfaceMaps(mr.maps, s.uv, footprint * s.uv_per_world, hc);
     if (mr.maps.glossiness && mr.pm.path != SpecularPath::None) {
       ++ts.lookups;
-      if (const std::optional<float> g = glossinessAt(mr.maps, s.uv, footprint * s.uv_per_world, mr.glossiness)) {
+      if (const std::optional<float> g =
+              glossinessAt(mr.maps, s.uv, footprint * s.uv_per_world, mr.glossiness)) {
         pm_hit = mr.pm;
         pm_hit.n = std::max(specularExponent(mr.shader, *g), 1.0);
         fm_hit = makeFastMaterial(pm_hit);
@@ -523,7 +524,8 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
         const bool self_skip = convex && gl > 0.0f;
         if (occluded(P, sr, dist, h.kind, self_skip ? h.index : -1)) continue;
       }
-      if (!P.fast || !accumulateLightFast(*fm, N, V, NV, L, light.C, acc)) accumulateLight(*pm, exactPoint(), L, light.C, acc);
+      if (!P.fast || !accumulateLightFast(*fm, N, V, NV, L, light.C, acc))
+        accumulateLight(*pm, exactPoint(), L, light.C, acc);
     }
     ts.rejected += acc.rejected;
   }
@@ -922,7 +924,8 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
   for (const auto& o : scene.objects)
     if (o.type == ObjectDesc::Type::Mesh) any_mesh_object = true;
   if (any_mesh_object && !scene.meshes.empty()) {
-    std::string e = P.meshes.build(scene.meshes, options.force_two_sided ? std::vector<std::vector<uint8_t>>{} : oneSidedTriangles(scene));
+    std::string e = P.meshes.build(scene.meshes, options.force_two_sided ? std::vector<std::vector<uint8_t>>{}
+                                                                         : oneSidedTriangles(scene));
     if (!e.empty()) {
       diag.error("meshes", e);
       return false;
@@ -948,7 +951,8 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
   for (size_t i = 0; i < P.boxes.size(); ++i) {
     P.box_one_sided[i] = oneSided(P.box_mat[i]) ? 1 : 0;
     const glm::vec3 e = glm::abs(P.boxes[i].Rt * (eye - P.boxes[i].center));
-    if (P.box_one_sided[i] && e.x <= P.boxes[i].half.x && e.y <= P.boxes[i].half.y && e.z <= P.boxes[i].half.z)
+    if (P.box_one_sided[i] && e.x <= P.boxes[i].half.x && e.y <= P.boxes[i].half.y &&
+        e.z <= P.boxes[i].half.z)
       P.eye_in_one_sided = true;
   }
   if (P.eye_in_one_sided) P.packet = false;
@@ -1166,7 +1170,8 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
       packetDirections(PR.cam, px, py, dx, dy, dz);
       if (PR.eye_in_one_sided) {
         for (int k = 0; k < nl; ++k) {
-          const SampleOut s = traceSample(PR, Ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])}, px[k], py[k], 0, ts);
+          const SampleOut s =
+              traceSample(PR, Ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])}, px[k], py[k], 0, ts);
           PixelSum& ps = row[static_cast<size_t>(lane_x[k])];
           ps.sum.total += s.total;
           ps.hits += s.hit ? 1 : 0;

@@ -84,9 +84,11 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
   s.opacity = bind(m.map(MapChannel::Opacity), "opacity", dirs, cache, diag, where);
   // Mono self-illumination only: in colour mode the map would stand for the colour, which the
   // shading law takes from the material (model/shading.h).
-  if (!m.self_illum_color) s.self_illum = bind(m.map(MapChannel::SelfIllum), "self_illum", dirs, cache, diag, where);
+  if (!m.self_illum_color)
+    s.self_illum = bind(m.map(MapChannel::SelfIllum), "self_illum", dirs, cache, diag, where);
   // Under an exponent override the glossiness does not set n, so neither does its map.
-  if (!m.exponent_override) s.glossiness = bind(m.map(MapChannel::Glossiness), "glossiness", dirs, cache, diag, where);
+  if (!m.exponent_override)
+    s.glossiness = bind(m.map(MapChannel::Glossiness), "glossiness", dirs, cache, diag, where);
   std::string ignored;
   if (m.exponent_override && m.map(MapChannel::Glossiness) && !m.map(MapChannel::Glossiness)->file.empty())
     ignored += "glossiness (exponent override)";

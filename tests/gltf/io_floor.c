@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (put(bin, buf, (size_t)n)) return perror(bin), 1;
-  memset(buf, ' ', (size_t)n);  /* a JSON text of the input's size: "{" spaces "}" */
+  memset(buf, ' ', (size_t)n); /* a JSON text of the input's size: "{" spaces "}" */
   buf[0] = '{';
   if (n > 1) buf[n - 1] = '}';
   if (put(argv[2], buf, (size_t)(n > 1 ? n : 1))) return perror(argv[2]), 1;

@@ -88,7 +88,9 @@ TEST(Cli, RenderSceneJsonAndTerms) {
   EXPECT_TRUE(fs::exists(t.dir / "t_diffuse.png"));
   EXPECT_TRUE(fs::exists(t.dir / "t_specular.png"));
   // --force-two-sided concerns mesh faces only: the analytic sphere renders the same.
-  EXPECT_EQ(run("render " + (t.dir / "s.json").string() + " -o " + (t.dir / "f.png").string() + " --force-two-sided"), 0);
+  EXPECT_EQ(run("render " + (t.dir / "s.json").string() + " -o " + (t.dir / "f.png").string() +
+                " --force-two-sided"),
+            0);
   EXPECT_EQ(readPng(t.dir / "f.png").at(16, 16), img.at(16, 16));
 }
 

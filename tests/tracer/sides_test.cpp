@@ -19,7 +19,8 @@ TriMesh quad(float z, bool faces_camera, int material, float h = 1.0f) {
   q.positions = {{-h, -h, z}, {h, -h, z}, {h, h, z}, {-h, h, z}};
   const glm::vec3 n(0, 0, faces_camera ? 1.0f : -1.0f);
   q.normals = {n, n, n, n};
-  q.indices = faces_camera ? std::vector<uint32_t>{0, 1, 2, 0, 2, 3} : std::vector<uint32_t>{0, 2, 1, 0, 3, 2};
+  q.indices =
+      faces_camera ? std::vector<uint32_t>{0, 1, 2, 0, 2, 3} : std::vector<uint32_t>{0, 2, 1, 0, 3, 2};
   q.primitives.push_back({material, 0, 6});
   return q;
 }
@@ -66,7 +67,8 @@ void expectAll(const Scene& s, const RenderOptions& opt, glm::vec3 want, const c
   ASSERT_TRUE(render(s, opt, r, d)) << what;
   for (int y = 0; y < s.image.height; ++y)
     for (int x = 0; x < s.image.width; ++x)
-      for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.image.at(x, y)[c], want[c], 1e-6f) << what << " at " << x << "," << y;
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(r.image.at(x, y)[c], want[c], 1e-6f) << what << " at " << x << "," << y;
 }
 
 TEST(Sides, OneSidedFaceIsSeenFromItsFrontOnly) {
@@ -104,7 +106,7 @@ TEST(Sides, ARayGoesThroughABackFaceToWhatIsBehind) {
   Scene s = headOn();
   s.materials.push_back(matte(red, false));
   s.materials.push_back(matte(green, false));
-  addMesh(s, quad(0.0f, false, 0));   // nearer, seen from behind
+  addMesh(s, quad(0.0f, false, 0));        // nearer, seen from behind
   addMesh(s, quad(-0.5f, true, 1, 2.0f));  // farther, facing the camera, filling the image too
   expectAll(s, {}, green, "behind a back face");
   // Both in one mesh: the filter works per triangle.
@@ -149,9 +151,11 @@ TEST(Sides, TransparentSphereAndBoxShowTheirInnerWallOnlyWhenTwoSided) {
       RenderResult r;
       Diagnostics d;
       ASSERT_TRUE(render(s, {}, r, d));
-      const glm::vec3 want = two ? 0.5f * D + 0.5f * (0.5f * D + 0.5f * kBackground) : 0.5f * D + 0.5f * kBackground;
+      const glm::vec3 want =
+          two ? 0.5f * D + 0.5f * (0.5f * D + 0.5f * kBackground) : 0.5f * D + 0.5f * kBackground;
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(r.image.at(4, 4)[c], want[c], 1e-5f) << (type == ObjectDesc::Type::Sphere ? "sphere" : "box") << " two_sided " << two;
+        EXPECT_NEAR(r.image.at(4, 4)[c], want[c], 1e-5f)
+            << (type == ObjectDesc::Type::Sphere ? "sphere" : "box") << " two_sided " << two;
     }
   }
 }
@@ -194,8 +198,8 @@ TEST(Sides, OneSidedTrianglesFollowTheMaterials) {
   m.primitives[0].index_count = 3;
   m.primitives.push_back({1, 3, 3});  // triangle 1: material 1 (2-sided)
   s.meshes.push_back(m);
-  s.meshes.push_back(quad(0.0f, true, 1));    // all 2-sided: no entry
-  s.meshes.push_back(quad(0.0f, true, 7));    // not a material of the scene: the default
+  s.meshes.push_back(quad(0.0f, true, 1));  // all 2-sided: no entry
+  s.meshes.push_back(quad(0.0f, true, 7));  // not a material of the scene: the default
   const auto f = oneSidedTriangles(s);
   ASSERT_EQ(f.size(), 3u);
   EXPECT_EQ(f[0], (std::vector<uint8_t>{1, 0}));
@@ -213,8 +217,8 @@ TEST(Sides, MeshAccelRejectsFlagsOfTheWrongLength) {
   EXPECT_TRUE(accel.occluded(Ray{glm::vec3(0, 0, -1), glm::vec3(0, 0, 1)}, 0.0f, 10.0f));
   EXPECT_TRUE(accel.occluded(Ray{glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)}, 0.0f, 10.0f));
   MeshHit h;
-  EXPECT_TRUE(accel.intersect(Ray{glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)}, 0.0f, 10.0f, h));    // front
-  EXPECT_FALSE(accel.intersect(Ray{glm::vec3(0, 0, -1), glm::vec3(0, 0, 1)}, 0.0f, 10.0f, h));   // back
+  EXPECT_TRUE(accel.intersect(Ray{glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)}, 0.0f, 10.0f, h));   // front
+  EXPECT_FALSE(accel.intersect(Ray{glm::vec3(0, 0, -1), glm::vec3(0, 0, 1)}, 0.0f, 10.0f, h));  // back
 }
 
 }  // namespace

@@ -128,7 +128,8 @@ TEST(Texture, SelfIllumMapShowsTheDiffuseColourWithoutLight) {
       for (int k = 0; k < 4; ++k) {
         const float si = amount * grey(k, rr);
         const glm::vec3 got = r.image.at(3 * k + 1, 3 * rr + 1);
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], si * m.diffuse[c], 1e-6f) << amount << ": " << k << "," << rr;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(got[c], si * m.diffuse[c], 1e-6f) << amount << ": " << k << "," << rr;
       }
   }
   // In colour mode the map is not rendered: a warning, and the colour alone shows.
@@ -137,7 +138,8 @@ TEST(Texture, SelfIllumMapShowsTheDiffuseColourWithoutLight) {
   Diagnostics diag;
   ASSERT_TRUE(render(s, RenderOptions{}, r, diag));
   ASSERT_EQ(diag.count(Severity::Warning), 1u);
-  EXPECT_NE(diag.items()[0].str().find("self_illum (colour mode)"), std::string::npos) << diag.items()[0].str();
+  EXPECT_NE(diag.items()[0].str().find("self_illum (colour mode)"), std::string::npos)
+      << diag.items()[0].str();
   EXPECT_EQ(r.image.at(1, 1), *m.self_illum_color);
 }
 
@@ -165,7 +167,8 @@ TEST(Texture, GlossinessMapSetsTheExponentPerHit) {
     for (const auto& d : diag.items()) ADD_FAILURE() << what << ": " << d.str();
     for (int j : {0, 5, 11})
       for (int i : {0, 3, 6, 11}) {
-        const CameraRay cr = cameraRay(s.camera, 12, 12, static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f);
+        const CameraRay cr =
+            cameraRay(s.camera, 12, 12, static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f);
         const double rv = -static_cast<double>(cr.direction.z);
         for (int c = 0; c < 3; ++c) {
           const double want = 1.5 * static_cast<double>(m.specular[c]) * std::pow(rv, n);
