@@ -480,7 +480,7 @@ SampleOut shadeHit(const Prepared& P, const Ray& ray, const Hit& h, float px, fl
   if (!mr.maps.empty()) {
     const float footprint = P.footprint_per_t * h.t / std::max(std::abs(NV), 0.2f);
     ts.lookups += applySurfaceMaps(mr.maps, s.uv, footprint * s.uv_per_world, hc);
-    if (mr.maps.glossiness && mr.pm.path != SpecularPath::None) {
+    if (mr.maps.glossiness) {
       ++ts.lookups;
       if (const std::optional<float> g =
               glossinessAt(mr.maps, s.uv, footprint * s.uv_per_world, mr.glossiness)) {
@@ -858,7 +858,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, Prepared& P,
     if (!scene.term_specular) mr.pm.path = SpecularPath::None;  // not asked: never computed
     mr.fm = makeFastMaterial(mr.pm);
     mr.terms = untexturedTerms(mr.pm, scene.ambient, TermMask{scene.term_ambient, scene.term_diffuse, scene.term_specular});
-    mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where);
+    mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where, mr.pm.path != SpecularPath::None);
     mr.shader = m.shader;
     mr.glossiness = m.glossiness;
     return mr;
@@ -1168,21 +1168,9 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
       if (nl == 0) return;
       for (int k = nl; k < kPacket; ++k) px[k] = px[0], py[k] = py[0];  // defined values in unused lanes
       packetDirections(PR.cam, px, py, dx, dy, dz);
-      if (PR.eye_in_one_sided) {
-        for (int k = 0; k < nl; ++k) {
-          const SampleOut s =
-              traceSample(PR, Ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])}, px[k], py[k], 0, ts);
-          PixelSum& ps = row[static_cast<size_t>(lane_x[k])];
-          ps.sum.total += s.total;
-          ps.hits += s.hit ? 1 : 0;
-          ps.sum.ambient += s.ambient;
-          ps.sum.diffuse += s.diffuse;
-          ps.sum.specular += s.specular;
-        }
-        nl = 0;
-        return;
-      }
-      nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, ph);
+      // A camera inside a one-sided primitive traces each ray with nearest(), which passes
+      // through that primitive from inside; the packet intersection would not.
+      if (!PR.eye_in_one_sided) nearestPacket(PR, PR.cam.eye, dx, dy, dz, nl, ph);
       bool done[kPacket] = {};
       alignas(64) float cr[kPacket], cg[kPacket], cb[kPacket];
       if (PR.packet) shadePacket(PR, PR.cam.eye, dx, dy, dz, nl, ph, done, cr, cg, cb, ts);
@@ -1193,13 +1181,17 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
           ++ps.hits;
           continue;
         }
-        if (ph.index[k] < 0) {
-          ps.sum.total += background(PR, px[k], py[k]);
-          continue;
-        }
         const Ray ray{PR.cam.eye, glm::vec3(dx[k], dy[k], dz[k])};
-        const SampleOut s = shadeHit(PR, ray, laneHit(PR, PR.cam.eye, dx, dy, dz, ph, k), px[k], py[k], 0, ts);
+        SampleOut s;
+        if (PR.eye_in_one_sided) {
+          s = traceSample(PR, ray, px[k], py[k], 0, ts);
+        } else if (ph.index[k] >= 0) {
+          s = shadeHit(PR, ray, laneHit(PR, PR.cam.eye, dx, dy, dz, ph, k), px[k], py[k], 0, ts);
+        } else {
+          s.total = background(PR, px[k], py[k]);
+        }
         ps.sum.total += s.total;
+        if (!s.hit) continue;
         ++ps.hits;
         ps.sum.ambient += s.ambient;
         ps.sum.diffuse += s.diffuse;

@@ -76,7 +76,7 @@ inline std::optional<glm::vec3> lookup(const BoundMap& b, glm::vec2 uv, float uv
 }  // namespace
 
 SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,
-                               Diagnostics& diag, const std::string& where) {
+                               Diagnostics& diag, const std::string& where, bool specular_lobe) {
   SurfaceMaps s;
   s.diffuse = bind(m.map(MapChannel::Diffuse), "diffuse", dirs, cache, diag, where);
   s.specular = bind(m.map(MapChannel::Specular), "specular", dirs, cache, diag, where);
@@ -87,7 +87,7 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
   if (!m.self_illum_color)
     s.self_illum = bind(m.map(MapChannel::SelfIllum), "self_illum", dirs, cache, diag, where);
   // Under an exponent override the glossiness does not set n, so neither does its map.
-  if (!m.exponent_override)
+  if (specular_lobe && !m.exponent_override)
     s.glossiness = bind(m.map(MapChannel::Glossiness), "glossiness", dirs, cache, diag, where);
   std::string ignored;
   if (m.exponent_override && m.map(MapChannel::Glossiness) && !m.map(MapChannel::Glossiness)->file.empty())

@@ -59,8 +59,10 @@ struct SurfaceMaps {
   bool empty() const { return !diffuse && !specular && !level && !opacity && !self_illum && !glossiness; }
 };
 
+// `specular_lobe`: the material's specular term is computed at all (PreparedMaterial::path is
+// not None); without it a glossiness map has no effect and is not loaded.
 SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,
-                               Diagnostics& diag, const std::string& where);
+                               Diagnostics& diag, const std::string& where, bool specular_lobe);
 
 // Applies the maps at uv; uv_footprint is the sample's footprint in UV units (before the map's
 // scale). Returns the number of texture lookups.
