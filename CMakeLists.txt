@@ -15,6 +15,9 @@ option(P3DS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(P3DS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(P3DS_TESTS "Build the tests" ON)
 option(P3DS_BENCH "Build the benchmarks" ON)
+option(P3DS_REQUIRE_CORPUS "A skipped test fails: CI needs the corpus, the glTF validator, three.js and Chromium" OFF)
+option(P3DS_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
+option(P3DS_ASSERTS "Keep assert() on in Release and RelWithDebInfo (CI's sanitizer and fuzz builds)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
@@ -23,13 +26,12 @@ include(cmake/Dependencies.cmake)
 
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/p3ds/version.h @ONLY)
 
-# Modules, in the order data flows through them (see docs/ARCHITECTURE.md).
+# Modules, in the order data flows through them (see docs/ARCHITECTURE.md). Every one is
+# required: a missing folder is a configuration error, never a module silently left out.
 foreach(dir
     src/core src/reader src/writer3ds src/model src/schema src/scene src/image
     src/tracer src/gltf src/figures src/bench src/cli converters/3ds2gltf samples)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 if(P3DS_TESTS)

@@ -1,7 +1,4 @@
 # 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8).
-if(NOT TARGET p3ds_gltf)
-  return()
-endif()
 add_executable(3ds2gltf main.cpp)
 target_link_libraries(3ds2gltf PRIVATE p3ds::gltf p3ds::core Threads::Threads p3ds::warnings)
 # A smaller program maps and faults in fewer pages at start-up (its text is touched here and

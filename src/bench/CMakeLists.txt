@@ -1,15 +1,10 @@
 # bench: `phong3ds bench` (bench.h) — time against error, parse and conversion throughput, rays
 # per second, and the measured gain of every skipped computation (docs/PERFORMANCE.md).
-if(NOT TARGET p3ds_tracer OR NOT TARGET p3ds_reader OR NOT TARGET p3ds_writer3ds)
-  return()
-endif()
 add_library(p3ds_bench bench.cpp metrics.cpp svg_plot.cpp scenes.cpp part_render.cpp part_parse.cpp
             part_convert.cpp part_rays.cpp part_skips.cpp)
 add_library(p3ds::bench ALIAS p3ds_bench)
 target_link_libraries(p3ds_bench PUBLIC p3ds::core p3ds::image p3ds::tracer p3ds::scene p3ds::reader p3ds::writer3ds p3ds::model glm::glm
                       PRIVATE Threads::Threads p3ds::warnings)
 # Figure scenes, the checker texture and the SVG rasteriser come from the figures module.
-if(TARGET p3ds_figures)
-  target_link_libraries(p3ds_bench PRIVATE p3ds_figures)
-  target_compile_definitions(p3ds_bench PRIVATE P3DS_BENCH_HAVE_FIGURES=1)
-endif()
+target_link_libraries(p3ds_bench PRIVATE p3ds::figures)
+target_compile_definitions(p3ds_bench PRIVATE P3DS_BENCH_HAVE_FIGURES=1)

@@ -3,13 +3,8 @@
 # its OpenImageIO plugin at run time only when a texture or an EXR is involved.
 file(GLOB P3DS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(phong3ds main.cpp ${P3DS_CLI_COMMANDS})
-target_link_libraries(phong3ds PRIVATE p3ds::core p3ds::warnings)
-# Modules a command uses are linked here as they land (reader, model, schema, scene, tracer, ...).
-foreach(lib p3ds_reader p3ds_model p3ds_schema p3ds_scene p3ds_image p3ds_tracer p3ds_figures p3ds_bench)
-  if(TARGET ${lib})
-    target_link_libraries(phong3ds PRIVATE ${lib})
-  endif()
-endforeach()
+target_link_libraries(phong3ds PRIVATE p3ds::core p3ds::reader p3ds::model p3ds::schema p3ds::scene p3ds::image
+                      p3ds::tracer p3ds::figures p3ds::bench p3ds::warnings)
 # libstdc++ and libgcc linked in: resolving the C++ runtime's symbols is most of the dynamic
 # loader's work at start-up (phong3ds --version: 8.3 → 7.0 ms under load). The image
 # plugin, dlopen()ed for EXR and textures, keeps the shared libstdc++ OpenImageIO needs; the

@@ -21,9 +21,5 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp CONTENT "$
 file(GLOB P3DS_FIGURES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(p3ds_figures ${P3DS_FIGURES_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp)
 add_library(p3ds::figures ALIAS p3ds_figures)
-target_link_libraries(p3ds_figures PUBLIC p3ds::core glm::glm PRIVATE p3ds::warnings Threads::Threads)
-foreach(lib p3ds_model p3ds_scene p3ds_image p3ds_tracer)
-  if(TARGET ${lib})
-    target_link_libraries(p3ds_figures PUBLIC ${lib})
-  endif()
-endforeach()
+target_link_libraries(p3ds_figures PUBLIC p3ds::core p3ds::model p3ds::scene p3ds::image p3ds::tracer glm::glm
+                      PRIVATE p3ds::warnings Threads::Threads)

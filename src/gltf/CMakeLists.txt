@@ -5,13 +5,8 @@ add_library(p3ds_gltf gltf_writer.cpp convert.cpp)
 add_library(p3ds::gltf ALIAS p3ds_gltf)
 get_target_property(P3DS_TINYGLTF_INCLUDE TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(p3ds_gltf SYSTEM PRIVATE ${P3DS_TINYGLTF_INCLUDE})
-target_link_libraries(p3ds_gltf PUBLIC p3ds::core glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE p3ds::warnings)
-foreach(lib p3ds_scene p3ds_model p3ds_schema p3ds_reader)
-  if(TARGET ${lib})
-    target_link_libraries(p3ds_gltf PUBLIC ${lib})
-  endif()
-endforeach()
+target_link_libraries(p3ds_gltf PUBLIC p3ds::core p3ds::scene p3ds::model p3ds::schema p3ds::reader glm::glm
+                      nlohmann_json::nlohmann_json PRIVATE p3ds::warnings)
 # One section per function and object, so that the programs' --gc-sections link drops what they
 # do not call (tinygltf's loader and file-system callbacks, unused nlohmann instantiations).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

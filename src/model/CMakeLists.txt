@@ -4,7 +4,4 @@
 file(GLOB P3DS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(p3ds_model ${P3DS_MODEL_SOURCES})
 add_library(p3ds::model ALIAS p3ds_model)
-target_link_libraries(p3ds_model PUBLIC p3ds::core glm::glm PRIVATE p3ds::warnings)
-if(TARGET p3ds_reader)
-  target_link_libraries(p3ds_model PUBLIC p3ds_reader)
-endif()
+target_link_libraries(p3ds_model PUBLIC p3ds::core p3ds::reader glm::glm PRIVATE p3ds::warnings)

@@ -1,14 +1,7 @@
 # scene: the canonical scene (scene.h), read from scene JSON (scene_json.*) or built from a
 # .3ds file (from3ds.*: meshes with smoothing-group normals, lights, camera).
 file(GLOB P3DS_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT P3DS_SCENE_SOURCES)
-  return()  # nothing to build yet
-endif()
 add_library(p3ds_scene ${P3DS_SCENE_SOURCES})
 add_library(p3ds::scene ALIAS p3ds_scene)
-target_link_libraries(p3ds_scene PUBLIC p3ds::core glm::glm PRIVATE p3ds::warnings nlohmann_json::nlohmann_json)
-foreach(lib p3ds_reader p3ds_model p3ds_schema)
-  if(TARGET ${lib})
-    target_link_libraries(p3ds_scene PUBLIC ${lib})
-  endif()
-endforeach()
+target_link_libraries(p3ds_scene PUBLIC p3ds::core p3ds::reader p3ds::model p3ds::schema glm::glm
+                      PRIVATE p3ds::warnings nlohmann_json::nlohmann_json)

@@ -1,14 +1,7 @@
 # schema: JSON forms of the raw .3ds material (source_3ds) and of the canonical Phong material
 # (extras.phong, SPEC §4), both ways. nlohmann_json is linked here only.
 file(GLOB P3DS_SCHEMA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT P3DS_SCHEMA_SOURCES)
-  return()  # nothing to build yet
-endif()
 add_library(p3ds_schema ${P3DS_SCHEMA_SOURCES})
 add_library(p3ds::schema ALIAS p3ds_schema)
-target_link_libraries(p3ds_schema PUBLIC p3ds::core nlohmann_json::nlohmann_json glm::glm PRIVATE p3ds::warnings)
-foreach(lib p3ds_reader p3ds_model)
-  if(TARGET ${lib})
-    target_link_libraries(p3ds_schema PUBLIC ${lib})
-  endif()
-endforeach()
+target_link_libraries(p3ds_schema PUBLIC p3ds::core p3ds::reader p3ds::model nlohmann_json::nlohmann_json glm::glm
+                      PRIVATE p3ds::warnings)

@@ -6,7 +6,7 @@
 # usage: tests/browser/check_gallery.sh DIR [SCREENSHOT.png]
 #   DIR         output of `phong3ds figures -o DIR`
 #   SCREENSHOT  where the screenshot goes (default: DIR/../gallery_screenshot.png)
-# Exit: 0 pass, 1 fail, 77 skipped (no chromium; CTest's SKIP_RETURN_CODE).
+# Exit: 0 pass, 1 fail, 77 skipped (no chromium; a skip for CTest unless P3DS_REQUIRE_CORPUS).
 # CHROMIUM=/path/to/chromium overrides the browser found on PATH.
 set -euo pipefail
 

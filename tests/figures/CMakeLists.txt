@@ -3,14 +3,10 @@
 # (golden/README.md: metric and how to update). Also the browser check of the gallery
 # (tests/browser/check_gallery.sh), registered here because tests/CMakeLists.txt adds only the
 # module test folders.
-if(NOT TARGET p3ds_figures)
-  message(STATUS "tests/figures: p3ds_figures not there yet, skipped")
-  return()
-endif()
 add_executable(figures_tests
   support.cpp test_plot.cpp test_layout.cpp test_tables.cpp test_gallery.cpp test_trends.cpp
   test_golden.cpp test_pipeline.cpp)
-target_link_libraries(figures_tests PRIVATE p3ds::figures GTest::gtest_main p3ds::warnings)
+target_link_libraries(figures_tests PRIVATE p3ds::figures p3ds::test_main p3ds::warnings)
 target_compile_definitions(figures_tests PRIVATE
   P3DS_FIGURES_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   P3DS_FIGURES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/figures")
@@ -28,15 +24,13 @@ else()
 endif()
 
 # Browser check: make a quick gallery with the real program, then open it in headless Chromium.
-# Skipped (exit 77) when chromium is not installed.
-if(TARGET phong3ds)
-  set(_gallery ${CMAKE_CURRENT_BINARY_DIR}/gallery)
-  add_test(NAME figures_gallery_make
-           COMMAND phong3ds figures -o ${_gallery} --size 96 --spp 4 -q)
-  set_tests_properties(figures_gallery_make PROPERTIES FIXTURES_SETUP figures_gallery TIMEOUT 120)
-  add_test(NAME browser_check_gallery
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/check_gallery.sh ${_gallery}
-                   ${CMAKE_CURRENT_BINARY_DIR}/gallery_screenshot.png)
-  set_tests_properties(browser_check_gallery PROPERTIES FIXTURES_REQUIRED figures_gallery
-                       SKIP_RETURN_CODE 77 TIMEOUT 180)
-endif()
+# Skipped (exit 77) when chromium is not installed, unless P3DS_REQUIRE_CORPUS.
+set(_gallery ${CMAKE_CURRENT_BINARY_DIR}/gallery)
+add_test(NAME figures_gallery_make
+         COMMAND phong3ds figures -o ${_gallery} --size 96 --spp 4 -q)
+set_tests_properties(figures_gallery_make PROPERTIES FIXTURES_SETUP figures_gallery TIMEOUT 120)
+add_test(NAME browser_check_gallery
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/browser/check_gallery.sh ${_gallery}
+                 ${CMAKE_CURRENT_BINARY_DIR}/gallery_screenshot.png)
+set_tests_properties(browser_check_gallery PROPERTIES FIXTURES_REQUIRED figures_gallery TIMEOUT 180)
+p3ds_skip_return_code(browser_check_gallery)

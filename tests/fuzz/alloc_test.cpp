@@ -13,9 +13,7 @@
 #include <vector>
 
 #include "reader/reader.h"
-#if P3DS_FUZZ_HAVE_IMAGE
 #include "image/image.h"
-#endif
 
 namespace {
 std::atomic<bool> g_tracking{false};
@@ -187,7 +185,6 @@ TEST(AllocLimits, DeepNestingIsBoundedAndCheap) {
   EXPECT_TRUE(r.file.materials.empty()) << "MAT_ENTRY at depth 3 must be skipped with max_depth 2";
 }
 
-#if P3DS_FUZZ_HAVE_IMAGE
 // A 69-byte PNG whose IHDR claims 30000 × 30000 RGB8 pixels (2.7 GB decoded, 10.8 GB as
 // float RGB), then one tiny IDAT. A texture named by a hostile .3ds or scene can be this: it
 // must be refused by its header (a stated size limit), not allocated and then found short.
@@ -213,6 +210,5 @@ TEST(AllocLimits, PngClaiming30000x30000PixelsIsRefusedWithoutAllocatingIt) {
   EXPECT_NE(err, "<bad_alloc escaped decodePng>") << "decodePng tried to allocate " << g_largest.load() << " bytes";
   EXPECT_LT(g_largest.load(), size_t{256} << 20) << "largest single allocation while decoding";
 }
-#endif
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Paths, outputs and limits against hostile input (issue 8 items 4 and 5), through the real
-// programs where the behaviour is theirs (3ds2gltf, phong3ds render) and through core/paths.h
-// where it is a library contract. Each test builds its own files in a fresh temporary folder:
+// Paths, outputs and limits against hostile input, through the real programs (3ds2gltf,
+// phong3ds render); the library contract of core/paths.h is tested in tests/core/paths_test.cpp.
+// Each test builds its own files in a fresh temporary folder:
 //   <tmp>/outside/secret*.png     files that must never be read or copied
 //   <tmp>/model/model.3ds         the input, whose map names try to reach them
 //   <tmp>/model/ok.png            the one texture that may be used (the control)
@@ -15,7 +15,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
-#include "core/paths.h"
 #include "proc.h"
 #include "reader/raw3ds.h"
 #include "writer3ds/writer3ds.h"
@@ -95,41 +94,6 @@ const std::string kGltf = P3DS_3DS2GLTF_EXE;
 
 p3ds::fuzz::RunResult run(const std::vector<std::string>& argv, const fs::path& dir, double timeout = 60) {
   return runProcess(argv, dir / "stdout.txt", dir / "stderr.txt", timeout);
-}
-
-// ---- texture names (core/paths.h) ------------------------------------------------------------
-
-TEST(HostilePaths, ResolveTextureRefusesEveryEscapeEvenWhenTheTargetExists) {
-  TempDir t("resolve");
-  const fs::path model = t.root / "model";
-  writeFile(t.root / "secret.png", pngWithMarker("SECRET"));
-  writeFile(model / "ok.png", pngWithMarker("OK"));
-  writeFile(model / "maps" / "wood.png", pngWithMarker("WOOD"));
-  const std::string abs = (t.root / "secret.png").string();
-  const std::vector<std::string> hostile = {
-      "../secret.png", "..\\secret.png", "maps/../../secret.png", "maps\\..\\..\\secret.png", abs,
-      "/etc/passwd", "\\\\server\\share\\secret.png", "\\secret.png", "C:secret.png", "C:\\secret.png",
-      "c:/secret.png", std::string("ok.png\0../secret.png", 20), std::string("\0", 1), "", "..", "./../secret.png"};
-  for (const auto& name : hostile) {
-    p3ds::TextureLookup r = p3ds::resolveTexture(name, {model});
-    EXPECT_FALSE(r.path.has_value()) << "'" << name << "' resolved to " << r.path.value_or("");
-  }
-  // Controls: legitimate names are found (so the refusals above are not just "not found").
-  EXPECT_TRUE(p3ds::resolveTexture("OK.PNG", {model}).path.has_value());
-  EXPECT_TRUE(p3ds::resolveTexture("maps\\wood.png", {model}).path.has_value());
-  EXPECT_TRUE(p3ds::resolveTexture("maps/wood.png", {model}).path.has_value());
-}
-
-TEST(HostilePaths, ResolveTextureRefusesASymlinkLeadingOutside) {
-  TempDir t("symlink");
-  const fs::path model = t.root / "model";
-  writeFile(t.root / "secret.png", pngWithMarker("SECRET"));
-  fs::create_directories(model);
-  fs::create_symlink(t.root / "secret.png", model / "link.png");
-  fs::create_directory_symlink(t.root, model / "up");
-  EXPECT_FALSE(p3ds::resolveTexture("link.png", {model}).path.has_value());
-  EXPECT_FALSE(p3ds::resolveTexture("up/secret.png", {model}).path.has_value());
-  EXPECT_FALSE(p3ds::resolveTexture("UP/SECRET.PNG", {model}).path.has_value());
 }
 
 // ---- 3ds2gltf: textures --------------------------------------------------------------------

@@ -8,19 +8,12 @@
 
 #include "invariants.h"
 #include "reader/reader.h"
-#if P3DS_FUZZ_HAVE_MODEL
 #include "model/mapping.h"
-#endif
-#if P3DS_FUZZ_HAVE_SCHEMA
 #include <nlohmann/json.hpp>
 
 #include "schema/phong_json.h"
 #include "schema/raw_json.h"
-#endif
-#if P3DS_FUZZ_HAVE_SCENE
 #include "scene/from3ds.h"
-#endif
-#if P3DS_FUZZ_HAVE_GLTF
 #include <unistd.h>
 
 #include <filesystem>
@@ -30,12 +23,10 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf/convert.h"
-#endif
 
 namespace p3ds::fuzz {
 namespace {
 
-#if P3DS_FUZZ_HAVE_MODEL || P3DS_FUZZ_HAVE_SCENE
 bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 bool in01(float v) { return v >= 0.0f && v <= 1.0f; }
@@ -60,9 +51,7 @@ void checkCanonical(const Material& m, const std::string& where, std::vector<std
       out.push_back(w + "a non-finite map transform");
   }
 }
-#endif
 
-#if P3DS_FUZZ_HAVE_SCENE
 
 void checkScene(const From3dsResult& r, std::vector<std::string>& out) {
   const Scene& s = r.scene;
@@ -98,9 +87,7 @@ void checkScene(const From3dsResult& r, std::vector<std::string>& out) {
       out.push_back("object: mesh index out of range");
   }
 }
-#endif
 
-#if P3DS_FUZZ_HAVE_GLTF
 namespace fs = std::filesystem;
 
 // A private folder for this process: in/ holds the input, out/ must be empty after a failure.
@@ -157,7 +144,6 @@ void convertChecks(std::span<const uint8_t> bytes, Outcome& o) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(workDir() / "out", ec)) fs::remove_all(e.path(), ec);
 }
-#endif
 
 void readerChecks(std::span<const uint8_t> bytes, const std::string& filename, ReadResult& full, Outcome& o) {
   full = read3ds(bytes, filename);
@@ -170,18 +156,10 @@ void readerChecks(std::span<const uint8_t> bytes, const std::string& filename, R
 
 std::string pipelineStages() {
   std::string s = "reader";
-#if P3DS_FUZZ_HAVE_MODEL
   s += "+model";
-#endif
-#if P3DS_FUZZ_HAVE_SCHEMA
   s += "+schema";
-#endif
-#if P3DS_FUZZ_HAVE_SCENE
   s += "+scene";
-#endif
-#if P3DS_FUZZ_HAVE_GLTF
   s += "+gltf";
-#endif
   return s;
 }
 
@@ -193,13 +171,11 @@ Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename
   for (auto& v : checkReadResult(only, bytes.size(), filename, true)) o.violations.push_back("materialsOnly: " + v);
   for (auto& v : compareMaterials(full.file, only.file)) o.violations.push_back(v);
   if (!full.ok) return o;
-#if P3DS_FUZZ_HAVE_MODEL
   Diagnostics diag(filename);
   for (size_t i = 0; i < full.file.materials.size(); ++i) {
     const raw::Material& rm = full.file.materials[i];
     Material m = mapMaterial(rm, diag);
     checkCanonical(m, "mapMaterial #" + std::to_string(i), o.violations);
-#if P3DS_FUZZ_HAVE_SCHEMA
     try {
       nlohmann::json j = rawMaterialToJson(rm);
       o.output += j.dump();  // strict UTF-8, as nlohmann's default; names are arbitrary bytes
@@ -222,20 +198,16 @@ Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename
     } catch (const std::exception& e) {
       o.violations.push_back("extras.phong JSON of material #" + std::to_string(i) + " threw: " + e.what());
     }
-#endif
   }
   o.diagnostics += diag.items().size();
   for (const auto& d : diag.items())
     if (d.message.empty() || d.str().find('\n') != std::string::npos) o.violations.push_back("mapMaterial: empty or multi-line diagnostic");
-#endif
-#if P3DS_FUZZ_HAVE_SCHEMA
   try {
     o.output += rawFileSummaryToJson(full.file).dump();
     o.output += writerHint(full.file);
   } catch (const std::exception& e) {
     o.violations.push_back(std::string("file summary JSON threw: ") + e.what());
   }
-#endif
   return o;
 }
 
@@ -244,17 +216,11 @@ Outcome gltfPipeline(std::span<const uint8_t> bytes, const std::string& filename
   ReadResult full;
   readerChecks(bytes, filename, full, o);
   if (!full.ok) return o;
-#if P3DS_FUZZ_HAVE_SCENE
   Diagnostics diag(filename);
   From3dsResult r = sceneFrom3ds(full.file, diag);
   o.diagnostics += diag.items().size();
   checkScene(r, o.violations);
-#endif
-#if P3DS_FUZZ_HAVE_GLTF
   if (convert) convertChecks(bytes, o);
-#else
-  (void)convert;
-#endif
   return o;
 }
 

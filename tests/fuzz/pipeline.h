@@ -1,7 +1,6 @@
 #pragma once
 // The library calls `phong3ds dump` and `3ds2gltf` make, run in-process on bytes, with the
-// checks the mutation test and the fuzz targets apply to every result. Stages whose module has
-// not been built are left out (P3DS_FUZZ_HAVE_<MODULE>, set by tests/fuzz/CMakeLists.txt).
+// checks the mutation test and the fuzz targets apply to every result.
 #include <cstdint>
 #include <span>
 #include <string>

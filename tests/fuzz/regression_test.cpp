@@ -72,7 +72,6 @@ TEST(FuzzRegressions, DumpJsonCutUtf8ObjectAndMapNames) {
 
 }  // namespace
 
-#if P3DS_FUZZ_HAVE_SCENE
 #include "scene/scene_json.h"
 
 namespace {
@@ -104,4 +103,3 @@ TEST(FuzzRegressions, EveryCommittedSceneJsonCrasherIsRejectedCleanly) {
 }
 
 }  // namespace
-#endif

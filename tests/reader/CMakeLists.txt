@@ -2,27 +2,18 @@
 # the differential test against lib3ds' readings of the corpus (skipped without the corpus) and
 # phong3ds dump on the corpus.
 file(GLOB READER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(NOT TARGET p3ds_schema)
-  list(FILTER READER_TEST_SOURCES EXCLUDE REGEX "raw_json_test\\.cpp$")
-endif()
 add_executable(reader_tests ${READER_TEST_SOURCES})
-target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds nlohmann_json::nlohmann_json GTest::gtest_main p3ds::warnings)
-if(TARGET p3ds_schema)
-  target_link_libraries(reader_tests PRIVATE p3ds::schema)  # raw_json_test.cpp
-endif()
+target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds p3ds::schema nlohmann_json::nlohmann_json
+                      p3ds::test_main p3ds::warnings)
 target_compile_definitions(reader_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
-if(TARGET p3ds_samples)
-  add_dependencies(reader_tests p3ds_samples)
-  target_compile_definitions(reader_tests PRIVATE P3DS_SAMPLES_DIR="${CMAKE_BINARY_DIR}/samples")
-endif()
-if(TARGET phong3ds)
-  # The dump tests run the built program when it exists (no build dependency: phong3ds links
-  # every module, and the reader's tests must not wait for them); they skip otherwise.
-  target_compile_definitions(reader_tests PRIVATE P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>")
-endif()
+add_dependencies(reader_tests p3ds_samples)
+target_compile_definitions(reader_tests PRIVATE P3DS_SAMPLES_DIR="${CMAKE_BINARY_DIR}/samples")
+# The dump tests run the built program (no build dependency: phong3ds links every module, and
+# the reader's tests must not wait for them); they skip when it is not built yet.
+target_compile_definitions(reader_tests PRIVATE P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>")
 gtest_discover_tests(reader_tests DISCOVERY_TIMEOUT 60)
 
-if(P3DS_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_reader.cpp)
+if(P3DS_BENCH)
   add_executable(bench_reader bench_reader.cpp)
   target_link_libraries(bench_reader PRIVATE p3ds::reader p3ds::writer3ds benchmark::benchmark p3ds::warnings)
 endif()

@@ -1,5 +1,5 @@
 file(GLOB P3DS_SCHEMA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(schema_tests ${P3DS_SCHEMA_TEST_SOURCES})
-target_link_libraries(schema_tests PRIVATE p3ds::schema p3ds::test_support GTest::gtest_main p3ds::warnings)
+target_link_libraries(schema_tests PRIVATE p3ds::schema p3ds::test_support p3ds::test_main p3ds::warnings)
 target_compile_definitions(schema_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
 gtest_discover_tests(schema_tests DISCOVERY_TIMEOUT 60)

@@ -49,7 +49,7 @@ ImageF readPng(const fs::path& p, ImageMetadata* meta = nullptr) {
   return img;
 }
 
-TEST(Cli, SwatchPngNeedsNoOpenImageIO) {
+TEST(CliPhong3ds, SwatchPngNeedsNoOpenImageIO) {
   Tmp t;
   const fs::path out = t.dir / "s.png";
   // The plugin is made unreachable: a PNG swatch must still work (it never loads it) …
@@ -66,7 +66,7 @@ TEST(Cli, SwatchPngNeedsNoOpenImageIO) {
   EXPECT_TRUE(spp);
 }
 
-TEST(Cli, RenderSceneJsonAndTerms) {
+TEST(CliPhong3ds, RenderSceneJsonAndTerms) {
   Tmp t;
   ASSERT_EQ(writeFileAtomic(t.dir / "s.json", std::string(R"({
     "camera": {"eye": [0, 0, 5], "fov_deg": 30},
@@ -94,7 +94,7 @@ TEST(Cli, RenderSceneJsonAndTerms) {
   EXPECT_EQ(readPng(t.dir / "f.png").at(16, 16), img.at(16, 16));
 }
 
-TEST(Cli, ExitCodes) {
+TEST(CliPhong3ds, ExitCodes) {
   Tmp t;
   const std::string out = (t.dir / "o.png").string();
   EXPECT_EQ(run("render --help"), 0);
@@ -121,7 +121,7 @@ TEST(Cli, ExitCodes) {
 
 // --adaptive: the same swatch as a converged uniform render (within the 8-bit step and the
 // noise the tolerance allows), the background exact, and a cap below the first batches refused.
-TEST(Cli, SwatchAdaptiveAgreesWithAConvergedUniformRender) {
+TEST(CliPhong3ds, SwatchAdaptiveAgreesWithAConvergedUniformRender) {
   Tmp t;
   const std::string mat = "swatch --params 'specular_level=1,glossiness=0.3' --size 48 ";
   ASSERT_EQ(run(mat + "--adaptive -o " + (t.dir / "a.png").string()), 0);
@@ -139,7 +139,7 @@ TEST(Cli, SwatchAdaptiveAgreesWithAConvergedUniformRender) {
   EXPECT_FALSE(fs::exists(t.dir / "b.png"));
 }
 
-TEST(Cli, SwatchOfACorpusFileOnePerMaterialAndSheet) {
+TEST(CliPhong3ds, SwatchOfACorpusFileOnePerMaterialAndSheet) {
   const fs::path corpus = P3DS_CORPUS_DIR;
   const fs::path f = corpus / "assimp/test/models/3DS/test1.3ds";
   if (!fs::exists(f)) GTEST_SKIP() << "corpus not available at " << corpus;

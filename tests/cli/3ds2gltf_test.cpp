@@ -1,4 +1,4 @@
-// The 3ds2gltf command line (SPEC §8): help, version, usage errors, exit codes, tree mode.
+// The 3ds2gltf command line (docs/CLI.md): help, version, usage errors, exit codes, tree mode.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -9,13 +9,12 @@
 #include <filesystem>
 #include <string>
 
-#include "fixtures.h"
+#include "gltf/fixtures.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-#ifdef P3DS_3DS2GLTF_EXE
 struct CliRun {
   int code;
   std::string out;  // stdout + stderr
@@ -34,7 +33,7 @@ CliRun run(const std::string& args) {
   return r;
 }
 
-class Cli : public ::testing::Test {
+class Cli3ds2gltf : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("p3ds_cli_test_" + std::to_string(::getpid()));
@@ -46,7 +45,7 @@ class Cli : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(Cli, HelpAndVersion) {
+TEST_F(Cli3ds2gltf, HelpAndVersion) {
   CliRun h = run("--help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("usage: 3ds2gltf"), std::string::npos);
@@ -55,14 +54,14 @@ TEST_F(Cli, HelpAndVersion) {
   EXPECT_EQ(v.out.rfind("3ds2gltf ", 0), 0u);
 }
 
-TEST_F(Cli, UsageErrorsExit1) {
+TEST_F(Cli3ds2gltf, UsageErrorsExit1) {
   EXPECT_EQ(run("").code, 1);
   EXPECT_EQ(run(q(dir_ / "in" / "quad.3ds")).code, 1);                               // no -o
   EXPECT_EQ(run(q(dir_ / "in" / "quad.3ds") + " -o " + q(dir_ / "x.obj")).code, 1);  // bad extension
   EXPECT_EQ(run("--frobnicate").code, 1);
 }
 
-TEST_F(Cli, MissingOrInvalidInputExit2) {
+TEST_F(Cli3ds2gltf, MissingOrInvalidInputExit2) {
   CliRun r = run(q(dir_ / "nope.3ds") + " -o " + q(dir_ / "o.gltf"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("nope.3ds"), std::string::npos);
@@ -73,9 +72,9 @@ TEST_F(Cli, MissingOrInvalidInputExit2) {
 
 size_t lines(const std::string& s) { return static_cast<size_t>(std::count(s.begin(), s.end(), '\n')); }
 
-TEST_F(Cli, UnreadableInputIsOneErrorLine) {
+TEST_F(Cli3ds2gltf, UnreadableInputIsOneErrorLine) {
   // An empty file and a file that is not 3DS: exactly one line, naming the file, with or without
-  // -q (the reader's error used to be printed once as a diagnostic and again as the result).
+  // -q (the reader's error is reported once, as the result).
   p3ds::fixtures::writeBytes(dir_ / "in" / "empty.3ds", {});
   p3ds::fixtures::writeBytes(dir_ / "in" / "text.3ds", {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '\n'});
   for (const char* name : {"empty.3ds", "text.3ds"})
@@ -89,7 +88,7 @@ TEST_F(Cli, UnreadableInputIsOneErrorLine) {
     }
 }
 
-TEST_F(Cli, TreeModeWithMoreThreadsThanCores) {
+TEST_F(Cli3ds2gltf, TreeModeWithMoreThreadsThanCores) {
   // Tree mode runs std::thread workers; the executable may be linked fully static, so check
   // that several threads really run and every output appears.
   CliRun r = run("-q -j 4 " + q(dir_ / "in") + " -o " + q(dir_ / "out"));
@@ -103,7 +102,7 @@ TEST_F(Cli, TreeModeWithMoreThreadsThanCores) {
   EXPECT_NE(v.out.find("(4 threads)"), std::string::npos) << v.out;
 }
 
-TEST_F(Cli, NeverOverwritesTheInput) {
+TEST_F(Cli3ds2gltf, NeverOverwritesTheInput) {
   // An input named like a glTF, converted onto itself.
   fs::copy_file(dir_ / "in" / "quad.3ds", dir_ / "in" / "quad.glb");
   const auto before = fs::file_size(dir_ / "in" / "quad.glb");
@@ -112,7 +111,7 @@ TEST_F(Cli, NeverOverwritesTheInput) {
   EXPECT_EQ(fs::file_size(dir_ / "in" / "quad.glb"), before);
 }
 
-TEST_F(Cli, SingleFileQuietAndVerbose) {
+TEST_F(Cli3ds2gltf, SingleFileQuietAndVerbose) {
   CliRun r = run("-q " + q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "out.glb"));
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out, "");  // -q: warnings suppressed
@@ -122,7 +121,7 @@ TEST_F(Cli, SingleFileQuietAndVerbose) {
   EXPECT_NE(v.out.find("1 materials, 1 meshes, 1 primitives, 2 triangles, 4 vertices"), std::string::npos) << v.out;
 }
 
-TEST_F(Cli, TexturePathIsSearchedAfterTheModelFolder) {
+TEST_F(Cli3ds2gltf, TexturePathIsSearchedAfterTheModelFolder) {
   fs::create_directories(dir_ / "maps");
   fs::rename(dir_ / "in" / "checkerboard.png", dir_ / "maps" / "CheckerBoard.png");
   CliRun without = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "a.gltf"));
@@ -135,7 +134,7 @@ TEST_F(Cli, TexturePathIsSearchedAfterTheModelFolder) {
   EXPECT_TRUE(fs::exists(dir_ / "CheckerBoard.png"));  // copied next to the output
 }
 
-TEST_F(Cli, TreeModeCarriesOnPastBadFilesAndExits2) {
+TEST_F(Cli3ds2gltf, TreeModeCarriesOnPastBadFilesAndExits2) {
   fs::create_directories(dir_ / "in" / "sub");
   fs::copy_file(dir_ / "in" / "quad.3ds", dir_ / "in" / "sub" / "QUAD2.3DS");
   p3ds::fixtures::writeBytes(dir_ / "in" / "sub" / "broken.3ds", {'n', 'o', 'p', 'e', '!', '!', '!', '!'});
@@ -154,8 +153,5 @@ TEST_F(Cli, TreeModeCarriesOnPastBadFilesAndExits2) {
   EXPECT_EQ(g.code, 0) << g.out;
   EXPECT_TRUE(fs::exists(dir_ / "outglb" / "phong.glb"));
 }
-#else
-TEST(Cli, Skipped) { GTEST_SKIP() << "3ds2gltf not built"; }
-#endif
 
 }  // namespace
