@@ -43,3 +43,6 @@ foreach(dir ${P3DS_TEST_DIRS})
   endif()
 endforeach()
 
+# The include layering (cmake/layering.txt, drawn in docs/ARCHITECTURE.md).
+add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layering PROPERTIES TIMEOUT 60)
