@@ -10,12 +10,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <functional>
 #include <limits>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -27,6 +25,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "core/parallel.h"
 #include "model/shading.h"
 #include "model/shading_fast.h"
 #include "tracer/embree_accel.h"
@@ -973,86 +972,6 @@ struct PixelSum {
   int hits = 0;
 };
 
-// Worker threads that live as long as their Renderer: run() hands every thread the same job (a
-// function of the thread's index, which takes work from a shared counter until none is left)
-// and returns when the job is done. Thread 0 is the caller. A thread that wakes up only after
-// the caller has finished the job (its core was busy) does not join it: run() waits only for
-// the threads that entered the job, so a late thread never delays a pass — with many short
-// passes (adaptive sampling) on a loaded machine, waiting for each would cost a time slice per
-// pass. Between jobs a worker first spins for up to kSpin (polling the generation), then
-// sleeps: the adaptive sampler starts a job every few hundred microseconds, and a sleeping
-// vCPU takes far longer than that to wake in a VM.
-class WorkerPool {
- public:
-  explicit WorkerPool(int threads) {
-    for (int t = 1; t < threads; ++t) threads_.emplace_back([this, t] { loop(t); });
-  }
-  ~WorkerPool() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_.store(true);
-    }
-    start_.notify_all();
-    for (auto& th : threads_) th.join();
-  }
-  WorkerPool(const WorkerPool&) = delete;
-  WorkerPool& operator=(const WorkerPool&) = delete;
-
-  void run(const std::function<void(int)>& job) {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      job_ = &job;
-      open_ = true;
-      generation_.fetch_add(1, std::memory_order_release);
-    }
-    start_.notify_all();
-    job(0);
-    std::unique_lock<std::mutex> lock(m_);
-    open_ = false;  // from now on a thread that wakes up skips this job
-    done_.wait(lock, [this] { return in_job_ == 0; });
-    job_ = nullptr;
-  }
-
- private:
-  static constexpr std::chrono::microseconds kSpin{1000};
-
-  void loop(int tid) {
-    uint64_t seen = 0;
-    for (;;) {
-      // Spin first: a job that follows within kSpin is taken without a sleep and a wake-up.
-      const auto until = std::chrono::steady_clock::now() + kSpin;
-      for (int i = 0; generation_.load(std::memory_order_acquire) == seen && !stop_.load(std::memory_order_relaxed); ++i) {
-#ifdef P3DS_HAVE_MXCSR
-        _mm_pause();
-#endif
-        if ((i & 63) == 63 && std::chrono::steady_clock::now() > until) break;
-      }
-      const std::function<void(int)>* job;
-      {
-        std::unique_lock<std::mutex> lock(m_);
-        start_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
-        if (stop_.load()) return;
-        seen = generation_.load();
-        if (!open_) continue;
-        job = job_;
-        ++in_job_;
-      }
-      (*job)(tid);
-      std::lock_guard<std::mutex> lock(m_);
-      if (--in_job_ == 0) done_.notify_one();
-    }
-  }
-
-  std::vector<std::thread> threads_;
-  std::mutex m_;
-  std::condition_variable start_, done_;
-  const std::function<void(int)>* job_ = nullptr;  // guarded by m_
-  int in_job_ = 0;                                 // guarded by m_
-  bool open_ = false;                              // guarded by m_
-  std::atomic<uint64_t> generation_{0};            // written under m_, polled without it
-  std::atomic<bool> stop_{false};
-};
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -1066,7 +985,7 @@ struct Renderer::Impl {
   std::vector<std::vector<glm::vec2>> pts_buf;
   std::vector<std::vector<PixelSum>> row_buf;
   std::vector<ThreadStats> tstats;
-  std::unique_ptr<WorkerPool> pool_;  // created by the first parallel job
+  std::unique_ptr<WorkerPool> pool_;  // created by the first parallel job (core/parallel.h)
 
   WorkerPool& pool() {
     if (!pool_) pool_ = std::make_unique<WorkerPool>(threads);
@@ -1099,9 +1018,7 @@ bool Renderer::prepare(const Scene& scene, const RenderOptions& options, Diagnos
   if (!prepareScene(scene, options, I.P, diag)) return false;
   I.scene = &scene;
   I.options = options;
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, 256);
-  I.threads = std::min(threads, H);
+  I.threads = std::min(resolveThreads(options.threads), H);
   I.pts_buf.assign(static_cast<size_t>(I.threads), {});
   for (auto& b : I.pts_buf) b.reserve(4096);
   I.row_buf.assign(static_cast<size_t>(I.threads), std::vector<PixelSum>(static_cast<size_t>(W)));
@@ -1270,23 +1187,15 @@ bool Renderer::run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progre
 
 void Renderer::parallelFor(size_t n, const std::function<void(size_t, size_t)>& body) {
   Impl& I = *impl_;
-  // Chunks taken from a counter, so that a thread that joins late (or never) leaves nothing
-  // undone; ~4 chunks per thread keep both busy to the end.
+  // ~4 chunks per thread keep all busy to the end; below 1024 items a chunk costs more to hand
+  // out than to do.
   const size_t threads = static_cast<size_t>(std::max(I.threads, 1));
   const size_t chunk = std::max<size_t>(1024, n / (4 * threads) + 1);
   if (threads == 1 || n <= chunk) {
     if (n > 0) body(0, n);
     return;
   }
-  std::atomic<size_t> next{0};
-  std::function<void(int)> job = [&](int) {
-    for (;;) {
-      const size_t b = next.fetch_add(chunk, std::memory_order_relaxed);
-      if (b >= n) break;
-      body(b, std::min(n, b + chunk));
-    }
-  };
-  I.pool().run(job);
+  I.pool().parallelFor(n, chunk, body);
 }
 
 std::vector<std::vector<uint8_t>> oneSidedTriangles(const Scene& scene) {
