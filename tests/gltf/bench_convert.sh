@@ -42,7 +42,7 @@ run_once() {
   shift 2
   rm -rf "$TMP/out" && mkdir "$TMP/out"  # fresh outputs (not timed)
   local wall cpu st
-  read -r wall cpu st < <("$ST" "$@")
+  read -r wall cpu st _ < <("$ST" "$@")
   w_+=("$wall"); c_+=("$cpu")
   [ "$st" = 0 ]
 }
@@ -85,5 +85,5 @@ echo "start-up alone (median of $RUNS, wall cpu ms): 3ds2gltf --version ${ours_s
 echo "lowest wall ratio: $(printf '%s\n' "$worst" | sed '/^$/d' | sort -n | head -1)"
 echo "lowest ceiling (assimp / io_floor): $(printf '%s\n' "$ceilings" | sed '/^$/d' | sort -n | head -1)"
 rm -rf "$TMP/tree"
-read -r tw tc tst < <("$ST" "$EXE" -q "$CORPUS" -o "$TMP/tree")
+read -r tw tc tst _ < <("$ST" "$EXE" -q "$CORPUS" -o "$TMP/tree")
 echo "whole tree: $(awk -v d="$tw" -v c="$tc" 'BEGIN {printf "%.1f ms wall, %.1f ms CPU", d / 1e6, c / 1e6}') for 3ds2gltf DIR -o OUTDIR (all cores, exit $tst)"

@@ -1,11 +1,13 @@
 /* spawn_time CMD [ARGS...] — runs CMD once with posix_spawnp and wait4, its stdout and stderr
- * sent to /dev/null, and prints "WALL_NS CPU_NS STATUS" on stdout:
+ * sent to /dev/null, and prints "WALL_NS CPU_NS STATUS RSS_KB MINFLT" on stdout:
  *   WALL_NS  CLOCK_MONOTONIC from just before posix_spawnp to just after wait4 returns
  *            (process creation, exec, dynamic loading, the work, exit: what a user waits for);
  *   CPU_NS   the child's user + system time from wait4's rusage (the kernel sums the exact
  *            run time; only the user/system split is sampled);
- *   STATUS   the exit code, or 128 + signal number.
- * Used by bench_convert.sh instead of `date` around the command: each `date` is a fork + exec
+ *   STATUS   the exit code, or 128 + signal number;
+ *   RSS_KB   the child's peak resident set (ru_maxrss, KiB);
+ *   MINFLT   the child's minor page faults (ru_minflt).
+ * Used by bench_convert.sh and tests/bench/bench_scale.sh instead of `date` around the command: each `date` is a fork + exec
  * of its own (~5 ms on a busy VM), which buried small conversions in the harness's own cost.
  * The measurement floor is what an empty program costs (the script prints it: /bin/true). */
 #define _GNU_SOURCE
@@ -46,6 +48,6 @@ int main(int argc, char** argv) {
   }
   clock_gettime(CLOCK_MONOTONIC, &t1);
   int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  printf("%lld %lld %d\n", ns(t1) - ns(t0), tv_ns(ru.ru_utime) + tv_ns(ru.ru_stime), code);
+  printf("%lld %lld %d %ld %ld\n", ns(t1) - ns(t0), tv_ns(ru.ru_utime) + tv_ns(ru.ru_stime), code, ru.ru_maxrss, ru.ru_minflt);
   return 0;
 }
