@@ -12,9 +12,10 @@
 #  - `3ds2gltf tree -o OUT -j 2` in files per second (and, for scale, `assimp export` of the
 #    first 200 files, one process per file, two at a time with xargs -P 2);
 #  - `phong3ds swatch` of the 256² 16 spp sample slot, from process start to the PNG on disk.
-# Each command runs RUNS times (default 5; assimp on the big file and the trees 3 times), the
-# two commands of a comparison taking turns (ours, peer, ours, ...) so that a busy moment hits
-# both; medians are printed. Timing: tests/gltf/spawn_time.c (posix_spawn + wait4: wall, CPU,
+# Each command runs RUNS times (default 5; assimp on the big file ASSIMP_RUNS times, default 3,
+# and the trees 3 times), the two commands of a comparison taking turns (ours, peer, ours, ...)
+# so that a busy moment hits both; medians are printed. WORK (kept when given) holds the inputs
+# for the next run, which then needs no make_scale_inputs. Timing: tests/gltf/spawn_time.c (posix_spawn + wait4: wall, CPU,
 # peak RSS and minor faults of the child). The inputs are in the page cache (written just
 # before, or kept in WORK from an earlier run): these are warm-cache figures.
 # Needs: cc, lib3ds-dev, assimp-utils; BUILD with phong3ds, 3ds2gltf and make_scale_inputs.
@@ -25,7 +26,7 @@ HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 P3=$BUILD/src/cli/phong3ds
 CONV=$BUILD/converters/3ds2gltf/3ds2gltf
 GEN=$BUILD/tests/bench/make_scale_inputs
-for x in "$P3" "$CONV" "$GEN"; do [ -x "$x" ] || { echo "not built: $x"; exit 1; }; done
+for x in "$P3" "$CONV"; do [ -x "$x" ] || { echo "not built: $x"; exit 1; }; done
 command -v cc >/dev/null || { echo "cc not found"; exit 1; }
 command -v assimp >/dev/null || { echo "assimp (assimp-utils) not installed"; exit 1; }
 KEEP=0
@@ -39,8 +40,11 @@ L3=$TOOLS/lib3ds_read
 
 BIG=$WORK/big.3ds
 TREE=$WORK/tree
-[ -s "$BIG" ] || "$GEN" big "$BIG" || exit 1
-[ -f "$TREE/d99/f09999.3ds" ] || { rm -rf "$TREE"; "$GEN" tree "$TREE" || exit 1; }
+if [ ! -s "$BIG" ] || [ ! -f "$TREE/d99/f09999.3ds" ]; then
+  [ -x "$GEN" ] || { echo "not built: $GEN"; exit 1; }
+  [ -s "$BIG" ] || "$GEN" big "$BIG" || exit 1
+  [ -f "$TREE/d99/f09999.3ds" ] || { rm -rf "$TREE"; "$GEN" tree "$TREE" || exit 1; }
+fi
 NFILES=$(find "$TREE" -type f -name '*.3ds' | wc -l)
 BIGSIZE=$(stat -c %s "$BIG")
 
@@ -84,7 +88,8 @@ r=$(awk -v a="$(med "${A_w[@]}")" -v b="$(med "${B_w[@]}")" 'BEGIN {printf "%.1f
 echo "| \`phong3ds dump --json\` big.3ds (target ≥ 10× lib3ds) | $(ms "${A_w[@]}") | $(mib "${A_r[@]}") | $(num "${A_f[@]}") | lib3ds_file_load + JSON summary | $(ms "${B_w[@]}") | $(mib "${B_r[@]}") | **${r}×** |"
 
 reset A B
-AR=$((RUNS < 3 ? RUNS : 3))
+AR=${ASSIMP_RUNS:-3}
+AR=$((RUNS < AR ? RUNS : AR))
 osize=0
 for ((i = 0; i < RUNS; ++i)); do
   rm -f "$WORK/ours.glb"
