@@ -22,17 +22,20 @@ int main(int argc, char** argv) {
   printf("{\n  \"file\": \"%s\",\n  \"materials\": [", argv[1]);
   int first = 1;
   for (Lib3dsMaterial* m = f->materials; m; m = m->next, first = 0)
-    printf("%s\n    {\"name\": \"%s\", \"ambient\": [%g, %g, %g], \"diffuse\": [%g, %g, %g], \"specular\": [%g, %g, %g], "
-           "\"shininess\": %g, \"texture\": \"%s\"}",
-           first ? "" : ",", m->name, m->ambient[0], m->ambient[1], m->ambient[2], m->diffuse[0], m->diffuse[1], m->diffuse[2],
-           m->specular[0], m->specular[1], m->specular[2], m->shininess, m->texture1_map.name);
+    printf(
+        "%s\n    {\"name\": \"%s\", \"ambient\": [%g, %g, %g], \"diffuse\": [%g, %g, %g], \"specular\": [%g, "
+        "%g, %g], "
+        "\"shininess\": %g, \"texture\": \"%s\"}",
+        first ? "" : ",", m->name, m->ambient[0], m->ambient[1], m->ambient[2], m->diffuse[0], m->diffuse[1],
+        m->diffuse[2], m->specular[0], m->specular[1], m->specular[2], m->shininess, m->texture1_map.name);
   printf("\n  ],\n  \"objects\": [");
   first = 1;
   for (Lib3dsMesh* m = f->meshes; m; m = m->next, first = 0) {
     double sum = 0;
-    for (Lib3dsDword i = 0; i < m->points; ++i) sum += m->pointL[i].pos[0] + m->pointL[i].pos[1] + m->pointL[i].pos[2];
-    printf("%s\n    {\"name\": \"%s\", \"points\": %u, \"faces\": %u, \"uvs\": %u, \"point_sum\": %.6g}", first ? "" : ",", m->name,
-           (unsigned)m->points, (unsigned)m->faces, (unsigned)m->texels, sum);
+    for (Lib3dsDword i = 0; i < m->points; ++i)
+      sum += m->pointL[i].pos[0] + m->pointL[i].pos[1] + m->pointL[i].pos[2];
+    printf("%s\n    {\"name\": \"%s\", \"points\": %u, \"faces\": %u, \"uvs\": %u, \"point_sum\": %.6g}",
+           first ? "" : ",", m->name, (unsigned)m->points, (unsigned)m->faces, (unsigned)m->texels, sum);
   }
   printf("\n  ]\n}\n");
   lib3ds_file_free(f);

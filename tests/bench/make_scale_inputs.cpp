@@ -68,7 +68,8 @@ raw::Object bigMesh() {
   m.faces.resize(nf);
   for (int f = 0; f < nf; ++f) {
     const auto a = static_cast<uint16_t>(f % (nv - 2));
-    m.faces[static_cast<size_t>(f)] = raw::Face{a, static_cast<uint16_t>(a + 1), static_cast<uint16_t>(a + 2), 7};
+    m.faces[static_cast<size_t>(f)] =
+        raw::Face{a, static_cast<uint16_t>(a + 1), static_cast<uint16_t>(a + 2), 7};
   }
   m.smoothing.assign(nf, 1u);
   raw::MaterialGroup g;
@@ -91,8 +92,10 @@ raw::Object sphere(int rings, int segs, double radius, int materials) {
     for (int s = 0; s <= segs; ++s) {
       const double th = pi * r / rings, ph = 2 * pi * s / segs;
       m.points.emplace_back(static_cast<float>(radius * std::sin(th) * std::cos(ph)),
-                            static_cast<float>(radius * std::sin(th) * std::sin(ph)), static_cast<float>(radius * std::cos(th)));
-      m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(segs), static_cast<float>(r) / static_cast<float>(rings));
+                            static_cast<float>(radius * std::sin(th) * std::sin(ph)),
+                            static_cast<float>(radius * std::cos(th)));
+      m.uvs.emplace_back(static_cast<float>(s) / static_cast<float>(segs),
+                         static_cast<float>(r) / static_cast<float>(rings));
     }
   raw::MaterialGroup g0, g1;
   g0.material = "material_0";
@@ -100,7 +103,9 @@ raw::Object sphere(int rings, int segs, double radius, int materials) {
   for (int r = 0; r < rings; ++r)
     for (int s = 0; s < segs; ++s) {
       const auto a = static_cast<uint16_t>(r * (segs + 1) + s), b = static_cast<uint16_t>(a + segs + 1);
-      for (const raw::Face& f : {raw::Face{a, b, static_cast<uint16_t>(a + 1), 7}, raw::Face{static_cast<uint16_t>(a + 1), b, static_cast<uint16_t>(b + 1), 7}}) {
+      for (const raw::Face& f :
+           {raw::Face{a, b, static_cast<uint16_t>(a + 1), 7},
+            raw::Face{static_cast<uint16_t>(a + 1), b, static_cast<uint16_t>(b + 1), 7}}) {
         (materials > 1 && 2 * r >= rings ? g1 : g0).faces.push_back(static_cast<uint16_t>(m.faces.size()));
         m.faces.push_back(f);
       }
