@@ -13,15 +13,15 @@
 //    failure upstream: from3ds never produces one).
 //  - Materials: every Scene::materials entry, in order, used or not; PBR approximation +
 //    KHR_materials_specular + KHR_texture_transform; material.extras.phong = materialToJson()
-//    (SPEC §4) with "source_3ds" = the matching entry of `source_3ds` when it is an object.
+//    (docs/GLTF.md §3) with "source_3ds" = the matching entry of `source_3ds` when it is an object.
 //    One warning per lossy step and material.
 //  - Textures: TextureMap::file is resolved with core/paths.h resolveTexture against
 //    options.texture_folders (the model's folder first). Not found, refused, or not PNG/JPEG
 //    (the only image formats of core glTF) → a warning and no texture for that channel; never a
 //    dangling URI. .gltf: the image is copied next to the output (name kept; a clash between two
 //    different images gets "_2", "_3"...); .glb: embedded.
-//  - UV transforms: model/mapping.h khrTextureTransform (3ds Max's convention, V flip and the
-//    (0.5, 0.5) pivot folded in). When it has no KHR_texture_transform form (non-uniform tiling
+//  - UV transforms: gltf/uv_transform.h khrTextureTransform (3ds Max's convention, V flip and
+//    the (0.5, 0.5) pivot folded in). When it has no KHR_texture_transform form (non-uniform tiling
 //    with a rotation that is not a multiple of 90°), the transform is baked into an extra
 //    TEXCOORD_n set of each primitive using the material, and the texture refers to it.
 #include <filesystem>

@@ -1,7 +1,7 @@
 #pragma once
 // The .3ds → canonical mapping (../shared/SPEC.md §3, docs/MODEL.md §4) and the texture-map
-// helpers both consumers share: the UV transform in 3ds Max's convention, its glTF
-// (KHR_texture_transform) decomposition, and how a texel combines with a base value.
+// helpers both consumers share: the UV transform in 3ds Max's convention and how a texel
+// combines with a base value (its glTF form is gltf/uv_transform.h).
 //
 // UV convention (decided from the UVTransformTest files and their reference renders, see
 // docs/MODEL.md §5): TextureMap::uv_offset / uv_rotation_deg hold 3ds Max's Coordinates-rollout
@@ -74,23 +74,5 @@ glm::vec2 applyUvTransform(const TextureMap& map, glm::vec2 uv_3ds);
 // pixel row from the top is (1 − v)·height), or nullopt for Clamp outside [0,1]².
 std::optional<glm::vec2> wrapUv(Tiling tiling, glm::vec2 t);
 std::optional<glm::vec2> textureLookupUv(const TextureMap& map, glm::vec2 uv_3ds);
-
-// The same affine in glTF's UV space (v_gltf = 1 − v_3ds on input and on output):
-// A_g = P·A·P, b_g = P·(A·e + b) + e with P = diag(1, −1), e = (0, 1).
-UvAffine toGltfUvSpace(const UvAffine& m);
-
-// KHR_texture_transform: t_g = offset + Rot_g(rotation)·diag(scale)·uv_g with
-// Rot_g(r) = [[cos r, sin r], [−sin r, cos r]] (the matrix the extension's README example —
-// "lower left quadrant, rotated clockwise 90°" — requires). 3ds Max scales AFTER rotating, so
-// the decomposition exists only when the tiling is uniform (|U| = |V|) or the angle is a
-// multiple of 90°; otherwise nullopt, and the writer must bake uvAffine into the UVs.
-// The sampler's wrap mode comes from map.tiling (Mirror → MIRRORED_REPEAT: the doubling is
-// already in `scale`).
-struct KhrTextureTransform {
-  glm::vec2 offset{0.0f};
-  float rotation = 0.0f;  // radians
-  glm::vec2 scale{1.0f};
-};
-std::optional<KhrTextureTransform> khrTextureTransform(const TextureMap& map);
 
 }  // namespace p3ds

@@ -3,7 +3,6 @@
 // file names (which state the transform their author set in 3ds Max), and hand algebra.
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -300,51 +299,6 @@ TEST(Uv, HandWorked) {
   EXPECT_FALSE(wrapUv(Tiling::Clamp, {0.5f, -0.01f}).has_value());
   expectVec(*wrapUv(Tiling::Clamp, {0.5f, 0.25f}), {0.5f, 0.25f});
   EXPECT_FALSE(wrapUv(Tiling::Wrap, {NAN, 0.5f}).has_value());
-}
-
-// The glTF pipeline: uv_g = (u, 1 − v); t_g = offset + Rot_g(r)·diag(s)·uv_g; the texel is at
-// (t_g.x, t_g.y from the top). Ours: t = A·uv + b; texel at (t.x, 1 − t.y from the top).
-glm::dvec2 viaKhr(const KhrTextureTransform& k, glm::dvec2 uv) {
-  const glm::dvec2 g(uv.x, 1.0 - uv.y);
-  const double c = std::cos(static_cast<double>(k.rotation)), s = std::sin(static_cast<double>(k.rotation));
-  const double x = static_cast<double>(k.scale.x) * g.x, y = static_cast<double>(k.scale.y) * g.y;
-  return {c * x + s * y + static_cast<double>(k.offset.x), -s * x + c * y + static_cast<double>(k.offset.y)};
-}
-
-TEST(Uv, KhrTextureTransformReproducesTheLookup) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> U(-3, 3), A(-360, 360);
-  int representable = 0;
-  for (int i = 0; i < 2000; ++i) {
-    // Half uniform scales (any angle), half non-uniform at multiples of 90°.
-    const bool uniform = i % 2 == 0;
-    const float s = U(rng);
-    const glm::vec2 scale = uniform ? glm::vec2(s == 0 ? 1 : s, (i % 4 == 0 ? 1 : -1) * (s == 0 ? 1 : s))
-                                    : glm::vec2(U(rng), U(rng));
-    const float deg = uniform ? A(rng) : 90.0f * static_cast<float>(static_cast<int>(A(rng)) / 90);
-    const TextureMap m = uvMap(scale, {U(rng), U(rng)}, deg, i % 3 == 0 ? Tiling::Mirror : Tiling::Wrap);
-    const auto k = khrTextureTransform(m);
-    ASSERT_TRUE(k.has_value()) << "scale " << scale.x << "," << scale.y << " deg " << deg;
-    ++representable;
-    const UvAffine a = uvAffine(m);
-    for (glm::dvec2 uv : {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1), glm::dvec2(0.3, 0.8)}) {
-      const glm::dvec2 t = a.apply(uv);
-      const glm::dvec2 tg = viaKhr(*k, uv);
-      EXPECT_NEAR(tg.x, t.x, 1e-4 * (1 + std::abs(t.x)));
-      EXPECT_NEAR(tg.y, 1.0 - t.y, 1e-4 * (1 + std::abs(t.y)));
-    }
-  }
-  EXPECT_EQ(representable, 2000);
-  // Non-uniform tiling with a rotation that is not a multiple of 90°: 3ds Max's S·R has no
-  // KHR_texture_transform (R·S) equivalent.
-  EXPECT_FALSE(khrTextureTransform(uvMap({1, 2}, {0, 0.9f}, -72)).has_value());
-  // toGltfUvSpace is the conjugation by the V flip.
-  const UvAffine a = uvAffine(uvMap({1, 2}, {0.1f, 0.9f}, -72));
-  const UvAffine g = toGltfUvSpace(a);
-  const glm::dvec2 uv(0.3, 0.6);
-  const glm::dvec2 t = a.apply(uv), tg = g.apply({uv.x, 1.0 - uv.y});
-  EXPECT_NEAR(tg.x, t.x, 1e-12);
-  EXPECT_NEAR(tg.y, 1.0 - t.y, 1e-12);
 }
 
 // ---- the UVTransformTest files --------------------------------------------------------------

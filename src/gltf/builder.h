@@ -1,0 +1,120 @@
+#pragma once
+// The glTF writer's internal state (not installed, not included outside src/gltf): one Builder
+// per writeGltf call, its steps in the files of the pipeline —
+//   material.cpp  PBR approximation, extras.phong, the lossy steps' warnings
+//   image.cpp     texture files → images (copied or embedded), samplers, texture transforms
+//   mesh.cpp      TriMesh → mesh, primitives, attributes (axis swap, V flip, baked UV sets)
+//   node.cpp      the camera node
+//   stream.cpp    buffer views (streamed to the .bin, or staged for the .glb), accessor bounds
+//   json.cpp      the JSON values tinygltf would write, UTF-8 and URI text
+//   write.cpp     the model assembled, serialised (.gltf, or the GLB container), committed
+//   read.cpp      extras.phong read back
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "gltf/gltf_writer.h"
+#include "gltf/tinygltf.h"
+#include "model/mapping.h"
+
+namespace p3ds::gltf {
+
+// json.cpp. Names in a .3ds are arbitrary bytes; glTF JSON must be UTF-8 (and nlohmann's dump
+// throws on anything else): every string goes through utf8 (schema/raw_json.h jsonText: valid
+// UTF-8 kept, other bytes read as Latin-1).
+std::string utf8(const std::string& s);
+// `j` as tinygltf would write it after storing it as a tinygltf::Value, normalised in place;
+// false when tinygltf would drop it (a null).
+bool asTinygltfWritesIt(nlohmann::json& j);
+// A tinygltf::Value as JSON (for reading extras back).
+nlohmann::json fromValue(const tinygltf::Value& v);
+tinygltf::Value numArray(std::initializer_list<double> xs);
+// Percent-encoding of a file name for a glTF uri (RFC 3986 unreserved characters kept).
+std::string uriEncode(const std::string& s);
+
+struct PendingFile {
+  std::unique_ptr<AtomicFile> file;
+};
+
+// Hidden like the nlohmann::json of write.cpp, which tinygltf's implementation includes under
+// "visibility push(hidden)"; the class holds json members and is never exported anyway.
+class __attribute__((visibility("hidden"))) Builder {
+ public:
+  Builder(const Scene& scene, const std::vector<nlohmann::json>& source, const std::filesystem::path& out,
+          const GltfOptions& opt, Diagnostics& diag)
+      : scene_(scene), source_(source), out_(out), opt_(opt), diag_(diag) {}
+
+  GltfWriteResult run();  // write.cpp: the model, then serialise and commit
+
+ private:
+  // The binary buffer is never held whole in memory (a 70k-face file's 5 MB buffer cost a
+  // zero-fill, page faults on first touch and a copy into the file). Each view is produced by
+  // `fill` into a staging block reused from view to view, then: .gltf — written to the .bin at
+  // once; .glb — produced again after the JSON, since the BIN chunk comes last. `direct` views
+  // (bytes already in memory and alive until run() ends) are written from there.
+  // stream.cpp: buffer views, their staging and accessor bounds.
+  using ViewFill = std::function<void(uint8_t*)>;
+  // Adds a buffer view of `bytes` at the next 4-aligned offset. If need_bytes, *produced points
+  // at its bytes until the next addView (for accessor bounds).
+  size_t addView(size_t bytes, int target, const uint8_t* direct, ViewFill fill, bool need_bytes = false,
+                 const uint8_t** produced = nullptr);
+  const uint8_t* produce(size_t bytes, const ViewFill& fill);
+  bool writeGlbViews(AtomicFile& f);
+  size_t binPadded() const { return (bin_size_ + 3) & ~size_t{3}; }
+  std::filesystem::path binPath() const { return out_.parent_path() / (out_.stem().string() + ".bin"); }
+  int addAccessorVec(size_t view, int type, size_t count, const float* data, int comps);
+  // image.cpp: the image of a texture file (-1: left out, with a warning), and a texture of it
+  // with its sampler and UV transform into `info`.
+  int addImage(const std::string& name, const std::string& where, const std::string& channel);
+  int addTexture(const TextureMap& map, const std::string& where, const std::string& channel,
+                 tinygltf::TextureInfo& info);
+  void addMaterial(size_t i);  // material.cpp
+  void addMesh(size_t i);      // mesh.cpp
+  void addCamera();            // node.cpp
+  bool fail(ExitCode code, std::string msg) {
+    result_.ok = false;
+    result_.code = code;
+    result_.error = std::move(msg);
+    return false;
+  }
+
+  struct PendingView {
+    size_t bytes, pad;  // pad: zero bytes before it (4-byte alignment)
+    const uint8_t* direct;
+    ViewFill fill;
+  };
+
+  const Scene& scene_;
+  const std::vector<nlohmann::json>& source_;
+  std::filesystem::path out_;
+  const GltfOptions& opt_;
+  Diagnostics& diag_;
+  tinygltf::Model model_;
+  size_t bin_size_ = 0;                   // end of the last view
+  std::vector<PendingView> views_;        // .glb: views to produce after the JSON
+  std::unique_ptr<AtomicFile> bin_file_;  // .gltf: the .bin, written view by view
+  bool write_ok_ = true;
+  std::unique_ptr<uint8_t[]> stage_;
+  size_t stage_cap_ = 0;
+  std::set<std::string> ext_used_;
+  std::map<std::string, int> image_by_path_;        // resolved path → image index (or -1: unusable)
+  std::map<std::string, std::string> copied_name_;  // output file name → source path
+  std::map<int, int> sampler_by_wrap_;
+  std::vector<PendingFile> pending_;               // images to commit (gltf)
+  std::vector<std::vector<uint8_t>> image_bytes_;  // glb: image bytes until the BIN chunk is written
+  std::vector<bool> mat_has_texture_;
+  std::vector<nlohmann::json> material_extras_;    // materials[i].extras, as tinygltf would write them
+  std::map<size_t, std::vector<UvAffine>> bakes_;  // material → affines of TEXCOORD_1, _2, ...
+  size_t current_material_ = 0;
+  std::map<std::string, int> baked_accessor_;
+  GltfWriteResult result_;
+};
+
+}  // namespace p3ds::gltf
