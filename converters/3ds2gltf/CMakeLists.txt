@@ -1,6 +1,15 @@
-# 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8).
+# 3ds2gltf: .3ds / .mli → glTF 2.0 (docs/CLI.md, docs/GLTF.md).
+# p3ds::convert: read → scene → write for one file (convert.h), shared with the tests and fuzzers.
+add_library(p3ds_convert convert.cpp)
+add_library(p3ds::convert ALIAS p3ds_convert)
+target_include_directories(p3ds_convert PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(p3ds_convert PUBLIC p3ds::gltf p3ds::scene p3ds::schema p3ds::reader p3ds::core
+                      PRIVATE p3ds::warnings)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(p3ds_convert PRIVATE -ffunction-sections -fdata-sections)
+endif()
 add_executable(3ds2gltf main.cpp)
-target_link_libraries(3ds2gltf PRIVATE p3ds::gltf p3ds::core Threads::Threads p3ds::warnings)
+target_link_libraries(3ds2gltf PRIVATE p3ds::convert p3ds::core Threads::Threads p3ds::warnings)
 # A smaller program maps and faults in fewer pages at start-up (its text is touched here and
 # there, 64 KB of fault-around at a time): drop the sections nothing calls (measured: text 3.33 MB
 # -> 2.78 MB with the static runtime's own sections alone).

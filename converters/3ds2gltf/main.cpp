@@ -18,7 +18,7 @@
 #include "core/heap.h"
 #include "core/paths.h"
 #include "core/progress.h"
-#include "gltf/convert.h"
+#include "converters/3ds2gltf/convert.h"
 #include "p3ds/version.h"
 
 namespace fs = std::filesystem;

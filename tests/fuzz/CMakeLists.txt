@@ -10,7 +10,7 @@
 add_library(p3ds_fuzz_support STATIC mutate.cpp invariants.cpp pipeline.cpp proc.cpp seeds.cpp)
 target_include_directories(p3ds_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(p3ds_fuzz_support PUBLIC p3ds::reader p3ds::writer3ds p3ds::scene p3ds::model p3ds::schema
-                      p3ds::gltf glm::glm PRIVATE p3ds::warnings)
+                      p3ds::gltf p3ds::convert glm::glm PRIVATE p3ds::warnings)
 
 set(P3DS_FUZZ_DEFS
   P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}"

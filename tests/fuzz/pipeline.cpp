@@ -22,7 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gltf/convert.h"
+#include "converters/3ds2gltf/convert.h"
 
 namespace p3ds::fuzz {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "core/paths.h"
 #include "fixtures.h"
-#include "gltf/convert.h"
+#include "converters/3ds2gltf/convert.h"
 #include "gltf/gltf_writer.h"
 #include "gltf_read.h"
 #include "model/mapping.h"

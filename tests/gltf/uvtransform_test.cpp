@@ -9,7 +9,7 @@
 #include <numbers>
 #include <random>
 
-#include "gltf/convert.h"
+#include "converters/3ds2gltf/convert.h"
 #include "gltf_read.h"
 #include "gltf/uv_transform.h"
 #include "model/mapping.h"

@@ -1,4 +1,4 @@
-#include "gltf/convert.h"
+#include "converters/3ds2gltf/convert.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

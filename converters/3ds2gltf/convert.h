@@ -1,6 +1,8 @@
 #pragma once
-// One .3ds / .mli file → one .gltf / .glb: read (reader), build the scene (scene/from3ds), write
-// (gltf_writer). Shared by the 3ds2gltf program, its tests and the benchmark.
+// The 3ds2gltf pipeline for one file: .3ds / .mli → read (reader) → scene (scene/from3ds) →
+// .gltf / .glb (gltf/gltf_writer.h). The gltf module maps a canonical scene to glTF; driving the
+// pipeline is the program's job, so it lives here (library p3ds::convert: the program, its tests
+// and the fuzzers' in-process pipeline).
 #include <filesystem>
 #include <string>
 #include <vector>
