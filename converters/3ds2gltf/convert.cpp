@@ -9,8 +9,6 @@
 #include <chrono>
 #include <cstdint>
 
-#include <nlohmann/json.hpp>
-
 #include "core/paths.h"
 #include "reader/reader.h"
 #include "schema/raw_json.h"

@@ -27,7 +27,7 @@
 namespace p3ds::gltf {
 
 // json.cpp. Names in a .3ds are arbitrary bytes; glTF JSON must be UTF-8 (and nlohmann's dump
-// throws on anything else): every string goes through utf8 (schema/raw_json.h jsonText: valid
+// throws on anything else): every string goes through utf8 (schema/json_text.h jsonText: valid
 // UTF-8 kept, other bytes read as Latin-1).
 std::string utf8(const std::string& s);
 // `j` as tinygltf would write it after storing it as a tinygltf::Value, normalised in place;

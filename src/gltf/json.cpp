@@ -3,7 +3,7 @@
 #include <set>
 
 #include "gltf/builder.h"
-#include "schema/raw_json.h"
+#include "schema/json_text.h"
 
 using nlohmann::json;
 

@@ -1,5 +1,5 @@
 # schema: JSON forms of the raw .3ds material (source_3ds) and of the canonical Phong material
-# (extras.phong, SPEC §4), both ways. nlohmann_json is linked here only.
+# (extras.phong, docs/GLTF.md §3), both ways; the checks every JSON reader shares; JSON text.
 file(GLOB P3DS_SCHEMA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(p3ds_schema ${P3DS_SCHEMA_SOURCES})
 add_library(p3ds::schema ALIAS p3ds_schema)

@@ -2,7 +2,7 @@
 // keys (k_mode, k, faceted, wire, exponent_override, invert, alpha_source, name) are
 // documented in phong_json.h and docs/MODEL.md §6.
 #include "schema/phong_json.h"
-#include "schema/raw_json.h"
+#include "schema/json_text.h"
 #include "schema/json_checks.h"
 
 #include <algorithm>
@@ -99,7 +99,7 @@ class Reader : public JsonChecks {
 json materialToJson(const Material& m) {
   json j = json::object();
   j["version"] = kPhongJsonVersion;
-  // Names and file names are bytes from a .3ds: made valid UTF-8 (raw_json.h jsonText) so the
+  // Names and file names are bytes from a .3ds: made valid UTF-8 (schema/json_text.h) so the
   // JSON can always be serialised.
   if (!m.name.empty()) j["name"] = jsonText(m.name);
   j["shader"] = shaderName(m.shader);

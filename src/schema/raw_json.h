@@ -16,9 +16,8 @@
 //                  "MAT_MAP_COL1": [r,g,b], "MAT_MAP_COL2", "MAT_MAP_RCOL", "MAT_MAP_GCOL",
 //                  "MAT_MAP_BCOL", "MAT_BUMP_PERCENT": 77}
 //   and likewise for the other maps and the masks under their chunk names (MAT_TEXMASK, ...).
-// Strings (names are arbitrary bytes in a .3ds) are made valid UTF-8 by jsonText(): valid UTF-8
-// sequences are kept, every other byte is read as Latin-1 (3D Studio-era names are code-page
-// text, e.g. "Mat\xE9riau" becomes "Matériau"), so dump() never throws.
+// Strings (names are arbitrary bytes in a .3ds) are made valid UTF-8 by jsonText()
+// (schema/json_text.h), so dump() never throws.
 // Floats are written with the shortest decimal that reads back as the same float; non-finite
 // floats (hostile files) as the strings "nan", "inf", "-inf" (JSON has no such numbers).
 #include <string>
@@ -27,11 +26,9 @@
 #include <nlohmann/json.hpp>
 
 #include "reader/raw3ds.h"
+#include "schema/json_text.h"
 
 namespace p3ds {
-
-// Bytes → valid UTF-8 (see above). Valid UTF-8 input is returned unchanged.
-std::string jsonText(std::string_view bytes);
 
 nlohmann::json rawColorToJson(const raw::ColorChunk& c);
 nlohmann::json rawPercentToJson(const raw::Percent& p);
