@@ -4,7 +4,12 @@
 file(GLOB P3DS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(phong3ds main.cpp ${P3DS_CLI_COMMANDS})
 target_link_libraries(phong3ds PRIVATE p3ds::core p3ds::reader p3ds::model p3ds::schema p3ds::scene p3ds::image
-                      p3ds::tracer p3ds::figures p3ds::bench p3ds::warnings)
+                      p3ds::tracer p3ds::figures p3ds::warnings)
+# `phong3ds bench` runs the benchmarks only when they are built (-DP3DS_BENCH=ON, the default).
+if(P3DS_BENCH)
+  target_link_libraries(phong3ds PRIVATE p3ds::bench)
+  target_compile_definitions(phong3ds PRIVATE P3DS_HAVE_BENCH=1)
+endif()
 # libstdc++ and libgcc linked in: resolving the C++ runtime's symbols is most of the dynamic
 # loader's work at start-up (phong3ds --version: 8.3 → 7.0 ms under load). The image
 # plugin, dlopen()ed for EXR and textures, keeps the shared libstdc++ OpenImageIO needs; the

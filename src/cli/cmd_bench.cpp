@@ -1,9 +1,11 @@
-// phong3ds bench [--quick] [-o DIR] [parts...] (../shared/SPEC.md §8, docs/PERFORMANCE.md).
+// phong3ds bench [--quick] [-o DIR] [parts...] (docs/CLI.md, docs/PERFORMANCE.md).
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#ifdef P3DS_HAVE_BENCH
 #include "bench/bench.h"
+#endif
 #include "cli/command.h"
 #include "core/diag.h"
 
@@ -15,7 +17,8 @@ constexpr const char* kHelp =
     "\n"
     "Measures speed against accuracy and writes tables (Markdown, TSV) and plots (SVG, and PNG\n"
     "when rsvg-convert or Chromium is installed) into DIR, with everything in DIR/summary.md.\n"
-    "Parts (default: all; 31.5 s measured on the idle 2-core machine, see docs/PERFORMANCE.md; --quick: ~5 s):\n"
+    "Parts (default: all; 31.5 s measured on the idle 2-core machine, see docs/PERFORMANCE.md; --quick: ~5 "
+    "s):\n"
     "  render   time against error at 1…256 spp, uniform stratified vs adaptive sampling, for\n"
     "           the swatch and one scene of each figure; error against a 4096-spp reference\n"
     "  parse    materials-only vs full parse: a >= 100 MB generated file and the corpus, MB/s\n"
@@ -38,8 +41,19 @@ constexpr const char* kHelp =
     "  --help           this text\n"
     "\n"
     "exit codes: 0 ok, 1 usage error, 2 a part could not be measured (see the messages),\n"
-    "            4 output not written\n";
+    "            3 benchmarks not built (-DP3DS_BENCH=OFF), 4 output not written\n";
 
+#ifndef P3DS_HAVE_BENCH
+int run(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    }
+  std::fprintf(stderr, "phong3ds bench: benchmarks were not built (configure with -DP3DS_BENCH=ON)\n");
+  return kExitUnsupported;
+}
+#else
 int run(const std::vector<std::string>& args) {
   bench::BenchOptions o;
   o.command_line = "phong3ds bench";
@@ -113,6 +127,7 @@ int run(const std::vector<std::string>& args) {
       std::fprintf(stderr, "phong3ds bench: %s\n", d.str().c_str());
   return code;
 }
+#endif
 
 const Registrar reg({"bench", "benchmarks: time against error, parse/convert throughput, rays/s, skipped work", run});
 

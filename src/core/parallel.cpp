@@ -38,7 +38,8 @@ struct WorkerPool::Impl {
     for (;;) {
       // Poll first: a job that follows within kSpin is taken without a sleep and a wake-up.
       const auto until = std::chrono::steady_clock::now() + kSpin;
-      for (int i = 0; generation.load(std::memory_order_acquire) == seen && !stop.load(std::memory_order_relaxed); ++i) {
+      for (int i = 0;
+           generation.load(std::memory_order_acquire) == seen && !stop.load(std::memory_order_relaxed); ++i) {
 #ifdef P3DS_HAVE_MM_PAUSE
         _mm_pause();
 #endif

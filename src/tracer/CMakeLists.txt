@@ -1,11 +1,14 @@
 # tracer: camera, analytic spheres/boxes, Embree meshes (embree_accel.cpp only), lights, shadows,
 # sampling, the canonical shading law (model/shading.h), texture maps.
-add_library(p3ds_tracer render.cpp embree_accel.cpp surface_maps.cpp presets.cpp output.cpp)
+# Along the pipeline: camera → sampler → intersect (scalar) / packet (SIMD) → integrator (per hit),
+# over the prepared_scene, driven by renderer (Renderer, render()).
+add_library(p3ds_tracer camera.cpp sampler.cpp intersect.cpp packet.cpp integrator.cpp prepared_scene.cpp renderer.cpp
+            embree_accel.cpp surface_maps.cpp presets.cpp output.cpp)
 add_library(p3ds::tracer ALIAS p3ds_tracer)
 target_sources(p3ds_tracer PRIVATE adaptive.cpp)  # adaptive sampler (tracer/adaptive.h, owned by the bench)
 target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm::glm Threads::Threads
                       PRIVATE ${CMAKE_DL_LIBS} p3ds::warnings)
-# The packet loops of render.cpp vectorise only when sqrt needs no errno check and a division
+# The packet loops (packet.cpp, camera.cpp, sampler.cpp) vectorise only when sqrt needs no errno check and a division
 # may be if-converted: neither flag changes a result (IEEE rounding is kept; no code here reads
 # errno or floating-point exception flags).
 # -ffp-contract=off: the AVX2/AVX-512 clones (tracer/simd.h) would otherwise fuse a·b + c into
@@ -15,12 +18,3 @@ target_compile_options(p3ds_tracer PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-m
 # programs that render no mesh (swatches, sphere/box figures) never load Embree and TBB.
 target_include_directories(p3ds_tracer PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
 # scene/scene.h is header-only: the tracer does not link p3ds_scene (JSON, .3ds readers).
-
-# bench_tracer: throughput figures (not a test), only with P3DS_BENCH.
-if(P3DS_BENCH)
-  add_executable(bench_tracer bench_tracer.cpp)
-  target_link_libraries(bench_tracer PRIVATE p3ds_tracer p3ds_scene p3ds::warnings)  # scene: mesh_shapes
-  # The swatch timing runs the phong3ds of the same build (defined later, in src/cli).
-  target_compile_definitions(bench_tracer PRIVATE
-      $<$<TARGET_EXISTS:phong3ds>:P3DS_PHONG3DS_EXE="$<TARGET_FILE:phong3ds>">)
-endif()

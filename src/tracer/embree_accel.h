@@ -1,7 +1,7 @@
 #pragma once
-// Triangle meshes through Embree 3: the only part of the project that includes Embree
-// (embree_accel.cpp). One device per MeshAccel with one error callback; one triangle geometry
-// per TriMesh, geometry id = index in the vector given.
+// Triangle meshes through Embree 3 (tracer/embree_scene.h, loaded at run time). One device per
+// MeshAccel with one error callback; one triangle geometry per TriMesh, geometry id = index in
+// the vector given.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,6 +13,8 @@
 #include "tracer/geometry.h"
 
 namespace p3ds {
+
+struct EmbreeScene;
 
 struct MeshHit {
   float t = 0.0f;
@@ -45,18 +47,8 @@ class MeshAccel {
   // Any hit with t in (t_min, t_max).
   bool occluded(const Ray& ray, float t_min, float t_max) const;
 
-  // The raw-Embree baseline of the benchmark: rtcIntersect1 over n rays in a tight loop (no
-  // conversion of hits). Returns the number of hits.
-  size_t rawIntersect1(const Ray* rays, size_t n, float t_max) const;
-
-  // Raw 16-wide packets for the benchmark: rays as SoA arrays, `valid` lanes −1 / 0. Returns the
-  // number of lanes that hit.
-  int intersect16(const int* valid, const float* ox, const float* oy, const float* oz, const float* dx,
-                  const float* dy, const float* dz, float t_max, float* t_out) const;
-
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<EmbreeScene> impl_;  // tracer/embree_scene.h
 };
 
 }  // namespace p3ds

@@ -3,7 +3,7 @@
 // law (model/shading.h). Spheres and boxes are intersected analytically (tracer/geometry.h),
 // triangle meshes through Embree (tracer/embree_accel.h).
 //
-// Camera (SPEC §7): pinhole at eye looking at target, vertical field of view fov_deg, image y
+// Camera (docs/SCENE.md): pinhole at eye looking at target, vertical field of view fov_deg, image y
 // down; pixel (i, j) covers [i, i+1) × [j, j+1); the ray through image point (x, y) has
 // direction f + (2x/W − 1)·tan(fov/2)·(W/H)·r + (1 − 2y/H)·tan(fov/2)·u with f the view
 // direction, r = normalize(f × up), u = r × f. Samples: spp = m² → an m×m jittered grid;
@@ -50,7 +50,6 @@
 #include "core/progress.h"
 #include "image/image.h"
 #include "scene/scene.h"
-#include "tracer/geometry.h"
 
 namespace p3ds {
 
@@ -79,6 +78,7 @@ struct RenderOptions {
 
 struct RenderStats {
   uint64_t primary_rays = 0, shadow_rays = 0, shaded_samples = 0, texture_lookups = 0;
+  uint64_t packet_samples = 0;  // of shaded_samples, those shaded a packet at a time (tracer/packet.h)
   int threads = 0;
   size_t textures_loaded = 0;
   double seconds = 0.0;         // rendering only (after preparation)
@@ -134,14 +134,7 @@ class Renderer {
 // MeshAccel::build takes it; an empty entry for a mesh with no such triangle.
 std::vector<std::vector<uint8_t>> oneSidedTriangles(const Scene& scene);
 
-// For the benchmark: the scene's camera rays (W·H·spp, stratified as render() does, row by row).
-std::vector<Ray> cameraRays(const Scene& scene, uint64_t seed = kDefaultSeed);
-// Traces `rays` through the tracer's own nearest-hit code (analytic primitives + Embree), no
-// shading, on `threads` threads. Returns the number of hits (UINT64_MAX if the scene cannot be
-// prepared); `seconds` is the tracing time only.
-uint64_t tracePrimaryRays(const Scene& scene, const std::vector<Ray>& rays, int threads, double& seconds);
-
-// The camera ray through image point (x, y) (pixel units, SPEC §7), for tests and tools.
+// The camera ray through image point (x, y) (pixel units, docs/SCENE.md), for tests and tools.
 struct CameraRay {
   glm::vec3 origin, direction;  // direction unit
 };

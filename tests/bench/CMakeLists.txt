@@ -1,5 +1,9 @@
-# bench_tests: the adaptive sampler's correctness (tracer/adaptive.h) and the benchmark's error
-# metrics, tables and plots (bench/metrics.h, bench/svg_plot.h). Fast (< 10 s).
+# Not built with -DP3DS_BENCH=OFF (no bench code at all).
+if(NOT P3DS_BENCH)
+  return()
+endif()
+# bench_tests: the benchmark's error metrics, tables and plots (bench/metrics.h,
+# bench/svg_plot.h). Fast (< 10 s).
 # make_scale_inputs: the inputs of bench_scale.sh (the 100 MB file and the 10,000-file tree),
 # written by writer3ds.
 add_executable(make_scale_inputs make_scale_inputs.cpp)

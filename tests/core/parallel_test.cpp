@@ -30,10 +30,14 @@ TEST(Parallel, EveryItemOnceOnAnyThreadCount) {
         pool.parallelFor(n, chunk, [&](size_t b, size_t e) {
           ASSERT_LT(b, e);
           ASSERT_LE(e, n);
-          if (threads > 1) ASSERT_LE(e - b, chunk);  // one thread: body(0, n) at once
+          if (threads > 1) {  // one thread: body(0, n) at once
+            ASSERT_LE(e - b, chunk);
+          }
           for (size_t i = b; i < e; ++i) seen[i].fetch_add(1);
         });
-        for (size_t i = 0; i < n; ++i) ASSERT_EQ(seen[i].load(), 1) << threads << " threads, n " << n << ", chunk " << chunk << ", item " << i;
+        for (size_t i = 0; i < n; ++i)
+          ASSERT_EQ(seen[i].load(), 1)
+              << threads << " threads, n " << n << ", chunk " << chunk << ", item " << i;
       }
     }
   }
@@ -42,7 +46,8 @@ TEST(Parallel, EveryItemOnceOnAnyThreadCount) {
 TEST(Parallel, ManyShortJobsInARow) {
   WorkerPool pool(3);
   std::atomic<long> sum{0};
-  for (int j = 0; j < 2000; ++j) pool.parallelFor(64, 1, [&](size_t b, size_t e) { sum += static_cast<long>(e - b); });
+  for (int j = 0; j < 2000; ++j)
+    pool.parallelFor(64, 1, [&](size_t b, size_t e) { sum += static_cast<long>(e - b); });
   EXPECT_EQ(sum.load(), 2000L * 64);
 }
 
@@ -59,7 +64,8 @@ TEST(Parallel, RunIncludesTheCallerAndDistinctIndices) {
   });
   EXPECT_TRUE(caller_was_zero.load());
   EXPECT_EQ(by_index[0].load(), 1);
-  for (int t = 1; t < 4; ++t) EXPECT_LE(by_index[static_cast<size_t>(t)].load(), 1);  // a late worker may skip a job
+  for (int t = 1; t < 4; ++t)
+    EXPECT_LE(by_index[static_cast<size_t>(t)].load(), 1);  // a late worker may skip a job
 }
 
 }  // namespace
