@@ -2,7 +2,7 @@
 // Error metrics, robust timing summaries and result tables for `phong3ds bench`.
 //
 // Images are compared as displayed: each channel clamped to [0, 1] first (what a PNG holds,
-// SPEC §7), NaN counted as 0. RMSE is over all pixels and all three channels; the maximum
+// docs/SCENE.md), NaN counted as 0. RMSE is over all pixels and all three channels; the maximum
 // absolute error is the largest single-channel difference.
 #include <string>
 #include <vector>

@@ -83,7 +83,9 @@ bool partConvert(Context& c, PartOutput& po) {
              "Programs: `" + conv.string() + "`, `" + assimp.string() + "`.",
              "Geometric mean of the ratio over the " + std::to_string(n_ratio) + " files both converted: " + fmtNum(geo, 3) +
                  "×; total " + fmtNum(sum_ours, 3) + " s (3ds2gltf) against " + fmtNum(sum_assimp, 3) + " s (assimp)."};
-  if (ours_failed) t.notes.push_back(std::to_string(ours_failed) + " file(s) refused by 3ds2gltf (non-zero exit: see its exit codes, SPEC §8).");
+  if (ours_failed)
+    t.notes.push_back(std::to_string(ours_failed) +
+                      " file(s) refused by 3ds2gltf (non-zero exit: see its exit codes, docs/CLI.md).");
   if (assimp_failed) t.notes.push_back(std::to_string(assimp_failed) + " file(s) that assimp failed to export.");
   po.headlines.push_back("3ds2gltf vs assimp export: geometric-mean ratio " + fmtNum(geo, 3) + "× over " + std::to_string(n_ratio) +
                          " files (assimp time / ours)");

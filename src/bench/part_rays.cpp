@@ -12,12 +12,12 @@
 #include <filesystem>
 #include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "bench/parts.h"
 #include "bench/ray_baselines.h"
 #include "bench/scenes.h"
+#include "core/parallel.h"
 #include "scene/mesh_shapes.h"
 #include "tracer/embree_accel.h"
 #include "tracer/geometry.h"
@@ -138,7 +138,7 @@ bool partRays(Context& c, PartOutput& po) {
   t.title = "Rays per second";
   t.columns = {"what", "threads", "rays", "time s", "M rays/s", "hits"};
   bool ok = true;
-  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int hw = resolveThreads(0);
   std::vector<int> thread_counts = {1};
   if (hw > 1) thread_counts.push_back(hw);
 

@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "tracer/presets.h"
+#include "scene/default_view.h"
 
 #if defined(P3DS_BENCH_HAVE_FIGURES)
 #include "figures/catalog.h"

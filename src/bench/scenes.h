@@ -8,11 +8,11 @@
 
 namespace p3ds::bench {
 
-// SPEC §5's base material: Phong, diffuse = ambient (0.10, 0.55, 0.10), specular 0.9 grey,
-// level 100 %, glossiness 30, soften 0.1.
+// The figures' base material (docs/MODEL.md §9): Phong, diffuse = ambient (0.10, 0.55, 0.10), specular 0.9
+// grey, level 100 %, glossiness 30, soften 0.1.
 Material figureBaseMaterial();
 
-// The sample slot (tracer/presets.h swatchScene) with the base material, size² pixels.
+// The sample slot (scene/default_view.h swatchScene) with the base material, size² pixels.
 Scene benchSwatch(int size);
 
 // A figure scene by its path under samples/figures ("fig5/level_200.json"), its longer side

@@ -2,7 +2,7 @@
 //
 // A scene JSON file (scene/scene_json.h) or a .3ds/.mli file (scene/from3ds.h: its meshes,
 // lights and camera; without a camera a three-quarter view fitted to its bounds, without
-// lights a key light — tracer/presets.h) rendered by the tracer (tracer/render.h).
+// lights a key light — scene/default_view.h) rendered by the tracer (tracer/render.h).
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/render_output.h"
 #include "core/diag.h"
 #include "core/progress.h"
 #include "reader/reader.h"
+#include "scene/default_view.h"
 #include "scene/from3ds.h"
 #include "scene/scene_json.h"
-#include "tracer/output.h"
-#include "tracer/presets.h"
 #include "tracer/render.h"
 
 namespace p3ds::cli {

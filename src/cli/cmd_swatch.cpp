@@ -1,25 +1,24 @@
 // phong3ds swatch IN.3ds [--material NAME] -o OUT.png|OUT.exr, or --params for an inline
-// material (../shared/SPEC.md §8): the 3ds Max Material Editor sample slot (tracer/presets.h).
+// material (../shared/SPEC.md §8): the 3ds Max Material Editor sample slot (scene/default_view.h).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/command.h"
+#include "cli/render_output.h"
 #include "core/diag.h"
+#include "core/heap.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
+#include "scene/default_view.h"
 #include "schema/phong_json.h"
-#include "core/heap.h"
 #include "tracer/adaptive.h"
-#include "tracer/output.h"
-#include "tracer/presets.h"
 #include "tracer/render.h"
 
 namespace p3ds::cli {

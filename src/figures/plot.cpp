@@ -1,5 +1,5 @@
 // Figure 2: cos^n θ. The curve is what the Phong lobe does to the highlight: at θ = 0 (R along V)
-// cos^n = 1 for every n, at 90° it is 0, and larger n narrow it (SPEC §1, §2).
+// cos^n = 1 for every n, at 90° it is 0, and larger n narrow it (docs/MODEL.md §1, §2).
 #include "figures/plot.h"
 
 #include <cmath>
@@ -53,7 +53,7 @@ CosPowerPlot makeCosPowerPlot(const std::vector<double>& exponents, int samples,
     curve.color = kColors[c % (sizeof kColors / sizeof kColors[0])];
     for (int i = 0; i < samples; ++i) {
       const double theta = 90.0 * i / (samples - 1);
-      // cos(90°) in double is 6e-17, not 0: clamp to [0,1] before the power (SPEC §6).
+      // cos(90°) in double is 6e-17, not 0: clamp to [0,1] before the power (docs/MODEL.md §7).
       double cosv = std::cos(theta * std::numbers::pi / 180.0);
       cosv = std::fmin(std::fmax(cosv, 0.0), 1.0);
       const double v = std::pow(cosv, curve.n);

@@ -29,7 +29,7 @@ struct CosPowerPlot {
   std::string svg;                // the whole document
 };
 
-// The paper's exponents (SPEC §5): 1, 2, 4, 8, 32, 128, 1024.
+// The exponents of the paper's figure 2: 1, 2, 4, 8, 32, 128, 1024.
 std::vector<double> defaultExponents();
 
 // Samples each curve at `samples` (≥ 2) evenly spaced θ from 0° to 90°. Size in px.

@@ -1,15 +1,14 @@
-# tracer: camera, analytic spheres/boxes, Embree meshes (embree_accel.cpp only), lights, shadows,
-# sampling, the canonical shading law (model/shading.h), texture maps.
-# Along the pipeline: camera → sampler → intersect (scalar) / packet (SIMD) → integrator (per hit),
-# over the prepared_scene, driven by renderer (Renderer, render()).
-add_library(p3ds_tracer camera.cpp sampler.cpp intersect.cpp packet.cpp integrator.cpp prepared_scene.cpp renderer.cpp
-            embree_accel.cpp surface_maps.cpp presets.cpp output.cpp)
+# tracer: the previewer (render.h), along its pipeline: camera → sampler → intersect (scalar) and
+# packet (the SIMD path) → integrator (per-hit shading), over the prepared_scene, driven by
+# renderer (Renderer, render()); adaptive sampling (adaptive.h); Embree meshes (embree_*);
+# texture maps (surface_maps).
+add_library(p3ds_tracer camera.cpp sampler.cpp intersect.cpp packet.cpp integrator.cpp prepared_scene.cpp
+            renderer.cpp adaptive.cpp embree_accel.cpp surface_maps.cpp)
 add_library(p3ds::tracer ALIAS p3ds_tracer)
-target_sources(p3ds_tracer PRIVATE adaptive.cpp)  # adaptive sampler (tracer/adaptive.h, owned by the bench)
 target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm::glm Threads::Threads
                       PRIVATE ${CMAKE_DL_LIBS} p3ds::warnings)
-# The packet loops (packet.cpp, camera.cpp, sampler.cpp) vectorise only when sqrt needs no errno check and a division
-# may be if-converted: neither flag changes a result (IEEE rounding is kept; no code here reads
+# The packet loops (packet.cpp, camera.cpp, sampler.cpp) vectorise only when sqrt needs no errno
+# check and a division may be if-converted: neither flag changes a result (IEEE rounding is kept; no code here reads
 # errno or floating-point exception flags).
 # -ffp-contract=off: the AVX2/AVX-512 clones (tracer/simd.h) would otherwise fuse a·b + c into
 # FMAs and round differently from the baseline code: an image must not depend on the CPU.

@@ -90,7 +90,7 @@ SampleOut shadeHit(const PreparedScene& P, const Ray& ray, const Hit& h, float p
       } else {
         L = light.p;
       }
-      // Lights behind the shading normal contribute nothing (SPEC §2 step 1): no shadow ray.
+      // Lights behind the shading normal contribute nothing (docs/MODEL.md §2, step 1): no shadow ray.
       if (glm::dot(L, s.N) <= 0.0f) continue;
       if (P.shadows) {
         const float gl = glm::dot(L, s.Ng);

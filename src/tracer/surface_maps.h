@@ -3,8 +3,8 @@
 // per render, and applying them at a hit.
 //
 // Channels used by the previewer, combined as model/mapping.h says: diffuse and specular
-// (blendColorMap), specular_level (modulateLevel with the texel's monoOf: SPEC §3, the
-// shininess map modulates the level), opacity and mono self-illumination (blendScalarMap), and
+// (blendColorMap), specular_level (modulateLevel with the texel's monoOf: docs/MODEL.md §5.1,
+// the shininess map modulates the level), opacity and mono self-illumination (blendScalarMap), and
 // glossiness (blendScalarMap; the caller turns it into the hit's exponent, docs/MODEL.md §5.1).
 // Bump, reflection and texture2 maps, a self-illum map in colour mode and a glossiness map
 // under an exponent override are not rendered (one warning per material). A map whose file

@@ -1,6 +1,8 @@
 // The adaptive sampler (tracer/adaptive.h) on images whose pixel integrals are known exactly:
 // a constant, a half-plane edge (the covered area of a pixel square, by polygon clipping), a
 // thin line; and through the tracer (RenderOptions::pixel_spp, renderAdaptive).
+#include "tracer/adaptive.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,8 +10,7 @@
 #include <functional>
 #include <numeric>
 
-#include "tracer/adaptive.h"
-#include "tracer/presets.h"
+#include "scene/default_view.h"
 #include "tracer/render.h"
 
 namespace p3ds {
@@ -371,7 +372,7 @@ TEST(AdaptiveTracer, SwatchRefinesTheSilhouetteOnly) {
   Diagnostics d;
   ASSERT_TRUE(renderAdaptive(s, ro, ao, r, st, d));
   EXPECT_EQ(r.stats.primary_rays, st.samples);
-  // Sphere silhouette radius in pixels: 90 % of the height (tracer/presets.h).
+  // Sphere silhouette radius in pixels: 90 % of the height (scene/default_view.h).
   const double R = 0.45 * 48, cx = 24, cy = 24;
   const int floor_spp = ao.batch_spp * ao.min_batches;  // what every pixel gets before the first test
   int bg_far = 0, bg_min = 0, edge = 0, edge_refined = 0;

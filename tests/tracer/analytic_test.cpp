@@ -1,16 +1,17 @@
 // The tracer against closed forms. Every expected value is computed here in double from the
-// definitions (SPEC §2 and §7: camera, sphere, Phong law), independently of the tracer's code.
-#include <cmath>
-#include <filesystem>
-
+// definitions (docs/SCENE.md: camera, sphere; docs/MODEL.md §2: the law), independently of the
+// tracer's code.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <filesystem>
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "image/image.h"
+#include "scene/default_view.h"
 #include "scene/mesh_shapes.h"
-#include "tracer/presets.h"
 #include "tracer/render.h"
 
 namespace p3ds {
@@ -18,12 +19,12 @@ namespace {
 
 using dvec3 = glm::dvec3;
 
-// SPEC §7 camera: the direction through image point (x, y).
+// The camera of docs/SCENE.md: the direction through image point (x, y).
 dvec3 camDir(const CameraDesc& c, int W, int H, double x, double y) {
   const dvec3 f = glm::normalize(dvec3(c.target) - dvec3(c.eye));
   const dvec3 r = glm::normalize(glm::cross(f, dvec3(c.up)));
   const dvec3 u = glm::cross(r, f);
-  const double th = std::tan(static_cast<double>(c.fov_deg) * M_PI / 360.0);
+  const double th = std::tan(static_cast<double>(c.fov_deg) * std::numbers::pi / 360.0);
   const double sx = (2.0 * x / W - 1.0) * th * W / H, sy = (1.0 - 2.0 * y / H) * th;
   return glm::normalize(f + sx * r + sy * u);
 }
@@ -39,7 +40,7 @@ bool hitSphere(dvec3 o, dvec3 d, dvec3 c, double rad, dvec3& P) {
   return true;
 }
 
-struct Law {  // the material of these tests, evaluated from SPEC §2
+struct Law {  // the material of these tests, evaluated from docs/MODEL.md §2
   dvec3 amb{0.1, 0.3, 0.1}, dif{0.2, 0.55, 0.1}, spe{0.9, 0.9, 0.9};
   double level = 1.0, n = 8.0, soften = 0.0;  // glossiness 0.3 → n = 2^3
   dvec3 sceneAmb{0.15, 0.15, 0.15};
@@ -132,7 +133,7 @@ TEST(Analytic, SphereHeadOnCentreAndRingMatchClosedForm) {
   const glm::vec3 c = r.image.at(32, 32);
   EXPECT_NEAR(c.y, 0.15 * 0.3 + 0.55 + 0.9, 1e-5);
   for (int k = 0; k < 16; ++k) {  // a ring of radius 20 px (the sphere's silhouette is ~27 px)
-    const double a = 2 * M_PI * k / 16;
+    const double a = 2 * std::numbers::pi * k / 16;
     check(32 + static_cast<int>(std::lround(20 * std::cos(a))), 32 + static_cast<int>(std::lround(20 * std::sin(a))));
   }
   EXPECT_EQ(checked, 17);
@@ -166,13 +167,13 @@ TEST(Analytic, NoDiffuseNoSpecularWhereNdotLIsNotPositive) {
   EXPECT_GT(lit, 500);
 }
 
-// Pixel coordinates of a world point (inverse of the SPEC §7 camera).
+// Pixel coordinates of a world point (inverse of the camera of docs/SCENE.md).
 glm::dvec2 project(const CameraDesc& c, int W, int H, dvec3 P) {
   const dvec3 f = glm::normalize(dvec3(c.target) - dvec3(c.eye));
   const dvec3 r = glm::normalize(glm::cross(f, dvec3(c.up)));
   const dvec3 u = glm::cross(r, f);
   const dvec3 q = P - dvec3(c.eye);
-  const double th = std::tan(static_cast<double>(c.fov_deg) * M_PI / 360.0);
+  const double th = std::tan(static_cast<double>(c.fov_deg) * std::numbers::pi / 360.0);
   const double sx = glm::dot(q, r) / glm::dot(q, f), sy = glm::dot(q, u) / glm::dot(q, f);
   return {(sx / (th * W / H) + 1.0) * W / 2.0, (1.0 - sy / th) * H / 2.0};
 }

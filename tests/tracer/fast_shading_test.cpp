@@ -5,12 +5,12 @@
 // scales it: a pixel may differ by ≈ 2.4e-7·level·n in its highlight (bound: twice that,
 // 5e-7·level·n) and by a few float ulps elsewhere (2e-6). Measured worst differences:
 // 2.1e-4 for n = 512 at level 2.5 (bound 6.4e-4), 1.7e-6 for n = 8.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 
-#include <gtest/gtest.h>
-
-#include "tracer/presets.h"
+#include "scene/default_view.h"
 #include "tracer/render.h"
 
 namespace p3ds {

@@ -1,15 +1,15 @@
-#include "tracer/presets.h"
+#include "scene/default_view.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
+#include <limits>
+#include <numbers>
 
 namespace p3ds {
 
 float swatchCameraDistance() {
-  const double half_fov = 15.0 * 3.14159265358979323846 / 180.0;
+  const double half_fov = 15.0 * std::numbers::pi / 180.0;
   const double alpha = std::atan(0.9 * std::tan(half_fov));
   return static_cast<float>(1.0 / std::sin(alpha));
 }
@@ -73,7 +73,7 @@ void fitDefaultView(Scene& scene) {
   const glm::vec3 dir = glm::normalize(zup ? glm::vec3(1.0f, -1.25f, 0.9f) : glm::vec3(1.0f, 0.9f, 1.25f));
   if (!scene.has_camera) {
     scene.camera.fov_deg = 35.0f;
-    const float half = 0.5f * scene.camera.fov_deg * 3.14159265f / 180.0f;
+    const float half = 0.5f * scene.camera.fov_deg * std::numbers::pi_v<float> / 180.0f;
     const float dist = 1.05f * r / std::sin(half);
     scene.camera.eye = c + dist * dir;
     scene.camera.target = c;

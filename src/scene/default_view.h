@@ -1,5 +1,5 @@
 #pragma once
-// Ready-made scenes: the 3ds Max Material Editor sample slot (swatch) and the default view of a
+// The default views: the 3ds Max Material Editor sample slot (swatch), and the view fitted to a
 // .3ds file that has no camera or no lights.
 #include "scene/scene.h"
 
@@ -12,7 +12,7 @@ struct SwatchOptions {
   bool backlight = true;    // the sample slot's Backlight button (on by default in 3ds Max)
 };
 
-// The sample slot (reference/phong_semantics.md §5, our numbers where the manuals give none):
+// The sample slot (3ds Max's Material Editor; our numbers where its manuals give none):
 // a unit sphere at the origin seen by a 30° pinhole camera on +Z at the distance where the
 // sphere's silhouette spans 90 % of the image height (tan α = 0.9·tan 15°, d = 1/sin α ≈ 4.27);
 // key light: directional, white, intensity 1, arriving from upper-left-front (toward-light

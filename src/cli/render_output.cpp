@@ -1,4 +1,4 @@
-#include "tracer/output.h"
+#include "cli/render_output.h"
 
 #include <cstdio>
 
