@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include "closed_form.h"
 #include "image/image.h"
 #include "scene/default_view.h"
 #include "scene/mesh_shapes.h"
@@ -19,26 +20,8 @@ namespace {
 
 using dvec3 = glm::dvec3;
 
-// The camera of docs/SCENE.md: the direction through image point (x, y).
-dvec3 camDir(const CameraDesc& c, int W, int H, double x, double y) {
-  const dvec3 f = glm::normalize(dvec3(c.target) - dvec3(c.eye));
-  const dvec3 r = glm::normalize(glm::cross(f, dvec3(c.up)));
-  const dvec3 u = glm::cross(r, f);
-  const double th = std::tan(static_cast<double>(c.fov_deg) * std::numbers::pi / 360.0);
-  const double sx = (2.0 * x / W - 1.0) * th * W / H, sy = (1.0 - 2.0 * y / H) * th;
-  return glm::normalize(f + sx * r + sy * u);
-}
-
-// Nearest hit of a ray with a sphere, in double; false on a miss.
-bool hitSphere(dvec3 o, dvec3 d, dvec3 c, double rad, dvec3& P) {
-  const dvec3 f = o - c;
-  const double b = glm::dot(f, d), cc = glm::dot(f, f) - rad * rad, disc = b * b - cc;
-  if (disc < 0) return false;
-  const double t = -b - std::sqrt(disc);
-  if (t <= 0) return false;
-  P = o + t * d;
-  return true;
-}
+using closed_form::camDir;
+using closed_form::hitSphere;
 
 struct Law {  // the material of these tests, evaluated from docs/MODEL.md §2
   dvec3 amb{0.1, 0.3, 0.1}, dif{0.2, 0.55, 0.1}, spe{0.9, 0.9, 0.9};

@@ -4,44 +4,24 @@
 // the scenes that must leave it, that none were). Expected values are computed here in double
 // from the definitions (docs/SCENE.md: the camera and the sphere; docs/MODEL.md §2: the law),
 // independently of the tracer's code, as in analytic_test.cpp.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <glm/geometric.hpp>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include <glm/geometric.hpp>
-
+#include "closed_form.h"
 #include "tracer/render.h"
 
 namespace p3ds {
 namespace {
 
 using dvec3 = glm::dvec3;
-constexpr double kPi = std::numbers::pi;
 
-dvec3 camDir(const CameraDesc& c, int W, int H, double x, double y) {
-  const dvec3 f = glm::normalize(dvec3(c.target) - dvec3(c.eye));
-  const dvec3 r = glm::normalize(glm::cross(f, dvec3(c.up)));
-  const dvec3 u = glm::cross(r, f);
-  const double th = std::tan(static_cast<double>(c.fov_deg) * kPi / 360.0);
-  const double sx = (2.0 * x / W - 1.0) * th * W / H, sy = (1.0 - 2.0 * y / H) * th;
-  return glm::normalize(f + sx * r + sy * u);
-}
-
-// Nearest hit with a sphere in double; false on a miss or a ray within `margin` (discriminant)
-// of the silhouette, where float and double may disagree on hit or miss.
-bool hitSphere(dvec3 o, dvec3 d, dvec3 c, double rad, dvec3& P, double margin = 0.05) {
-  const dvec3 f = o - c;
-  const double b = glm::dot(f, d), cc = glm::dot(f, f) - rad * rad, disc = b * b - cc;
-  if (disc < margin) return false;
-  const double t = -b - std::sqrt(disc);
-  if (t <= 0) return false;
-  P = o + t * d;
-  return true;
-}
+using closed_form::camDir;
+using closed_form::hitSphere;
 
 struct Law {  // docs/MODEL.md §2, per light
   dvec3 amb{0.1, 0.3, 0.1}, dif{0.2, 0.55, 0.1}, spe{0.9, 0.8, 0.7};
@@ -137,7 +117,7 @@ int checkSphere(const Scene& s, const RenderResult& r, const Law& law, const std
     for (int i = 0; i < W; ++i) {
       const dvec3 d = camDir(s.camera, W, H, i + 0.5, j + 0.5);
       dvec3 P;
-      if (!hitSphere(dvec3(s.camera.eye), d, dvec3(0), 1.0, P)) continue;
+      if (!hitSphere(dvec3(s.camera.eye), d, dvec3(0), 1.0, P, 0.05)) continue;
       const dvec3 N = glm::normalize(P), V = -d;
       dvec3 D(0), S(0);
       bool any_light = false;
@@ -212,7 +192,7 @@ TEST(PacketPath, SoftenAttenuatesTheHighlightWhereNdotLIsBelowIt) {
       for (int i = 0; i < 65; ++i) {
         const dvec3 d = camDir(s.camera, 65, 65, i + 0.5, j + 0.5);
         dvec3 P;
-        if (!hitSphere(dvec3(s.camera.eye), d, dvec3(0), 1.0, P)) continue;
+        if (!hitSphere(dvec3(s.camera.eye), d, dvec3(0), 1.0, P, 0.05)) continue;
         dvec3 D1(0), S1(0), D2(0), S2(0);
         const dvec3 L = glm::normalize(-lights[0].v);
         law.light(glm::normalize(P), -d, L, dvec3(1), D1, S1);
@@ -291,7 +271,7 @@ TEST(PacketPath, BoxFloorAndSphereShadowsOffLitAsUnshadowed) {
     for (int i = 0; i < 96; ++i) {
       const dvec3 d = camDir(s.camera, 96, 96, i + 0.5, j + 0.5);
       dvec3 P, N;
-      if (hitSphere(eye, d, dvec3(0, 1, 0), 1.0, P)) {
+      if (hitSphere(eye, d, dvec3(0, 1, 0), 1.0, P, 0.05)) {
         N = glm::normalize(P - dvec3(0, 1, 0));
         ++sphere;
       } else {
