@@ -14,7 +14,7 @@
 #include <numeric>
 
 #include "bench/parts.h"
-#include "core/atomic_file.h"
+#include "core/file.h"
 #include "reader/reader.h"
 #include "writer3ds/writer3ds.h"
 

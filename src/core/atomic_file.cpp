@@ -10,7 +10,6 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 
 namespace p3ds {
@@ -164,36 +163,6 @@ std::string writeFileAtomic(const fs::path& path, std::span<const uint8_t> bytes
 
 std::string writeFileAtomic(const fs::path& path, const std::string& text, const std::vector<fs::path>& inputs) {
   return writeFileAtomic(path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()), inputs);
-}
-
-bool readFile(const fs::path& path, std::vector<uint8_t>& out, std::string& error, uint64_t max_bytes) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    error = "is a directory";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = std::string("cannot open: ") + std::strerror(errno);
-    return false;
-  }
-  in.seekg(0, std::ios::end);
-  std::streamoff size = in.tellg();
-  if (size < 0) {
-    error = "cannot read";
-    return false;
-  }
-  if (static_cast<uint64_t>(size) > max_bytes) {
-    error = "file of " + std::to_string(size) + " bytes is larger than the limit of " + std::to_string(max_bytes);
-    return false;
-  }
-  in.seekg(0, std::ios::beg);
-  out.resize(static_cast<size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), size)) {
-    error = "cannot read";
-    return false;
-  }
-  return true;
 }
 
 }  // namespace p3ds

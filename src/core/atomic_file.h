@@ -53,9 +53,4 @@ std::string writeFileAtomic(const std::filesystem::path& path, const std::string
 // True when a and b name the same existing file (same device and inode).
 bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b);
 
-// Reads a whole file. Returns false and sets error (a one-line reason) on failure.
-// Refuses files larger than max_bytes.
-bool readFile(const std::filesystem::path& path, std::vector<uint8_t>& out, std::string& error,
-              uint64_t max_bytes = uint64_t{4} << 30);
-
 }  // namespace p3ds

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/file.h"
 #include "core/progress.h"
 #include "figures/checker.h"
 #include "figures/gallery.h"

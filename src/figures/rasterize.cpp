@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/file.h"
 
 extern char** environ;
 

@@ -2,6 +2,7 @@
 // decoded).
 #include <cstring>
 
+#include "core/file.h"
 #include "core/paths.h"
 #include "gltf/builder.h"
 #include "schema/phong_json.h"

@@ -16,9 +16,10 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <type_traits>
+
+#include "core/file.h"
 
 namespace p3ds {
 
@@ -816,31 +817,30 @@ ReadResult read3ds(std::span<const uint8_t> bytes, const std::string& filename, 
 
 ReadResult read3dsFile(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string name = path.string();
+  std::vector<uint8_t> bytes;
+  const FileStatus s = readWholeFile(path, bytes);
+  if (s.ok()) return read3ds(bytes, name, options);
+  ReadResult r;
+  r.diagnostics = Diagnostics(name);
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    ReadResult r;
-    r.diagnostics = Diagnostics(name);
-    r.diagnostics.error("", "is a directory, not a 3DS file");
-    return r;
+  switch (s.kind) {
+    case FileStatus::Kind::IsDirectory:
+      r.diagnostics.error("", "is a directory, not a 3DS file");
+      break;
+    case FileStatus::Kind::NoSuchFile:
+    case FileStatus::Kind::CannotOpen:
+      // A path through a regular file (ENOTDIR) or a dangling link is as absent as ENOENT.
+      r.diagnostics.error("", s.kind == FileStatus::Kind::CannotOpen && std::filesystem::exists(path, ec)
+                                  ? "cannot open the file for reading"
+                                  : "no such file");
+      break;
+    case FileStatus::Kind::Ok:
+    case FileStatus::Kind::TooLarge:
+    case FileStatus::Kind::ReadFailed:
+      r.diagnostics.error("", "read error");
+      break;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    ReadResult r;
-    r.diagnostics = Diagnostics(name);
-    r.diagnostics.error("", std::filesystem::exists(path, ec) ? "cannot open the file for reading" : "no such file");
-    return r;
-  }
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  std::vector<uint8_t> bytes(size > 0 ? static_cast<size_t>(size) : 0);
-  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()))) {
-    ReadResult r;
-    r.diagnostics = Diagnostics(name);
-    r.diagnostics.error("", "read error");
-    return r;
-  }
-  return read3ds(bytes, name, options);
+  return r;
 }
 
 }  // namespace p3ds

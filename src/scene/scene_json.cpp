@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
+#include "core/file.h"
 #include "reader/reader.h"
 #include "scene/from3ds.h"
 #include "schema/json_checks.h"

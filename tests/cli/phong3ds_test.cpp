@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
+#include "core/file.h"
 #include "image/image.h"
 
 #ifndef P3DS_PHONG3DS_EXE

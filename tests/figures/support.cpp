@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "core/atomic_file.h"
+#include "core/file.h"
 #include "figures/catalog.h"
 #include "figures/strip.h"
 

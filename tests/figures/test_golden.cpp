@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
+#include "core/file.h"
 #include "figures/catalog.h"
 #include "figures/figures.h"
 #include "figures/plot.h"

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <set>
 
-#include "core/atomic_file.h"
+#include "core/file.h"
 #include "figures/catalog.h"
 #include "figures/figures.h"
 #include "figures/strip.h"

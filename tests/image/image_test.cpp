@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "core/atomic_file.h"
+#include "core/file.h"
 #include "image/image.h"
 #include "image/texture.h"
 
