@@ -57,7 +57,8 @@ FileStatus readWholeFile(const std::filesystem::path& path, std::vector<uint8_t>
         if (n == 0) break;
         return fail(Kind::TooLarge, 0, out, got + 1);
       }
-      out.resize(static_cast<size_t>(std::min<uint64_t>(std::max<size_t>(got * 2, size_t{1} << 16), max_bytes)));
+      out.resize(
+          static_cast<size_t>(std::min<uint64_t>(std::max<size_t>(got * 2, size_t{1} << 16), max_bytes)));
     }
     const ssize_t n = ::read(f.fd, out.data() + got, out.size() - got);
     if (n < 0 && errno == EINTR) continue;
@@ -72,7 +73,8 @@ FileStatus readWholeFile(const std::filesystem::path& path, std::vector<uint8_t>
   return {Kind::Ok, 0, got};
 }
 
-bool readFile(const std::filesystem::path& path, std::vector<uint8_t>& out, std::string& error, uint64_t max_bytes) {
+bool readFile(const std::filesystem::path& path, std::vector<uint8_t>& out, std::string& error,
+              uint64_t max_bytes) {
   const FileStatus s = readWholeFile(path, out, max_bytes);
   switch (s.kind) {
     case FileStatus::Kind::Ok:
@@ -85,7 +87,8 @@ bool readFile(const std::filesystem::path& path, std::vector<uint8_t>& out, std:
       error = std::string("cannot open: ") + std::strerror(s.sys_errno);
       break;
     case FileStatus::Kind::TooLarge:
-      error = "file of " + std::to_string(s.size) + " bytes is larger than the limit of " + std::to_string(max_bytes);
+      error = "file of " + std::to_string(s.size) + " bytes is larger than the limit of " +
+              std::to_string(max_bytes);
       break;
     case FileStatus::Kind::ReadFailed:
       error = "cannot read";

@@ -2,11 +2,12 @@
 // Raw contents of a .3ds / .mli file, as stored: every field under its chunk name, with
 // std::optional telling "absent" apart from "present with value". No interpretation happens
 // here: percentages keep their kind and raw value, colours keep every sub-chunk kind that was
-// present. The mapping onto the canonical Phong material lives in model/mapping.h.
+// present. The mapping onto the canonical Phong material lives in the import layer.
 //
 // Units: lengths in file units (before MASTER_SCALE), angles as stored (MAT_MAP_ANG in degrees,
 // camera roll in degrees, lens in mm), colours as stored (float 0..1 or byte 0..255).
-// Sources: ../shared/reference/3ds_format.md §1 (FTK 3DSFTK.H, lib3ds, MAXIMP).
+// The chunks and their payloads: docs/FORMAT_3DS.md; the ids: reader/chunk_ids.h. The
+// keyframer's types (KFDATA) are in raw_keyframer.h.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -15,6 +16,9 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include "reader/chunk_ids.h"
+#include "reader/raw_keyframer.h"
 
 namespace p3ds::raw {
 
@@ -47,18 +51,26 @@ struct Percent {
   double fraction() const { return kind == Kind::Int ? int_value / 100.0 : static_cast<double>(float_value); }
 };
 
-// Map channels in chunk order of 3ds_format.md §1.6.
+// Map channels, in the order of kMapChunkIds / kMaskChunkIds.
 enum class MapSlot : uint8_t {
-  Texture1,    // 0xA200 MAT_TEXMAP   (diffuse), mask 0xA33E
-  Texture2,    // 0xA33A MAT_TEX2MAP,             mask 0xA340
-  Opacity,     // 0xA210 MAT_OPACMAP,             mask 0xA342
-  Bump,        // 0xA230 MAT_BUMPMAP,             mask 0xA344
-  Specular,    // 0xA204 MAT_SPECMAP,             mask 0xA348
-  Shininess,   // 0xA33C MAT_SHINMAP,             mask 0xA346
-  SelfIllum,   // 0xA33D MAT_SELFIMAP,            mask 0xA34A
-  Reflection,  // 0xA220 MAT_REFLMAP,             mask 0xA34C
+  Texture1,
+  Texture2,
+  Opacity,
+  Bump,
+  Specular,
+  Shininess,
+  SelfIllum,
+  Reflection
 };
 inline constexpr size_t kMapSlotCount = 8;
+
+// The chunk that holds each slot's map and its mask, indexed by MapSlot.
+inline constexpr std::array<uint16_t, kMapSlotCount> kMapChunkIds = {
+    chunk::MAT_TEXMAP,  chunk::MAT_TEX2MAP, chunk::MAT_OPACMAP,  chunk::MAT_BUMPMAP,
+    chunk::MAT_SPECMAP, chunk::MAT_SHINMAP, chunk::MAT_SELFIMAP, chunk::MAT_REFLMAP};
+inline constexpr std::array<uint16_t, kMapSlotCount> kMaskChunkIds = {
+    chunk::MAT_TEXMASK,  chunk::MAT_TEX2MASK, chunk::MAT_OPACMASK,  chunk::MAT_BUMPMASK,
+    chunk::MAT_SPECMASK, chunk::MAT_SHINMASK, chunk::MAT_SELFIMASK, chunk::MAT_REFLMASK};
 
 // One map block (a map or a mask). Every sub-chunk optional, as stored.
 struct MapBlock {
@@ -175,19 +187,11 @@ struct Camera {
 // NAMED_OBJECT 0x4000: exactly one of mesh / light / camera is usually set.
 struct Object {
   std::string name;
-  uint32_t flags = 0;  // bit (id − 0x4010) set for each object flag chunk 0x4010..0x4017 seen
+  uint32_t flags = 0;  // bit (id − OBJ_HIDDEN) for each flag chunk OBJ_HIDDEN..OBJ_DONT_RCVSHADOW seen
   std::optional<Mesh> mesh;
   std::optional<Light> light;
   std::optional<Camera> camera;
   uint64_t offset = 0;
-};
-
-// KFHDR 0xB00A: the keyframer header; its name tells which program wrote the file
-// (3ds Max writes revision 5 and "MAXSCENE").
-struct KeyframerHeader {
-  int16_t revision = 0;
-  std::string name;
-  int32_t animation_length = 0;
 };
 
 struct File {
@@ -198,7 +202,7 @@ struct File {
   std::optional<ColorChunk> ambient_light;    // 0x2100 AMBIENT_LIGHT (scene ambient)
   std::vector<Material> materials;            // in file order (duplicates kept)
   std::vector<Object> objects;                // in file order
-  std::optional<KeyframerHeader> keyframer;   // 0xB00A KFHDR
+  std::optional<KeyframerHeader> keyframer;   // 0xB00A KFHDR (raw_keyframer.h)
   uint64_t size = 0;                          // bytes of the file
 };
 

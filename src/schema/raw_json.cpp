@@ -145,8 +145,6 @@ constexpr MatFlag kMatFlags[] = {
     {"MAT_PHONGSOFT", &raw::Material::phongsoft},   {"MAT_WIREABS", &raw::Material::wireabs},
     {"MAT_USE_XPFALL", &raw::Material::use_xpfall}, {"MAT_USE_REFBLUR", &raw::Material::use_refblur},
 };
-constexpr uint16_t kMapIds[raw::kMapSlotCount] = {0xA200, 0xA33A, 0xA210, 0xA230, 0xA204, 0xA33C, 0xA33D, 0xA220};
-constexpr uint16_t kMaskIds[raw::kMapSlotCount] = {0xA33E, 0xA340, 0xA342, 0xA344, 0xA348, 0xA346, 0xA34A, 0xA34C};
 
 bool mapFromJson(const json& j, raw::MapBlock& m, std::string& err, const std::string& key) {
   if (!j.is_object()) return err = key + ": expected an object of map sub-chunks", false;
@@ -233,8 +231,8 @@ json rawMaterialToJson(const raw::Material& m) {
   for (const auto& f : kMatFlags)
     if (m.*f.field) j[f.name] = true;
   for (size_t i = 0; i < raw::kMapSlotCount; ++i) {
-    if (m.maps[i]) j[chunkName(kMapIds[i])] = rawMapToJson(*m.maps[i]);
-    if (m.masks[i]) j[chunkName(kMaskIds[i])] = rawMapToJson(*m.masks[i]);
+    if (m.maps[i]) j[chunkName(raw::kMapChunkIds[i])] = rawMapToJson(*m.maps[i]);
+    if (m.masks[i]) j[chunkName(raw::kMaskChunkIds[i])] = rawMapToJson(*m.masks[i]);
   }
   return j;
 }
@@ -286,7 +284,7 @@ bool rawMaterialFromJson(const json& j, raw::Material& out, std::string& err) {
       }
     for (size_t i = 0; i < raw::kMapSlotCount && !done; ++i) {
       for (int mask = 0; mask < 2; ++mask) {
-        const uint16_t id = mask ? kMaskIds[i] : kMapIds[i];
+        const uint16_t id = mask ? raw::kMaskChunkIds[i] : raw::kMapChunkIds[i];
         if (k != chunkName(id)) continue;
         raw::MapBlock b;
         b.chunk_id = id;
@@ -306,7 +304,7 @@ namespace {
 json objectFlagsJson(uint32_t flags) {
   json a = json::array();
   for (uint16_t bit = 0; bit < 8; ++bit)
-    if (flags & (1u << bit)) a.push_back(chunkName(static_cast<uint16_t>(0x4010 + bit)));
+    if (flags & (1u << bit)) a.push_back(chunkName(static_cast<uint16_t>(chunk::OBJ_FLAGS_FIRST + bit)));
   return a;
 }
 

@@ -10,7 +10,7 @@
 //    (length 0, 5, overrunning the parent or the file) can be built on purpose.
 //  - Everything is little-endian. Strings are written with a trailing NUL unless asked not to.
 //  - write3ds() writes only the fields that are present in the raw structures (std::optional
-//    set, flags true, vectors non-empty), in the canonical order of 3ds_format.md §1, so that
+//    set, flags true, vectors non-empty), in the order 3ds Max writes them, so that
 //    read3ds(write3ds(f)) gives back f (every raw field round-trips).
 #include <cstdint>
 #include <span>
@@ -50,13 +50,12 @@ class ChunkWriter {
   void i16Chunk(uint16_t id, int16_t v) { open(id), i16(v), close(); }
   void u32Chunk(uint16_t id, uint32_t v) { open(id), u32(v), close(); }
   void floatChunk(uint16_t id, float v) { open(id), f32(v), close(); }
-  // Colour sub-chunks: 0x0010 COLOR_F / 0x0013 LIN_COLOR_F (floats), 0x0011 COLOR_24 /
-  // 0x0012 LIN_COLOR_24 (bytes).
+  // Colour sub-chunks: COLOR_F / LIN_COLOR_F (floats), COLOR_24 / LIN_COLOR_24 (bytes).
   void colorF(const raw::RgbF& c, bool linear = false);
   void color24(const raw::Rgb8& c, bool linear = false);
   // A percentage chunk `id` holding one INT_PERCENTAGE / FLOAT_PERCENTAGE sub-chunk.
-  void intPercent(uint16_t id, int16_t v) { open(id), i16Chunk(0x0030, v), close(); }
-  void floatPercent(uint16_t id, float v) { open(id), floatChunk(0x0031, v), close(); }
+  void intPercent(uint16_t id, int16_t v) { open(id), i16Chunk(chunk::INT_PERCENTAGE, v), close(); }
+  void floatPercent(uint16_t id, float v) { open(id), floatChunk(chunk::FLOAT_PERCENTAGE, v), close(); }
   void rgb8Chunk(uint16_t id, const raw::Rgb8& c) { open(id), u8(c[0]), u8(c[1]), u8(c[2]), close(); }
 
   size_t size() const { return out_.size(); }
@@ -81,10 +80,10 @@ void writeLight(ChunkWriter& w, const raw::Light& l);        // N_DIRECT_LIGHT
 void writeCamera(ChunkWriter& w, const raw::Camera& c);      // N_CAMERA
 void writeObject(ChunkWriter& w, const raw::Object& o);      // NAMED_OBJECT
 // The whole file: M3DMAGIC (M3D_VERSION, MDATA{MESH_VERSION, MASTER_SCALE, AMBIENT_LIGHT,
-// MAT_ENTRY…, NAMED_OBJECT…}, KFDATA{KFHDR}) or, when root_id is 0x3DAA, MLIBMAGIC{MAT_ENTRY…}.
+// MAT_ENTRY…, NAMED_OBJECT…}, KFDATA{KFHDR}) or, when root_id is MLIBMAGIC, MLIBMAGIC{MAT_ENTRY…}.
 std::vector<uint8_t> write3ds(const raw::File& f);
 
-// The chunk id of a map / mask slot (MAT_TEXMAP 0xA200, ..., MAT_TEXMASK 0xA33E, ...).
+// The chunk id of a map / mask slot (raw::kMapChunkIds, raw::kMaskChunkIds).
 uint16_t mapChunkId(raw::MapSlot s);
 uint16_t maskChunkId(raw::MapSlot s);
 

@@ -19,7 +19,6 @@ namespace {
 
 using test::TempDir;
 
-
 std::vector<uint8_t> pattern(size_t n) {
   std::vector<uint8_t> v(n);
   for (size_t i = 0; i < n; ++i) v[i] = static_cast<uint8_t>((i * 131u + 7u) >> 3);
@@ -27,7 +26,8 @@ std::vector<uint8_t> pattern(size_t n) {
 }
 
 void writeBytes(const fs::path& p, const std::vector<uint8_t>& v) {
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size()));
 }
 
 // Reads the bytes a writer thread pushes through a pipe, through the path /dev/fd/N.

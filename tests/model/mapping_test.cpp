@@ -106,7 +106,7 @@ TEST(Mapping, EveryFieldTable) {
   r.phongsoft = true;              // soften 0.6
   r.shading = 1;                   // flat → faceted Phong
   raw::MapBlock tex;
-  tex.chunk_id = 0xA200;
+  tex.chunk_id = chunk::MAT_TEXMAP;
   tex.amount = ipct(80);
   tex.file = "CHECKER.PNG";
   tex.tiling = 0x0002 | 0x0008;    // mirror + invert

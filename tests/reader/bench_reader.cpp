@@ -17,7 +17,7 @@ using namespace p3ds;
 const std::vector<uint8_t>& bigFile() {
   static const std::vector<uint8_t> bytes = [] {
     raw::File f;
-    f.root_id = 0x4D4D;
+    f.root_id = chunk::M3DMAGIC;
     f.m3d_version = 3;
     f.mesh_version = 3;
     f.master_scale = 1.0f;

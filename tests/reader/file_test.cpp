@@ -33,8 +33,8 @@ void expectOneError(const ReadResult& r, const std::string& file, const std::str
 TEST(ReaderFile, SameAsInMemory) {
   TempDir d;
   const auto bytes = oneMaterial([](w3ds::ChunkWriter& w) {
-    w.stringChunk(0xA000, "disk");
-    w.intPercent(0xA040, 37);
+    w.stringChunk(chunk::MAT_NAME, "disk");
+    w.intPercent(chunk::MAT_SHININESS, 37);
   });
   std::ofstream(d.path / "m.3ds", std::ios::binary)
       .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));

@@ -18,8 +18,8 @@ using Body = std::function<void(w3ds::ChunkWriter&)>;
 // M3DMAGIC { MDATA { body } }
 inline std::vector<uint8_t> inMdata(const Body& body) {
   w3ds::ChunkWriter w;
-  w.open(0x4D4D);
-  w.open(0x3D3D);
+  w.open(chunk::M3DMAGIC);
+  w.open(chunk::MDATA);
   body(w);
   w.close();
   w.close();
@@ -29,7 +29,7 @@ inline std::vector<uint8_t> inMdata(const Body& body) {
 // M3DMAGIC { MDATA { MAT_ENTRY { body } } }
 inline std::vector<uint8_t> oneMaterial(const Body& body) {
   return inMdata([&](w3ds::ChunkWriter& w) {
-    w.open(0xAFFF);
+    w.open(chunk::MAT_ENTRY);
     body(w);
     w.close();
   });

@@ -11,13 +11,13 @@ namespace {
 using w3ds::ChunkWriter;
 
 void twoMaterials(ChunkWriter& w, const std::function<void(ChunkWriter&)>& inFirst) {
-  w.open(0xAFFF);
-  w.stringChunk(0xA000, "first");
+  w.open(chunk::MAT_ENTRY);
+  w.stringChunk(chunk::MAT_NAME, "first");
   inFirst(w);
   w.close();
-  w.open(0xAFFF);
-  w.stringChunk(0xA000, "second");
-  w.intPercent(0xA040, 42);
+  w.open(chunk::MAT_ENTRY);
+  w.stringChunk(chunk::MAT_NAME, "second");
+  w.intPercent(chunk::MAT_SHININESS, 42);
   w.close();
 }
 
@@ -28,8 +28,8 @@ TEST(ReaderMalformed, LengthZeroEndsTheParent) {
   bytes = inMdata([&](ChunkWriter& w) {
     twoMaterials(w, [&](ChunkWriter& x) {
       bad_at = x.size();
-      x.rawChunk(0xA020, 0);
-      x.intPercent(0xA041, 10);  // after the bad chunk: not reached
+      x.rawChunk(chunk::MAT_DIFFUSE, 0);
+      x.intPercent(chunk::MAT_SHIN2PCT, 10);  // after the bad chunk: not reached
     });
   });
   ReadResult r = readBytes(bytes);
@@ -52,8 +52,8 @@ TEST(ReaderMalformed, LengthZeroEndsTheParent) {
 TEST(ReaderMalformed, LengthFiveEndsTheParent) {
   auto bytes = inMdata([&](ChunkWriter& w) {
     twoMaterials(w, [&](ChunkWriter& x) {
-      x.rawChunk(0xA081, 5);
-      x.flag(0xA083);
+      x.rawChunk(chunk::MAT_TWO_SIDE, 5);
+      x.flag(chunk::MAT_ADDITIVE);
     });
   });
   ReadResult r = readBytes(bytes);
@@ -68,7 +68,7 @@ TEST(ReaderMalformed, LengthFiveEndsTheParent) {
 TEST(ReaderMalformed, ChildOverrunningItsParentIsClamped) {
   auto bytes = inMdata([&](ChunkWriter& w) {
     twoMaterials(w, [&](ChunkWriter& x) {
-      x.open(0xA030);
+      x.open(chunk::MAT_SPECULAR);
       x.color24({1, 2, 3});
       x.closeWithLength(1000);  // far past the material's end
     });
@@ -83,7 +83,7 @@ TEST(ReaderMalformed, ChildOverrunningItsParentIsClamped) {
 }
 
 TEST(ReaderMalformed, RootOverrunningTheFileIsClamped) {
-  auto bytes = oneMaterial([](ChunkWriter& w) { w.stringChunk(0xA000, "M"); });
+  auto bytes = oneMaterial([](ChunkWriter& w) { w.stringChunk(chunk::MAT_NAME, "M"); });
   const auto size = static_cast<uint32_t>(bytes.size());
   bytes[2] = static_cast<uint8_t>((size + 40) & 0xFF);  // root length = file size + 40
   bytes[3] = static_cast<uint8_t>((size + 40) >> 8);
@@ -96,7 +96,7 @@ TEST(ReaderMalformed, RootOverrunningTheFileIsClamped) {
 
 // Assimp rejects the whole file over trailing bytes (§4.3).
 TEST(ReaderMalformed, TrailingBytesAreIgnored) {
-  auto bytes = oneMaterial([](ChunkWriter& w) { w.stringChunk(0xA000, "M"); });
+  auto bytes = oneMaterial([](ChunkWriter& w) { w.stringChunk(chunk::MAT_NAME, "M"); });
   for (int i = 0; i < 100; ++i) bytes.push_back(static_cast<uint8_t>(i * 37));
   ReadResult r = readBytes(bytes);
   ASSERT_TRUE(r.ok);
@@ -106,18 +106,18 @@ TEST(ReaderMalformed, TrailingBytesAreIgnored) {
 
 TEST(ReaderMalformed, CountLargerThanTheBytesAllocatesNothingLarge) {
   auto bytes = inMdata([](ChunkWriter& w) {
-    w.open(0x4000);
+    w.open(chunk::NAMED_OBJECT);
     w.str("o");
-    w.open(0x4100);
-    w.open(0x4110);
+    w.open(chunk::N_TRI_OBJECT);
+    w.open(chunk::POINT_ARRAY);
     w.u16(65535);  // 65535 vertices would need 786420 bytes; 10 are present
     for (int i = 0; i < 10; ++i) w.u8(0);
     w.close();
-    w.open(0x4140);
+    w.open(chunk::TEX_VERTS);
     w.u16(60000);
     w.f32(0.5f), w.f32(0.25f);  // one UV
     w.close();
-    w.open(0x4120);
+    w.open(chunk::FACE_ARRAY);
     w.u16(40000);
     w.u16(0), w.u16(0), w.u16(0), w.u16(0);  // one face
     w.close();
@@ -139,24 +139,24 @@ TEST(ReaderMalformed, CountLargerThanTheBytesAllocatesNothingLarge) {
 
 TEST(ReaderMalformed, FaceIndicesOutOfRangeAreDropped) {
   auto bytes = inMdata([](ChunkWriter& w) {
-    w.open(0x4000);
+    w.open(chunk::NAMED_OBJECT);
     w.str("o");
-    w.open(0x4100);
-    w.open(0x4110);
+    w.open(chunk::N_TRI_OBJECT);
+    w.open(chunk::POINT_ARRAY);
     w.u16(3);
     for (int i = 0; i < 9; ++i) w.f32(static_cast<float>(i));
     w.close();
-    w.open(0x4120);
+    w.open(chunk::FACE_ARRAY);
     w.u16(3);
     w.u16(0), w.u16(1), w.u16(2), w.u16(0);
     w.u16(0), w.u16(1), w.u16(3), w.u16(0);  // point 3 does not exist
     w.u16(2), w.u16(1), w.u16(0), w.u16(5);
-    w.open(0x4130);
+    w.open(chunk::MSH_MAT_GROUP);
     w.str("G");
     w.u16(4);
     w.u16(2), w.u16(1), w.u16(0), w.u16(9);  // face 9 does not exist; face 1 is dropped
     w.close();
-    w.open(0x4150);
+    w.open(chunk::SMOOTH_GROUP);
     w.u32(10), w.u32(20), w.u32(30);
     w.close();
     w.close();
@@ -179,14 +179,14 @@ TEST(ReaderMalformed, FaceIndicesOutOfRangeAreDropped) {
 TEST(ReaderMalformed, UvCountDifferentFromPointCount) {
   auto mesh = [](uint16_t nuv) {
     return inMdata([nuv](ChunkWriter& w) {
-      w.open(0x4000);
+      w.open(chunk::NAMED_OBJECT);
       w.str("o");
-      w.open(0x4100);
-      w.open(0x4110);
+      w.open(chunk::N_TRI_OBJECT);
+      w.open(chunk::POINT_ARRAY);
       w.u16(2);
       for (int i = 0; i < 6; ++i) w.f32(1.0f);
       w.close();
-      w.open(0x4140);
+      w.open(chunk::TEX_VERTS);
       w.u16(nuv);
       for (uint16_t i = 0; i < nuv; ++i) w.f32(0.5f), w.f32(static_cast<float>(i));
       w.close();
@@ -205,17 +205,17 @@ TEST(ReaderMalformed, UvCountDifferentFromPointCount) {
 
 TEST(ReaderMalformed, SmoothingShorterThanFaces) {
   auto bytes = inMdata([](ChunkWriter& w) {
-    w.open(0x4000);
+    w.open(chunk::NAMED_OBJECT);
     w.str("o");
-    w.open(0x4100);
-    w.open(0x4110);
+    w.open(chunk::N_TRI_OBJECT);
+    w.open(chunk::POINT_ARRAY);
     w.u16(3);
     for (int i = 0; i < 9; ++i) w.f32(0.0f);
     w.close();
-    w.open(0x4120);
+    w.open(chunk::FACE_ARRAY);
     w.u16(2);
     for (int k = 0; k < 2; ++k) w.u16(0), w.u16(1), w.u16(2), w.u16(0);
-    w.open(0x4150);
+    w.open(chunk::SMOOTH_GROUP);
     w.u32(1);  // one entry for two faces
     w.close();
     w.close();
@@ -258,20 +258,20 @@ TEST(ReaderMalformed, RootLengthBelowSix) {
 
 TEST(ReaderMalformed, ShortLeafPayloads) {
   auto bytes = oneMaterial([](ChunkWriter& w) {
-    w.open(0xA040);
-    w.open(0x0030);
+    w.open(chunk::MAT_SHININESS);
+    w.open(chunk::INT_PERCENTAGE);
     w.u8(1);  // int16 needs 2 bytes
     w.close();
     w.close();
-    w.open(0xA020);
-    w.open(0x0011);
+    w.open(chunk::MAT_DIFFUSE);
+    w.open(chunk::COLOR_24);
     w.u8(1), w.u8(2);  // 3 bytes needed
     w.close();
     w.close();
-    w.open(0xA310);
+    w.open(chunk::MAT_ACUBIC);
     w.u32(0);  // 12 bytes needed
     w.close();
-    w.stringChunk(0xA000, "still read");
+    w.stringChunk(chunk::MAT_NAME, "still read");
   });
   ReadResult r = readBytes(bytes);
   ASSERT_EQ(r.file.materials.size(), 1u);
@@ -287,7 +287,8 @@ TEST(ReaderMalformed, ShortLeafPayloads) {
 // One problem every 6 bytes: the list stays bounded, and says how many were left out.
 TEST(ReaderMalformed, DiagnosticsAreBounded) {
   auto bytes = oneMaterial([](ChunkWriter& w) {
-    for (int i = 0; i < 5000; ++i) w.flag(0xA020);  // MAT_DIFFUSE without a colour: a warning each
+    for (int i = 0; i < 5000; ++i)
+      w.flag(chunk::MAT_DIFFUSE);  // MAT_DIFFUSE without a colour: a warning each
   });
   ReadResult r = readBytes(bytes);
   ASSERT_TRUE(r.ok);
@@ -318,7 +319,7 @@ TEST(ReaderMalformed, GarbageUnderAValidRoot) {
 
 std::vector<uint8_t> richFile() {
   raw::File f;
-  f.root_id = 0x4D4D;
+  f.root_id = chunk::M3DMAGIC;
   f.m3d_version = 3;
   f.mesh_version = 3;
   f.master_scale = 1.0f;
@@ -394,7 +395,7 @@ TEST(ReaderTruncation, EveryPrefixMaterialsOnly) { sweep(richFile(), ReadOptions
 
 TEST(ReaderTruncation, EveryPrefixOfAMaterialLibrary) {
   raw::File f;
-  f.root_id = 0x3DAA;
+  f.root_id = chunk::MLIBMAGIC;
   raw::Material m;
   m.name = "lib";
   m.specular = raw::ColorChunk{};

@@ -10,7 +10,7 @@ using w3ds::ChunkWriter;
 
 TEST(ReaderColor, Color24ThenLinColor24GivesLinear) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.open(0xA020);
+    w.open(chunk::MAT_DIFFUSE);
     w.color24({10, 20, 30});
     w.color24({40, 50, 60}, true);
     w.close();
@@ -27,7 +27,7 @@ TEST(ReaderColor, Color24ThenLinColor24GivesLinear) {
 
 TEST(ReaderColor, LinColor24ThenColor24StillGivesLinear) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.open(0xA020);
+    w.open(chunk::MAT_DIFFUSE);
     w.color24({40, 50, 60}, true);
     w.color24({10, 20, 30});
     w.close();
@@ -41,7 +41,7 @@ TEST(ReaderColor, LinColor24ThenColor24StillGivesLinear) {
 
 TEST(ReaderColor, FloatKindsAndPrecedence) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.open(0xA030);
+    w.open(chunk::MAT_SPECULAR);
     w.colorF({0.5f, 0.25f, 0.125f}, true);
     w.colorF({0.9f, 0.8f, 0.7f});
     w.color24({1, 2, 3});
@@ -70,8 +70,8 @@ TEST(ReaderColor, ResolvedOrder) {
 // lib3ds ignores FLOAT_PERCENTAGE (3ds_format.md §1.4): ours reads it as a fraction.
 TEST(ReaderPercent, FloatPercentageIsAFraction) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.floatPercent(0xA050, 0.25f);
-    w.floatPercent(0xA040, 0.4f);
+    w.floatPercent(chunk::MAT_TRANSPARENCY, 0.25f);
+    w.floatPercent(chunk::MAT_SHININESS, 0.4f);
   }));
   ASSERT_TRUE(m.transparency);
   EXPECT_EQ(m.transparency->kind, raw::Percent::Kind::Float);
@@ -82,7 +82,8 @@ TEST(ReaderPercent, FloatPercentageIsAFraction) {
 }
 
 TEST(ReaderPercent, IntPercentage) {
-  raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) { w.intPercent(0xA041, 30); }));
+  raw::Material m =
+      readOneMaterial(oneMaterial([](ChunkWriter& w) { w.intPercent(chunk::MAT_SHIN2PCT, 30); }));
   ASSERT_TRUE(m.shin2pct);
   EXPECT_EQ(m.shin2pct->kind, raw::Percent::Kind::Int);
   EXPECT_EQ(m.shin2pct->int_value, 30);
@@ -95,10 +96,18 @@ TEST(ReaderFlags, EveryFlagChunkOfLength6IsSet) {
     uint16_t id;
     bool raw::Material::*field;
   };
-  const F flags[] = {{0xA080, &raw::Material::self_illum}, {0xA081, &raw::Material::two_side},   {0xA082, &raw::Material::decal},
-                     {0xA083, &raw::Material::additive},   {0xA085, &raw::Material::wire},       {0xA086, &raw::Material::supersample},
-                     {0xA088, &raw::Material::facemap},    {0xA08A, &raw::Material::xpfallin},   {0xA08C, &raw::Material::phongsoft},
-                     {0xA08E, &raw::Material::wireabs},    {0xA240, &raw::Material::use_xpfall}, {0xA250, &raw::Material::use_refblur}};
+  const F flags[] = {{chunk::MAT_SELF_ILLUM, &raw::Material::self_illum},
+                     {chunk::MAT_TWO_SIDE, &raw::Material::two_side},
+                     {chunk::MAT_DECAL, &raw::Material::decal},
+                     {chunk::MAT_ADDITIVE, &raw::Material::additive},
+                     {chunk::MAT_WIRE, &raw::Material::wire},
+                     {chunk::MAT_SUPERSMP, &raw::Material::supersample},
+                     {chunk::MAT_FACEMAP, &raw::Material::facemap},
+                     {chunk::MAT_XPFALLIN, &raw::Material::xpfallin},
+                     {chunk::MAT_PHONGSOFT, &raw::Material::phongsoft},
+                     {chunk::MAT_WIREABS, &raw::Material::wireabs},
+                     {chunk::MAT_USE_XPFALL, &raw::Material::use_xpfall},
+                     {chunk::MAT_USE_REFBLUR, &raw::Material::use_refblur}};
   for (const F& f : flags) {
     auto bytes = oneMaterial([&](ChunkWriter& w) { w.flag(f.id); });
     // The flag chunk is the last 6 bytes: id, length 6.
@@ -110,26 +119,26 @@ TEST(ReaderFlags, EveryFlagChunkOfLength6IsSet) {
 
 TEST(ReaderMaterial, EveryScalarField) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.stringChunk(0xA000, "Green Phong");
-    w.open(0xA010);
+    w.stringChunk(chunk::MAT_NAME, "Green Phong");
+    w.open(chunk::MAT_AMBIENT);
     w.color24({25, 140, 25});
     w.close();
-    w.open(0xA020);
+    w.open(chunk::MAT_DIFFUSE);
     w.colorF({0.1f, 0.55f, 0.1f});
     w.close();
-    w.open(0xA030);
+    w.open(chunk::MAT_SPECULAR);
     w.color24({229, 229, 229});
     w.close();
-    w.intPercent(0xA040, 30);
-    w.intPercent(0xA041, 100);
-    w.intPercent(0xA042, 7);
-    w.intPercent(0xA050, 20);
-    w.floatPercent(0xA052, 0.5f);
-    w.intPercent(0xA053, 12);
-    w.intPercent(0xA084, 40);
-    w.floatChunk(0xA087, 2.5f);
-    w.i16Chunk(0xA100, 3);
-    w.open(0xA310);
+    w.intPercent(chunk::MAT_SHININESS, 30);
+    w.intPercent(chunk::MAT_SHIN2PCT, 100);
+    w.intPercent(chunk::MAT_SHIN3PCT, 7);
+    w.intPercent(chunk::MAT_TRANSPARENCY, 20);
+    w.floatPercent(chunk::MAT_XPFALL, 0.5f);
+    w.intPercent(chunk::MAT_REFBLUR, 12);
+    w.intPercent(chunk::MAT_SELF_ILPCT, 40);
+    w.floatChunk(chunk::MAT_WIRESIZE, 2.5f);
+    w.i16Chunk(chunk::MAT_SHADING, 3);
+    w.open(chunk::MAT_ACUBIC);
     w.u8(1), w.u8(2), w.i16(0x9), w.i32(256), w.i32(5);
     w.close();
   }));
@@ -158,7 +167,8 @@ TEST(ReaderMaterial, EveryScalarField) {
 }
 
 TEST(ReaderMaterial, AbsentFieldsStayAbsent) {
-  raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) { w.stringChunk(0xA000, "bare"); }));
+  raw::Material m =
+      readOneMaterial(oneMaterial([](ChunkWriter& w) { w.stringChunk(chunk::MAT_NAME, "bare"); }));
   EXPECT_EQ(m.name, "bare");
   EXPECT_FALSE(m.ambient || m.diffuse || m.specular || m.shininess || m.shin2pct || m.shin3pct || m.transparency);
   EXPECT_FALSE(m.xpfall || m.refblur || m.self_ilpct || m.wire_size || m.shading || m.acubic);
@@ -168,26 +178,29 @@ TEST(ReaderMaterial, AbsentFieldsStayAbsent) {
 TEST(ReaderMaps, EveryChannelAndMaskWithEverySubChunk) {
   auto writeBlock = [](ChunkWriter& w, uint16_t id, int k) {
     w.open(id);
-    w.i16Chunk(0x0030, static_cast<int16_t>(10 + k));
-    w.stringChunk(0xA300, "MAP" + std::to_string(k) + ".PNG");
-    w.u16Chunk(0xA351, static_cast<uint16_t>(0x2 | (k << 4)));
-    w.floatChunk(0xA353, 0.07f + 0.01f * static_cast<float>(k));
-    w.floatChunk(0xA354, 2.0f + static_cast<float>(k));
-    w.floatChunk(0xA356, 3.0f + static_cast<float>(k));
-    w.floatChunk(0xA358, 0.25f * static_cast<float>(k));
-    w.floatChunk(0xA35A, -0.5f * static_cast<float>(k));
-    w.floatChunk(0xA35C, 30.0f + static_cast<float>(k));
+    w.i16Chunk(chunk::INT_PERCENTAGE, static_cast<int16_t>(10 + k));
+    w.stringChunk(chunk::MAT_MAPNAME, "MAP" + std::to_string(k) + ".PNG");
+    w.u16Chunk(chunk::MAT_MAP_TILING, static_cast<uint16_t>(0x2 | (k << 4)));
+    w.floatChunk(chunk::MAT_MAP_TEXBLUR, 0.07f + 0.01f * static_cast<float>(k));
+    w.floatChunk(chunk::MAT_MAP_USCALE, 2.0f + static_cast<float>(k));
+    w.floatChunk(chunk::MAT_MAP_VSCALE, 3.0f + static_cast<float>(k));
+    w.floatChunk(chunk::MAT_MAP_UOFFSET, 0.25f * static_cast<float>(k));
+    w.floatChunk(chunk::MAT_MAP_VOFFSET, -0.5f * static_cast<float>(k));
+    w.floatChunk(chunk::MAT_MAP_ANG, 30.0f + static_cast<float>(k));
     const auto b = static_cast<uint8_t>(k);
-    w.rgb8Chunk(0xA360, {b, 1, 2});
-    w.rgb8Chunk(0xA362, {b, 3, 4});
-    w.rgb8Chunk(0xA364, {b, 5, 6});
-    w.rgb8Chunk(0xA366, {b, 7, 8});
-    w.rgb8Chunk(0xA368, {b, 9, 10});
-    w.i16Chunk(0xA252, static_cast<int16_t>(100 + k));
+    w.rgb8Chunk(chunk::MAT_MAP_COL1, {b, 1, 2});
+    w.rgb8Chunk(chunk::MAT_MAP_COL2, {b, 3, 4});
+    w.rgb8Chunk(chunk::MAT_MAP_RCOL, {b, 5, 6});
+    w.rgb8Chunk(chunk::MAT_MAP_GCOL, {b, 7, 8});
+    w.rgb8Chunk(chunk::MAT_MAP_BCOL, {b, 9, 10});
+    w.i16Chunk(chunk::MAT_BUMP_PERCENT, static_cast<int16_t>(100 + k));
     w.close();
   };
-  const uint16_t maps[8] = {0xA200, 0xA33A, 0xA210, 0xA230, 0xA204, 0xA33C, 0xA33D, 0xA220};
-  const uint16_t masks[8] = {0xA33E, 0xA340, 0xA342, 0xA344, 0xA348, 0xA346, 0xA34A, 0xA34C};
+  const uint16_t maps[8] = {chunk::MAT_TEXMAP,  chunk::MAT_TEX2MAP, chunk::MAT_OPACMAP,  chunk::MAT_BUMPMAP,
+                            chunk::MAT_SPECMAP, chunk::MAT_SHINMAP, chunk::MAT_SELFIMAP, chunk::MAT_REFLMAP};
+  const uint16_t masks[8] = {chunk::MAT_TEXMASK,   chunk::MAT_TEX2MASK, chunk::MAT_OPACMASK,
+                             chunk::MAT_BUMPMASK,  chunk::MAT_SPECMASK, chunk::MAT_SHINMASK,
+                             chunk::MAT_SELFIMASK, chunk::MAT_REFLMASK};
   raw::Material m = readOneMaterial(oneMaterial([&](ChunkWriter& w) {
     for (int i = 0; i < 8; ++i) {
       writeBlock(w, maps[i], i);
@@ -223,17 +236,17 @@ TEST(ReaderMaps, EveryChannelAndMaskWithEverySubChunk) {
       EXPECT_EQ(b.bump_percent, 100 + k);
     }
   }
-  EXPECT_EQ(m.map(raw::MapSlot::Bump)->chunk_id, 0xA230);
-  EXPECT_EQ(m.mask(raw::MapSlot::Shininess)->chunk_id, 0xA346);
+  EXPECT_EQ(m.map(raw::MapSlot::Bump)->chunk_id, chunk::MAT_BUMPMAP);
+  EXPECT_EQ(m.mask(raw::MapSlot::Shininess)->chunk_id, chunk::MAT_SHINMASK);
 }
 
 TEST(ReaderMaps, OldTilingOldBlurAndFloatAmount) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.open(0xA200);
-    w.floatChunk(0x0031, 0.5f);
-    w.stringChunk(0xA300, "OLD.GIF");
-    w.u16Chunk(0xA350, 0x11);
-    w.floatChunk(0xA352, 3.0f);
+    w.open(chunk::MAT_TEXMAP);
+    w.floatChunk(chunk::FLOAT_PERCENTAGE, 0.5f);
+    w.stringChunk(chunk::MAT_MAPNAME, "OLD.GIF");
+    w.u16Chunk(chunk::MAT_MAP_TILINGOLD, 0x11);
+    w.floatChunk(chunk::MAT_MAP_TEXBLUR_OLD, 3.0f);
     w.close();
   }));
   const auto& t = m.map(raw::MapSlot::Texture1);
@@ -249,20 +262,20 @@ TEST(ReaderMaps, OldTilingOldBlurAndFloatAmount) {
 // The "XD Soft" exporter writes MAT_MAP_UOFFSET twice (§4.1): the last one wins.
 TEST(ReaderMaterial, RepeatedChunkLastWins) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.open(0xA020);
+    w.open(chunk::MAT_DIFFUSE);
     w.color24({1, 1, 1});
     w.close();
-    w.open(0xA020);
+    w.open(chunk::MAT_DIFFUSE);
     w.color24({9, 8, 7});
     w.close();
-    w.intPercent(0xA040, 10);
-    w.floatPercent(0xA040, 0.75f);
-    w.open(0xA200);
-    w.floatChunk(0xA358, 0.1f);
-    w.floatChunk(0xA358, 0.6f);
+    w.intPercent(chunk::MAT_SHININESS, 10);
+    w.floatPercent(chunk::MAT_SHININESS, 0.75f);
+    w.open(chunk::MAT_TEXMAP);
+    w.floatChunk(chunk::MAT_MAP_UOFFSET, 0.1f);
+    w.floatChunk(chunk::MAT_MAP_UOFFSET, 0.6f);
     w.close();
-    w.stringChunk(0xA000, "first");
-    w.stringChunk(0xA000, "second");
+    w.stringChunk(chunk::MAT_NAME, "first");
+    w.stringChunk(chunk::MAT_NAME, "second");
   }));
   EXPECT_EQ(m.diffuse->color_24, (raw::Rgb8{9, 8, 7}));
   EXPECT_EQ(m.shininess->kind, raw::Percent::Kind::Float);
@@ -274,10 +287,10 @@ TEST(ReaderMaterial, RepeatedChunkLastWins) {
 // three.js lets MAT_AMBIENT overwrite the diffuse colour (§2.3): ours keeps them apart in any order.
 TEST(ReaderMaterial, AmbientAfterDiffuseDoesNotOverwriteIt) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.open(0xA020);
+    w.open(chunk::MAT_DIFFUSE);
     w.color24({0, 200, 0});
     w.close();
-    w.open(0xA010);
+    w.open(chunk::MAT_AMBIENT);
     w.color24({50, 0, 0});
     w.close();
   }));
@@ -290,15 +303,15 @@ TEST(ReaderMaterial, UnknownChunksAreSkipped) {
     w.open(0x8001);  // XDATA
     w.str("anything");
     w.close();
-    w.open(0xA320);  // SXP data
+    w.open(chunk::MAT_SXP_TEXT_DATA);  // SXP data
     w.u32(0xDEADBEEF);
     w.close();
-    w.stringChunk(0xA000, "after unknown");
-    w.open(0xA200);
+    w.stringChunk(chunk::MAT_NAME, "after unknown");
+    w.open(chunk::MAT_TEXMAP);
     w.open(0x7777);
     w.u8(1);
     w.close();
-    w.stringChunk(0xA300, "T.PNG");
+    w.stringChunk(chunk::MAT_MAPNAME, "T.PNG");
     w.close();
   });
   raw::Material m = readOneMaterial(bytes);
@@ -308,8 +321,8 @@ TEST(ReaderMaterial, UnknownChunksAreSkipped) {
 
 TEST(ReaderMaterial, StringWithoutNulEndsAtChunkEnd) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
-    w.stringChunk(0xA000, "NoNul", false);
-    w.intPercent(0xA040, 5);
+    w.stringChunk(chunk::MAT_NAME, "NoNul", false);
+    w.intPercent(chunk::MAT_SHININESS, 5);
   }));
   EXPECT_EQ(m.name, "NoNul");
   EXPECT_EQ(m.shininess->int_value, 5);
@@ -319,23 +332,23 @@ TEST(ReaderMaterial, StringWithoutNulEndsAtChunkEnd) {
 TEST(ReaderMaterial, TwoHundredCharacterName) {
   const std::string name(200, 'N');
   auto bytes = inMdata([&](ChunkWriter& w) {
-    w.open(0xAFFF);
-    w.stringChunk(0xA000, name);
-    w.open(0xA020);
+    w.open(chunk::MAT_ENTRY);
+    w.stringChunk(chunk::MAT_NAME, name);
+    w.open(chunk::MAT_DIFFUSE);
     w.color24({1, 2, 3});
     w.close();
     w.close();
-    w.open(0x4000);
+    w.open(chunk::NAMED_OBJECT);
     w.str(std::string(150, 'O'));
-    w.open(0x4100);
-    w.open(0x4110);
+    w.open(chunk::N_TRI_OBJECT);
+    w.open(chunk::POINT_ARRAY);
     w.u16(3);
     for (int i = 0; i < 9; ++i) w.f32(static_cast<float>(i));
     w.close();
-    w.open(0x4120);
+    w.open(chunk::FACE_ARRAY);
     w.u16(1);
     w.u16(0), w.u16(1), w.u16(2), w.u16(7);
-    w.open(0x4130);
+    w.open(chunk::MSH_MAT_GROUP);
     w.str(name);
     w.u16(1);
     w.u16(0);
@@ -357,22 +370,45 @@ TEST(ReaderMaterial, TwoHundredCharacterName) {
 
 TEST(ReaderMli, MaterialLibraryRoot) {
   w3ds::ChunkWriter w;
-  w.open(0x3DAA);
+  w.open(chunk::MLIBMAGIC);
   for (const char* n : {"LIB A", "LIB B"}) {
-    w.open(0xAFFF);
-    w.stringChunk(0xA000, n);
-    w.intPercent(0xA041, 55);
+    w.open(chunk::MAT_ENTRY);
+    w.stringChunk(chunk::MAT_NAME, n);
+    w.intPercent(chunk::MAT_SHIN2PCT, 55);
     w.close();
   }
   w.close();
   ReadResult r = readBytes(w.take());
   ASSERT_TRUE(r.ok);
   EXPECT_TRUE(r.diagnostics.items().empty()) << allDiagnostics(r.diagnostics);
-  EXPECT_EQ(r.file.root_id, 0x3DAA);
+  EXPECT_EQ(r.file.root_id, chunk::MLIBMAGIC);
   ASSERT_EQ(r.file.materials.size(), 2u);
   EXPECT_EQ(r.file.materials[0].name, "LIB A");
   EXPECT_EQ(r.file.materials[1].name, "LIB B");
   EXPECT_EQ(r.file.materials[1].shin2pct->int_value, 55);
+}
+
+// The table's ids against the values Autodesk's toolkit (3DSFTK.H) gives them, typed here by
+// hand: every decoder and the writer use the named constants, so a wrong entry would otherwise
+// go unseen (the reader and writer would agree on it).
+TEST(ReaderNames, ChunkIdsAreTheToolkitValues) {
+  EXPECT_EQ(chunk::M3DMAGIC, 0x4D4D);
+  EXPECT_EQ(chunk::MLIBMAGIC, 0x3DAA);
+  EXPECT_EQ(chunk::MDATA, 0x3D3D);
+  EXPECT_EQ(chunk::MAT_ENTRY, 0xAFFF);
+  EXPECT_EQ(chunk::MAT_SHIN2PCT, 0xA041);
+  EXPECT_EQ(chunk::LIN_COLOR_F, 0x0013);
+  EXPECT_EQ(chunk::FLOAT_PERCENTAGE, 0x0031);
+  EXPECT_EQ(chunk::N_TRI_OBJECT, 0x4100);
+  EXPECT_EQ(chunk::FACE_ARRAY, 0x4120);
+  EXPECT_EQ(chunk::SMOOTH_GROUP, 0x4150);
+  EXPECT_EQ(chunk::KFHDR, 0xB00A);
+  const uint16_t maps[raw::kMapSlotCount] = {0xA200, 0xA33A, 0xA210, 0xA230, 0xA204, 0xA33C, 0xA33D, 0xA220};
+  const uint16_t masks[raw::kMapSlotCount] = {0xA33E, 0xA340, 0xA342, 0xA344, 0xA348, 0xA346, 0xA34A, 0xA34C};
+  for (size_t i = 0; i < raw::kMapSlotCount; ++i) {
+    EXPECT_EQ(raw::kMapChunkIds[i], maps[i]) << i;
+    EXPECT_EQ(raw::kMaskChunkIds[i], masks[i]) << i;
+  }
 }
 
 TEST(ReaderNames, ChunkNames) {

@@ -70,7 +70,7 @@ TEST(RawJson, RoundTripsAndRejectsUnknownKeys) {
   EXPECT_EQ(back.diffuse->lin_color_f, (raw::RgbF{0.25f, 0.5f, 0.125f}));
   EXPECT_EQ(back.shininess->float_value, 0.1f);
   EXPECT_EQ(back.mask(raw::MapSlot::Bump)->bump_percent, 77);
-  EXPECT_EQ(back.mask(raw::MapSlot::Bump)->chunk_id, 0xA344);
+  EXPECT_EQ(back.mask(raw::MapSlot::Bump)->chunk_id, chunk::MAT_BUMPMASK);
   EXPECT_EQ(back.map(raw::MapSlot::Texture1)->rotation_deg, 30.0f);
   EXPECT_TRUE(back.two_side && back.phongsoft && !back.wire);
   EXPECT_EQ(rawMaterialToJson(back), j);
@@ -106,7 +106,7 @@ TEST(RawJson, NonFiniteFloatsAreStrings) {
 
 TEST(RawJson, FileSummary) {
   raw::File f;
-  f.root_id = 0x4D4D;
+  f.root_id = chunk::M3DMAGIC;
   f.size = 1234;
   f.m3d_version = 3;
   f.master_scale = 1.0f;

@@ -66,7 +66,7 @@ TEST(Samples, MaterialLibraryAndOldFormat) {
   if (kSamples.empty() || !fs::exists(mli) || !fs::exists(old)) GTEST_SKIP() << "samples not generated in " << kSamples;
   ReadResult r = read3dsFile(mli);
   ASSERT_TRUE(r.ok);
-  EXPECT_EQ(r.file.root_id, 0x3DAA);
+  EXPECT_EQ(r.file.root_id, chunk::MLIBMAGIC);
   EXPECT_EQ(r.file.materials.size(), 17u);
   EXPECT_EQ(byName(r.file, "LEVEL 500")->shin2pct->int_value, 500);
   EXPECT_EQ(byName(r.file, "GLOSS 75")->shininess->int_value, 75);

@@ -9,47 +9,47 @@ using w3ds::ChunkWriter;
 // A mesh "box" with 4 points, 3 faces, groups "B" = {2, 0} and "A" = {1} (not contiguous, not
 // sorted), smoothing, UVs, flags, matrix, colour and a box map; FACE_ARRAY before POINT_ARRAY.
 void writeTestMesh(ChunkWriter& w) {
-  w.open(0x4100);
-  w.open(0x4120);
+  w.open(chunk::N_TRI_OBJECT);
+  w.open(chunk::FACE_ARRAY);
   w.u16(3);
   w.u16(0), w.u16(1), w.u16(2), w.u16(0x7);
   w.u16(0), w.u16(2), w.u16(3), w.u16(0x3);
   w.u16(1), w.u16(2), w.u16(3), w.u16(0x18);
-  w.open(0x4130);
+  w.open(chunk::MSH_MAT_GROUP);
   w.str("B");
   w.u16(2);
   w.u16(2), w.u16(0);
   w.close();
-  w.open(0x4130);
+  w.open(chunk::MSH_MAT_GROUP);
   w.str("A");
   w.u16(1);
   w.u16(1);
   w.close();
-  w.open(0x4150);
+  w.open(chunk::SMOOTH_GROUP);
   w.u32(1), w.u32(0), w.u32(0x80000003u);
   w.close();
-  w.open(0x4190);
+  w.open(chunk::MSH_BOXMAP);
   for (const char* s : {"F", "BK", "L", "R", "T", "BT"}) w.str(s);
   w.close();
   w.close();
-  w.open(0x4110);
+  w.open(chunk::POINT_ARRAY);
   w.u16(4);
   const float p[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 2.5f};
   for (float x : p) w.f32(x);
   w.close();
-  w.open(0x4111);
+  w.open(chunk::POINT_FLAG_ARRAY);
   w.u16(4);
   w.u16(1), w.u16(2), w.u16(3), w.u16(4);
   w.close();
-  w.open(0x4140);
+  w.open(chunk::TEX_VERTS);
   w.u16(4);
   const float uv[8] = {0, 0, 1, 0, 1, 1, 0, 0.5f};
   for (float x : uv) w.f32(x);
   w.close();
-  w.open(0x4160);
+  w.open(chunk::MESH_MATRIX);
   for (int i = 0; i < 12; ++i) w.f32(static_cast<float>(i) * 0.5f);
   w.close();
-  w.open(0x4165);
+  w.open(chunk::MESH_COLOR);
   w.u8(7);
   w.close();
   w.close();
@@ -57,59 +57,59 @@ void writeTestMesh(ChunkWriter& w) {
 
 std::vector<uint8_t> sceneFile() {
   ChunkWriter w;
-  w.open(0x4D4D);
-  w.u32Chunk(0x0002, 3);
-  w.open(0xB000);  // keyframer before MDATA: any order
-  w.u32Chunk(0xB008, 0);
-  w.open(0xB00A);
+  w.open(chunk::M3DMAGIC);
+  w.u32Chunk(chunk::M3D_VERSION, 3);
+  w.open(chunk::KFDATA);  // keyframer before MDATA: any order
+  w.u32Chunk(chunk::KFSEG, 0);
+  w.open(chunk::KFHDR);
   w.i16(5);
   w.str("MAXSCENE");
   w.i32(100);
   w.close();
-  w.open(0xB002);  // a node: not decoded
-  w.i16Chunk(0xB030, 0);
+  w.open(chunk::OBJECT_NODE_TAG);  // a node: not decoded
+  w.i16Chunk(chunk::NODE_ID, 0);
   w.close();
   w.close();
-  w.open(0x3D3D);
-  w.u32Chunk(0x3D3E, 3);
-  w.open(0x2100);
+  w.open(chunk::MDATA);
+  w.u32Chunk(chunk::MESH_VERSION, 3);
+  w.open(chunk::AMBIENT_LIGHT);
   w.colorF({0.15f, 0.15f, 0.15f});
   w.close();
-  w.floatChunk(0x0100, 2.54f);
-  w.open(0x7001);  // viewport layout: skipped
+  w.floatChunk(chunk::MASTER_SCALE, 2.54f);
+  w.open(chunk::VIEWPORT_LAYOUT);  // viewport layout: skipped
   w.u16(5);
   w.close();
-  w.open(0xAFFF);
-  w.stringChunk(0xA000, "A");
+  w.open(chunk::MAT_ENTRY);
+  w.stringChunk(chunk::MAT_NAME, "A");
   w.close();
-  w.open(0x4000);
+  w.open(chunk::NAMED_OBJECT);
   w.str("Box01");
-  w.flag(0x4010);  // hidden
-  w.flag(0x4012);  // doesn't cast
+  w.flag(chunk::OBJ_HIDDEN);       // hidden
+  w.flag(chunk::OBJ_DOESNT_CAST);  // doesn't cast
   writeTestMesh(w);
   w.close();
-  w.open(0x4000);
+  w.open(chunk::NAMED_OBJECT);
   w.str("Light01");
-  w.open(0x4600);
+  w.open(chunk::N_DIRECT_LIGHT);
   w.f32(-3), w.f32(3), w.f32(3);
   w.colorF({1.0f, 0.9f, 0.8f});
-  w.flag(0x4620);
-  w.flag(0x4625);
-  w.floatChunk(0x4659, 10.0f);
-  w.floatChunk(0x465A, 100.0f);
-  w.floatChunk(0x465B, 1.5f);
-  w.open(0x4610);
+  w.flag(chunk::DL_OFF);
+  w.flag(chunk::DL_ATTENUATE);
+  w.floatChunk(chunk::DL_INNER_RANGE, 10.0f);
+  w.floatChunk(chunk::DL_OUTER_RANGE, 100.0f);
+  w.floatChunk(chunk::DL_MULTIPLIER, 1.5f);
+  w.open(chunk::DL_SPOTLIGHT);
   w.f32(0), w.f32(0), w.f32(0), w.f32(30), w.f32(45);
-  w.flag(0x4630);  // shadowed: inside the spot, ignored
+  w.flag(chunk::DL_SHADOWED);  // shadowed: inside the spot, ignored
   w.close();
   w.close();
   w.close();
-  w.open(0x4000);
+  w.open(chunk::NAMED_OBJECT);
   w.str("Camera01");
-  w.open(0x4700);
+  w.open(chunk::N_CAMERA);
   w.f32(0), w.f32(-10), w.f32(2), w.f32(0), w.f32(0), w.f32(0), w.f32(5), w.f32(43.456f);
-  w.flag(0x4710);
-  w.open(0x4720);
+  w.flag(chunk::CAM_SEE_CONE);
+  w.open(chunk::CAM_RANGES);
   w.f32(1), w.f32(1000);
   w.close();
   w.close();
@@ -123,7 +123,7 @@ TEST(ReaderScene, VersionsScaleAmbientKeyframer) {
   ReadResult r = readBytes(sceneFile());
   ASSERT_TRUE(r.ok);
   EXPECT_TRUE(r.diagnostics.items().empty()) << allDiagnostics(r.diagnostics);
-  EXPECT_EQ(r.file.root_id, 0x4D4D);
+  EXPECT_EQ(r.file.root_id, chunk::M3DMAGIC);
   EXPECT_EQ(r.file.m3d_version, 3u);
   EXPECT_EQ(r.file.mesh_version, 3u);
   EXPECT_EQ(r.file.master_scale, 2.54f);
@@ -213,18 +213,18 @@ TEST(ReaderOptions, MaterialsOnlySkipsObjectsAndKeyframer) {
 // A garbage mesh: with materialsOnly it is skipped by length, not decoded (no diagnostics).
 TEST(ReaderOptions, MaterialsOnlyDoesNotDecodeGarbageMesh) {
   auto bytes = inMdata([](ChunkWriter& w) {
-    w.open(0x4000);
+    w.open(chunk::NAMED_OBJECT);
     w.str("junk");
-    w.open(0x4100);
-    w.open(0x4110);
+    w.open(chunk::N_TRI_OBJECT);
+    w.open(chunk::POINT_ARRAY);
     w.u16(65535);  // far more points than bytes
     w.u32(1), w.u32(2);
     w.close();
-    w.rawChunk(0x4120, 0);  // zero length
+    w.rawChunk(chunk::FACE_ARRAY, 0);  // zero length
     w.close();
     w.close();
-    w.open(0xAFFF);
-    w.stringChunk(0xA000, "after");
+    w.open(chunk::MAT_ENTRY);
+    w.stringChunk(chunk::MAT_NAME, "after");
     w.close();
   });
   ReadResult full = readBytes(bytes);
@@ -295,8 +295,8 @@ TEST(Writer3ds, RoundTripThroughTheReader) {
   EXPECT_FLOAT_EQ(r.shin3pct->float_value, 0.33f);
   EXPECT_TRUE(r.two_side && r.phongsoft && r.use_refblur && !r.wire);
   EXPECT_EQ(r.map(raw::MapSlot::Bump)->bump_percent, 77);
-  EXPECT_EQ(r.map(raw::MapSlot::Bump)->chunk_id, 0xA230);
-  EXPECT_EQ(r.mask(raw::MapSlot::Reflection)->chunk_id, 0xA34C);
+  EXPECT_EQ(r.map(raw::MapSlot::Bump)->chunk_id, chunk::MAT_BUMPMAP);
+  EXPECT_EQ(r.mask(raw::MapSlot::Reflection)->chunk_id, chunk::MAT_REFLMASK);
   EXPECT_EQ(r.mask(raw::MapSlot::Reflection)->tiling_old, 3);
   EXPECT_EQ(r.acubic->nth_frame, 5);
   ASSERT_EQ(f.objects.size(), 3u);
@@ -315,11 +315,11 @@ TEST(Writer3ds, RoundTripThroughTheReader) {
 
 TEST(Writer3ds, LengthsAreBackPatched) {
   ChunkWriter w;
-  w.open(0x4D4D);
-  w.open(0x0002);
+  w.open(chunk::M3DMAGIC);
+  w.open(chunk::M3D_VERSION);
   w.u32(3);
   w.close();
-  w.flag(0xA081);
+  w.flag(chunk::MAT_TWO_SIDE);
   w.rawChunk(0x1234, 0, {});
   w.close();
   const auto b = w.take();
