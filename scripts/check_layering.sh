@@ -38,9 +38,8 @@ done
 
 while IFS= read -r -d '' f; do
   m="$(module_of "$f")"
-  n=0
   while IFS= read -r line; do
-    n=$((n + 1))
+    n="${line%%:*}" line="${line#*:}"
     [[ "$line" =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*([\"\<])([^\"\>]+)[\"\>] ]] || continue
     kind="${BASH_REMATCH[1]}" inc="${BASH_REMATCH[2]}"
     if [[ "$kind" == '"' ]]; then
@@ -61,7 +60,7 @@ while IFS= read -r -d '' f; do
         fi
       done
     fi
-  done <"$f"
+  done < <(grep -nE '^[[:space:]]*#[[:space:]]*include' "$f" || true)
 done < <(find src converters samples -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.c' -o -name '*.cc' \
            -o -name '*.cpp' \) -print0 | sort -z)
 

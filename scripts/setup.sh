@@ -6,8 +6,8 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 pkgs=(
-  build-essential cmake pkg-config ninja-build
-  clang libclang-rt-14-dev
+  build-essential cmake pkg-config ninja-build ccache
+  clang libclang-rt-14-dev clang-format-14
   libglm-dev libtinygltf-dev nlohmann-json3-dev libembree-dev libopenimageio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   lib3ds-dev libassimp-dev assimp-utils
