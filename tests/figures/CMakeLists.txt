@@ -1,15 +1,20 @@
 # figures_tests: what the paper says each figure shows, measured on rendered images (trends),
 # the plot's data, the tables, the strip layout, the gallery, and one golden image per figure
-# (golden/README.md: metric and how to update). Also the browser check of the gallery
+# (golden/README.md: metric, and how scripts/update_goldens.sh rewrites them). Also the browser check of the gallery
 # (tests/browser/check_gallery.sh), registered here because tests/CMakeLists.txt adds only the
 # module test folders.
-add_executable(figures_tests
-  support.cpp test_plot.cpp test_layout.cpp test_tables.cpp test_gallery.cpp test_trends.cpp
-  test_golden.cpp test_pipeline.cpp)
-target_link_libraries(figures_tests PRIVATE p3ds::figures p3ds::test_main p3ds::warnings)
-target_compile_definitions(figures_tests PRIVATE
+add_library(figures_test_support STATIC support.cpp)
+target_link_libraries(figures_test_support PUBLIC p3ds::figures GTest::gtest PRIVATE p3ds::warnings)
+target_compile_definitions(figures_test_support PUBLIC
   P3DS_FIGURES_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   P3DS_FIGURES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/figures")
+add_executable(figures_tests
+  test_plot.cpp test_layout.cpp test_tables.cpp test_gallery.cpp test_trends.cpp test_golden.cpp
+  test_pipeline.cpp)
+target_link_libraries(figures_tests PRIVATE figures_test_support p3ds::test_main p3ds::warnings)
+# Writes the goldens; run only by scripts/update_goldens.sh (never by a test).
+add_executable(figures_make_goldens make_goldens.cpp)
+target_link_libraries(figures_make_goldens PRIVATE figures_test_support p3ds::warnings)
 if(P3DS_SANITIZE)
   # These tests draw captions through OpenImageIO in-process (image/ plugin). At exit, with
   # OpenImageIO's worker threads alive, LeakSanitizer's stop-the-world tracer itself crashes

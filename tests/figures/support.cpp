@@ -2,13 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
+#include "core/atomic_file.h"
 #include "core/file.h"
 #include "figures/catalog.h"
+#include "figures/plot.h"
+#include "figures/rasterize.h"
 #include "figures/strip.h"
+#include "figures/tables.h"
 
 namespace p3ds::figures::test {
 
@@ -66,16 +71,25 @@ std::vector<uint8_t> toBytes(const ImageF& img) {
   return b;
 }
 
-double rmse8(const ImageF& a, const ImageF& b) {
-  if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size() || a.rgb.empty())
-    return std::numeric_limits<double>::infinity();
+PixelDiff comparePixels(const ImageF& a, const ImageF& b) {
+  PixelDiff d;
+  if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size() || a.rgb.empty()) return d;
+  d.comparable = true;
   const auto ba = toBytes(a), bb = toBytes(b);
-  double s = 0;
+  std::vector<int> per_pixel(ba.size() / 3, 0);
+  double sq = 0.0;
   for (size_t i = 0; i < ba.size(); ++i) {
-    const double d = static_cast<double>(ba[i]) - static_cast<double>(bb[i]);
-    s += d * d;
+    const int diff = std::abs(static_cast<int>(ba[i]) - static_cast<int>(bb[i]));
+    sq += static_cast<double>(diff) * static_cast<double>(diff);
+    per_pixel[i / 3] = std::max(per_pixel[i / 3], diff);
   }
-  return std::sqrt(s / static_cast<double>(ba.size()));
+  d.rmse = std::sqrt(sq / static_cast<double>(ba.size()));
+  std::sort(per_pixel.begin(), per_pixel.end());
+  d.max = per_pixel.back();
+  // Nearest rank: the smallest value that at least 99 % of the pixels do not exceed.
+  const size_t rank = (per_pixel.size() * 99 + 99) / 100;  // ceil(0.99 · n), n ≥ 1
+  d.p99 = per_pixel[rank - 1];
+  return d;
 }
 
 ImageF tilePanels(const std::vector<ImageF>& panels) {
@@ -105,26 +119,60 @@ ImageF downscale(const ImageF& img, int f) {
   return out;
 }
 
-void expectMatchesGolden(const ImageF& actual, const std::string& name, double tolerance) {
-  const fs::path golden = fs::path(P3DS_FIGURES_GOLDEN_DIR) / (name + ".png");
-  const char* update = std::getenv("P3DS_UPDATE_GOLDEN");
-  if (update && std::string(update) == "1") {
-    const std::string err = writePng(golden, actual, {{"phong3ds:golden", name}}, {}, 9);
-    ASSERT_EQ(err, "") << golden;
-    std::printf("updated golden %s\n", golden.string().c_str());
-    return;
+ImageF stripGolden(int number) {
+  const FigureDef* fig = findFigure(number);
+  if (!fig) {
+    ADD_FAILURE() << "no figure " << number;
+    return {};
   }
+  std::vector<ImageF> panels;
+  for (size_t i = 0; i < fig->panels.size(); ++i) panels.push_back(renderCatalogPanel(number, i, 64, 4).total);
+  return tilePanels(panels);
+}
+
+std::string fig2Golden(ImageF& out) {
+  const std::string tool = availableSvgRasterizer();
+  if (tool != "rsvg-convert")
+    return tool.empty() ? "no rsvg-convert on PATH (Debian package librsvg2-bin): fig2.png cannot be made"
+                        : "golden fig2 is made with rsvg-convert; found only " + tool;
+  TempDir dir;
+  const CosPowerPlot plot = makeCosPowerPlot();
+  if (auto e = writeFileAtomic(dir.path / "fig2.svg", plot.svg); !e.empty()) return e;
+  const RasterizeResult r = rasterizeSvg(dir.path / "fig2.svg", dir.path / "fig2.png", plot.width, plot.height);
+  if (!r.error.empty()) return r.error;
   std::vector<uint8_t> bytes;
   std::string err;
-  ASSERT_TRUE(readFile(golden, bytes, err)) << golden << ": " << err
-                                            << " (run with P3DS_UPDATE_GOLDEN=1 to create it)";
+  if (!readFile(dir.path / "fig2.png", bytes, err)) return err;
+  ImageF img;
+  if (auto e = decodePng(bytes, img); !e.empty()) return e;
+  if (img.width != plot.width || img.height != plot.height) return "rasterised plot has the wrong size";
+  out = downscale(img, 4);
+  return {};
+}
+
+std::string fig3Golden() {
+  std::vector<MaterialRow> rows;
+  Diagnostics diag;
+  if (!collectMaterialRows({}, sceneBaseDir(), rows, diag))
+    for (const auto& d : diag.items()) ADD_FAILURE() << d.str();
+  return materialTableMarkdown(rows, findFigure(3)->caption);
+}
+
+void expectMatchesGolden(const ImageF& actual, const std::string& name, const GoldenTolerance& tol) {
+  const fs::path golden = fs::path(P3DS_FIGURES_GOLDEN_DIR) / (name + ".png");
+  std::vector<uint8_t> bytes;
+  std::string err;
+  ASSERT_TRUE(readFile(golden, bytes, err)) << golden << ": " << err;
   ImageF expected;
   ASSERT_EQ(decodePng(bytes, expected), "") << golden;
   ASSERT_EQ(actual.width, expected.width) << name;
   ASSERT_EQ(actual.height, expected.height) << name;
-  const double e = rmse8(actual, expected);
-  EXPECT_LE(e, tolerance) << name << ": RMSE " << e << " (8-bit) against " << golden;
-  if (e > tolerance) {
+  const PixelDiff d = comparePixels(actual, expected);
+  ASSERT_TRUE(d.comparable) << name;
+  EXPECT_LE(d.max, tol.max) << name << ": a pixel differs by " << d.max << " levels from " << golden;
+  EXPECT_LE(d.p99, tol.p99) << name << ": 1 % of the pixels differ by more than " << d.p99 << " levels";
+  EXPECT_LE(d.rmse, tol.rmse) << name << ": RMSE " << d.rmse << " levels";
+  if (d.max > tol.max || d.p99 > tol.p99 || d.rmse > tol.rmse) {
     const fs::path got = fs::temp_directory_path() / (name + ".actual.png");
     if (writePng(got, actual).empty()) std::printf("actual image written to %s\n", got.string().c_str());
   }

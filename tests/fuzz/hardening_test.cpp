@@ -9,8 +9,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -212,28 +214,47 @@ TEST(HostileOutputs, InterruptedConversionLeavesTheOldOutputOrTheWholeNewOne) {
   TempDir t("interrupt");
   writeFile(t.root / "big.3ds", bigModel());
   const fs::path out = t.root / "out" / "big.gltf";
-  // How long a full run takes, to spread the interruptions over it.
   fs::create_directories(out.parent_path());
+  // How long a full run takes (the faster of two: the first may pay for a cold cache), to spread
+  // the interruptions over it.
   auto full = run({kGltf, (t.root / "big.3ds").string(), "-o", out.string()}, t.root);
   ASSERT_EQ(full.exit_code, 0) << full.describe();
+  const auto again = run({kGltf, (t.root / "big.3ds").string(), "-o", out.string()}, t.root);
+  ASSERT_EQ(again.exit_code, 0) << again.describe();
+  const double seconds = std::min(full.seconds, again.seconds);
   const std::string complete = slurpText(out);
   ASSERT_TRUE(nlohmann::json::accept(complete));
-  size_t interrupted = 0, leftovers = 0;
-  for (int k = 1; k <= 8; ++k) {
+  // SIGTERM at 1/9 … 8/9 of a full run; if the machine happened to run them all faster than
+  // that, at half the last time, and so on, until one is interrupted (at most 16 runs).
+  std::vector<double> fractions;
+  for (int k = 1; k <= 8; ++k) fractions.push_back(k / 9.0);
+  size_t interrupted = 0, leftovers = 0, runs = 0;
+  for (size_t i = 0; i < fractions.size() && runs < 16; ++i) {
     writeFile(out, std::string("OLD"));
-    const double at = full.seconds * k / 9.0;
-    auto r = runProcess({kGltf, (t.root / "big.3ds").string(), "-o", out.string()}, t.root / "stdout.txt", t.root / "stderr.txt", 60, at);
+    const double at = seconds * fractions[i];
+    auto r = runProcess({kGltf, (t.root / "big.3ds").string(), "-o", out.string()}, t.root / "stdout.txt",
+                        t.root / "stderr.txt", 60, at);
+    ++runs;
     const std::string now = slurpText(out);
-    EXPECT_TRUE(now == "OLD" || now == complete) << "after SIGTERM at " << at << " s: " << now.size() << " bytes, neither old nor whole";
-    if (r.signal) ++interrupted;
+    EXPECT_TRUE(now == "OLD" || now == complete)
+        << "after SIGTERM at " << at << " s: " << now.size() << " bytes, neither old nor whole";
+    if (r.signal == SIGTERM) {
+      ++interrupted;
+      EXPECT_EQ(now, "OLD") << "a run ended by SIGTERM replaced the old output";
+    } else {
+      EXPECT_EQ(r.exit_code, 0) << r.describe();
+      EXPECT_EQ(now, complete);
+    }
     for (const auto& e : fs::directory_iterator(out.parent_path()))
       if (e.path().filename().string().find(".tmp-") != std::string::npos) {
         ++leftovers;
         fs::remove(e.path());
       }
+    if (i + 1 == fractions.size() && interrupted == 0) fractions.push_back(std::max(fractions.back() / 2, 0.005));
   }
-  std::printf("[hardening] full conversion %.3f s; %zu of 8 runs interrupted by SIGTERM; %zu temporary file(s) left behind\n",
-              full.seconds, interrupted, leftovers);
+  std::printf("[hardening] full conversion %.3f s; %zu of %zu runs interrupted by SIGTERM; %zu temporary file(s) left\n",
+              seconds, interrupted, runs, leftovers);
+  EXPECT_GE(interrupted, 1u) << "no run was interrupted: the test checked nothing";
   EXPECT_EQ(leftovers, 0u) << "an interrupted run left its temporary file behind";
 }
 

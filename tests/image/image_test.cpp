@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -198,14 +199,79 @@ TEST(MipTexture, BilinearAtTexelCentresAndBetween) {
   EXPECT_NEAR(half.y, 0.25f, 1e-6f);
 }
 
-TEST(Text, DrawsSomethingThroughThePlugin) {
-  ImageF img(120, 30, glm::vec3(0.0f));
-  const std::string e = drawText(img, 4, 22, "Phong", 18, glm::vec3(1.0f));
+// The box of the pixels text changed against a uniform background (x1, y1 inclusive).
+struct Ink {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  size_t pixels = 0;
+};
+Ink inkOf(const ImageF& img, glm::vec3 background) {
+  Ink ink;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (img.at(x, y) != background) {
+        ink.x0 = std::min(ink.x0, x), ink.x1 = std::max(ink.x1, x);
+        ink.y0 = std::min(ink.y0, y), ink.y1 = std::max(ink.y1, y);
+        ++ink.pixels;
+      }
+  return ink;
+}
+
+// "Phong" at 18 px, baseline-left at (4, 26): the glyphs sit on the baseline ('P' and 'h' rise
+// about 0.73 em above it, 'g' descends below it), start at the origin and are several em wide
+// but less than one em per letter; each covered pixel is coverage × the colour.
+TEST(Text, GlyphsSitOnTheBaselineInTheRequestedColour) {
+  const glm::vec3 black(0.0f), color(1.0f, 0.5f, 0.25f);
+  ImageF img(120, 40, black);
+  const std::string e = drawText(img, 4, 26, "Phong", 18, color);
   if (!e.empty() && e.find("font") != std::string::npos) GTEST_SKIP() << "no font: " << e;
   ASSERT_EQ(e, "");
-  float sum = 0.0f;
-  for (float v : img.rgb) sum += v;
-  EXPECT_GT(sum, 50.0f);  // some pixels are lit
+  const Ink ink = inkOf(img, black);
+  ASSERT_GT(ink.pixels, 0u);
+  EXPECT_GE(ink.x0, 4);  // no glyph reaches left of its origin ('P' has a left side bearing)
+  EXPECT_LE(ink.x0, 4 + 4);
+  EXPECT_GT(ink.x1 - ink.x0 + 1, 2 * 18);  // five letters: wider than 2 em …
+  EXPECT_LT(ink.x1 - ink.x0 + 1, 5 * 18);  // … and narrower than 1 em each
+  EXPECT_GE(ink.y0, 26 - 18);  // nothing higher than the font size above the baseline
+  EXPECT_LE(ink.y0, 26 - 10);  // the cap of 'P', the ascender of 'h'
+  EXPECT_GT(ink.y1, 26);       // the descender of 'g'
+  EXPECT_LE(ink.y1, 26 + 6);
+  float peak = 0.0f;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const glm::vec3 p = img.at(x, y);
+      peak = std::max(peak, p.x);
+      EXPECT_NEAR(p.y, 0.5f * p.x, 1e-5f) << x << "," << y;
+      EXPECT_NEAR(p.z, 0.25f * p.x, 1e-5f) << x << "," << y;
+    }
+  EXPECT_GT(peak, 0.9f);  // the stems of P and h are wider than a pixel: fully covered somewhere
+}
+
+TEST(Text, OnlyTheGlyphsChangeAndLongerTextReachesFurther) {
+  const glm::vec3 grey(0.2f);
+  ImageF one(120, 40, grey), five(120, 40, grey);
+  const std::string e = drawText(one, 4, 26, "P", 18, glm::vec3(1.0f));
+  if (!e.empty() && e.find("font") != std::string::npos) GTEST_SKIP() << "no font: " << e;
+  ASSERT_EQ(e, "");
+  ASSERT_EQ(drawText(five, 4, 26, "Phong", 18, glm::vec3(1.0f)), "");
+  const Ink a = inkOf(one, grey), b = inkOf(five, grey);
+  ASSERT_GT(a.pixels, 0u);
+  EXPECT_EQ(a.x0, b.x0);  // the same first glyph at the same place
+  EXPECT_LT(a.x1 + 18, b.x1);
+  EXPECT_GT(b.pixels, 2 * a.pixels);
+  // White over grey: every pixel between the two; the first glyph's pixels are the same in both.
+  for (int y = 0; y < five.height; ++y)
+    for (int x = 0; x < five.width; ++x) {
+      const glm::vec3 p = five.at(x, y);
+      EXPECT_GE(p.x, 0.2f - 1e-6f);
+      EXPECT_LE(p.x, 1.0f + 1e-6f);
+      if (x <= a.x1 - 2) {  // left of where the second glyph may start
+        EXPECT_EQ(p, one.at(x, y)) << x << "," << y;
+      }
+    }
+  // Text outside the image draws nothing and is not an error.
+  ImageF off(40, 20, grey);
+  EXPECT_EQ(drawText(off, 200, 10, "Phong", 18, glm::vec3(1.0f)), "");
+  EXPECT_EQ(inkOf(off, grey).pixels, 0u);
 }
 
 }  // namespace
