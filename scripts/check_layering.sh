@@ -8,64 +8,55 @@ set -euo pipefail
 root="${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
 cd "$root"
 table=cmake/layering.txt
+modules="$(cd src && printf '%s\n' */ | tr -d /)"
 
-declare -A allowed=() third=()
-while IFS= read -r line; do
-  line="${line%%#*}"
-  [[ "$line" =~ ^[[:space:]]*$ ]] && continue
-  key="${line%%:*}" && key="${key//[[:space:]]/}"
-  deps="${line#*:}" && deps="$(echo $deps)"
-  if [[ "$key" == \<* ]]; then third["${key#<}"]=" $deps "; else allowed["$key"]=" $deps "; fi
-done <"$table"
-
-module_of() {  # the module a path belongs to
-  case "$1" in
-    src/*) local rest="${1#src/}"; echo "${rest%%/*}" ;;
-    converters/*) echo converters ;;
-    samples/*) echo samples ;;
-  esac
-}
-
-bad=0
-# Every folder of src/ needs a line: a new module must state what it may include.
-for d in src/*/; do
-  m="$(basename "$d")"
-  if [[ -z "${allowed[$m]+x}" ]]; then
-    echo "$table: no line for module '$m' (src/$m/): add one naming the modules it may include"
-    bad=1
-  fi
-done
-
-while IFS= read -r -d '' f; do
-  m="$(module_of "$f")"
-  while IFS= read -r line; do
-    n="${line%%:*}" line="${line#*:}"
-    [[ "$line" =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*([\"\<])([^\"\>]+)[\"\>] ]] || continue
-    kind="${BASH_REMATCH[1]}" inc="${BASH_REMATCH[2]}"
-    if [[ "$kind" == '"' ]]; then
-      [[ "$inc" == */* ]] || continue  # a header of the same folder
-      dep="${inc%%/*}"
-      [[ "$dep" == p3ds || "$dep" == "$m" ]] && continue
-      [[ -d "src/$dep" ]] || continue  # not a module (e.g. a test-only folder)
-      if [[ "${allowed[$m]:-}" != *" $dep "* ]]; then
-        echo "$f:$n: #include \"$inc\" crosses the layering: $m may include only {$(echo ${allowed[$m]})} ($table)"
-        bad=1
-      fi
-    else
-      for prefix in "${!third[@]}"; do
-        [[ "$inc" == "${prefix%>}"* ]] || continue
-        if [[ "${third[$prefix]}" != *" $m "* ]]; then
-          echo "$f:$n: #include <$inc> crosses the layering: only {$(echo ${third[$prefix]})} may include <$prefix ($table)"
-          bad=1
-        fi
-      done
-    fi
-  done < <(grep -nE '^[[:space:]]*#[[:space:]]*include' "$f" || true)
-done < <(find src converters samples -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.c' -o -name '*.cc' \
-           -o -name '*.cpp' \) -print0 | sort -z)
-
-if ((bad)); then
-  echo "layering: includes cross the allowed dependencies (above)"
-  exit 1
-fi
-echo "layering: every include follows $table"
+find src converters samples -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.c' -o -name '*.cc' \
+  -o -name '*.cpp' \) -print0 | sort -z | xargs -0 awk -v table="$table" -v modules="$modules" '
+  BEGIN {
+    n = split(modules, ms, "\n")
+    for (i = 1; i <= n; ++i) if (ms[i] != "") is_module[ms[i]] = 1
+    while ((getline line < table) > 0) {
+      sub(/#.*/, "", line)
+      if (line !~ /:/) continue
+      key = line; sub(/:.*/, "", key); gsub(/[ \t]/, "", key)
+      deps = line; sub(/^[^:]*:/, "", deps); gsub(/[ \t]+/, " ", deps); sub(/^ /, "", deps); sub(/ $/, "", deps)
+      if (key ~ /^</) { third[substr(key, 2)] = " " deps " " }
+      else { allowed[key] = " " deps " "; listed[key] = 1 }
+    }
+    for (m in is_module)
+      if (!(m in listed)) {
+        printf "%s: no line for module \047%s\047 (src/%s/): add one naming the modules it may include\n", table, m, m
+        bad = 1
+      }
+  }
+  FNR == 1 {
+    mod = FILENAME
+    if (mod ~ /^src\//) { sub(/^src\//, "", mod); sub(/\/.*/, "", mod) }
+    else if (mod ~ /^converters\//) mod = "converters"
+    else if (mod ~ /^samples\//) mod = "samples"
+  }
+  /^[ \t]*#[ \t]*include[ \t]*"[^"]*\/[^"]*"/ {
+    inc = $0; sub(/^[^"]*"/, "", inc); sub(/".*/, "", inc)
+    dep = inc; sub(/\/.*/, "", dep)
+    if (dep != "p3ds" && dep != mod && (dep in is_module) && index(allowed[mod], " " dep " ") == 0) {
+      d = allowed[mod]; gsub(/^ | $/, "", d)
+      printf "%s:%d: #include \"%s\" crosses the layering: %s may include only {%s} (%s)\n", FILENAME, FNR, inc, mod, d, table
+      bad = 1
+    }
+    next
+  }
+  /^[ \t]*#[ \t]*include[ \t]*</ {
+    inc = $0; sub(/^[^<]*</, "", inc); sub(/>.*/, "", inc)
+    for (p in third) {
+      q = p; sub(/>$/, "", q)
+      if (substr(inc, 1, length(q)) == q && index(third[p], " " mod " ") == 0) {
+        d = third[p]; gsub(/^ | $/, "", d)
+        printf "%s:%d: #include <%s> crosses the layering: only {%s} may include <%s (%s)\n", FILENAME, FNR, inc, d, p, table
+        bad = 1
+      }
+    }
+  }
+  END { exit bad ? 1 : 0 }
+' && { echo "layering: every include follows $table"; exit 0; }
+echo "layering: includes cross the allowed dependencies (above)"
+exit 1
