@@ -1,6 +1,6 @@
 // p3ds_make_samples OUTDIR — writes the bundled sample files (samples/README.md says what each
 // holds) with writer3ds. Every value here is a literal of the sample's design, chosen to
-// exercise the Phong fields of ../shared/SPEC.md §3 and the scene of SPEC §5 (a green Phong
+// exercise the Phong fields of docs/FORMAT_3DS.md §4 and the scene of docs/MODEL.md §14 (a green Phong
 // sphere and a box, one key light, scene ambient 0.15 grey, a camera).
 // Coordinates are 3DS's: Z up, V up in TEX_VERTS.
 #include <cmath>
@@ -28,7 +28,7 @@ raw::ColorChunk c24(uint8_t r, uint8_t g, uint8_t b) {
 raw::Percent ipct(int16_t v) { return raw::Percent{raw::Percent::Kind::Int, v, 0.0f}; }
 raw::Percent fpct(float v) { return raw::Percent{raw::Percent::Kind::Float, 0, v}; }
 
-// What 3ds Max writes in every material (3ds_format.md §4.1), around the given colours.
+// What 3ds Max writes in every material (docs/FORMAT_3DS.md §6), around the given colours.
 raw::Material maxMaterial(const std::string& name, raw::ColorChunk diffuse, int16_t level, int16_t gloss) {
   raw::Material m;
   m.name = name;
@@ -49,7 +49,7 @@ raw::Material maxMaterial(const std::string& name, raw::ColorChunk diffuse, int1
 
 std::vector<raw::Material> sceneMaterials() {
   std::vector<raw::Material> v;
-  // The paper's base material (SPEC §5): diffuse (0.10, 0.55, 0.10) = (26, 140, 26), level 100 %,
+  // The paper's base material (docs/MODEL.md §14): diffuse (0.10, 0.55, 0.10) = (26, 140, 26), level 100 %,
   // glossiness 30, soften (the PHONGSOFT flag).
   raw::Material green = maxMaterial("GREEN PHONG", c24(26, 140, 26), 100, 30);
   green.phongsoft = true;
@@ -222,7 +222,7 @@ raw::File phongScene() {
   return f;
 }
 
-// The scene's materials and the paper's parameter sweeps (SPEC §5, figures 5 and 6).
+// The scene's materials and the paper's parameter sweeps (docs/MODEL.md §14, figures 5 and 6).
 raw::File materialLibrary() {
   raw::File f;
   f.root_id = 0x3DAA;

@@ -51,7 +51,7 @@ class Diagnostics {
   std::vector<Diagnostic> items_;
 };
 
-// Process exit codes shared by every program (SPEC §8).
+// Process exit codes shared by every program (docs/CLI.md).
 enum ExitCode : int {
   kExitOk = 0,
   kExitUsage = 1,        // bad command line

@@ -1,6 +1,6 @@
-// Texture lookup (see paths.h). Why each rule: 3ds_format.md §3.4 lists the real cases (upper-case
+// Texture lookup (see paths.h). Why each rule: docs/FORMAT_3DS.md §5 lists the real cases (upper-case
 // 8.3 names next to mixed-case files, truncated names); the refusals keep a hostile file from
-// reading outside the folders the user allowed (SPEC §3, last paragraph).
+// reading outside the folders the user allowed (docs/FORMAT_3DS.md §5).
 #include "core/paths.h"
 
 #include <dirent.h>

@@ -3,7 +3,7 @@
 //
 // Old files store DOS 8.3 names, often upper case ("TEST.PNG", "UVTRANSF.PNG") while the file on
 // disk differs in case or was never truncated ("test.png", "UVTransformTestImg.png"); see
-// ../shared/reference/3ds_format.md §3.4. resolveTexture tries, in this order, and across all
+// docs/FORMAT_3DS.md §5. resolveTexture tries, in this order, and across all
 // allowed folders in the order given (the model's folder first, then each --texture-path):
 //   1. the name as written,
 //   2. the same name compared case-insensitively (ASCII), component by component,

@@ -1,5 +1,5 @@
 // The figure catalogue: the seven figures of "Illumination models: Phong analysis" (González
-// Montaña, 2007; docs/MODEL.md §1), with our panel choices (samples/figures/*/*.json).
+// Montaña, 2007; docs/MODEL.md §1), with our panel choices (docs/MODEL.md §14, samples/figures/*/*.json).
 #include "figures/catalog.h"
 
 #include <cstdio>

@@ -1,6 +1,6 @@
 # image: float RGB images; PNG via libpng (linked here); EXR, texture reading and text via the
 # OpenImageIO plugin, a separate shared MODULE that p3ds_image dlopen()s only when needed, so
-# that phong3ds never links OpenImageIO (≈200 ms of start-up, reference/performance_floors.md).
+# that phong3ds never links OpenImageIO (≈200 ms of start-up, docs/PERFORMANCE.md "Floors").
 add_library(p3ds_oiio_plugin MODULE oiio_plugin.cpp)
 target_include_directories(p3ds_oiio_plugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(p3ds_oiio_plugin PRIVATE PkgConfig::OIIO p3ds::warnings)

@@ -1,11 +1,11 @@
 #pragma once
-// Images in memory and on disk (SPEC §7 "Output").
+// Images in memory and on disk (docs/SCENE.md, "Output by extension").
 //
 // ImageF is a float RGB image, row-major, y down (row 0 is the top of the picture), values in
 // display space (no gamma is applied anywhere). PNG is written with libpng directly; EXR writing
 // and texture reading go through OpenImageIO, which lives in a separate plugin
 // (libp3ds_oiio_plugin.so) loaded with dlopen() on first use, so a program that only writes PNGs
-// never pays OpenImageIO's ~200 ms start-up (reference/performance_floors.md). The plugin is
+// never pays OpenImageIO's ~200 ms start-up (docs/PERFORMANCE.md "Floors"). The plugin is
 // looked for at $P3DS_OIIO_PLUGIN (a file path; when set, the only place looked at), else next
 // to the executable in ../lib/phong3ds/ (the installed layout), in its own folder, and in the
 // build tree.
@@ -42,7 +42,7 @@ struct ImageF {
 using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 
 // The 8-bit value of a display-space channel: clamp to [0,1], ×255, round to nearest.
-// NaN gives 0 (no NaN reaches a file, SPEC §6).
+// NaN gives 0 (no NaN reaches a file, docs/MODEL.md §7).
 uint8_t toByte(float v);
 // toByte() of each of n values, written as selects so that the loop vectorises (a call per
 // channel was ~6 % of a 1-spp swatch).
@@ -53,7 +53,7 @@ enum class ImageFormat { Png, Exr, Unknown };
 ImageFormat imageFormatFor(const std::filesystem::path& path);
 
 // zlib level of every PNG written: 1 encodes a 256² render in ≈ 1.8 ms against ≈ 5.7 ms at
-// zlib's default 6 (reference/performance_floors.md), for larger files (a 256² swatch: 21.6 KB
+// zlib's default 6 (docs/PERFORMANCE.md "Floors"), for larger files (a 256² swatch: 21.6 KB
 // with the Up filter used for every row, against 18 KB) — a preview tool's images are written
 // far more often than they are kept.
 inline constexpr int kDefaultPngCompression = 1;

@@ -1,4 +1,5 @@
-// Strip layout arithmetic, the checker texture and the catalogue's consistency with SPEC §5.
+// Strip layout arithmetic, the checker texture and the catalogue's consistency with the
+// figures' choices (docs/MODEL.md §14).
 #include <gtest/gtest.h>
 
 #include <set>

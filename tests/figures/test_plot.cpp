@@ -93,8 +93,8 @@ TEST(Fig2Plot, HandWorkedValues) {
   EXPECT_NEAR(plot.curves[0].data[120].y, 0.5, 1e-12);
   EXPECT_NEAR(plot.curves[1].data[120].y, 0.25, 1e-12);
   EXPECT_NEAR(plot.curves[3].data[120].y, 1.0 / 256.0, 1e-12);
-  // n = 1024 is below 1 % already at 5.5°: 0.5^(1/1024) = cos 2.1°, the half-width of
-  // reference/phong_semantics.md §1.4.
+  // n = 1024 is below 1 % already at 5.5°: 0.5^(1/1024) = cos 2.1°, the half-width at half
+  // maximum of the sharpest lobe.
   EXPECT_NEAR(std::acos(std::pow(0.5, 1.0 / 1024)) * 180.0 / std::numbers::pi, 2.1, 0.05);
   EXPECT_LT(plot.curves[6].data[11].y, 0.01);
 }

@@ -1,4 +1,4 @@
-// Figure 3's table, and the scene files' materials against SPEC §5 (read back through the real
+// Figure 3's table, and the scene files' materials against docs/MODEL.md §14 (read back through the real
 // scene reader, i.e. what the tracer renders).
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ TEST(Fig3Table, MergesIdenticalMaterialsAndEscapes) {
   EXPECT_EQ(html.find("<c>"), std::string::npos);
 }
 
-// The scene files carry SPEC §5's choices.
+// The scene files carry the choices of docs/MODEL.md §14.
 TEST(SceneFiles, MaterialsFollowSpec5) {
   struct Expect {
     int fig;

@@ -113,7 +113,7 @@ TEST(Fig6Trend, HighlightAreaShrinksAsGlossinessGrows) {
 
 // Figure 7: soften removes the specular near the terminator (N·L small) while the highlight's
 // centre barely moves. N·L per pixel is computed here independently: the pixel-centre camera ray
-// (SPEC §7) against the unit sphere of the scene, and the light direction of the scene file.
+// (docs/SCENE.md) against the unit sphere of the scene, and the light direction of the scene file.
 TEST(Fig7Trend, SoftenFadesTheTerminatorNotTheCentre) {
   double band[5];
   int cx[5], cy[5];
@@ -122,7 +122,7 @@ TEST(Fig7Trend, SoftenFadesTheTerminatorNotTheCentre) {
     const PanelImages p = renderCatalogPanel(7, i, kSize, kSpp, &scene);
     ASSERT_EQ(scene.lights.size(), 1u);
     const glm::vec3 L = -glm::normalize(scene.lights[0].direction);
-    // The light is about 110° from the camera (SPEC §5).
+    // The light is about 110° from the camera (docs/MODEL.md §14).
     const glm::vec3 V0 = glm::normalize(scene.camera.eye - scene.camera.target);
     EXPECT_NEAR(std::acos(double{glm::dot(L, V0)}) * 180.0 / 3.14159265358979, 110.0, 2.0);
     band[i] = 0;

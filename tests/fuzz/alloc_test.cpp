@@ -1,5 +1,5 @@
 // Limits: a count in the file never drives an allocation larger than the bytes present
-// (issue 8 item 5, ../shared/reference/3ds_format.md §4.3 rule 4, Assimp #6255/#6259/#6260).
+// (docs/FORMAT_3DS.md §1.1, rule 4).
 //
 // This binary replaces the global operator new with one that records the largest single
 // request while `g_tracking` is set, so each test can state: reading these N bytes asked for

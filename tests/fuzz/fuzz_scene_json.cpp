@@ -1,4 +1,4 @@
-// libFuzzer target: the scene JSON reader (scene/scene_json.h, SPEC §7) on arbitrary text.
+// libFuzzer target: the scene JSON reader (scene/scene_json.h, docs/SCENE.md) on arbitrary text.
 // Invariants: a rejected scene has an error diagnostic; an accepted one has its image size and
 // sample count inside the stated limits, finite camera/lights/materials, and object indices in
 // range. File names in the scene resolve inside an empty temporary folder, so a fuzzed

@@ -1,4 +1,4 @@
-// See invariants.h. The bounds come from the chunk layouts of ../shared/reference/3ds_format.md
+// See invariants.h. The bounds come from the chunk layouts of docs/FORMAT_3DS.md
 // §1.2: a point is 12 bytes, a face 8, a UV 8, a point flag 2, a group entry 2.
 #include "invariants.h"
 

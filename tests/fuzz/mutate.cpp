@@ -1,5 +1,5 @@
 // Deterministic structure-aware mutator; see mutate.h. Chunk layout from
-// ../shared/reference/3ds_format.md §1.2, §1.5–§1.7.
+// docs/FORMAT_3DS.md §2–§4.
 #include "mutate.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Mutation test, executable half (issue 8 item 3; tests/fuzz/README.md "Mutation test").
+// Mutation test, executable half (tests/fuzz/README.md, "Mutation test").
 // Runs deterministic mutants (mutate.h) of the writer3ds fixtures and the corpus through the
 // real programs:
 //   phong3ds dump MUTANT.3ds --json          (even mutants)

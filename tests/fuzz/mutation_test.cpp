@@ -1,4 +1,4 @@
-// Mutation test, in-process half (issue 8 item 3; tests/fuzz/README.md "Mutation test").
+// Mutation test, in-process half (tests/fuzz/README.md, "Mutation test").
 // Deterministic mutants (mutate.h, fixed seeds) of the writer3ds fixtures and the corpus files
 // go through the same library calls as `phong3ds dump` and `3ds2gltf` (pipeline.h). Each must
 // finish within a time bound and keep every invariant. The other half runs mutants through the

@@ -188,7 +188,7 @@ Outcome dumpPipeline(std::span<const uint8_t> bytes, const std::string& filename
     } catch (const std::exception& e) {
       o.violations.push_back("source_3ds JSON of material #" + std::to_string(i) + " threw: " + e.what());
     }
-    try {  // extras.phong: reading it back gives the same material (SPEC §4)
+    try {  // extras.phong: reading it back gives the same material (docs/GLTF.md §3)
       nlohmann::json pj = materialToJson(m);
       o.output += pj.dump();
       Diagnostics back_diag;

@@ -1,4 +1,4 @@
-// Image I/O: the 8-bit rule of SPEC §7, PNG and EXR round trips with metadata, mip-maps and
+// Image I/O: the 8-bit rule of docs/SCENE.md, PNG and EXR round trips with metadata, mip-maps and
 // filtering against hand-computed values, and the lean start-up (PNG never loads OpenImageIO).
 #include <sys/wait.h>
 #include <unistd.h>
