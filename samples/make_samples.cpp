@@ -3,14 +3,14 @@
 // exercise the Phong fields of docs/FORMAT_3DS.md §4 and the scene of docs/MODEL.md §14 (a green Phong
 // sphere and a box, one key light, scene ambient 0.15 grey, a camera).
 // Coordinates are 3DS's: Z up, V up in TEX_VERTS.
+#include <png.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <png.h>
 
 #include "core/atomic_file.h"
 #include "core/diag.h"
@@ -108,9 +108,10 @@ raw::Mesh sphere(glm::vec3 c, float r, int seg, int rings) {
     const double lat = -std::numbers::pi / 2 + std::numbers::pi * i / rings;
     for (int j = 0; j <= seg; ++j) {
       const double lon = 2 * std::numbers::pi * j / seg;
-      const glm::vec3 p(static_cast<float>(std::cos(lat) * std::cos(lon)), static_cast<float>(std::cos(lat) * std::sin(lon)),
-                        static_cast<float>(std::sin(lat)));
-      b.add(c + r * p, glm::vec2(static_cast<float>(j) / static_cast<float>(seg), static_cast<float>(i) / static_cast<float>(rings)));
+      const glm::vec3 p(static_cast<float>(std::cos(lat) * std::cos(lon)),
+                        static_cast<float>(std::cos(lat) * std::sin(lon)), static_cast<float>(std::sin(lat)));
+      b.add(c + r * p, glm::vec2(static_cast<float>(j) / static_cast<float>(seg),
+                                 static_cast<float>(i) / static_cast<float>(rings)));
     }
   }
   auto at = [&](int i, int j) { return static_cast<uint16_t>(i * (seg + 1) + j); };
@@ -129,8 +130,9 @@ raw::Mesh box(glm::vec3 c, glm::vec3 size) {
   MeshBuilder b;
   const glm::vec3 h = size * 0.5f;
   // For each side: normal axis n, and two in-plane axes u, v with u × v = n.
-  const glm::vec3 axes[6][3] = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}, {{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}},
-                                {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}, {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}}};
+  const glm::vec3 axes[6][3] = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
+                                {{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
+                                {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {1, 0, 0}, {0, -1, 0}}};
   for (int s = 0; s < 6; ++s) {
     const glm::vec3 n = axes[s][0], u = axes[s][1], v = axes[s][2];
     const uint16_t p0 = b.add(c + h * (n - u - v), {0, 0});
@@ -175,14 +177,16 @@ raw::File phongScene() {
   // The box's sides alternate between two materials, so its groups are not contiguous:
   // sides +X, +Y, +Z (faces 0,1, 4,5, 8,9) CHECKER, the others METAL — listed in reverse order.
   raw::Mesh bx = box({2.5f, 0, 0}, {1.6f, 1.6f, 1.6f});
-  f.objects.push_back(meshObject("Box01", bx, {{"CHECKER", {9, 8, 5, 4, 1, 0}}, {"METAL", {2, 3, 6, 7, 10, 11}}}));
+  f.objects.push_back(
+      meshObject("Box01", bx, {{"CHECKER", {9, 8, 5, 4, 1, 0}}, {"METAL", {2, 3, 6, 7, 10, 11}}}));
 
   raw::Mesh bulb = sphere({-2.0f, 1.5f, 1.5f}, 0.3f, 12, 6);
   std::vector<uint16_t> bf = allFaces(bulb);
   f.objects.push_back(meshObject("Bulb01", bulb, {{"LAMP", bf}}));
 
   MeshBuilder g;
-  const uint16_t a = g.add({-4, -4, -1}, {0, 0}), b = g.add({4, -4, -1}, {1, 0}), c = g.add({4, 4, -1}, {1, 1}), d = g.add({-4, 4, -1}, {0, 1});
+  const uint16_t a = g.add({-4, -4, -1}, {0, 0}), b = g.add({4, -4, -1}, {1, 0}),
+                 c = g.add({4, 4, -1}, {1, 1}), d = g.add({-4, 4, -1}, {0, 1});
   g.tri(a, b, c, 1);
   g.tri(a, c, d, 1);
   g.m.matrix = std::array<float, 12>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1};
@@ -232,7 +236,8 @@ raw::File materialLibrary() {
     m.phongsoft = true;
     f.materials.push_back(m);
   }
-  for (int16_t gloss : {int16_t{0}, int16_t{10}, int16_t{25}, int16_t{50}, int16_t{75}, int16_t{100}}) f.materials.push_back(maxMaterial("GLOSS " + std::to_string(gloss), c24(26, 140, 26), 100, gloss));
+  for (int16_t gloss : {int16_t{0}, int16_t{10}, int16_t{25}, int16_t{50}, int16_t{75}, int16_t{100}})
+    f.materials.push_back(maxMaterial("GLOSS " + std::to_string(gloss), c24(26, 140, 26), 100, gloss));
   return f;
 }
 
@@ -293,13 +298,15 @@ std::vector<uint8_t> checkerPng() {
       },
       nullptr);
   constexpr int N = 64;
-  png_set_IHDR(png, info, N, N, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, N, N, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   std::vector<uint8_t> row(N * 3);
   for (int y = 0; y < N; ++y) {
     for (int x = 0; x < N; ++x) {
       const uint8_t v = ((x / 8) + (y / 8)) % 2 ? 230 : 40;
-      row[static_cast<size_t>(x * 3)] = row[static_cast<size_t>(x * 3 + 1)] = row[static_cast<size_t>(x * 3 + 2)] = v;
+      row[static_cast<size_t>(x * 3)] = row[static_cast<size_t>(x * 3 + 1)] =
+          row[static_cast<size_t>(x * 3 + 2)] = v;
     }
     png_write_row(png, row.data());
   }
@@ -312,14 +319,16 @@ std::vector<uint8_t> checkerPng() {
 
 int main(int argc, char** argv) {
   if (argc != 2 || std::string(argv[1]) == "--help") {
-    std::fprintf(argc == 2 ? stdout : stderr, "usage: p3ds_make_samples OUTDIR   (writes the bundled sample files)\n");
+    std::fprintf(argc == 2 ? stdout : stderr,
+                 "usage: p3ds_make_samples OUTDIR   (writes the bundled sample files)\n");
     return argc == 2 ? p3ds::kExitOk : p3ds::kExitUsage;
   }
   const std::filesystem::path dir = argv[1];
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
-    std::fprintf(stderr, "p3ds_make_samples: cannot create %s: %s\n", dir.string().c_str(), ec.message().c_str());
+    std::fprintf(stderr, "p3ds_make_samples: cannot create %s: %s\n", dir.string().c_str(),
+                 ec.message().c_str());
     return p3ds::kExitWriteFailed;
   }
   const std::vector<uint8_t> png = checkerPng();

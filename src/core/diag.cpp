@@ -50,7 +50,8 @@ void Diagnostics::setFile(std::string file) {
 bool Diagnostics::hasErrors() const { return count(Severity::Error) > 0; }
 
 size_t Diagnostics::count(Severity s) const {
-  return static_cast<size_t>(std::count_if(items_.begin(), items_.end(), [s](const Diagnostic& d) { return d.severity == s; }));
+  return static_cast<size_t>(
+      std::count_if(items_.begin(), items_.end(), [s](const Diagnostic& d) { return d.severity == s; }));
 }
 
 void Diagnostics::append(const Diagnostics& other) {

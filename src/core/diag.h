@@ -33,11 +33,21 @@ class Diagnostics {
   explicit Diagnostics(std::string file = {}) : file_(std::move(file)) {}
 
   void add(Severity s, std::optional<uint64_t> offset, std::string where, std::string message);
-  void info(std::string where, std::string message) { add(Severity::Info, std::nullopt, std::move(where), std::move(message)); }
-  void warn(std::string where, std::string message) { add(Severity::Warning, std::nullopt, std::move(where), std::move(message)); }
-  void error(std::string where, std::string message) { add(Severity::Error, std::nullopt, std::move(where), std::move(message)); }
-  void warnAt(uint64_t offset, std::string where, std::string message) { add(Severity::Warning, offset, std::move(where), std::move(message)); }
-  void errorAt(uint64_t offset, std::string where, std::string message) { add(Severity::Error, offset, std::move(where), std::move(message)); }
+  void info(std::string where, std::string message) {
+    add(Severity::Info, std::nullopt, std::move(where), std::move(message));
+  }
+  void warn(std::string where, std::string message) {
+    add(Severity::Warning, std::nullopt, std::move(where), std::move(message));
+  }
+  void error(std::string where, std::string message) {
+    add(Severity::Error, std::nullopt, std::move(where), std::move(message));
+  }
+  void warnAt(uint64_t offset, std::string where, std::string message) {
+    add(Severity::Warning, offset, std::move(where), std::move(message));
+  }
+  void errorAt(uint64_t offset, std::string where, std::string message) {
+    add(Severity::Error, offset, std::move(where), std::move(message));
+  }
 
   const std::vector<Diagnostic>& items() const { return items_; }
   const std::string& file() const { return file_; }

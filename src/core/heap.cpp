@@ -55,7 +55,8 @@ void keepHeapMapped() {
   const uintptr_t a = (lo + kHuge - 1) & ~(kHuge - 1);
   const uintptr_t e = (lo + kProbe) & ~(kHuge - 1);
   // Only if the probe came from the brk heap (the break above it) and a whole huge page fits.
-  const bool advised = top >= lo + kProbe && e > a && madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE) == 0;
+  const bool advised =
+      top >= lo + kProbe && e > a && madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE) == 0;
   g_huge_heap = advised;
   std::free(probe);  // back into the top chunk, which starts at the probe again
   // Fill the heap below the first boundary with one block that is never touched (so it costs

@@ -1,6 +1,5 @@
 // The 3ds2gltf command line (docs/CLI.md): help, version, usage errors, exit codes, tree mode.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -76,7 +75,8 @@ TEST_F(Cli3ds2gltf, UnreadableInputIsOneErrorLine) {
   // An empty file and a file that is not 3DS: exactly one line, naming the file, with or without
   // -q (the reader's error is reported once, as the result).
   p3ds::fixtures::writeBytes(dir_ / "in" / "empty.3ds", {});
-  p3ds::fixtures::writeBytes(dir_ / "in" / "text.3ds", {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '\n'});
+  p3ds::fixtures::writeBytes(dir_ / "in" / "text.3ds",
+                             {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '\n'});
   for (const char* name : {"empty.3ds", "text.3ds"})
     for (const char* flag : {"-q ", ""}) {
       CliRun r = run(flag + q(dir_ / "in" / name) + " -o " + q(dir_ / "o.gltf"));
@@ -94,7 +94,8 @@ TEST_F(Cli3ds2gltf, TreeModeWithMoreThreadsThanCores) {
   CliRun r = run("-q -j 4 " + q(dir_ / "in") + " -o " + q(dir_ / "out"));
   EXPECT_EQ(r.code, 0) << r.out;
   size_t inputs = 0, outputs = 0;
-  for (const auto& e : fs::directory_iterator(dir_ / "in")) inputs += e.path().extension() == ".3ds" || e.path().extension() == ".mli";
+  for (const auto& e : fs::directory_iterator(dir_ / "in"))
+    inputs += e.path().extension() == ".3ds" || e.path().extension() == ".mli";
   for (const auto& e : fs::directory_iterator(dir_ / "out")) outputs += e.path().extension() == ".gltf";
   EXPECT_GT(inputs, 3u);
   EXPECT_EQ(outputs, inputs);
@@ -118,7 +119,8 @@ TEST_F(Cli3ds2gltf, SingleFileQuietAndVerbose) {
   EXPECT_TRUE(fs::exists(dir_ / "out.glb"));
   CliRun v = run("-v " + q(dir_ / "in" / "quad.3ds") + " -o " + q(dir_ / "quad.gltf"));
   EXPECT_EQ(v.code, 0);
-  EXPECT_NE(v.out.find("1 materials, 1 meshes, 1 primitives, 2 triangles, 4 vertices"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("1 materials, 1 meshes, 1 primitives, 2 triangles, 4 vertices"), std::string::npos)
+      << v.out;
 }
 
 TEST_F(Cli3ds2gltf, TexturePathIsSearchedAfterTheModelFolder) {
@@ -128,7 +130,8 @@ TEST_F(Cli3ds2gltf, TexturePathIsSearchedAfterTheModelFolder) {
   EXPECT_EQ(without.code, 0);
   EXPECT_NE(without.out.find("CHECKERB.PNG' not found"), std::string::npos) << without.out;
   EXPECT_FALSE(fs::exists(dir_ / "CheckerBoard.png"));
-  CliRun with = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " + q(dir_ / "maps"));
+  CliRun with =
+      run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " + q(dir_ / "maps"));
   EXPECT_EQ(with.code, 0);
   EXPECT_EQ(with.out.find("CHECKERB.PNG' not found"), std::string::npos) << with.out;
   EXPECT_TRUE(fs::exists(dir_ / "CheckerBoard.png"));  // copied next to the output

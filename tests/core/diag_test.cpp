@@ -23,7 +23,8 @@ TEST(EscapeControl, ControlBytesAndDeleteOnly) {
 }
 
 TEST(Diagnostic, EveryPartPresent) {
-  const Diagnostic d{Severity::Error, "model.3ds", 0x1A2C, "M3DMAGIC/MDATA", "chunk length 4096 exceeds parent end 0x1A40"};
+  const Diagnostic d{Severity::Error, "model.3ds", 0x1A2C, "M3DMAGIC/MDATA",
+                     "chunk length 4096 exceeds parent end 0x1A40"};
   EXPECT_EQ(d.str(), "model.3ds @0x1A2C in M3DMAGIC/MDATA: chunk length 4096 exceeds parent end 0x1A40");
 }
 

@@ -30,11 +30,13 @@ int main(int argc, char** argv) {
   };
   for (int n : figures::test::kStripGoldens) {
     const std::string id = "fig" + std::to_string(n);
-    report(id + ".png", writePng(dir / (id + ".png"), figures::test::stripGolden(n), {{"phong3ds:golden", id}}, {}, 9));
+    report(id + ".png",
+           writePng(dir / (id + ".png"), figures::test::stripGolden(n), {{"phong3ds:golden", id}}, {}, 9));
   }
   ImageF plot;
   std::string err = figures::test::fig2Golden(plot);
-  report("fig2.png", err.empty() ? writePng(dir / "fig2.png", plot, {{"phong3ds:golden", "fig2"}}, {}, 9) : err);
+  report("fig2.png",
+         err.empty() ? writePng(dir / "fig2.png", plot, {{"phong3ds:golden", "fig2"}}, {}, 9) : err);
   report("fig3.md", writeFileAtomic(dir / "fig3.md", figures::test::fig3Golden()));
   return failed ? 2 : 0;
 }

@@ -7,7 +7,8 @@ namespace p3ds::figures {
 namespace {
 
 TEST(Gallery, ImagesCarryExpectedSizesAndRelativePaths) {
-  GallerySection s{"fig5", "Figure 5", "caption <&>", {{"fig5.png", "strip", 1620, 330}}, "", {{"fig5/a b.png", "a"}}};
+  GallerySection s{
+      "fig5", "Figure 5", "caption <&>", {{"fig5.png", "strip", 1620, 330}}, "", {{"fig5/a b.png", "a"}}};
   const std::string html = galleryHtml({s}, "intro");
   EXPECT_NE(html.find("<img src=\"fig5.png\""), std::string::npos);
   EXPECT_NE(html.find("data-expect-width=\"1620\" data-expect-height=\"330\""), std::string::npos);

@@ -60,10 +60,10 @@ TEST(SceneFiles, MaterialsFollowSpec5) {
     size_t panel;
     float level, gloss, soften;
   };
-  const Expect cases[] = {{5, 0, 0.0f, 0.3f, 0.1f},  {5, 3, 1.0f, 0.3f, 0.1f},  {5, 5, 5.0f, 0.3f, 0.1f},
-                          {6, 0, 1.0f, 0.0f, 0.1f},  {6, 2, 1.0f, 0.25f, 0.1f}, {6, 5, 1.0f, 1.0f, 0.1f},
-                          {7, 0, 2.0f, 0.1f, 0.0f},  {7, 3, 2.0f, 0.1f, 0.6f},  {7, 4, 2.0f, 0.1f, 1.0f},
-                          {4, 1, 0.0f, 0.3f, 0.1f},  {1, 3, 1.0f, 0.3f, 0.1f}};
+  const Expect cases[] = {{5, 0, 0.0f, 0.3f, 0.1f}, {5, 3, 1.0f, 0.3f, 0.1f},  {5, 5, 5.0f, 0.3f, 0.1f},
+                          {6, 0, 1.0f, 0.0f, 0.1f}, {6, 2, 1.0f, 0.25f, 0.1f}, {6, 5, 1.0f, 1.0f, 0.1f},
+                          {7, 0, 2.0f, 0.1f, 0.0f}, {7, 3, 2.0f, 0.1f, 0.6f},  {7, 4, 2.0f, 0.1f, 1.0f},
+                          {4, 1, 0.0f, 0.3f, 0.1f}, {1, 3, 1.0f, 0.3f, 0.1f}};
   for (const auto& e : cases) {
     const PanelDef& p = findFigure(e.fig)->panels[e.panel];
     Scene s;
@@ -96,7 +96,8 @@ TEST(SceneFiles, MaterialsFollowSpec5) {
     }
   }
   // Figure 1: one panel per term, then all three.
-  const bool terms[4][3] = {{true, false, false}, {false, true, false}, {false, false, true}, {true, true, true}};
+  const bool terms[4][3] = {
+      {true, false, false}, {false, true, false}, {false, false, true}, {true, true, true}};
   for (size_t i = 0; i < 4; ++i) {
     Scene s;
     Diagnostics d;

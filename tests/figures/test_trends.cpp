@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-
 #include <glm/geometric.hpp>
 
 #include "figures/catalog.h"
@@ -129,8 +128,8 @@ TEST(Fig7Trend, SoftenFadesTheTerminatorNotTheCentre) {
     float best = -1;
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
-        const CameraRay r = cameraRay(scene.camera, kSize, kSize, static_cast<float>(x) + 0.5f,
-                                      static_cast<float>(y) + 0.5f);
+        const CameraRay r =
+            cameraRay(scene.camera, kSize, kSize, static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
         const glm::vec3 f = r.origin - scene.objects[0].center;
         const float b = glm::dot(f, r.direction), c = glm::dot(f, f) - 1.0f, disc = b * b - c;
         const float s = p.specular.at(x, y).x;
@@ -146,8 +145,9 @@ TEST(Fig7Trend, SoftenFadesTheTerminatorNotTheCentre) {
       }
   }
   for (size_t i = 0; i < 5; ++i)
-    std::printf("fig7 panel %zu: specular near the terminator (0 < N.L < 0.15) %.2f, brightest pixel (%d, %d)\n", i,
-                band[i], cx[i], cy[i]);
+    std::printf(
+        "fig7 panel %zu: specular near the terminator (0 < N.L < 0.15) %.2f, brightest pixel (%d, %d)\n", i,
+        band[i], cx[i], cy[i]);
   for (size_t i = 1; i < 5; ++i) EXPECT_LT(band[i], band[i - 1]) << "soften step " << i;
   EXPECT_LT(band[4], 0.1 * band[0]);  // soften 1 removes > 90 % of it (closed form: 97 %)
   // The highlight's brightest pixel moves by at most 5 px of 128 (the sphere's image radius is

@@ -12,8 +12,8 @@
 #include <new>
 #include <vector>
 
-#include "reader/reader.h"
 #include "image/image.h"
+#include "reader/reader.h"
 
 namespace {
 std::atomic<bool> g_tracking{false};
@@ -54,11 +54,20 @@ namespace {
 
 struct Bytes {
   std::vector<uint8_t> b;
-  Bytes& u8(unsigned v) { b.push_back(static_cast<uint8_t>(v)); return *this; }
+  Bytes& u8(unsigned v) {
+    b.push_back(static_cast<uint8_t>(v));
+    return *this;
+  }
   Bytes& u16(unsigned v) { return u8(v & 0xFF).u8((v >> 8) & 0xFF); }
   Bytes& u32(uint32_t v) { return u16(v & 0xFFFF).u16(v >> 16); }
-  Bytes& str(const char* s) { while (*s) u8(static_cast<unsigned char>(*s++)); return u8(0); }
-  Bytes& raw(const std::vector<uint8_t>& v) { b.insert(b.end(), v.begin(), v.end()); return *this; }
+  Bytes& str(const char* s) {
+    while (*s) u8(static_cast<unsigned char>(*s++));
+    return u8(0);
+  }
+  Bytes& raw(const std::vector<uint8_t>& v) {
+    b.insert(b.end(), v.begin(), v.end());
+    return *this;
+  }
 };
 
 // A chunk with the given payload; length = 6 + payload.
@@ -188,11 +197,12 @@ TEST(AllocLimits, DeepNestingIsBoundedAndCheap) {
 // A 69-byte PNG whose IHDR claims 30000 × 30000 RGB8 pixels (2.7 GB decoded, 10.8 GB as
 // float RGB), then one tiny IDAT. A texture named by a hostile .3ds or scene can be this: it
 // must be refused by its header (a stated size limit), not allocated and then found short.
-const std::vector<uint8_t> kHugePng = {
-    0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
-    0x75, 0x30, 0x00, 0x00, 0x75, 0x30, 0x08, 0x02, 0x00, 0x00, 0x00, 0xE9, 0x45, 0x6F, 0xED, 0x00, 0x00, 0x00,
-    0x0C, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9C, 0x63, 0x60, 0xA0, 0x0C, 0x00, 0x00, 0x00, 0x40, 0x00, 0x01, 0xB7,
-    0x34, 0x7C, 0xEF, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
+const std::vector<uint8_t> kHugePng = {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D,
+                                       0x49, 0x48, 0x44, 0x52, 0x00, 0x00, 0x75, 0x30, 0x00, 0x00, 0x75, 0x30,
+                                       0x08, 0x02, 0x00, 0x00, 0x00, 0xE9, 0x45, 0x6F, 0xED, 0x00, 0x00, 0x00,
+                                       0x0C, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9C, 0x63, 0x60, 0xA0, 0x0C, 0x00,
+                                       0x00, 0x00, 0x40, 0x00, 0x01, 0xB7, 0x34, 0x7C, 0xEF, 0x00, 0x00, 0x00,
+                                       0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
 
 TEST(AllocLimits, PngClaiming30000x30000PixelsIsRefusedWithoutAllocatingIt) {
   ASSERT_EQ(kHugePng.size(), 69u);
@@ -207,7 +217,8 @@ TEST(AllocLimits, PngClaiming30000x30000PixelsIsRefusedWithoutAllocatingIt) {
   }
   g_tracking = false;
   EXPECT_FALSE(err.empty()) << "a 69-byte PNG cannot hold 30000 x 30000 pixels";
-  EXPECT_NE(err, "<bad_alloc escaped decodePng>") << "decodePng tried to allocate " << g_largest.load() << " bytes";
+  EXPECT_NE(err, "<bad_alloc escaped decodePng>")
+      << "decodePng tried to allocate " << g_largest.load() << " bytes";
   EXPECT_LT(g_largest.load(), size_t{256} << 20) << "largest single allocation while decoding";
 }
 

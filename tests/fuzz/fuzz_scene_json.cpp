@@ -56,15 +56,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const auto& l : scene.lights)
     if (!finite3(l.position) || !finite3(l.direction) || !finite3(l.color)) fail("non-finite light");
   for (const auto& m : scene.materials)
-    if (!finite3(m.diffuse) || !finite3(m.ambient) || !finite3(m.specular) || !std::isfinite(m.specular_level) ||
-        !std::isfinite(m.glossiness) || !std::isfinite(m.opacity) || !std::isfinite(m.soften))
+    if (!finite3(m.diffuse) || !finite3(m.ambient) || !finite3(m.specular) ||
+        !std::isfinite(m.specular_level) || !std::isfinite(m.glossiness) || !std::isfinite(m.opacity) ||
+        !std::isfinite(m.soften))
       fail("non-finite material '" + m.name + "'");
   for (const auto& o : scene.objects) {
     if (o.type != p3ds::ObjectDesc::Type::Mesh &&
         (o.material < 0 || static_cast<size_t>(o.material) >= scene.materials.size()))
       fail("object material index out of range");
-    if (o.type == p3ds::ObjectDesc::Type::Sphere && !(o.radius > 0 && std::isfinite(o.radius))) fail("bad radius accepted");
-    if (o.type == p3ds::ObjectDesc::Type::Mesh && (o.mesh < 0 || static_cast<size_t>(o.mesh) >= scene.meshes.size()))
+    if (o.type == p3ds::ObjectDesc::Type::Sphere && !(o.radius > 0 && std::isfinite(o.radius)))
+      fail("bad radius accepted");
+    if (o.type == p3ds::ObjectDesc::Type::Mesh &&
+        (o.mesh < 0 || static_cast<size_t>(o.mesh) >= scene.meshes.size()))
       fail("object mesh index out of range");
   }
   return 0;

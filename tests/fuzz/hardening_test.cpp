@@ -5,16 +5,14 @@
 //   <tmp>/model/model.3ds         the input, whose map names try to reach them
 //   <tmp>/model/ok.png            the one texture that may be used (the control)
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "proc.h"
@@ -28,7 +26,9 @@ using p3ds::fuzz::slurpText;
 
 // PNG signature + a marker: enough for the glTF writer's PNG sniffing, and findable in any
 // output that copied or embedded the bytes.
-std::string pngWithMarker(const std::string& marker) { return std::string("\x89PNG\r\n\x1a\n", 8) + marker + std::string(64, '\0'); }
+std::string pngWithMarker(const std::string& marker) {
+  return std::string("\x89PNG\r\n\x1a\n", 8) + marker + std::string(64, '\0');
+}
 
 void writeFile(const fs::path& p, const std::string& bytes) {
   fs::create_directories(p.parent_path());
@@ -107,10 +107,17 @@ void checkNothingOutsideIsCopied(bool glb) {
   writeFile(t.root / "secret.png", pngWithMarker("SECRET-PARENT"));
   writeFile(model / "ok.png", pngWithMarker("OK-MARKER"));
   fs::create_symlink(t.root / "secret.png", model / "link.png");
-  const std::vector<std::string> names = {
-      "ok.png", "../secret.png", "..\\secret.png", "../outside/secret.png", "..\\OUTSIDE\\SECRET.PNG",
-      (t.root / "outside" / "secret.png").string(), "C:..\\secret.png", "C:\\secret.png", "link.png",
-      "sub/../../secret.png", "\\\\host\\share\\secret.png"};
+  const std::vector<std::string> names = {"ok.png",
+                                          "../secret.png",
+                                          "..\\secret.png",
+                                          "../outside/secret.png",
+                                          "..\\OUTSIDE\\SECRET.PNG",
+                                          (t.root / "outside" / "secret.png").string(),
+                                          "C:..\\secret.png",
+                                          "C:\\secret.png",
+                                          "link.png",
+                                          "sub/../../secret.png",
+                                          "\\\\host\\share\\secret.png"};
   writeFile(model / "model.3ds", modelWithMaps(names));
   fs::create_directories(out);
   const fs::path dest = out / (glb ? "model.glb" : "model.gltf");
@@ -118,8 +125,10 @@ void checkNothingOutsideIsCopied(bool glb) {
   ASSERT_EQ(r.exit_code, 0) << r.describe() << "\n" << slurpText(t.root / "stderr.txt");
   ASSERT_TRUE(fs::exists(dest));
   // Control: the allowed texture did make it into the output.
-  EXPECT_FALSE(filesContaining(out, "OK-MARKER").empty()) << "ok.png was not copied/embedded: the check below would prove nothing";
-  for (const auto& p : filesContaining(out, "SECRET-")) ADD_FAILURE() << "a file from outside the model folder reached " << p;
+  EXPECT_FALSE(filesContaining(out, "OK-MARKER").empty())
+      << "ok.png was not copied/embedded: the check below would prove nothing";
+  for (const auto& p : filesContaining(out, "SECRET-"))
+    ADD_FAILURE() << "a file from outside the model folder reached " << p;
   EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), glb ? 1 : 3)
       << "expected only model.gltf + model.bin + ok.png (or model.glb)";
   if (!glb) {
@@ -159,7 +168,8 @@ TEST(HostileOutputs, ConverterNeverOverwritesAnInputThroughItsBinSidecar) {
   writeFile(t.root / "scene.bin", bytes);  // the input is named like the .bin the .gltf gets
   auto r = run({kGltf, (t.root / "scene.bin").string(), "-o", (t.root / "scene.gltf").string()}, t.root);
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.describe();
-  EXPECT_EQ(slurpText(t.root / "scene.bin"), std::string(bytes.begin(), bytes.end())) << "the input was overwritten by the .bin";
+  EXPECT_EQ(slurpText(t.root / "scene.bin"), std::string(bytes.begin(), bytes.end()))
+      << "the input was overwritten by the .bin";
 }
 
 TEST(HostileOutputs, ConverterWritingIntoTheModelFolderLeavesItsTextureIntact) {
@@ -178,10 +188,12 @@ TEST(HostileOutputs, FailedConversionLeavesTheOldOutputAndNoTemporary) {
   TempDir t("failed");
   writeFile(t.root / "bad.3ds", std::string("not a 3ds file at all"));
   writeFile(t.root / "out" / "model.gltf", std::string("OLD CONTENT"));
-  auto r = run({kGltf, (t.root / "bad.3ds").string(), "-o", (t.root / "out" / "model.gltf").string()}, t.root);
+  auto r =
+      run({kGltf, (t.root / "bad.3ds").string(), "-o", (t.root / "out" / "model.gltf").string()}, t.root);
   EXPECT_EQ(r.exit_code, 2) << r.describe();
   EXPECT_EQ(slurpText(t.root / "out" / "model.gltf"), "OLD CONTENT");
-  EXPECT_EQ(std::distance(fs::directory_iterator(t.root / "out"), fs::directory_iterator()), 1) << "a temporary or .bin was left";
+  EXPECT_EQ(std::distance(fs::directory_iterator(t.root / "out"), fs::directory_iterator()), 1)
+      << "a temporary or .bin was left";
 }
 
 // A big mesh so that the conversion takes long enough to be interrupted part way.
@@ -197,12 +209,15 @@ std::vector<uint8_t> bigModel() {
     o.mesh = p3ds::raw::Mesh{};
     const int n = 180;  // 180 × 180 points, 2 × 179² faces per object
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) o.mesh->points.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>((x * y + obj) % 7)});
+      for (int x = 0; x < n; ++x)
+        o.mesh->points.push_back(
+            {static_cast<float>(x), static_cast<float>(y), static_cast<float>((x * y + obj) % 7)});
     for (int y = 0; y + 1 < n; ++y)
       for (int x = 0; x + 1 < n; ++x) {
         auto i = static_cast<uint16_t>(y * n + x);
         o.mesh->faces.push_back({i, static_cast<uint16_t>(i + 1), static_cast<uint16_t>(i + n), 7});
-        o.mesh->faces.push_back({static_cast<uint16_t>(i + 1), static_cast<uint16_t>(i + n + 1), static_cast<uint16_t>(i + n), 7});
+        o.mesh->faces.push_back({static_cast<uint16_t>(i + 1), static_cast<uint16_t>(i + n + 1),
+                                 static_cast<uint16_t>(i + n), 7});
       }
     o.mesh->smoothing.assign(o.mesh->faces.size(), 1u);
     f.objects.push_back(o);
@@ -250,10 +265,13 @@ TEST(HostileOutputs, InterruptedConversionLeavesTheOldOutputOrTheWholeNewOne) {
         ++leftovers;
         fs::remove(e.path());
       }
-    if (i + 1 == fractions.size() && interrupted == 0) fractions.push_back(std::max(fractions.back() / 2, 0.005));
+    if (i + 1 == fractions.size() && interrupted == 0)
+      fractions.push_back(std::max(fractions.back() / 2, 0.005));
   }
-  std::printf("[hardening] full conversion %.3f s; %zu of %zu runs interrupted by SIGTERM; %zu temporary file(s) left\n",
-              seconds, interrupted, runs, leftovers);
+  std::printf(
+      "[hardening] full conversion %.3f s; %zu of %zu runs interrupted by SIGTERM; %zu temporary file(s) "
+      "left\n",
+      seconds, interrupted, runs, leftovers);
   EXPECT_GE(interrupted, 1u) << "no run was interrupted: the test checked nothing";
   EXPECT_EQ(leftovers, 0u) << "an interrupted run left its temporary file behind";
 }
@@ -279,7 +297,8 @@ void killedWhileWriting(int sig) {
   EXPECT_EQ(WTERMSIG(status), sig);
   EXPECT_EQ(slurpText(kept), "whole");
   EXPECT_FALSE(fs::exists(cut));
-  for (const auto& e : fs::directory_iterator(t.root)) EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  for (const auto& e : fs::directory_iterator(t.root))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 TEST(HostileOutputs, SigtermWhileWritingLeavesNoTemporary) { killedWhileWriting(SIGTERM); }
 TEST(HostileOutputs, SigintWhileWritingLeavesNoTemporary) { killedWhileWriting(SIGINT); }
@@ -289,11 +308,14 @@ TEST(HostileOutputs, SigintWhileWritingLeavesNoTemporary) { killedWhileWriting(S
 const std::string kPhong = P3DS_PHONG3DS_EXE;
 
 std::string tinyScene(const std::string& image_extra = "", const std::string& map_file = "") {
-  std::string maps = map_file.empty() ? "" : R"(, "maps": {"diffuse": {"file": ")" + map_file + R"(", "amount": 1.0}})";
+  std::string maps =
+      map_file.empty() ? "" : R"(, "maps": {"diffuse": {"file": ")" + map_file + R"(", "amount": 1.0}})";
   return R"({"camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 35},
-  "image": {"width": 8, "height": 8, "spp": 1)" + image_extra + R"(},
+  "image": {"width": 8, "height": 8, "spp": 1)" +
+         image_extra + R"(},
   "lights": [{"type": "point", "position": [-3, 3, 3], "color": [1, 1, 1]}],
-  "materials": {"green": {"diffuse": [0.1, 0.55, 0.1])" + maps + R"(}},
+  "materials": {"green": {"diffuse": [0.1, 0.55, 0.1])" +
+         maps + R"(}},
   "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "green"}]})";
 }
 
@@ -302,7 +324,9 @@ TEST(HostileOutputs, RenderRefusesToWriteOverItsSceneFile) {
   const std::string scene = tinyScene();
   writeFile(t.root / "scene.json", scene);
   fs::create_symlink(t.root / "scene.json", t.root / "out.png");
-  auto r = run({kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "out.png").string(), "-q"}, t.root);
+  auto r =
+      run({kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "out.png").string(), "-q"},
+          t.root);
   EXPECT_NE(r.exit_code, 0) << r.describe();
   EXPECT_EQ(slurpText(t.root / "scene.json"), scene);
 }
@@ -310,15 +334,18 @@ TEST(HostileOutputs, RenderRefusesToWriteOverItsSceneFile) {
 TEST(HostileOutputs, RenderRefusesToWriteOverATextureItReads) {
   TempDir t("render_texture");
   // A real 2x2 grey PNG texture (71 bytes: signature, IHDR, IDAT, IEND).
-  const unsigned char png[] = {
-      0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00, 0x00, 0x02,
-      0x00, 0x00, 0x00, 0x02, 0x08, 0x00, 0x00, 0x00, 0x00, 0x57, 0xDD, 0x52, 0xF8, 0x00, 0x00, 0x00, 0x0E, 0x49, 0x44, 0x41,
-      0x54, 0x78, 0x9C, 0x63, 0x68, 0x68, 0x60, 0x68, 0x68, 0x00, 0x00, 0x06, 0x06, 0x02, 0x01, 0x2C, 0xC1, 0x50, 0xD7, 0x00,
-      0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
+  const unsigned char png[] = {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A, 0x00, 0x00, 0x00, 0x0D,
+                               0x49, 0x48, 0x44, 0x52, 0x00, 0x00, 0x00, 0x02, 0x00, 0x00, 0x00, 0x02,
+                               0x08, 0x00, 0x00, 0x00, 0x00, 0x57, 0xDD, 0x52, 0xF8, 0x00, 0x00, 0x00,
+                               0x0E, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9C, 0x63, 0x68, 0x68, 0x60, 0x68,
+                               0x68, 0x00, 0x00, 0x06, 0x06, 0x02, 0x01, 0x2C, 0xC1, 0x50, 0xD7, 0x00,
+                               0x00, 0x00, 0x00, 0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82};
   const std::string tex(reinterpret_cast<const char*>(png), sizeof png);
   writeFile(t.root / "tex.png", tex);
   writeFile(t.root / "scene.json", tinyScene("", "tex.png"));
-  auto r = run({kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "tex.png").string(), "-q"}, t.root);
+  auto r =
+      run({kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "tex.png").string(), "-q"},
+          t.root);
   EXPECT_NE(r.exit_code, 0) << r.describe() << ": the render replaced the texture it was reading";
   EXPECT_EQ(slurpText(t.root / "tex.png"), tex);
 }
@@ -336,13 +363,15 @@ TEST(HostileLimits, SceneImageSizeAndSamplesAreBoundedWithAClearError) {
                {R"(, "width": 1e300)", "width"}};
   for (const auto& c : cases) {
     writeFile(t.root / "scene.json", tinyScene(c.extra));
-    auto r = run({kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "out.png").string()}, t.root, 20);
+    auto r = run({kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "out.png").string()},
+                 t.root, 20);
     EXPECT_EQ(r.exit_code, 2) << c.extra << ": " << r.describe();
     std::string first;
     const size_t lines = p3ds::fuzz::countLines(t.root / "stderr.txt", &first);
     EXPECT_GE(lines, 1u) << c.extra;
     EXPECT_LE(lines, 5u) << c.extra;
-    EXPECT_NE(first.find(c.key), std::string::npos) << c.extra << ": the error should name the key; got: " << first;
+    EXPECT_NE(first.find(c.key), std::string::npos)
+        << c.extra << ": the error should name the key; got: " << first;
     EXPECT_FALSE(fs::exists(t.root / "out.png")) << c.extra;
   }
 }
@@ -350,14 +379,17 @@ TEST(HostileLimits, SceneImageSizeAndSamplesAreBoundedWithAClearError) {
 TEST(HostileLimits, FlagImageSizeAndSamplesAreBoundedWithAClearError) {
   TempDir t("limits_flags");
   writeFile(t.root / "scene.json", tinyScene());
-  const std::vector<std::vector<std::string>> cases = {
-      {"--size", "100000"}, {"--size", "16384x16384"}, {"--size", "0"}, {"--spp", "5000"}, {"--spp", "-1"}, {"--spp", "1e9"}};
+  const std::vector<std::vector<std::string>> cases = {{"--size", "100000"}, {"--size", "16384x16384"},
+                                                       {"--size", "0"},      {"--spp", "5000"},
+                                                       {"--spp", "-1"},      {"--spp", "1e9"}};
   for (const auto& c : cases) {
-    std::vector<std::string> argv = {kPhong, "render", (t.root / "scene.json").string(), "-o", (t.root / "out.png").string()};
+    std::vector<std::string> argv = {kPhong, "render", (t.root / "scene.json").string(), "-o",
+                                     (t.root / "out.png").string()};
     argv.insert(argv.end(), c.begin(), c.end());
     auto r = run(argv, t.root, 20);
     EXPECT_EQ(r.exit_code, 1) << c[0] << " " << c[1] << ": " << r.describe();
-    EXPECT_NE(slurpText(t.root / "stderr.txt").find(c[0]), std::string::npos) << c[0] << " " << c[1] << ": the error should name the flag";
+    EXPECT_NE(slurpText(t.root / "stderr.txt").find(c[0]), std::string::npos)
+        << c[0] << " " << c[1] << ": the error should name the flag";
     EXPECT_FALSE(fs::exists(t.root / "out.png"));
   }
 }

@@ -5,13 +5,18 @@
 namespace p3ds::fuzz {
 namespace {
 
-void bounded(std::vector<std::string>& out, const std::string& what, size_t count, size_t unit, size_t input) {
+void bounded(std::vector<std::string>& out, const std::string& what, size_t count, size_t unit,
+             size_t input) {
   if (count > 0 && count > input / unit)
-    out.push_back(what + ": " + std::to_string(count) + " entries cannot come from " + std::to_string(input) + " bytes");
+    out.push_back(what + ": " + std::to_string(count) + " entries cannot come from " + std::to_string(input) +
+                  " bytes");
 }
 
-void boundedString(std::vector<std::string>& out, const std::string& what, const std::string& s, size_t input) {
-  if (s.size() > input) out.push_back(what + ": string of " + std::to_string(s.size()) + " bytes from a " + std::to_string(input) + "-byte input");
+void boundedString(std::vector<std::string>& out, const std::string& what, const std::string& s,
+                   size_t input) {
+  if (s.size() > input)
+    out.push_back(what + ": string of " + std::to_string(s.size()) + " bytes from a " +
+                  std::to_string(input) + "-byte input");
 }
 
 }  // namespace
@@ -26,9 +31,12 @@ std::vector<std::string> checkReadResult(const ReadResult& r, size_t input_size,
   if (!r.ok && r.diagnostics.items().empty()) out.push_back("ok == false without a diagnostic saying why");
   for (const auto& d : r.diagnostics.items()) {
     if (d.message.empty()) out.push_back("a diagnostic without a message");
-    if (d.file != filename) out.push_back("diagnostic names file '" + d.file + "', expected '" + filename + "'");
-    if (d.offset && *d.offset > input_size) out.push_back("diagnostic offset " + std::to_string(*d.offset) + " past the input end");
-    if (d.str().find('\n') != std::string::npos) out.push_back("a diagnostic spans several lines: " + d.str());
+    if (d.file != filename)
+      out.push_back("diagnostic names file '" + d.file + "', expected '" + filename + "'");
+    if (d.offset && *d.offset > input_size)
+      out.push_back("diagnostic offset " + std::to_string(*d.offset) + " past the input end");
+    if (d.str().find('\n') != std::string::npos)
+      out.push_back("a diagnostic spans several lines: " + d.str());
   }
   bounded(out, "materials", f.materials.size(), 6, input_size);
   bounded(out, "objects", f.objects.size(), 6, input_size);
@@ -44,7 +52,8 @@ std::vector<std::string> checkReadResult(const ReadResult& r, size_t input_size,
     const auto& o = f.objects[oi];
     const std::string where = "object " + std::to_string(oi) + " '" + o.name.substr(0, 40) + "'";
     boundedString(out, where + " name", o.name, input_size);
-    if (materials_only && (o.light || o.camera)) out.push_back(where + ": materialsOnly read a light or camera");
+    if (materials_only && (o.light || o.camera))
+      out.push_back(where + ": materialsOnly read a light or camera");
     if (!o.mesh) continue;
     const auto& m = *o.mesh;
     if (materials_only && (!m.points.empty() || !m.faces.empty() || !m.groups.empty() || !m.uvs.empty()))
@@ -61,8 +70,9 @@ std::vector<std::string> checkReadResult(const ReadResult& r, size_t input_size,
     for (size_t i = 0; i < m.faces.size(); ++i) {
       const auto& fc = m.faces[i];
       if (fc.a >= np || fc.b >= np || fc.c >= np) {
-        out.push_back(where + ": face " + std::to_string(i) + " (" + std::to_string(fc.a) + "," + std::to_string(fc.b) +
-                      "," + std::to_string(fc.c) + ") indexes past " + std::to_string(np) + " points");
+        out.push_back(where + ": face " + std::to_string(i) + " (" + std::to_string(fc.a) + "," +
+                      std::to_string(fc.b) + "," + std::to_string(fc.c) + ") indexes past " +
+                      std::to_string(np) + " points");
         break;
       }
     }
@@ -72,8 +82,8 @@ std::vector<std::string> checkReadResult(const ReadResult& r, size_t input_size,
       group_entries += g.faces.size();
       for (uint16_t fi : g.faces)
         if (fi >= m.faces.size()) {
-          out.push_back(where + ": group '" + g.material.substr(0, 40) + "' face " + std::to_string(fi) + " >= " +
-                        std::to_string(m.faces.size()) + " faces");
+          out.push_back(where + ": group '" + g.material.substr(0, 40) + "' face " + std::to_string(fi) +
+                        " >= " + std::to_string(m.faces.size()) + " faces");
           break;
         }
     }
@@ -95,7 +105,8 @@ std::vector<std::string> compareMaterials(const raw::File& full, const raw::File
   for (size_t i = 0; i < full.materials.size(); ++i) {
     const auto& a = full.materials[i];
     const auto& b = only.materials[i];
-    if (a.name != b.name || a.offset != b.offset) out.push_back("material " + std::to_string(i) + " differs (name/offset)");
+    if (a.name != b.name || a.offset != b.offset)
+      out.push_back("material " + std::to_string(i) + " differs (name/offset)");
     for (size_t s = 0; s < raw::kMapSlotCount; ++s) {
       const auto& ma = a.maps[s];
       const auto& mb = b.maps[s];

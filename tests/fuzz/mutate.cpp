@@ -28,21 +28,60 @@ void wr32(std::vector<uint8_t>& b, size_t o, uint32_t v) {
 // -2: a C string comes first (NAMED_OBJECT); -3: uint16 n + n*8 bytes (FACE_ARRAY).
 int childPrefix(uint16_t id) {
   switch (id) {
-    case 0x4D4D: case 0x3DAA: case 0x3D3D: case 0xAFFF: case 0x4100: case 0xB000:
-    case 0x2100: case 0x1200:                                   // containers
-    case 0xA010: case 0xA020: case 0xA030:                      // colours
-    case 0xA040: case 0xA041: case 0xA042: case 0xA050: case 0xA052: case 0xA053: case 0xA084:
-    case 0xA200: case 0xA204: case 0xA210: case 0xA220: case 0xA230: case 0xA33A: case 0xA33C:
-    case 0xA33D: case 0xA33E: case 0xA340: case 0xA342: case 0xA344: case 0xA346: case 0xA348:
-    case 0xA34A: case 0xA34C:                                   // maps and masks
-    case 0xB001: case 0xB002: case 0xB003: case 0xB004: case 0xB005: case 0xB006: case 0xB007:
+    case 0x4D4D:
+    case 0x3DAA:
+    case 0x3D3D:
+    case 0xAFFF:
+    case 0x4100:
+    case 0xB000:
+    case 0x2100:
+    case 0x1200:  // containers
+    case 0xA010:
+    case 0xA020:
+    case 0xA030:  // colours
+    case 0xA040:
+    case 0xA041:
+    case 0xA042:
+    case 0xA050:
+    case 0xA052:
+    case 0xA053:
+    case 0xA084:
+    case 0xA200:
+    case 0xA204:
+    case 0xA210:
+    case 0xA220:
+    case 0xA230:
+    case 0xA33A:
+    case 0xA33C:
+    case 0xA33D:
+    case 0xA33E:
+    case 0xA340:
+    case 0xA342:
+    case 0xA344:
+    case 0xA346:
+    case 0xA348:
+    case 0xA34A:
+    case 0xA34C:  // maps and masks
+    case 0xB001:
+    case 0xB002:
+    case 0xB003:
+    case 0xB004:
+    case 0xB005:
+    case 0xB006:
+    case 0xB007:
       return 0;
-    case 0x4000: return -2;
-    case 0x4120: return -3;
-    case 0x4600: return 12;
-    case 0x4610: return 20;
-    case 0x4700: return 32;
-    default: return -1;
+    case 0x4000:
+      return -2;
+    case 0x4120:
+      return -3;
+    case 0x4600:
+      return 12;
+    case 0x4610:
+      return 20;
+    case 0x4700:
+      return 32;
+    default:
+      return -1;
   }
 }
 
@@ -64,8 +103,10 @@ void walk(const std::vector<uint8_t>& b, size_t begin, size_t end, int parent, i
       while (cbeg < cend && b[cbeg] != 0) ++cbeg;
       ++cbeg;
     } else if (prefix == -3) {
-      if (cbeg + 2 <= cend) cbeg += 2 + size_t{8} * rd16(b, cbeg);
-      else cbeg = cend;
+      if (cbeg + 2 <= cend)
+        cbeg += 2 + size_t{8} * rd16(b, cbeg);
+      else
+        cbeg = cend;
     } else if (prefix >= 0) {
       cbeg += static_cast<size_t>(prefix);
     }
@@ -81,7 +122,10 @@ std::vector<size_t> countFields(const std::vector<uint8_t>& b, const std::vector
     size_t p = s.offset + 6;
     size_t end = s.offset + s.length;
     switch (s.id) {
-      case 0x4110: case 0x4111: case 0x4120: case 0x4140:
+      case 0x4110:
+      case 0x4111:
+      case 0x4120:
+      case 0x4140:
         if (p + 2 <= end) out.push_back(p);
         break;
       case 0x4130: {  // MSH_MAT_GROUP: name, then the count
@@ -90,14 +134,18 @@ std::vector<size_t> countFields(const std::vector<uint8_t>& b, const std::vector
         if (p + 2 <= end) out.push_back(p);
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
   return out;
 }
 
 void bitFlip(std::vector<uint8_t>& b, Rng& rng) {
-  if (b.empty()) { b.push_back(static_cast<uint8_t>(rng.next())); return; }
+  if (b.empty()) {
+    b.push_back(static_cast<uint8_t>(rng.next()));
+    return;
+  }
   size_t n = 1 + rng.below(8);
   for (size_t i = 0; i < n; ++i) b[rng.below(b.size())] ^= static_cast<uint8_t>(1u << rng.below(8));
 }
@@ -120,13 +168,20 @@ void growAncestors(std::vector<uint8_t>& b, const std::vector<ChunkSpan>& spans,
 
 const char* mutationKindName(MutationKind k) {
   switch (k) {
-    case MutationKind::BitFlip: return "BitFlip";
-    case MutationKind::LengthEdit: return "LengthEdit";
-    case MutationKind::Truncate: return "Truncate";
-    case MutationKind::Duplicate: return "Duplicate";
-    case MutationKind::Swap: return "Swap";
-    case MutationKind::ZeroCount: return "ZeroCount";
-    case MutationKind::HostileValue: return "HostileValue";
+    case MutationKind::BitFlip:
+      return "BitFlip";
+    case MutationKind::LengthEdit:
+      return "LengthEdit";
+    case MutationKind::Truncate:
+      return "Truncate";
+    case MutationKind::Duplicate:
+      return "Duplicate";
+    case MutationKind::Swap:
+      return "Swap";
+    case MutationKind::ZeroCount:
+      return "ZeroCount";
+    case MutationKind::HostileValue:
+      return "HostileValue";
   }
   return "?";
 }
@@ -165,9 +220,16 @@ std::vector<uint8_t> mutateOnce(const std::vector<uint8_t>& input, MutationKind 
       const auto& s = spans[rng.below(spans.size())];
       size_t pend = parentEnd(spans, s, b.size());
       const uint32_t len = static_cast<uint32_t>(s.length);
-      const uint32_t choices[] = {0u, 1u, 5u, 6u, len - 1u, len + 1u,
+      const uint32_t choices[] = {0u,
+                                  1u,
+                                  5u,
+                                  6u,
+                                  len - 1u,
+                                  len + 1u,
                                   static_cast<uint32_t>(pend - s.offset + 1 + rng.below(64)),
-                                  0x7FFFFFFFu, 0xFFFFFFFFu, static_cast<uint32_t>(rng.next())};
+                                  0x7FFFFFFFu,
+                                  0xFFFFFFFFu,
+                                  static_cast<uint32_t>(rng.next())};
       wr32(b, s.offset + 2, choices[rng.below(std::size(choices))]);
       return b;
     }
@@ -222,7 +284,8 @@ std::vector<uint8_t> mutateOnce(const std::vector<uint8_t>& input, MutationKind 
       if (fields.empty()) break;
       size_t o = fields[rng.below(fields.size())];
       uint16_t n = rd16(b, o);
-      const uint16_t choices[] = {0, 1, 0xFFFF, static_cast<uint16_t>(n + 1), static_cast<uint16_t>(n - 1), 0x8000};
+      const uint16_t choices[] = {
+          0, 1, 0xFFFF, static_cast<uint16_t>(n + 1), static_cast<uint16_t>(n - 1), 0x8000};
       wr16(b, o, choices[rng.below(std::size(choices))]);
       return b;
     }
@@ -234,13 +297,27 @@ std::vector<uint8_t> mutateOnce(const std::vector<uint8_t>& input, MutationKind 
       if (o + 4 > b.size()) break;
       float f;
       switch (rng.below(7)) {
-        case 0: f = std::numeric_limits<float>::quiet_NaN(); break;
-        case 1: f = std::numeric_limits<float>::infinity(); break;
-        case 2: f = -std::numeric_limits<float>::infinity(); break;
-        case 3: f = -0.0f; break;
-        case 4: f = 1e38f; break;
-        case 5: f = -1e38f; break;
-        default: f = std::numeric_limits<float>::denorm_min(); break;
+        case 0:
+          f = std::numeric_limits<float>::quiet_NaN();
+          break;
+        case 1:
+          f = std::numeric_limits<float>::infinity();
+          break;
+        case 2:
+          f = -std::numeric_limits<float>::infinity();
+          break;
+        case 3:
+          f = -0.0f;
+          break;
+        case 4:
+          f = 1e38f;
+          break;
+        case 5:
+          f = -1e38f;
+          break;
+        default:
+          f = std::numeric_limits<float>::denorm_min();
+          break;
       }
       uint32_t u;
       std::memcpy(&u, &f, 4);

@@ -28,10 +28,10 @@ const char* mutationKindName(MutationKind k);
 
 // One chunk found by the lenient walk.
 struct ChunkSpan {
-  size_t offset = 0;   // header position
-  size_t length = 0;   // declared length clamped to the parent's end
+  size_t offset = 0;  // header position
+  size_t length = 0;  // declared length clamped to the parent's end
   uint16_t id = 0;
-  int parent = -1;     // index into the span list, -1 for a top-level chunk
+  int parent = -1;  // index into the span list, -1 for a top-level chunk
   int depth = 0;
 };
 

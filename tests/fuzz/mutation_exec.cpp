@@ -22,10 +22,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "mutate.h"
 #include "proc.h"
@@ -34,8 +33,8 @@
 namespace {
 namespace fs = std::filesystem;
 using p3ds::fuzz::countLines;
-using p3ds::fuzz::RunResult;
 using p3ds::fuzz::runProcess;
+using p3ds::fuzz::RunResult;
 using p3ds::fuzz::slurpText;
 
 }  // namespace
@@ -54,21 +53,30 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--phong3ds") phong3ds = next();
-    else if (a == "--3ds2gltf") gltf = next();
-    else if (a == "--corpus") corpus = next();
-    else if (a == "--count") count = std::stoul(next());
-    else if (a == "--seed") seed = std::stoull(next());
-    else if (a == "--timeout") timeout = std::stod(next());
-    else if (a == "--max-stderr-lines") max_lines = std::stoul(next());
-    else if (a == "--work") work = next();
+    if (a == "--phong3ds")
+      phong3ds = next();
+    else if (a == "--3ds2gltf")
+      gltf = next();
+    else if (a == "--corpus")
+      corpus = next();
+    else if (a == "--count")
+      count = std::stoul(next());
+    else if (a == "--seed")
+      seed = std::stoull(next());
+    else if (a == "--timeout")
+      timeout = std::stod(next());
+    else if (a == "--max-stderr-lines")
+      max_lines = std::stoul(next());
+    else if (a == "--work")
+      work = next();
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
       return 1;
     }
   }
   if (phong3ds.empty() && gltf.empty()) {
-    std::fprintf(stderr, "usage: fuzz_mutation_exec --phong3ds EXE --3ds2gltf EXE [--corpus DIR] [--count N] ...\n");
+    std::fprintf(stderr,
+                 "usage: fuzz_mutation_exec --phong3ds EXE --3ds2gltf EXE [--corpus DIR] [--count N] ...\n");
     return 1;
   }
   std::vector<p3ds::fuzz::Seed> seeds = p3ds::fuzz::writerFixtures();
@@ -76,7 +84,8 @@ int main(int argc, char** argv) {
   auto c = p3ds::fuzz::corpusFiles(corpus, size_t{256} << 10);
   seeds.insert(seeds.end(), c.begin(), c.end());
 
-  fs::path dir = work.empty() ? fs::temp_directory_path() / ("p3ds_mutation_exec_" + std::to_string(getpid())) : fs::path(work);
+  fs::path dir = work.empty() ? fs::temp_directory_path() / ("p3ds_mutation_exec_" + std::to_string(getpid()))
+                              : fs::path(work);
   fs::remove_all(dir);
   fs::create_directories(dir / "out");
   const fs::path in = dir / "mutant.3ds", so = dir / "stdout.txt", se = dir / "stderr.txt";
@@ -102,8 +111,9 @@ int main(int argc, char** argv) {
     const bool use_dump = (i % 2 == 0 && !phong3ds.empty()) || gltf.empty();
     std::string prog = use_dump ? "phong3ds dump" : "3ds2gltf";
     fs::path out_file = dir / "out" / ((i % 4 == 3) ? "out.glb" : "out.gltf");
-    std::vector<std::string> cmd = use_dump ? std::vector<std::string>{phong3ds, "dump", in.string(), "--json"}
-                                            : std::vector<std::string>{gltf, in.string(), "-o", out_file.string()};
+    std::vector<std::string> cmd = use_dump
+                                       ? std::vector<std::string>{phong3ds, "dump", in.string(), "--json"}
+                                       : std::vector<std::string>{gltf, in.string(), "-o", out_file.string()};
     RunResult r = runProcess(cmd, so, se, timeout);
     if (!r.started) {
       std::fprintf(stderr, "cannot start %s\n", cmd[0].c_str());
@@ -115,39 +125,50 @@ int main(int argc, char** argv) {
     ++t.runs;
     t.slowest = std::max(t.slowest, r.seconds);
     t.most_lines = std::max(t.most_lines, lines);
-    std::string code = r.timed_out ? "timeout" : (r.signal ? "signal " + std::to_string(r.signal) : std::to_string(r.exit_code));
+    std::string code = r.timed_out
+                           ? "timeout"
+                           : (r.signal ? "signal " + std::to_string(r.signal) : std::to_string(r.exit_code));
     ++t.codes[code];
     std::string why;
-    if (r.timed_out) why = "no exit within " + std::to_string(timeout) + " s";
-    else if (r.signal) why = "killed by signal " + std::to_string(r.signal);
-    else if (r.exit_code != 0 && r.exit_code != 2) why = "exit code " + std::to_string(r.exit_code);
-    else if (lines > max_lines) why = std::to_string(lines) + " stderr lines (bound " + std::to_string(max_lines) + ")";
+    if (r.timed_out)
+      why = "no exit within " + std::to_string(timeout) + " s";
+    else if (r.signal)
+      why = "killed by signal " + std::to_string(r.signal);
+    else if (r.exit_code != 0 && r.exit_code != 2)
+      why = "exit code " + std::to_string(r.exit_code);
+    else if (lines > max_lines)
+      why = std::to_string(lines) + " stderr lines (bound " + std::to_string(max_lines) + ")";
     if (why.empty() && use_dump && r.exit_code == 0) {
       if (!nlohmann::json::accept(slurpText(so))) why = "exit 0 but stdout is not one JSON document";
     }
     size_t left = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "out")) ++left;
     if (why.empty() && !use_dump) {
-      if (r.exit_code != 0 && left != 0) why = "failed (exit " + std::to_string(r.exit_code) + ") but left " + std::to_string(left) + " file(s) in the output folder";
+      if (r.exit_code != 0 && left != 0)
+        why = "failed (exit " + std::to_string(r.exit_code) + ") but left " + std::to_string(left) +
+              " file(s) in the output folder";
       if (r.exit_code == 0 && !fs::exists(out_file)) why = "exit 0 without the output file";
     }
     if (!why.empty()) {
       ++nfail;
       if (failures.size() < 20)
-        failures.push_back(prog + " on " + s.name + " mutant seed " + std::to_string(mseed) + " (" + m.describe() + "): " + why +
+        failures.push_back(prog + " on " + s.name + " mutant seed " + std::to_string(mseed) + " (" +
+                           m.describe() + "): " + why +
                            (first.empty() ? "" : "; stderr: " + first.substr(0, 200)));
       if (failures.size() <= 5) {  // keep the first crashers for replay
-        fs::copy_file(in, dir / ("failure_" + std::to_string(failures.size()) + ".3ds"), fs::copy_options::overwrite_existing);
+        fs::copy_file(in, dir / ("failure_" + std::to_string(failures.size()) + ".3ds"),
+                      fs::copy_options::overwrite_existing);
       }
     }
     for (const auto& e : fs::directory_iterator(dir / "out")) fs::remove_all(e.path());
   }
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[mutation-exec] %zu mutants of %zu inputs through the executables in %.1f s (%.1f ms per run)\n", count,
-              seeds.size(), el, 1000.0 * el / static_cast<double>(std::max<size_t>(count, 1)));
+  std::printf(
+      "[mutation-exec] %zu mutants of %zu inputs through the executables in %.1f s (%.1f ms per run)\n",
+      count, seeds.size(), el, 1000.0 * el / static_cast<double>(std::max<size_t>(count, 1)));
   for (const auto& [prog, t] : tally) {
-    std::printf("[mutation-exec]   %-14s %zu runs, slowest %.3f s, most stderr lines %zu, exit codes:", prog.c_str(), t.runs, t.slowest,
-                t.most_lines);
+    std::printf("[mutation-exec]   %-14s %zu runs, slowest %.3f s, most stderr lines %zu, exit codes:",
+                prog.c_str(), t.runs, t.slowest, t.most_lines);
     for (const auto& [code, n] : t.codes) std::printf(" %s×%zu", code.c_str(), n);
     std::printf("\n");
   }
@@ -157,7 +178,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   fs::remove_all(dir);
-  std::printf("[mutation-exec] all %zu runs exited 0 or 2 within %.0f s, with at most %zu stderr lines, and left no output on failure\n",
-              count, timeout, max_lines);
+  std::printf(
+      "[mutation-exec] all %zu runs exited 0 or 2 within %.0f s, with at most %zu stderr lines, and left no "
+      "output on failure\n",
+      count, timeout, max_lines);
   return 0;
 }

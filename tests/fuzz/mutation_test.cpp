@@ -97,23 +97,27 @@ TEST(MutationInProcess, TwelveThousandMutantsKeepEveryInvariant) {
         worst = sec;
         worst_name = seed.name + " seed " + std::to_string(mseed);
       }
-      EXPECT_LT(sec, kPerMutantSeconds) << seed.name << " mutant seed " << mseed << " (" << m.describe() << ")";
+      EXPECT_LT(sec, kPerMutantSeconds)
+          << seed.name << " mutant seed " << mseed << " (" << m.describe() << ")";
       std::vector<std::string> v = d.violations;
       v.insert(v.end(), g.violations.begin(), g.violations.end());
       for (const auto& s : v) {
         auto& [count, example] = kinds[category(s)];
-        if (count++ == 0) example = seed.name + " mutant seed " + std::to_string(mseed) + " (" + m.describe() + "): " + s;
+        if (count++ == 0)
+          example = seed.name + " mutant seed " + std::to_string(mseed) + " (" + m.describe() + "): " + s;
       }
       if (!v.empty()) ++failures;
     }
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[mutation] %zu in-process mutants of %zu inputs through %s in %.1f s (%zu recognised as 3DS, "
-              "%zu through convertFile); slowest %.3f s (%s); %zu with broken invariants\n",
-              total, seeds.size(), p3ds::fuzz::pipelineStages().c_str(), elapsed, recognised, converted, worst,
-              worst_name.c_str(), failures);
+  std::printf(
+      "[mutation] %zu in-process mutants of %zu inputs through %s in %.1f s (%zu recognised as 3DS, "
+      "%zu through convertFile); slowest %.3f s (%s); %zu with broken invariants\n",
+      total, seeds.size(), p3ds::fuzz::pipelineStages().c_str(), elapsed, recognised, converted, worst,
+      worst_name.c_str(), failures);
   for (const auto& [k, c] : by_kind) std::printf("[mutation]   %-12s %zu\n", k.c_str(), c);
-  for (const auto& [cat, ce] : kinds) ADD_FAILURE() << ce.first << " mutants: " << cat << "\n  first: " << ce.second;
+  for (const auto& [cat, ce] : kinds)
+    ADD_FAILURE() << ce.first << " mutants: " << cat << "\n  first: " << ce.second;
   EXPECT_GE(total, kInProcessMutants * 9 / 10);
   EXPECT_EQ(failures, 0u);
 }
@@ -130,8 +134,8 @@ TEST(MutationInProcess, EveryTruncationOfTheFixturesKeepsEveryInvariant) {
       auto g = p3ds::fuzz::gltfPipeline(prefix, "prefix.3ds", len % 64 == 0);
       ++n;
       if (!d.violations.empty() || !g.violations.empty()) {
-        ADD_FAILURE() << seed.name << " truncated to " << len << " bytes: "
-                      << (d.violations.empty() ? g.violations.front() : d.violations.front());
+        ADD_FAILURE() << seed.name << " truncated to " << len
+                      << " bytes: " << (d.violations.empty() ? g.violations.front() : d.violations.front());
         return;
       }
       if (len >= 6) {
@@ -146,7 +150,8 @@ TEST(MutationInProcess, EveryTruncationOfTheFixturesKeepsEveryInvariant) {
 TEST(Mutator, SameSeedSameMutantAndEveryKindApplies) {
   const auto fixtures = p3ds::fuzz::writerFixtures();
   const auto& base = fixtures.front().bytes;
-  for (uint64_t s = 0; s < 50; ++s) EXPECT_EQ(p3ds::fuzz::mutate(base, s).bytes, p3ds::fuzz::mutate(base, s).bytes);
+  for (uint64_t s = 0; s < 50; ++s)
+    EXPECT_EQ(p3ds::fuzz::mutate(base, s).bytes, p3ds::fuzz::mutate(base, s).bytes);
   for (size_t k = 0; k < p3ds::fuzz::kMutationKindCount; ++k) {
     auto kind = static_cast<p3ds::fuzz::MutationKind>(k);
     size_t changed = 0;

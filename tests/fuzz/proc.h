@@ -9,8 +9,8 @@
 namespace p3ds::fuzz {
 
 struct RunResult {
-  int exit_code = -1;     // -1 when killed by a signal or not started
-  int signal = 0;         // the signal that ended it, 0 if it exited
+  int exit_code = -1;      // -1 when killed by a signal or not started
+  int signal = 0;          // the signal that ended it, 0 if it exited
   bool timed_out = false;  // killed (SIGKILL) after the timeout
   bool started = false;
   double seconds = 0;

@@ -65,7 +65,8 @@ TEST(FuzzRegressions, DumpJsonLatin1MaterialName) {
 }
 
 TEST(FuzzRegressions, DumpJsonCutUtf8ObjectAndMapNames) {
-  const auto bytes = slurp(fs::path(P3DS_FUZZ_REGRESSIONS_DIR) / "dump_json_cut_utf8_object_and_map_names.3ds");
+  const auto bytes =
+      slurp(fs::path(P3DS_FUZZ_REGRESSIONS_DIR) / "dump_json_cut_utf8_object_and_map_names.3ds");
   ASSERT_EQ(bytes.size(), 147u);
   auto d = p3ds::fuzz::dumpPipeline(bytes, "cut_utf8.3ds");
   auto g = p3ds::fuzz::gltfPipeline(bytes, "cut_utf8.3ds");
@@ -104,8 +105,8 @@ TEST(FuzzRegressions, EveryCommittedSceneJsonCrasherIsRejectedCleanly) {
     p3ds::Scene scene;
     p3ds::Diagnostics diag(p.filename().string());
     bool ok = true;
-    EXPECT_NO_THROW(ok = p3ds::sceneFromJsonText(std::string(bytes.begin(), bytes.end()), fs::temp_directory_path(),
-                                                 scene, diag))
+    EXPECT_NO_THROW(ok = p3ds::sceneFromJsonText(std::string(bytes.begin(), bytes.end()),
+                                                 fs::temp_directory_path(), scene, diag))
         << p.filename();
     if (!ok) {
       EXPECT_TRUE(diag.hasErrors()) << p.filename() << ": rejected without an error";

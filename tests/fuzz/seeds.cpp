@@ -53,7 +53,7 @@ raw::Material fullMaterial(const std::string& name) {
   m.acubic = raw::Acubic{0, 2, 0x09, 256, 1};
   m.two_side = m.phongsoft = m.xpfallin = m.use_xpfall = m.decal = m.additive = true;
   const char* files[raw::kMapSlotCount] = {"DIFFUSE.PNG", "TEX2.PNG", "OPAC.PNG", "BUMP.PNG",
-                                           "SPEC.PNG", "SHIN.PNG", "SELF.PNG", "REFL.PNG"};
+                                           "SPEC.PNG",    "SHIN.PNG", "SELF.PNG", "REFL.PNG"};
   for (size_t s = 0; s < raw::kMapSlotCount; ++s) {
     auto slot = static_cast<raw::MapSlot>(s);
     m.maps[s] = mapBlock(w3ds::mapChunkId(slot), files[s]);
@@ -69,7 +69,8 @@ raw::Material fullMaterial(const std::string& name) {
 raw::Mesh cubeMesh(const std::string& mat_a, const std::string& mat_b) {
   raw::Mesh m;
   for (int i = 0; i < 8; ++i)
-    m.points.push_back({static_cast<float>(i & 1), static_cast<float>((i >> 1) & 1), static_cast<float>((i >> 2) & 1)});
+    m.points.push_back(
+        {static_cast<float>(i & 1), static_cast<float>((i >> 1) & 1), static_cast<float>((i >> 2) & 1)});
   for (int i = 0; i < 8; ++i) m.uvs.push_back({static_cast<float>(i & 1), static_cast<float>((i >> 1) & 1)});
   m.point_flags.assign(8, 0);
   const uint16_t f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
@@ -193,14 +194,17 @@ std::vector<Seed> corpusFiles(const std::filesystem::path& dir, size_t max_bytes
   std::error_code ec;
   if (dir.empty() || !fs::is_directory(dir, ec)) return out;
   std::vector<fs::path> paths;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
     if (!it->is_regular_file(ec)) continue;
     std::string ext = it->path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     const std::string rel = fs::relative(it->path(), dir, ec).generic_string();
     if (rel.rfind("peers/", 0) == 0) continue;
     // testFormatDetection is a .3ds without an extension.
-    if (ext == ".3ds" || ext == ".mli" || it->path().filename() == "testFormatDetection") paths.push_back(it->path());
+    if (ext == ".3ds" || ext == ".mli" || it->path().filename() == "testFormatDetection")
+      paths.push_back(it->path());
   }
   std::sort(paths.begin(), paths.end());
   for (const auto& p : paths) {

@@ -12,7 +12,7 @@
 namespace p3ds::fuzz {
 
 struct Seed {
-  std::string name;            // "fixture:full_scene" or the corpus-relative path
+  std::string name;  // "fixture:full_scene" or the corpus-relative path
   std::vector<uint8_t> bytes;
 };
 
