@@ -23,15 +23,12 @@ if ((fix)); then
   "$cf" -i --style=file "${files[@]}"
   exit 0
 fi
-bad=0
-for f in "${files[@]}"; do
-  n="$("$cf" --style=file --dry-run "$f" 2>&1 | grep -c ': warning: code should be clang-formatted' || true)"
-  if [ "$n" -gt 0 ]; then
-    echo "$f: $n places differ from .clang-format"
-    bad=$((bad + 1))
-  fi
-done
-if ((bad)); then
+# One clang-format process for every file; each place that differs is one warning line.
+report="$("$cf" --style=file --dry-run "${files[@]}" 2>&1 | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: warning: code should be clang-formatted.*/\1/p' \
+  | sort | uniq -c)"
+if [ -n "$report" ]; then
+  echo "$report" | awk '{print $2 ": " $1 " places differ from .clang-format"}'
+  bad="$(echo "$report" | wc -l)"
   echo "check_format: $bad of ${#files[@]} files are not formatted (scripts/check_format.sh --fix FILE... formats them)"
   exit 1
 fi
