@@ -130,6 +130,26 @@ void printObjectLines(const json& j, const char* indent) {
   for (auto it = j.begin(); it != j.end(); ++it) std::printf("%s%s: %s\n", indent, it.key().c_str(), dumpJ(it.value()).c_str());
 }
 
+// The keyframer, one node per line and one line per track with its keys.
+void printKeyframer(const json& kf) {
+  std::printf("\nkeyframer:");
+  if (kf.contains("KFSEG")) std::printf(" segment %s", dumpJ(kf["KFSEG"]).c_str());
+  if (kf.contains("KFCURTIME")) std::printf(", current frame %s", dumpJ(kf["KFCURTIME"]).c_str());
+  std::printf(", %zu node(s)\n", kf["nodes"].size());
+  size_t i = 0;
+  for (const json& n : kf["nodes"]) {
+    std::printf("  [%zu] %s @%s", i++, n["tag"].get<std::string>().c_str(), hexOffset(n["offset"].get<uint64_t>()).c_str());
+    for (const char* k : {"NODE_ID", "NODE_HDR", "INSTANCE_NAME", "PIVOT", "BOUNDBOX", "MORPH_SMOOTH"})
+      if (n.contains(k)) std::printf(", %s %s", k, dumpJ(n[k]).c_str());
+    std::printf("\n");
+    for (const auto& [k, v] : n.items()) {
+      if (k.size() < 10 || k.compare(k.size() - 10, 10, "_TRACK_TAG") != 0) continue;
+      std::printf("    %s flags %s, %zu of %s key(s): %s\n", k.c_str(), dumpJ(v["flags"]).c_str(), v["keys"].size(),
+                  dumpJ(v["key_count"]).c_str(), dumpJ(v["keys"]).c_str());
+    }
+  }
+}
+
 int run(const std::vector<std::string>& args) {
   bool as_json = false, materials_only = false, verbose = false, quiet = false;
   std::string input;
@@ -179,7 +199,7 @@ int run(const std::vector<std::string>& args) {
   if (as_json) {
     json out = json::object();
     out["file"] = jsonText(input);
-    for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT", "KFHDR", "writer"})
+    for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT", "KFHDR", "KFDATA", "writer"})
       if (summary.contains(k)) out[k] = summary[k];
     if (materials_only) out.erase("writer");  // the keyframer header was not read
     out["read"] = materials_only ? "materials" : "all";
@@ -237,6 +257,7 @@ int run(const std::vector<std::string>& args) {
       for (const auto& o : lights) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["light"]).c_str());
       std::printf("\ncameras: %zu\n", cameras.size());
       for (const auto& o : cameras) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["camera"]).c_str());
+      if (summary.contains("KFDATA")) printKeyframer(summary["KFDATA"]);
     }
     std::printf("\ndiagnostics: %zu\n", all.items().size());
     for (const auto& d : all.items()) std::printf("  %s\n", d.str().c_str());

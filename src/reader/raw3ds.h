@@ -203,6 +203,7 @@ struct File {
   std::vector<Material> materials;            // in file order (duplicates kept)
   std::vector<Object> objects;                // in file order
   std::optional<KeyframerHeader> keyframer;   // 0xB00A KFHDR (raw_keyframer.h)
+  std::optional<Keyframer> kfdata;            // 0xB000 KFDATA: segment and nodes (raw_keyframer.h)
   uint64_t size = 0;                          // bytes of the file
 };
 

@@ -20,7 +20,7 @@ raw::Object readNamedObject(Walker& w, const Chunk& c, const ReadOptions& option
 // read_mesh.cpp: N_TRI_OBJECT (points, faces with their groups, UVs, matrix), cross-checked.
 raw::Mesh readMesh(Walker& w, const Chunk& c);
 
-// read_keyframer.cpp: KFDATA into file.keyframer.
+// read_keyframer.cpp: KFDATA into file.keyframer (KFHDR) and file.kfdata (segment, nodes).
 void readKeyframer(Walker& w, const Chunk& c, raw::File& file);
 
 }  // namespace p3ds::read3ds_detail

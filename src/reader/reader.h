@@ -27,7 +27,7 @@ struct ReadOptions {
   bool meshes = true;     // N_TRI_OBJECT contents (points, faces, groups, UVs, matrix)
   bool lights = true;     // N_DIRECT_LIGHT
   bool cameras = true;    // N_CAMERA
-  bool keyframer = true;  // KFDATA header (KFHDR); node tracks are not decoded
+  bool keyframer = true;  // KFDATA: KFHDR, KFSEG, KFCURTIME and every node with its tracks
   unsigned max_depth = 32;  // chunk nesting deeper than this is skipped with a diagnostic
 
   static ReadOptions materialsOnly() {

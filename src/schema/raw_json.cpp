@@ -349,6 +349,62 @@ json cameraJson(const raw::Camera& c) {
   return j;
 }
 
+json keyHeaderJson(const raw::KeyHeader& h) {
+  json j = {{"frame", h.frame}};
+  if (h.flags) j["flags"] = h.flags;
+  if (h.tension) j["tension"] = jf(*h.tension);
+  if (h.continuity) j["continuity"] = jf(*h.continuity);
+  if (h.bias) j["bias"] = jf(*h.bias);
+  if (h.ease_to) j["ease_to"] = jf(*h.ease_to);
+  if (h.ease_from) j["ease_from"] = jf(*h.ease_from);
+  return j;
+}
+json keyValueJson(const glm::vec3& v) { return vec3(v); }
+json keyValueJson(float v) { return jf(v); }
+json keyValueJson(const raw::RotationValue& v) { return {{"angle", jf(v.angle)}, {"axis", vec3(v.axis)}}; }
+json keyValueJson(const std::string& v) { return jsonText(v); }
+json keyValueJson(const raw::NoValue&) { return nullptr; }
+
+template <class V>
+json trackJson(const raw::Track<V>& t) {
+  json keys = json::array();
+  for (const raw::TrackKey<V>& k : t.keys) {
+    json jk = keyHeaderJson(k.header);
+    json v = keyValueJson(k.value);
+    if (!v.is_null()) jk["value"] = std::move(v);
+    keys.push_back(std::move(jk));
+  }
+  json j = {{"flags", t.flags}, {"key_count", t.key_count}, {"keys", std::move(keys)}};
+  if (t.reserved[0] || t.reserved[1]) j["reserved"] = {t.reserved[0], t.reserved[1]};
+  return j;
+}
+
+json keyframerNodeJson(const raw::KeyframerNode& n) {
+  json j = {{"tag", chunkName(n.tag)}, {"offset", n.offset}};
+  if (n.node_id) j["NODE_ID"] = *n.node_id;
+  if (n.header) {
+    j["NODE_HDR"] = {{"name", jsonText(n.header->name)},
+                     {"flags1", n.header->flags1},
+                     {"flags2", n.header->flags2},
+                     {"parent", n.header->parent}};
+  }
+  if (n.instance_name) j["INSTANCE_NAME"] = jsonText(*n.instance_name);
+  if (n.pivot) j["PIVOT"] = vec3(*n.pivot);
+  if (n.bound_box) j["BOUNDBOX"] = {vec3((*n.bound_box)[0]), vec3((*n.bound_box)[1])};
+  if (n.morph_smooth) j["MORPH_SMOOTH"] = jf(*n.morph_smooth);
+  if (n.position) j["POS_TRACK_TAG"] = trackJson(*n.position);
+  if (n.rotation) j["ROT_TRACK_TAG"] = trackJson(*n.rotation);
+  if (n.scale) j["SCL_TRACK_TAG"] = trackJson(*n.scale);
+  if (n.fov) j["FOV_TRACK_TAG"] = trackJson(*n.fov);
+  if (n.roll) j["ROLL_TRACK_TAG"] = trackJson(*n.roll);
+  if (n.color) j["COL_TRACK_TAG"] = trackJson(*n.color);
+  if (n.morph) j["MORPH_TRACK_TAG"] = trackJson(*n.morph);
+  if (n.hotspot) j["HOT_TRACK_TAG"] = trackJson(*n.hotspot);
+  if (n.falloff) j["FALL_TRACK_TAG"] = trackJson(*n.falloff);
+  if (n.hide) j["HIDE_TRACK_TAG"] = trackJson(*n.hide);
+  return j;
+}
+
 }  // namespace
 
 std::string writerHint(const raw::File& f) {
@@ -380,7 +436,18 @@ json rawFileSummaryToJson(const raw::File& f) {
   j["objects"] = objs;
   if (f.keyframer)
     j["KFHDR"] = {{"revision", f.keyframer->revision}, {"name", jsonText(f.keyframer->name)}, {"animation_length", f.keyframer->animation_length}};
+  if (f.kfdata) j["KFDATA"] = rawKeyframerToJson(*f.kfdata);
   j["writer"] = jsonText(writerHint(f));
+  return j;
+}
+
+json rawKeyframerToJson(const raw::Keyframer& k) {
+  json j = json::object();
+  if (k.segment) j["KFSEG"] = {(*k.segment)[0], (*k.segment)[1]};
+  if (k.current_frame) j["KFCURTIME"] = *k.current_frame;
+  json nodes = json::array();
+  for (const raw::KeyframerNode& n : k.nodes) nodes.push_back(keyframerNodeJson(n));
+  j["nodes"] = std::move(nodes);
   return j;
 }
 

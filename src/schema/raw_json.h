@@ -42,8 +42,16 @@ bool rawMaterialFromJson(const nlohmann::json& j, raw::Material& out, std::strin
 // File summary: "root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT",
 // "material_count", "objects" (name, flags by chunk name, and a mesh with counts — points,
 // faces, uvs, point flags, smoothing, material groups with face counts, MESH_MATRIX,
-// MESH_COLOR, MSH_BOXMAP —, or a light or camera with all its fields), "KFHDR" and "writer".
+// MESH_COLOR, MSH_BOXMAP —, or a light or camera with all its fields), "KFHDR", "KFDATA"
+// (rawKeyframerToJson) and "writer".
 nlohmann::json rawFileSummaryToJson(const raw::File& f);
+
+// The keyframer as stored: "KFSEG" [first, last], "KFCURTIME", and "nodes", each with "tag"
+// (chunk name), "offset", and the chunks present under their names: NODE_ID, NODE_HDR (name,
+// flags1, flags2, parent), INSTANCE_NAME, PIVOT, BOUNDBOX, MORPH_SMOOTH, and each track
+// (POS_TRACK_TAG …) as {flags, key_count (as claimed), keys: [{frame, flags, tension,
+// continuity, bias, ease_to, ease_from (those present), value}]}.
+nlohmann::json rawKeyframerToJson(const raw::Keyframer& k);
 
 // Which program probably wrote the file, from KFHDR (3ds_format.md §4.1): "3ds Max" for
 // "MAXSCENE", the header name otherwise, or "unknown (...)" saying what is missing.

@@ -302,17 +302,86 @@ std::vector<uint8_t> write3ds(const raw::File& f) {
   for (const auto& m : f.materials) writeMaterial(w, m);
   for (const auto& o : f.objects) writeObject(w, o);
   w.close();
-  if (f.keyframer) {
+  if (f.keyframer || f.kfdata) {
     w.open(KFDATA);
-    w.open(KFHDR);
-    w.i16(f.keyframer->revision);
-    w.str(f.keyframer->name);
-    w.i32(f.keyframer->animation_length);
-    w.close();
+    if (f.keyframer) {
+      w.open(KFHDR);
+      w.i16(f.keyframer->revision);
+      w.str(f.keyframer->name);
+      w.i32(f.keyframer->animation_length);
+      w.close();
+    }
+    if (f.kfdata) writeKeyframerContents(w, *f.kfdata);
     w.close();
   }
   w.close();
   return w.take();
+}
+
+void writeKeyHeader(ChunkWriter& w, const raw::KeyHeader& h) {
+  w.i32(h.frame);
+  w.u16(h.flags);
+  const std::optional<float>* fields[] = {&h.tension, &h.continuity, &h.bias, &h.ease_to, &h.ease_from};
+  for (int bit = 0; bit < 5; ++bit) {
+    if (h.flags & (1u << bit)) w.f32(fields[bit]->value_or(0.0f));
+  }
+}
+
+namespace {
+void writeValue(ChunkWriter& w, const glm::vec3& v) { w.vec3(v); }
+void writeValue(ChunkWriter& w, float v) { w.f32(v); }
+void writeValue(ChunkWriter& w, const raw::RotationValue& v) { w.f32(v.angle), w.vec3(v.axis); }
+void writeValue(ChunkWriter& w, const std::string& v) { w.str(v); }
+void writeValue(ChunkWriter&, const raw::NoValue&) {}
+
+template <class V>
+void writeTrack(ChunkWriter& w, uint16_t id, const std::optional<raw::Track<V>>& t) {
+  if (!t) return;
+  w.open(id);
+  w.u16(t->flags);
+  w.u32(t->reserved[0]);
+  w.u32(t->reserved[1]);
+  w.u32(t->key_count);
+  for (const raw::TrackKey<V>& k : t->keys) {
+    writeKeyHeader(w, k.header);
+    writeValue(w, k.value);
+  }
+  w.close();
+}
+}  // namespace
+
+void writeKeyframerNode(ChunkWriter& w, const raw::KeyframerNode& n) {
+  w.open(n.tag);
+  if (n.node_id) w.u16Chunk(0xB030, *n.node_id);
+  if (n.header) {
+    w.open(0xB010);
+    w.str(n.header->name);
+    w.u16(n.header->flags1);
+    w.u16(n.header->flags2);
+    w.u16(n.header->parent);
+    w.close();
+  }
+  if (n.instance_name) w.stringChunk(0xB011, *n.instance_name);
+  if (n.pivot) w.open(0xB013), w.vec3(*n.pivot), w.close();
+  if (n.bound_box) w.open(0xB014), w.vec3((*n.bound_box)[0]), w.vec3((*n.bound_box)[1]), w.close();
+  if (n.morph_smooth) w.floatChunk(0xB015, *n.morph_smooth);
+  writeTrack(w, 0xB020, n.position);
+  writeTrack(w, 0xB021, n.rotation);
+  writeTrack(w, 0xB022, n.scale);
+  writeTrack(w, 0xB023, n.fov);
+  writeTrack(w, 0xB024, n.roll);
+  writeTrack(w, 0xB025, n.color);
+  writeTrack(w, 0xB026, n.morph);
+  writeTrack(w, 0xB027, n.hotspot);
+  writeTrack(w, 0xB028, n.falloff);
+  writeTrack(w, 0xB029, n.hide);
+  w.close();
+}
+
+void writeKeyframerContents(ChunkWriter& w, const raw::Keyframer& k) {
+  if (k.segment) w.open(0xB008), w.i32((*k.segment)[0]), w.i32((*k.segment)[1]), w.close();
+  if (k.current_frame) w.open(0xB009), w.i32(*k.current_frame), w.close();
+  for (const raw::KeyframerNode& n : k.nodes) writeKeyframerNode(w, n);
 }
 
 }  // namespace p3ds::w3ds

@@ -79,8 +79,16 @@ void writeMesh(ChunkWriter& w, const raw::Mesh& m);          // N_TRI_OBJECT
 void writeLight(ChunkWriter& w, const raw::Light& l);        // N_DIRECT_LIGHT
 void writeCamera(ChunkWriter& w, const raw::Camera& c);      // N_CAMERA
 void writeObject(ChunkWriter& w, const raw::Object& o);      // NAMED_OBJECT
+// Keyframer pieces (raw_keyframer.h): a key header (the optional floats its flags name, 0 when
+// absent), a node chunk (n.tag) with its present sub-chunks and tracks (key_count as stored,
+// so a count that disagrees with the keys can be written on purpose), KFDATA's contents after
+// KFHDR (KFSEG, KFCURTIME, the nodes).
+void writeKeyHeader(ChunkWriter& w, const raw::KeyHeader& h);
+void writeKeyframerNode(ChunkWriter& w, const raw::KeyframerNode& n);
+void writeKeyframerContents(ChunkWriter& w, const raw::Keyframer& k);
 // The whole file: M3DMAGIC (M3D_VERSION, MDATA{MESH_VERSION, MASTER_SCALE, AMBIENT_LIGHT,
-// MAT_ENTRY…, NAMED_OBJECT…}, KFDATA{KFHDR}) or, when root_id is MLIBMAGIC, MLIBMAGIC{MAT_ENTRY…}.
+// MAT_ENTRY…, NAMED_OBJECT…}, KFDATA{KFHDR, KFSEG, KFCURTIME, nodes…}) or, when root_id is
+// MLIBMAGIC, MLIBMAGIC{MAT_ENTRY…}.
 std::vector<uint8_t> write3ds(const raw::File& f);
 
 // The chunk id of a map / mask slot (raw::kMapChunkIds, raw::kMaskChunkIds).

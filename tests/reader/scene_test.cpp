@@ -60,13 +60,15 @@ std::vector<uint8_t> sceneFile() {
   w.open(chunk::M3DMAGIC);
   w.u32Chunk(chunk::M3D_VERSION, 3);
   w.open(chunk::KFDATA);  // keyframer before MDATA: any order
-  w.u32Chunk(chunk::KFSEG, 0);
+  w.open(chunk::KFSEG);   // first and last frame
+  w.i32(0), w.i32(100);
+  w.close();
   w.open(chunk::KFHDR);
   w.i16(5);
   w.str("MAXSCENE");
   w.i32(100);
   w.close();
-  w.open(chunk::OBJECT_NODE_TAG);  // a node: not decoded
+  w.open(chunk::OBJECT_NODE_TAG);  // a node with only its id (tests/reader/keyframer_test.cpp reads the rest)
   w.i16Chunk(chunk::NODE_ID, 0);
   w.close();
   w.close();
@@ -132,6 +134,10 @@ TEST(ReaderScene, VersionsScaleAmbientKeyframer) {
   EXPECT_EQ(r.file.keyframer->revision, 5);
   EXPECT_EQ(r.file.keyframer->name, "MAXSCENE");
   EXPECT_EQ(r.file.keyframer->animation_length, 100);
+  ASSERT_TRUE(r.file.kfdata);
+  EXPECT_EQ(r.file.kfdata->segment, (std::array<int32_t, 2>{0, 100}));
+  ASSERT_EQ(r.file.kfdata->nodes.size(), 1u);
+  EXPECT_EQ(r.file.kfdata->nodes[0].node_id, 0);
   EXPECT_EQ(r.file.size, sceneFile().size());
 }
 
