@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "reader/reader.h"
 #include "scene/default_view.h"
 #include "scene/from3ds.h"
+#include "scene/instances.h"
 #include "scene/scene_json.h"
 #include "tracer/render.h"
 
@@ -35,6 +37,8 @@ constexpr const char* kHelp =
     "  --spp N            samples per pixel, 1-4096 (overrides the scene; .3ds default 16)\n"
     "  --size W[xH]       image size, 1-16384 per side (overrides the scene; .3ds default 512)\n"
     "  --seed N           sample jitter seed (default 981)\n"
+    "  --frame N          .3ds: the keyframer frame to render, every mesh instance placed by its\n"
+    "                     node (default: the first frame of the file's segment)\n"
     "  --no-shadows       no shadow rays\n"
     "  --force-two-sided  draw both sides of every surface (3ds Max's \"Force 2-Sided\"); by\n"
     "                     default a surface whose material is not 2-sided is seen from its\n"
@@ -52,6 +56,7 @@ constexpr const char* kHelp =
 int run(const std::vector<std::string>& args) {
   std::string input, output, terms_prefix;
   int threads = 0, spp = 0, width = 0, height = 0;
+  std::optional<int> frame;
   long long seed = static_cast<long long>(kDefaultSeed);
   bool verbose = false, quiet = false, no_shadows = false, force_two_sided = false;
   std::vector<std::filesystem::path> texture_dirs;
@@ -79,6 +84,10 @@ int run(const std::vector<std::string>& args) {
       int s32 = 0;
       if (!value(v) || !parseInt(v, 0, 2147483647, s32)) return usageError("render", "--seed needs an integer >= 0");
       seed = s32;
+    } else if (a == "--frame") {
+      int f = 0;
+      if (!value(v) || !parseInt(v, -2147483647, 2147483647, f)) return usageError("render", "--frame needs an integer");
+      frame = f;
     } else if (a == "--no-shadows") {
       no_shadows = true;
     } else if (a == "--force-two-sided") {
@@ -110,6 +119,7 @@ int run(const std::vector<std::string>& args) {
   std::string ext = std::filesystem::path(input).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::vector<std::filesystem::path> inputs{input};
+  if (ext == ".json" && frame) return usageError("render", "--frame needs a .3ds input (a scene JSON file has no keyframer)");
   if (ext == ".json") {
     if (!readSceneJson(input, scene, diag)) {
       printDiagnostics("render", diag, quiet);
@@ -125,7 +135,7 @@ int run(const std::vector<std::string>& args) {
     }
     diag.append(rr.diagnostics);
     From3dsResult fr = sceneFrom3ds(rr.file, diag);
-    scene = std::move(fr.scene);
+    scene = sceneAtFrame(fr.scene, frame.value_or(fr.scene.first_frame));
     std::filesystem::path dir = std::filesystem::path(input).parent_path();
     scene.source_dir = dir.empty() ? "." : dir.string();
     scene.image.width = scene.image.height = 512;

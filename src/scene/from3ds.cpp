@@ -411,6 +411,7 @@ From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag) {
       }
     }
   }
+  nodesFrom3ds(file, scene, diag);
   return out;
 }
 

@@ -70,4 +70,15 @@ struct From3dsResult {
 // Never fails: bad data is dropped with diagnostics (which name object and problem).
 From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag);
 
+// The keyframer's nodes into scene.nodes (called by sceneFrom3ds after the meshes; docs/MODEL.md
+// §13.5): nodes in parent-first order; a node's id is its NODE_ID or its index in the file; a
+// node without NODE_HDR, and the ambient node, are left out; a parent id of 0xFFFF, naming no
+// node, naming the node itself or closing a loop makes a root (warned); an object node names
+// its mesh ("name" or "name.instance"), a dummy ($$$DUMMY) is a group named by its instance
+// name, a node naming no mesh is a group; keys with non-finite values are dropped (warned);
+// KFSEG gives Scene::first_frame / last_frame. A mesh node without rotation and scale tracks
+// takes them (and its position, if it has none) from MESH_MATRIX; a mesh no node draws, in a
+// file whose nodes draw others, gets a node that keeps it where its points are stored.
+void nodesFrom3ds(const raw::File& file, Scene& scene, Diagnostics& diag);
+
 }  // namespace p3ds

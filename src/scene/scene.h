@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "model/keyframer.h"
 #include "model/material.h"
 
 namespace p3ds {
@@ -71,6 +72,22 @@ struct ObjectDesc {
   int mesh = -1;                       // index into Scene::meshes
 };
 
+// A keyframer node (.3ds KFDATA, docs/MODEL.md §13): the hierarchy that places mesh instances,
+// cameras and lights, and its tracks. Built by scene/from3ds.h; a scene without nodes is drawn
+// as its meshes are stored.
+struct SceneNode {
+  enum class Kind { Group, Mesh, Camera, CameraTarget, Light, LightTarget };
+  Kind kind = Kind::Group;
+  // "name" or "name.instance" (an instanced mesh); a dummy ($$$DUMMY) is named by its instance name.
+  std::string name;
+  int parent = -1;  // index into Scene::nodes (always a lower index), −1 = root
+  int mesh = -1;    // Kind::Mesh: index into Scene::meshes; several nodes may share one mesh
+  glm::dvec3 pivot{0.0};
+  // Position, rotation, scale. Camera, light and target nodes use the position only: their
+  // matrix is W_parent · T(pos) (model/keyframer.h).
+  NodeTracks tracks;
+};
+
 struct Scene {
   CameraDesc camera;
   bool has_camera = true;              // false: the tracer fits a three-quarter view to the bounds
@@ -82,6 +99,8 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<TriMesh> meshes;
   std::vector<ObjectDesc> objects;
+  std::vector<SceneNode> nodes;        // empty: no keyframer (meshes drawn as stored)
+  int32_t first_frame = 0, last_frame = 0;  // the keyframer's segment (KFSEG), frames
   UpAxis up_axis = UpAxis::Y;
   float master_scale = 1.0f;           // .3ds MASTER_SCALE (file units per... as stored; see from3ds.h)
   std::string source_dir;              // folder of the scene file: relative texture names resolve here

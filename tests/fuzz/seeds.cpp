@@ -3,6 +3,7 @@
 #include "seeds.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -129,12 +130,102 @@ raw::File fullScene() {
   return f;
 }
 
+// A keyframer over fullScene(): a dummy holding two instances of Box01 (one with a pivot and
+// TCB keys, rotating), the camera with its target, and the light.
+raw::KeyframerNode kfNode(uint16_t tag, uint16_t id, const std::string& name, uint16_t parent) {
+  raw::KeyframerNode n;
+  n.tag = tag;
+  n.node_id = id;
+  n.header = raw::NodeHeader{name, 0, 0, parent};
+  return n;
+}
+raw::Track<glm::vec3> vecTrack(std::vector<std::pair<int32_t, glm::vec3>> keys) {
+  raw::Track<glm::vec3> t;
+  t.key_count = static_cast<uint32_t>(keys.size());
+  for (const auto& [f, v] : keys) {
+    raw::TrackKey<glm::vec3> k;
+    k.header.frame = f;
+    k.value = v;
+    t.keys.push_back(k);
+  }
+  return t;
+}
+raw::Track<raw::RotationValue> rotTrack(std::vector<std::pair<int32_t, raw::RotationValue>> keys) {
+  raw::Track<raw::RotationValue> t;
+  t.key_count = static_cast<uint32_t>(keys.size());
+  for (const auto& [f, v] : keys) {
+    raw::TrackKey<raw::RotationValue> k;
+    k.header.frame = f;
+    k.value = v;
+    t.keys.push_back(k);
+  }
+  return t;
+}
+
+raw::File keyframerScene() {
+  raw::File f = fullScene();
+  raw::Keyframer k;
+  k.segment = std::array<int32_t, 2>{0, 30};
+  k.current_frame = 0;
+  raw::KeyframerNode group = kfNode(0xB002, 0, "$$$DUMMY", 0xFFFF);
+  group.instance_name = "Group01";
+  group.position = vecTrack({{0, {0, 0, 1}}});
+  group.rotation = rotTrack({{0, {0.0f, {0, 0, 1}}}});
+  group.scale = vecTrack({{0, {1, 1, 1}}});
+  raw::KeyframerNode a = kfNode(0xB002, 1, "Box01", 0);
+  a.instance_name = "a";
+  a.pivot = glm::vec3(0.5f, 0, 0);
+  a.position = vecTrack({{0, {0, 0, 0}}, {15, {2, 0, 0}}, {30, {2, 2, 0}}});
+  a.position->keys[1].header.flags = 0x1F;
+  a.position->keys[1].header.tension = 0.5f;
+  a.position->keys[1].header.continuity = -0.25f;
+  a.position->keys[1].header.bias = 0.25f;
+  a.position->keys[1].header.ease_to = 0.3f;
+  a.position->keys[1].header.ease_from = 0.2f;
+  a.rotation = rotTrack({{0, {0.0f, {0, 0, 1}}}, {30, {1.5707964f, {0, 0, 1}}}});
+  a.scale = vecTrack({{0, {1, 1, 1}}, {30, {2, 1, 1}}});
+  raw::KeyframerNode b = kfNode(0xB002, 2, "Box01", 0);
+  b.instance_name = "b";
+  b.position = vecTrack({{0, {-3, 0, 0}}});
+  b.rotation = rotTrack({{0, {0.0f, {0, 0, 1}}}});
+  b.scale = vecTrack({{0, {1, 1, 1}}});
+  raw::KeyframerNode cam = kfNode(0xB003, 3, "Camera01", 0xFFFF);
+  cam.position = vecTrack({{0, {0, -5, 2}}, {30, {1, -5, 2}}});
+  raw::Track<float> fov;
+  fov.key_count = 1;
+  fov.keys = {{raw::KeyHeader{}, 45.0f}};
+  cam.fov = fov;
+  cam.roll = fov;
+  raw::KeyframerNode target = kfNode(0xB004, 4, "Camera01", 0xFFFF);
+  target.position = vecTrack({{0, {0, 0, 0}}});
+  raw::KeyframerNode light = kfNode(0xB007, 5, "Omni01", 0xFFFF);
+  light.position = vecTrack({{0, {-3, 3, 3}}});
+  k.nodes = {group, a, b, cam, target, light};
+  f.kfdata = k;
+  return f;
+}
+
 }  // namespace
 
 std::vector<Seed> writerFixtures() {
   std::vector<Seed> out;
   const raw::File scene = fullScene();
   out.push_back({"fixture:full_scene", w3ds::write3ds(scene)});
+  const raw::File animated = keyframerScene();
+  out.push_back({"fixture:keyframer", w3ds::write3ds(animated)});
+  {  // hostile keyframer: parent loops, a node its own parent, a parent past the end, NaN keys,
+     // a zero-length rotation axis, a track claiming 2^31 keys
+    raw::File h = animated;
+    auto& n = h.kfdata->nodes;
+    n[0].header->parent = 2;  // 0 → 2 → 0: a loop
+    n[2].header->parent = 0;
+    n[1].header->parent = 1;  // itself
+    n[3].header->parent = 999;  // no such node
+    n[1].position->keys[0].value = glm::vec3(std::nanf(""), 0, 0);
+    n[1].rotation->keys[1].value.axis = glm::vec3(0);
+    n[1].scale->key_count = 0x80000000u;
+    out.push_back({"fixture:keyframer_hostile", w3ds::write3ds(h)});
+  }
 
   raw::File lib;
   lib.root_id = 0x3DAA;

@@ -1,9 +1,9 @@
 // The keyframer chunks (KFDATA): byte-exact fixtures built with writer3ds, read back field by
 // field; hostile tracks (a key count of 2^31 with one key present, a key cut short, a header
 // without its parent id) give diagnostics and keep what is there.
-#include <cstring>
-
 #include <gtest/gtest.h>
+
+#include <cstring>
 
 #include "fixtures.h"
 #include "reader/reader.h"

@@ -1,0 +1,77 @@
+#include "scene/instances.h"
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+namespace p3ds {
+
+glm::dmat4 nodeLocalMatrix(const SceneNode& node, double frame) {
+  const Trs trs = NodeMotion(node.tracks).at(frame);
+  if (node.kind == SceneNode::Kind::Mesh || node.kind == SceneNode::Kind::Group) return trs.matrix();
+  return glm::translate(glm::dmat4(1.0), trs.translation);
+}
+
+std::vector<glm::dmat4> nodeWorldMatrices(const Scene& scene, double frame) {
+  std::vector<int> parent;
+  std::vector<glm::dmat4> local;
+  parent.reserve(scene.nodes.size());
+  local.reserve(scene.nodes.size());
+  for (const SceneNode& n : scene.nodes) {
+    parent.push_back(n.parent);
+    local.push_back(nodeLocalMatrix(n, frame));
+  }
+  return worldMatrices(parent, local);
+}
+
+glm::dmat4 meshInverse(const TriMesh& mesh) {
+  if (!mesh.matrix) return glm::dmat4(1.0);
+  return invertMeshMatrix(meshMatrixFrom3ds(*mesh.matrix)).value_or(glm::dmat4(1.0));
+}
+
+glm::dmat4 instancePlacementOf(const Scene& scene, size_t node, const std::vector<glm::dmat4>& world) {
+  const SceneNode& n = scene.nodes[node];
+  return instancePlacement(world[node], n.pivot, meshInverse(scene.meshes[static_cast<size_t>(n.mesh)]));
+}
+
+Scene sceneAtFrame(const Scene& scene, double frame) {
+  if (scene.nodes.empty()) return scene;
+  Scene out = scene;
+  out.meshes.clear();
+  out.objects.clear();
+  for (const ObjectDesc& o : scene.objects) {
+    if (o.type != ObjectDesc::Type::Mesh) out.objects.push_back(o);
+  }
+  const std::vector<glm::dmat4> world = nodeWorldMatrices(scene, frame);
+  for (size_t i = 0; i < scene.nodes.size(); ++i) {
+    const SceneNode& n = scene.nodes[i];
+    if (n.kind != SceneNode::Kind::Mesh) continue;
+    const glm::dmat4 p = instancePlacementOf(scene, i, world);
+    const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(p)));
+    TriMesh m = scene.meshes[static_cast<size_t>(n.mesh)];
+    m.name = n.name;
+    bool finite = true;
+    for (glm::vec3& v : m.positions) {
+      v = glm::vec3(p * glm::dvec4(glm::dvec3(v), 1.0));
+      finite = finite && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    }
+    for (glm::vec3& v : m.normals) {
+      const glm::dvec3 t = normal_matrix * glm::dvec3(v);
+      const double l = glm::length(t);
+      v = l > 0.0 && std::isfinite(l) ? glm::vec3(t / l) : v;
+    }
+    if (!finite) continue;  // a placement that overflows: nothing sensible to draw
+    if (glm::determinant(glm::dmat3(p)) < 0.0) {
+      for (size_t t = 0; t + 2 < m.indices.size(); t += 3) std::swap(m.indices[t + 1], m.indices[t + 2]);
+    }
+    m.matrix.reset();
+    ObjectDesc od;
+    od.type = ObjectDesc::Type::Mesh;
+    od.mesh = static_cast<int>(out.meshes.size());
+    out.meshes.push_back(std::move(m));
+    out.objects.push_back(od);
+  }
+  return out;
+}
+
+}  // namespace p3ds
