@@ -1,24 +1,25 @@
-// 3ds2gltf: .3ds / .mli → glTF 2.0 (SPEC §8). One file, or a whole tree in parallel.
+// 3ds2gltf: .3ds / .mli → glTF 2.0 (docs/CLI.md). One file, or a whole tree in parallel.
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "cli/args.h"
+#include "converters/3ds2gltf/convert.h"
 #include "core/atomic_file.h"
 #include "core/diag.h"
 #include "core/heap.h"
+#include "core/parallel.h"
 #include "core/paths.h"
 #include "core/progress.h"
-#include "converters/3ds2gltf/convert.h"
 #include "p3ds/version.h"
 
 namespace fs = std::filesystem;
@@ -45,16 +46,13 @@ void printHelp() {
       P3DS_VERSION);
 }
 
-int usage(const std::string& msg) {
-  std::fprintf(stderr, "3ds2gltf: %s (see '3ds2gltf --help')\n", msg.c_str());
-  return kExitUsage;
-}
+int usage(const std::string& msg) { return cli::usageError("3ds2gltf", msg); }
 
 struct Args {
   fs::path in, out;
   ConvertOptions conv;
   bool glb = false, verbose = false, quiet = false;
-  unsigned jobs = 0;
+  int jobs = 0;  // -j; 0: every core
 };
 
 // A damaged file can hold a problem every few bytes: without -v at most kMaxShown lines are
@@ -65,26 +63,11 @@ constexpr size_t kMaxShown = 10;
 // Returns true if one of the printed errors reads exactly `error` (the caller then does not print
 // it a second time).
 bool printDiagnostics(const Diagnostics& d, bool verbose, bool quiet, const std::string& error = {}) {
-  size_t shown = 0, hidden = 0;
-  bool printed_error = false;
-  for (const Diagnostic& x : d.items()) {
-    if (x.severity == Severity::Error || (!quiet && x.severity == Severity::Warning) ||
-        (verbose && x.severity == Severity::Info)) {
-      if (!verbose && shown == kMaxShown) {
-        ++hidden;
-        continue;
-      }
-      // Diagnostic::str() already says "warning:" for warnings.
-      const char* tag = x.severity == Severity::Error ? "error: " : x.severity == Severity::Info ? "info: " : "";
-      const std::string line = x.str();
-      std::fprintf(stderr, "%s%s\n", tag, line.c_str());
-      printed_error |= x.severity == Severity::Error && !error.empty() && line == error;
-      ++shown;
-    }
-  }
-  if (hidden > 0)
-    std::fprintf(stderr, "%s: %zu more diagnostic(s) not shown (-v shows all)\n", d.file().c_str(), hidden);
-  return printed_error;
+  cli::DiagnosticsStyle style;
+  style.quiet = quiet;
+  style.info = verbose;
+  if (!verbose) style.max_shown = kMaxShown;
+  return cli::printDiagnostics(d, style, error);
 }
 
 void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r) {
@@ -164,11 +147,13 @@ int runTree(const Args& a) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress("3ds2gltf", jobs.size(), a.quiet);
-  std::atomic<size_t> next{0}, failed{0}, warnings{0};
+  std::atomic<size_t> failed{0}, warnings{0};
   std::mutex print_mu;
   std::vector<std::string> failures;
-  auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
+  const int n = static_cast<int>(std::min<size_t>(static_cast<size_t>(resolveThreads(a.jobs)), jobs.size()));
+  WorkerPool pool(n);
+  pool.parallelFor(jobs.size(), 1, [&](size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
       const Job& j = jobs[i];
       std::error_code e2;
       fs::create_directories(j.out.parent_path(), e2);
@@ -188,18 +173,14 @@ int runTree(const Args& a) {
       }
       progress.advance();
     }
-  };
-  unsigned n = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
-  n = static_cast<unsigned>(std::min<size_t>(n, jobs.size()));
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  });
   progress.finish();
   std::sort(failures.begin(), failures.end());
   for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.quiet || failed > 0)
-    std::fprintf(stderr, "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %.2f s (%u threads)\n",
+    std::fprintf(stderr,
+                 "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %.2f s (%d threads)\n",
                  jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), secs, n);
   return failed > 0 ? kExitBadInput : kExitOk;
 }
@@ -212,14 +193,11 @@ int main(int argc, char** argv) {
   // the time on a 70k-face file in a VM). Keep them on the heap so the pages are reused.
   keepHeapMapped();
   Args a;
+  const std::vector<std::string> args(argv + 1, argv + argc);
   std::vector<std::string> pos;
-  for (int i = 1; i < argc; ++i) {
-    std::string s = argv[i];
-    auto value = [&](const char* opt) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)opt;
-      return argv[++i];
-    };
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    std::string v;
     if (s == "--help" || s == "-h") {
       printHelp();
       return kExitOk;
@@ -227,17 +205,14 @@ int main(int argc, char** argv) {
       std::printf("3ds2gltf %s\n", P3DS_VERSION);
       return kExitOk;
     } else if (s == "-o") {
-      const char* v = value("-o");
-      if (!v) return usage("-o needs a path");
+      if (!cli::nextArg(args, i, v)) return usage("-o needs a path");
       a.out = v;
     } else if (s == "--texture-path") {
-      const char* v = value("--texture-path");
-      if (!v) return usage("--texture-path needs a folder");
+      if (!cli::nextArg(args, i, v)) return usage("--texture-path needs a folder");
       a.conv.texture_paths.emplace_back(v);
     } else if (s == "-j") {
-      const char* v = value("-j");
-      if (!v || std::atoi(v) <= 0) return usage("-j needs a positive number");
-      a.jobs = static_cast<unsigned>(std::atoi(v));
+      if (!cli::nextArg(args, i, v) || !cli::parseInt(v, 1, INT_MAX, a.jobs))
+        return usage("-j needs a positive number");
     } else if (s == "--glb") {
       a.glb = true;
     } else if (s == "-v") {

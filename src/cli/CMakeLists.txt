@@ -1,9 +1,18 @@
+# p3ds::cli: the command-line layer both programs share (args.h: option values, range-checked
+# numbers, usage errors, diagnostics). Core only, so 3ds2gltf links nothing more for it.
+add_library(p3ds_cli args.cpp)
+add_library(p3ds::cli ALIAS p3ds_cli)
+target_link_libraries(p3ds_cli PUBLIC p3ds::core PRIVATE p3ds::warnings)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(p3ds_cli PRIVATE -ffunction-sections -fdata-sections)
+endif()
+
 # phong3ds: one executable; each subcommand is a cmd_*.cpp that registers itself.
 # Keep this executable lean: it must not link OpenImageIO (≈200 ms of start-up); image/ loads
 # its OpenImageIO plugin at run time only when a texture or an EXR is involved.
 file(GLOB P3DS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(phong3ds main.cpp render_output.cpp ${P3DS_CLI_COMMANDS})
-target_link_libraries(phong3ds PRIVATE p3ds::core p3ds::reader p3ds::model p3ds::schema p3ds::scene p3ds::image
+target_link_libraries(phong3ds PRIVATE p3ds::cli p3ds::core p3ds::reader p3ds::model p3ds::schema p3ds::scene p3ds::image
                       p3ds::tracer p3ds::figures p3ds::warnings)
 # `phong3ds bench` runs the benchmarks only when they are built (-DP3DS_BENCH=ON, the default).
 if(P3DS_BENCH)

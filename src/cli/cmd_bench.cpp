@@ -68,49 +68,38 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "--quick") {
       o.quick = true;
     } else if (a == "-o") {
-      if (!value(v) || v.empty()) return usageError("bench", "-o needs a folder");
+      if (!value(v) || v.empty()) return usageError("phong3ds bench", "-o needs a folder");
       o.out_dir = v;
     } else if (a == "--corpus") {
-      if (!value(v)) return usageError("bench", "--corpus needs a folder");
+      if (!value(v)) return usageError("phong3ds bench", "--corpus needs a folder");
       o.corpus_dir = v;
     } else if (a == "--scenes") {
-      if (!value(v)) return usageError("bench", "--scenes needs a folder");
+      if (!value(v)) return usageError("phong3ds bench", "--scenes needs a folder");
       o.scenes_dir = v;
     } else if (a == "--converter") {
-      if (!value(v)) return usageError("bench", "--converter needs a program");
+      if (!value(v)) return usageError("phong3ds bench", "--converter needs a program");
       o.converter = v;
     } else if (a == "--assimp") {
-      if (!value(v)) return usageError("bench", "--assimp needs a program");
+      if (!value(v)) return usageError("phong3ds bench", "--assimp needs a program");
       o.assimp = v;
     } else if (a == "--threads") {
-      if (!value(v)) return usageError("bench", "--threads needs a number");
-      try {
-        size_t used = 0;
-        o.threads = std::stoi(v, &used);
-        if (used != v.size() || o.threads < 1 || o.threads > 256) throw std::out_of_range(v);
-      } catch (...) {
-        return usageError("bench", "--threads needs an integer 1-256");
-      }
+      if (!value(v)) return usageError("phong3ds bench", "--threads needs a number");
+      if (!parseInt(v, 1, 256, o.threads))
+        return usageError("phong3ds bench", "--threads needs an integer 1-256");
     } else if (a == "--size" || a == "--ref-spp") {
       int n = 0;
-      try {
-        size_t used = 0;
-        if (!value(v)) throw std::out_of_range(a);
-        n = std::stoi(v, &used);
-        if (used != v.size() || n < 1 || n > 4096) throw std::out_of_range(v);
-      } catch (...) {
-        return usageError("bench", a + " needs an integer 1-4096");
-      }
+      if (!value(v) || !parseInt(v, 1, 4096, n))
+        return usageError("phong3ds bench", a + " needs an integer 1-4096");
       (a == "--size" ? o.render_size : o.reference_spp) = n;
     } else if (a == "--scene") {
-      if (!value(v)) return usageError("bench", "--scene needs a name");
+      if (!value(v)) return usageError("phong3ds bench", "--scene needs a name");
       o.render_scenes.push_back(v);
     } else if (a == "-q") {
       o.quiet = true;
     } else if (a == "-v") {
       o.verbose = true;
     } else if (!a.empty() && a[0] == '-') {
-      return usageError("bench", "unknown option '" + a + "'");
+      return usageError("phong3ds bench", "unknown option '" + a + "'");
     } else {
       o.parts.push_back(a);
     }
@@ -118,7 +107,8 @@ int run(const std::vector<std::string>& args) {
   for (const auto& p : o.parts) {
     bool known = false;
     for (const auto& n : bench::partNames()) known = known || n == p;
-    if (!known) return usageError("bench", "unknown part '" + p + "' (render, parse, convert, rays, skips)");
+    if (!known)
+      return usageError("phong3ds bench", "unknown part '" + p + "' (render, parse, convert, rays, skips)");
   }
   Diagnostics diag("bench");
   const int code = bench::runBench(o, diag);

@@ -1,19 +1,18 @@
-// phong3ds dump IN.3ds [--json] [--materials] [-v] [-q]   (../shared/SPEC.md §8)
+// phong3ds dump IN.3ds [--json] [--materials] [-v] [-q]   (docs/CLI.md)
 //
 // What a .3ds / .mli file holds: its materials (raw fields under their chunk names, next to the
-// canonical Phong values of model/mapping.h under the key names of extras.phong, SPEC §4), its
+// canonical Phong values of model/mapping.h under the key names of extras.phong, docs/GLTF.md
+// §3), its
 // objects with counts, lights, cameras, the writer (from KFHDR) and the reader's diagnostics.
 // Exit 0 when the file was read (even with diagnostics: they are part of the dump), 2 with one
 // line naming the file when it is not a 3DS file at all or cannot be read, 1 on usage errors.
-#include <charconv>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cli/command.h"
 #include "core/diag.h"
@@ -21,12 +20,8 @@
 #include "model/material.h"
 #include "model/shading.h"
 #include "reader/reader.h"
-#include "schema/raw_json.h"
-
-#if __has_include("schema/phong_json.h")
 #include "schema/phong_json.h"
-#define P3DS_DUMP_HAVE_PHONG_JSON 1
-#endif
+#include "schema/raw_json.h"
 
 namespace p3ds::cli {
 namespace {
@@ -50,57 +45,6 @@ constexpr const char* kHelp =
     "\n"
     "exit codes: 0 read (diagnostics are listed in the dump), 1 usage error,\n"
     "            2 not a 3DS/MLI file or unreadable\n";
-
-#ifndef P3DS_DUMP_HAVE_PHONG_JSON
-// Canonical material under the extras.phong key names (SPEC §4); used until schema/phong_json.h
-// exists, after which materialToJson is the single definition.
-// Shortest decimal that reads back as the same float (0.1f prints as 0.1).
-double sf(float f) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, f);
-  *r.ptr = '\0';
-  return std::strtod(buf, nullptr);
-}
-
-json canonicalJson(const Material& m) {
-  auto v3 = [](const glm::vec3& c) { return json::array({sf(c.x), sf(c.y), sf(c.z)}); };
-  json j = {{"version", 1},
-            {"shader", m.shader == Shader::Blinn ? "blinn" : "phong"},
-            {"ambient", v3(m.ambient)},
-            {"diffuse", v3(m.diffuse)},
-            {"specular", v3(m.specular)},
-            {"specular_level", sf(m.specular_level)},
-            {"glossiness", sf(m.glossiness)},
-            {"exponent", specularExponent(m)},
-            {"soften", sf(m.soften)},
-            {"self_illum", sf(m.self_illum)},
-            {"opacity", sf(m.opacity)},
-            {"two_sided", m.two_sided}};
-  json maps = json::object();
-  for (size_t i = 0; i < kMapChannelCount; ++i) {
-    const auto& t = m.maps[i];
-    if (!t) continue;
-    const char* tiling = t->tiling == Tiling::Mirror ? "mirror" : t->tiling == Tiling::Clamp ? "clamp" : "wrap";
-    maps[mapChannelName(static_cast<MapChannel>(i))] = {{"file", t->file},
-                                                        {"amount", sf(t->amount)},
-                                                        {"uv_scale", {sf(t->uv_scale.x), sf(t->uv_scale.y)}},
-                                                        {"uv_offset", {sf(t->uv_offset.x), sf(t->uv_offset.y)}},
-                                                        {"uv_rotation_deg", sf(t->uv_rotation_deg)},
-                                                        {"tiling", tiling},
-                                                        {"blur", sf(t->blur)}};
-  }
-  j["maps"] = maps;
-  return j;
-}
-#endif
-
-json canonical(const Material& m) {
-#ifdef P3DS_DUMP_HAVE_PHONG_JSON
-  return materialToJson(m);
-#else
-  return canonicalJson(m);
-#endif
-}
 
 // Every JSON text goes through here: strings are valid UTF-8 already (jsonText), and the replace
 // handler is the second line of defence (a name from materialToJson, say).
@@ -162,12 +106,14 @@ int run(const std::vector<std::string>& args) {
     else if (a == "--materials") materials_only = true;
     else if (a == "-v" || a == "--verbose") verbose = true;
     else if (a == "-q" || a == "--quiet") quiet = true;
-    else if (a.size() > 1 && a[0] == '-') return usageError("dump", "unknown option '" + a + "'");
-    else if (!input.empty()) return usageError("dump", "one input file only ('" + input + "' and '" + a + "')");
+    else if (a.size() > 1 && a[0] == '-')
+      return usageError("phong3ds dump", "unknown option '" + a + "'");
+    else if (!input.empty())
+      return usageError("phong3ds dump", "one input file only ('" + input + "' and '" + a + "')");
     else input = a;
   }
-  if (input.empty()) return usageError("dump", "missing input file");
-  if (verbose && quiet) return usageError("dump", "-v and -q exclude each other");
+  if (input.empty()) return usageError("phong3ds dump", "missing input file");
+  if (verbose && quiet) return usageError("phong3ds dump", "-v and -q exclude each other");
 
   const auto t0 = std::chrono::steady_clock::now();
   ReadResult r = read3dsFile(input, materials_only ? ReadOptions::materialsOnly() : ReadOptions{});
@@ -208,7 +154,7 @@ int run(const std::vector<std::string>& args) {
       mats.push_back({{"name", jsonText(f.materials[i].name.value_or(""))},
                       {"offset", f.materials[i].offset},
                       {"source_3ds", rawMaterialToJson(f.materials[i])},
-                      {"phong", canonical(canon[i])}});
+                      {"phong", materialToJson(canon[i])}});
     }
     out["materials"] = mats;
     if (!materials_only) {
@@ -237,7 +183,7 @@ int run(const std::vector<std::string>& args) {
       rj.erase("MAT_NAME");
       printObjectLines(rj, "      ");
       std::printf("    canonical (extras.phong):\n");
-      printObjectLines(canonical(canon[i]), "      ");
+      printObjectLines(materialToJson(canon[i]), "      ");
     }
     if (!materials_only) {
       std::printf("\nobjects: %zu\n", objects.size());

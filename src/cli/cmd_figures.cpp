@@ -1,4 +1,4 @@
-// phong3ds figures -o DIR: the paper's figures and index.html (SPEC §8, src/figures/figures.h).
+// phong3ds figures -o DIR: the paper's figures and index.html (docs/CLI.md, src/figures/figures.h).
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -52,34 +52,37 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "-v" || a == "--verbose") {
       verbose = true;
     } else if (a == "-o" || a == "--output") {
-      if (!value(v) || v.empty()) return usageError("figures", a + " needs a folder");
+      if (!value(v) || v.empty()) return usageError("phong3ds figures", a + " needs a folder");
       opt.out_dir = v;
     } else if (a == "--scenes") {
-      if (!value(v) || v.empty()) return usageError("figures", "--scenes needs a folder");
+      if (!value(v) || v.empty()) return usageError("phong3ds figures", "--scenes needs a folder");
       opt.scenes_dir = v;
     } else if (a == "--threads") {
-      if (!value(v) || !parseInt(v, 1, 1024, opt.threads)) return usageError("figures", "--threads needs 1..1024");
+      if (!value(v) || !parseInt(v, 1, 1024, opt.threads))
+        return usageError("phong3ds figures", "--threads needs 1..1024");
     } else if (a == "--size") {
-      if (!value(v) || !parseInt(v, 8, 4096, opt.panel_size)) return usageError("figures", "--size needs 8..4096");
+      if (!value(v) || !parseInt(v, 8, 4096, opt.panel_size))
+        return usageError("phong3ds figures", "--size needs 8..4096");
     } else if (a == "--spp") {
-      if (!value(v) || !parseInt(v, 1, 4096, opt.spp)) return usageError("figures", "--spp needs 1..4096");
+      if (!value(v) || !parseInt(v, 1, 4096, opt.spp))
+        return usageError("phong3ds figures", "--spp needs 1..4096");
     } else if (a == "--only") {
-      if (!value(v)) return usageError("figures", "--only needs a list such as 1,5");
+      if (!value(v)) return usageError("phong3ds figures", "--only needs a list such as 1,5");
       size_t start = 0;
       while (start <= v.size()) {
         size_t end = v.find(',', start);
         if (end == std::string::npos) end = v.size();
         int n = 0;
         if (!parseInt(v.substr(start, end - start), 1, 7, n))
-          return usageError("figures", "--only: '" + v + "' is not a list of figure numbers 1..7");
+          return usageError("phong3ds figures", "--only: '" + v + "' is not a list of figure numbers 1..7");
         opt.only.push_back(n);
         start = end + 1;
       }
     } else {
-      return usageError("figures", "unknown argument '" + a + "'");
+      return usageError("phong3ds figures", "unknown argument '" + a + "'");
     }
   }
-  if (opt.out_dir.empty()) return usageError("figures", "missing -o DIR");
+  if (opt.out_dir.empty()) return usageError("phong3ds figures", "missing -o DIR");
 
   p3ds::Diagnostics diag;
   p3ds::figures::FiguresStats stats;

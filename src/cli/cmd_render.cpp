@@ -1,4 +1,4 @@
-// phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr   (../shared/SPEC.md §7, §8)
+// phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr   (docs/SCENE.md, docs/CLI.md)
 //
 // A scene JSON file (scene/scene_json.h) or a .3ds/.mli file (scene/from3ds.h: its meshes,
 // lights and camera; without a camera a three-quarter view fitted to its bounds, without
@@ -27,7 +27,7 @@ namespace {
 constexpr const char* kHelp =
     "usage: phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr [options]\n"
     "\n"
-    "Ray-traces a scene with the exact 3ds Max Phong law: a scene JSON file (SPEC §7: camera,\n"
+    "Ray-traces a scene with the exact 3ds Max Phong law: a scene JSON file (docs/SCENE.md: camera,\n"
     "image, ambient, shadows, terms, lights, materials, objects), or a .3ds/.mli file with its\n"
     "own camera and lights (without a camera: a three-quarter view fitted to its bounds; without\n"
     "lights: a key light). PNG is 8-bit (clamped), EXR 32-bit float (unclamped).\n"
@@ -68,21 +68,24 @@ int run(const std::vector<std::string>& args) {
       std::fputs(kHelp, stdout);
       return kExitOk;
     } else if (a == "-o" || a == "--output") {
-      if (!value(output)) return usageError("render", "-o needs a file name");
+      if (!value(output)) return usageError("phong3ds render", "-o needs a file name");
     } else if (a == "--threads") {
-      if (!value(v) || !parseInt(v, 1, 256, threads)) return usageError("render", "--threads needs an integer 1-256");
+      if (!value(v) || !parseInt(v, 1, 256, threads))
+        return usageError("phong3ds render", "--threads needs an integer 1-256");
     } else if (a == "--spp") {
-      if (!value(v) || !parseInt(v, 1, kMaxSpp, spp)) return usageError("render", "--spp needs an integer 1-4096");
+      if (!value(v) || !parseInt(v, 1, kMaxSpp, spp))
+        return usageError("phong3ds render", "--spp needs an integer 1-4096");
     } else if (a == "--size") {
-      if (!value(v)) return usageError("render", "--size needs W or WxH");
+      if (!value(v)) return usageError("phong3ds render", "--size needs W or WxH");
       const auto x = v.find('x');
       const std::string w = v.substr(0, x), h = x == std::string::npos ? w : v.substr(x + 1);
       if (!parseInt(w, 1, kMaxImageSide, width) || !parseInt(h, 1, kMaxImageSide, height) ||
           static_cast<long long>(width) * height > kMaxImagePixels)
-        return usageError("render", "--size needs W or WxH, each 1-16384, at most 2^26 pixels");
+        return usageError("phong3ds render", "--size needs W or WxH, each 1-16384, at most 2^26 pixels");
     } else if (a == "--seed") {
       int s32 = 0;
-      if (!value(v) || !parseInt(v, 0, 2147483647, s32)) return usageError("render", "--seed needs an integer >= 0");
+      if (!value(v) || !parseInt(v, 0, 2147483647, s32))
+        return usageError("phong3ds render", "--seed needs an integer >= 0");
       seed = s32;
     } else if (a == "--frame") {
       int f = 0;
@@ -93,26 +96,27 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "--force-two-sided") {
       force_two_sided = true;
     } else if (a == "--terms-out") {
-      if (!value(terms_prefix) || terms_prefix.empty()) return usageError("render", "--terms-out needs a prefix");
+      if (!value(terms_prefix) || terms_prefix.empty())
+        return usageError("phong3ds render", "--terms-out needs a prefix");
     } else if (a == "--texture-path") {
-      if (!value(v)) return usageError("render", "--texture-path needs a folder");
+      if (!value(v)) return usageError("phong3ds render", "--texture-path needs a folder");
       texture_dirs.emplace_back(v);
     } else if (a == "-v" || a == "--verbose") {
       verbose = true;
     } else if (a == "-q" || a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] == '-') {
-      return usageError("render", "unknown option '" + a + "'");
+      return usageError("phong3ds render", "unknown option '" + a + "'");
     } else if (input.empty()) {
       input = a;
     } else {
-      return usageError("render", "more than one input ('" + input + "', '" + a + "')");
+      return usageError("phong3ds render", "more than one input ('" + input + "', '" + a + "')");
     }
   }
-  if (input.empty()) return usageError("render", "no input scene (.json or .3ds)");
-  if (output.empty()) return usageError("render", "no output file (-o OUT.png|OUT.exr)");
+  if (input.empty()) return usageError("phong3ds render", "no input scene (.json or .3ds)");
+  if (output.empty()) return usageError("phong3ds render", "no output file (-o OUT.png|OUT.exr)");
   if (imageFormatFor(output) == ImageFormat::Unknown)
-    return usageError("render", "output '" + output + "' must end in .png or .exr");
+    return usageError("phong3ds render", "output '" + output + "' must end in .png or .exr");
 
   Scene scene;
   Diagnostics diag(input);

@@ -1,5 +1,5 @@
 // phong3ds swatch IN.3ds [--material NAME] -o OUT.png|OUT.exr, or --params for an inline
-// material (../shared/SPEC.md §8): the 3ds Max Material Editor sample slot (scene/default_view.h).
+// material (docs/CLI.md): the 3ds Max Material Editor sample slot (scene/default_view.h).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -109,24 +109,27 @@ int run(const std::vector<std::string>& args) {
       std::fputs(kHelp, stdout);
       return kExitOk;
     } else if (a == "-o" || a == "--output") {
-      if (!value(output)) return usageError("swatch", "-o needs a file name");
+      if (!value(output)) return usageError("phong3ds swatch", "-o needs a file name");
     } else if (a == "--material") {
-      if (!value(only)) return usageError("swatch", "--material needs a name");
+      if (!value(only)) return usageError("phong3ds swatch", "--material needs a name");
       have_material = true;
     } else if (a == "--params") {
-      if (!value(params)) return usageError("swatch", "--params needs 'key=value,...'");
+      if (!value(params)) return usageError("phong3ds swatch", "--params needs 'key=value,...'");
       have_params = true;
     } else if (a == "--size") {
-      if (!value(v) || !parseInt(v, 8, 4096, so.size)) return usageError("swatch", "--size needs an integer 8-4096");
+      if (!value(v) || !parseInt(v, 8, 4096, so.size))
+        return usageError("phong3ds swatch", "--size needs an integer 8-4096");
     } else if (a == "--spp") {
-      if (!value(v) || !parseInt(v, 1, 4096, so.spp)) return usageError("swatch", "--spp needs an integer 1-4096");
+      if (!value(v) || !parseInt(v, 1, 4096, so.spp))
+        return usageError("phong3ds swatch", "--spp needs an integer 1-4096");
       spp_given = true;
     } else if (a == "--adaptive") {
       adaptive = true;
     } else if (a == "--threads") {
-      if (!value(v) || !parseInt(v, 1, 256, threads)) return usageError("swatch", "--threads needs an integer 1-256");
+      if (!value(v) || !parseInt(v, 1, 256, threads))
+        return usageError("phong3ds swatch", "--threads needs an integer 1-256");
     } else if (a == "--texture-path") {
-      if (!value(v)) return usageError("swatch", "--texture-path needs a folder");
+      if (!value(v)) return usageError("phong3ds swatch", "--texture-path needs a folder");
       texture_dirs.emplace_back(v);
     } else if (a == "--checker") {
       so.checker = true;
@@ -139,24 +142,25 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "-q" || a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] == '-') {
-      return usageError("swatch", "unknown option '" + a + "'");
+      return usageError("phong3ds swatch", "unknown option '" + a + "'");
     } else if (input.empty()) {
       input = a;
     } else {
-      return usageError("swatch", "more than one input ('" + input + "', '" + a + "')");
+      return usageError("phong3ds swatch", "more than one input ('" + input + "', '" + a + "')");
     }
   }
-  if (input.empty() && !have_params) return usageError("swatch", "give IN.3ds or --params");
-  if (output.empty()) return usageError("swatch", "no output file (-o OUT.png|OUT.exr)");
+  if (input.empty() && !have_params) return usageError("phong3ds swatch", "give IN.3ds or --params");
+  if (output.empty()) return usageError("phong3ds swatch", "no output file (-o OUT.png|OUT.exr)");
   if (imageFormatFor(output) == ImageFormat::Unknown)
-    return usageError("swatch", "output '" + output + "' must end in .png or .exr");
-  if (have_material && input.empty()) return usageError("swatch", "--material needs IN.3ds");
+    return usageError("phong3ds swatch", "output '" + output + "' must end in .png or .exr");
+  if (have_material && input.empty()) return usageError("phong3ds swatch", "--material needs IN.3ds");
   AdaptiveOptions ao;
   if (adaptive) {
     if (spp_given) ao.max_spp = so.spp;
     const int floor_spp = ao.batch_spp * ao.min_batches;
     if (ao.max_spp < floor_spp)
-      return usageError("swatch", "--adaptive needs --spp of at least " + std::to_string(floor_spp) + " (its first batches)");
+      return usageError("phong3ds swatch", "--adaptive needs --spp of at least " + std::to_string(floor_spp) +
+                                               " (its first batches)");
     so.spp = ao.max_spp;  // the image metadata's spp: the cap
   }
 
@@ -202,7 +206,7 @@ int run(const std::vector<std::string>& args) {
   if (have_params) {
     json p;
     std::string err;
-    if (!parseParams(params, p, err)) return usageError("swatch", "--params: " + err);
+    if (!parseParams(params, p, err)) return usageError("phong3ds swatch", "--params: " + err);
     for (auto& m : materials) {
       json j = materialToJson(m);
       // The exponent is derived from glossiness unless it was set directly: drop it so a new

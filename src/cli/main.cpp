@@ -1,13 +1,12 @@
-// phong3ds: dump, swatch, render, figures and bench (../shared/SPEC.md §8).
+// phong3ds: dump, swatch, render, figures and bench (docs/CLI.md).
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
-#include "core/heap.h"
 #include "core/diag.h"
+#include "core/heap.h"
 #include "p3ds/version.h"
 
 namespace p3ds::cli {
@@ -17,31 +16,11 @@ std::vector<Command>& registry() {
   return commands;
 }
 
-int usageError(const std::string& cmd, const std::string& message) {
-  std::fprintf(stderr, "phong3ds %s: %s (see 'phong3ds %s --help')\n", cmd.c_str(), message.c_str(), cmd.c_str());
-  return kExitUsage;
-}
-
-bool nextArg(const std::vector<std::string>& args, size_t& i, std::string& value) {
-  if (i + 1 >= args.size()) return false;
-  value = args[++i];
-  return true;
-}
-
 void printDiagnostics(const std::string& cmd, const Diagnostics& diag, bool quiet) {
-  for (const auto& d : diag.items()) {
-    if (d.severity == Severity::Info || (quiet && d.severity != Severity::Error)) continue;
-    // Diagnostic::str() already says "warning:" for warnings.
-    std::fprintf(stderr, "phong3ds %s: %s%s\n", cmd.c_str(), d.severity == Severity::Error ? "error: " : "", d.str().c_str());
-  }
-}
-
-bool parseInt(const std::string& s, long long lo, long long hi, int& out) {
-  long long v = 0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || v < lo || v > hi) return false;
-  out = static_cast<int>(v);
-  return true;
+  DiagnosticsStyle style;
+  style.prefix = "phong3ds " + cmd + ": ";
+  style.quiet = quiet;
+  printDiagnostics(diag, style);
 }
 
 }  // namespace p3ds::cli

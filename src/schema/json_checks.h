@@ -1,6 +1,6 @@
 #pragma once
-// The checks every JSON reader of the project makes (the scene file, SPEC §7, and
-// extras.phong, SPEC §4), each reporting to a Diagnostics under the value's path ("camera.eye",
+// The checks every JSON reader of the project makes (the scene file, docs/SCENE.md, and
+// extras.phong, docs/GLTF.md §3), each reporting to a Diagnostics under the value's path ("camera.eye",
 // "lights.0.color"): a type mismatch says what was found instead, an unknown key lists the
 // keys allowed there. Readers derive from JsonChecks and add their own typed, ranged getters.
 #include <initializer_list>

@@ -1,4 +1,4 @@
-// extras.phong ↔ Material (../shared/SPEC.md §4, §7). The key names are SPEC §4's; the extra
+// extras.phong ↔ Material (docs/GLTF.md §3, docs/SCENE.md). The key names are docs/GLTF.md §3's; the extra
 // keys (k_mode, k, faceted, wire, exponent_override, invert, alpha_source, name) are
 // documented in phong_json.h and docs/MODEL.md §6.
 #include "schema/phong_json.h"

@@ -1,6 +1,6 @@
 #pragma once
-// extras.phong (../shared/SPEC.md §4): the exact canonical Phong material as JSON, both ways.
-// The same reader takes the materials of a scene file (SPEC §7).
+// extras.phong (docs/GLTF.md §3): the exact canonical Phong material as JSON, both ways.
+// The same reader takes the materials of a scene file (docs/SCENE.md).
 //
 // Shape (every key written by materialToJson; every key optional for materialFromJson):
 //   version          1 (integer; another value is an error)

@@ -1,5 +1,5 @@
 // JSON of the raw .3ds contents, keyed by the chunk names of 3DSFTK.H / lib3ds
-// (../shared/reference/3ds_format.md §1). One table per structure drives both directions, so
+// (docs/FORMAT_3DS.md). One table per structure drives both directions, so
 // toJson and fromJson cannot drift apart.
 #include "schema/raw_json.h"
 

@@ -53,7 +53,7 @@ nlohmann::json rawFileSummaryToJson(const raw::File& f);
 // continuity, bias, ease_to, ease_from (those present), value}]}.
 nlohmann::json rawKeyframerToJson(const raw::Keyframer& k);
 
-// Which program probably wrote the file, from KFHDR (3ds_format.md §4.1): "3ds Max" for
+// Which program probably wrote the file, from KFHDR (docs/FORMAT_3DS.md): "3ds Max" for
 // "MAXSCENE", the header name otherwise, or "unknown (...)" saying what is missing.
 std::string writerHint(const raw::File& f);
 

@@ -60,6 +60,44 @@ TEST_F(Cli3ds2gltf, UsageErrorsExit1) {
   EXPECT_EQ(run("--frobnicate").code, 1);
 }
 
+TEST_F(Cli3ds2gltf, JobsIsARangeCheckedNumber) {
+  // -j takes the whole argument as a decimal integer ≥ 1 (no trailing text, no overflow); every
+  // refusal is the same one line, on stderr, exit 1, nothing written.
+  const std::string in = q(dir_ / "in"), out = q(dir_ / "out");
+  for (const char* bad : {"0", "-3", "4x", "x", "''", "99999999999", "2147483648"}) {
+    SCOPED_TRACE(bad);
+    CliRun r = run("-j " + std::string(bad) + " " + in + " -o " + out);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(r.out, "3ds2gltf: -j needs a positive number (see '3ds2gltf --help')\n");
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  CliRun last = run(in + " -o " + out + " -j");
+  EXPECT_EQ(last.code, 1);
+  EXPECT_EQ(last.out, "3ds2gltf: -j needs a positive number (see '3ds2gltf --help')\n");
+  CliRun ok = run("-j 2147483647 " + in + " -o " + out);
+  EXPECT_EQ(ok.code, 0) << ok.out;
+}
+
+TEST_F(Cli3ds2gltf, HelpAndUsageTextsAreWordForWord) {
+  CliRun h = run("--help");
+  EXPECT_NE(
+      h.out.find(
+          "\nusage: 3ds2gltf IN.3ds -o OUT.gltf|OUT.glb [options]\n"
+          "       3ds2gltf DIR -o OUTDIR [--glb] [options]     (every .3ds/.mli below DIR, in parallel)\n"),
+      std::string::npos)
+      << h.out;
+  EXPECT_NE(h.out.find("\n  -j N                tree mode: N files at a time (default: all cores)\n"),
+            std::string::npos);
+  EXPECT_NE(
+      h.out.find("\nexit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 "
+                 "output not written\n"),
+      std::string::npos);
+  EXPECT_EQ(run("--frobnicate").out, "3ds2gltf: unknown option '--frobnicate' (see '3ds2gltf --help')\n");
+  EXPECT_EQ(run("").out, "3ds2gltf: no input given (see '3ds2gltf --help')\n");
+  EXPECT_EQ(run("a.3ds b.3ds").out, "3ds2gltf: exactly one input expected (see '3ds2gltf --help')\n");
+  EXPECT_EQ(run("a.3ds -o").out, "3ds2gltf: -o needs a path (see '3ds2gltf --help')\n");
+}
+
 TEST_F(Cli3ds2gltf, MissingOrInvalidInputExit2) {
   CliRun r = run(q(dir_ / "nope.3ds") + " -o " + q(dir_ / "o.gltf"));
   EXPECT_EQ(r.code, 2);

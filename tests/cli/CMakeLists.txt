@@ -3,7 +3,7 @@
 # exit codes, outputs and their metadata, the start-up without OpenImageIO).
 file(GLOB P3DS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(cli_tests ${P3DS_CLI_TESTS})
-target_link_libraries(cli_tests PRIVATE p3ds::image p3ds::writer3ds p3ds::reader p3ds::core p3ds::test_main
+target_link_libraries(cli_tests PRIVATE p3ds::cli p3ds::image p3ds::writer3ds p3ds::reader p3ds::core p3ds::test_main
                       p3ds::warnings)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # gltf/fixtures.h
 target_compile_definitions(cli_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}"

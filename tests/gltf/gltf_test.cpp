@@ -213,7 +213,7 @@ TEST_F(GltfTest, PhongMaterialPbrExtensionsAndExtras) {
     EXPECT_NEAR(ku, gu, 1e-5);
     EXPECT_NEAR(kv, gv, 1e-5);
   }
-  // extras.phong: SPEC §4 keys, the file's values, and the raw fields.
+  // extras.phong: docs/GLTF.md §3 keys, the file's values, and the raw fields.
   const auto& ph = m["extras"]["phong"];
   for (const char* k : {"version", "shader", "ambient", "diffuse", "specular", "specular_level", "glossiness", "exponent",
                         "soften", "self_illum", "opacity", "two_sided", "maps", "source_3ds"})

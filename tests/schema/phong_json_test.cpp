@@ -1,4 +1,4 @@
-// extras.phong round trip and the scene-material reader's rules (SPEC §4, §7).
+// extras.phong round trip and the scene-material reader's rules (docs/GLTF.md §3, docs/SCENE.md).
 #include <random>
 
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ namespace {
 using nlohmann::json;
 
 TEST(PhongJson, WritesSpecKeys) {
-  // SPEC §4's keys, with the values of a material worked by hand: glossiness 0.3 → exponent 8.
+  // docs/GLTF.md §3's keys, with the values of a material worked by hand: glossiness 0.3 → exponent 8.
   Material m;
   m.specular_level = 1.0f;
   m.glossiness = 0.3f;
