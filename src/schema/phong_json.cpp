@@ -2,8 +2,6 @@
 // keys (k_mode, k, faceted, wire, exponent_override, invert, alpha_source, name) are
 // documented in phong_json.h and docs/MODEL.md §6.
 #include "schema/phong_json.h"
-#include "schema/json_text.h"
-#include "schema/json_checks.h"
 
 #include <algorithm>
 #include <charconv>
@@ -12,21 +10,20 @@
 #include <initializer_list>
 
 #include "core/diag.h"
+#include "core/float_text.h"
 #include "model/shading.h"
+#include "schema/json_checks.h"
+#include "schema/json_text.h"
 
 namespace p3ds {
 namespace {
 
 using nlohmann::json;
 
-// Shortest decimal that reads back as the same float (0.3f is written 0.3, not 0.30000001…).
-double shortest(float f) {
-  if (!std::isfinite(f)) return 0.0;  // never reached for sanitised materials; JSON has no NaN
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf - 1, f);
-  *r.ptr = '\0';
-  return std::strtod(buf, nullptr);
-}
+// Shortest decimal that reads back as the same float (core/float_text.h); extras.phong holds
+// numbers only, and a canonical material is finite (sanitizeMaterial), so a non-finite value —
+// never reached — is written 0.
+double shortest(float f) { return shortestDouble(f).value_or(0.0); }
 
 json vec3Json(glm::vec3 v) { return json::array({shortest(v.x), shortest(v.y), shortest(v.z)}); }
 json vec2Json(glm::vec2 v) { return json::array({shortest(v.x), shortest(v.y)}); }

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
+#include "core/float_text.h"
 #include "reader/reader.h"
 
 namespace p3ds {
@@ -16,14 +18,12 @@ using nlohmann::json;
 
 namespace {
 
-// Shortest decimal that reads back as the same float (to_chars is exact for that).
+// Shortest decimal that reads back as the same float (core/float_text.h); a raw field keeps
+// what the file held, so a non-finite float (a hostile file) is written as its name.
 json jf(float f) {
+  if (const std::optional<double> d = shortestDouble(f)) return *d;
   if (std::isnan(f)) return "nan";
-  if (std::isinf(f)) return f > 0 ? "inf" : "-inf";
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, f);
-  *r.ptr = '\0';
-  return std::strtod(buf, nullptr);
+  return f > 0 ? "inf" : "-inf";
 }
 
 bool getFloat(const json& j, float& out) {
