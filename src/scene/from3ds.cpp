@@ -312,20 +312,6 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
   scene.objects.push_back(od);
 }
 
-// Lossy steps visible only in the raw fields (the canonical material has no place for them).
-void warnRawLossy(const raw::Material& rm, Diagnostics& diag) {
-  const std::string where = "material '" + rm.name.value_or("") + "'";
-  static const char* kSlot[] = {"diffuse", "texture 2", "opacity", "bump", "specular", "shininess", "self-illumination", "reflection"};
-  if (rm.additive) diag.warn(where, "additive transparency (MAT_ADDITIVE) has no glTF equivalent: normal alpha blending used");
-  for (size_t s = 0; s < raw::kMapSlotCount; ++s) {
-    if (rm.masks[s]) diag.warn(where, std::string("mask on the ") + kSlot[s] + " map has no glTF equivalent: ignored");
-    const auto& m = rm.maps[s];
-    if (m && (m->col1 || m->col2 || m->rcol || m->gcol || m->bcol))
-      diag.warn(where, std::string("tint colours of the ") + kSlot[s] + " map have no glTF equivalent: ignored");
-  }
-  if (rm.acubic) diag.warn(where, "automatic reflection map (MAT_ACUBIC) has no glTF equivalent: ignored");
-}
-
 glm::vec3 colorOf(const std::optional<raw::ColorChunk>& c, glm::vec3 fallback) {
   if (!c) return fallback;
   auto r = c->resolved();
@@ -353,7 +339,6 @@ From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag) {
   for (size_t i = 0; i < file.materials.size(); ++i) {
     const raw::Material& rm = file.materials[i];
     Material mat = mapMaterial(rm, diag);
-    warnRawLossy(rm, diag);
     std::string name = rm.name.value_or("");
     if (auto it = midx.exact.find(name); it != midx.exact.end()) {
       diag.warn("MAT_ENTRY '" + name + "'", "duplicate material name: kept, but meshes use the first entry of this name");

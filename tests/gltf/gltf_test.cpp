@@ -18,6 +18,7 @@
 #include "gltf_read.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
+#include "scene/from3ds.h"
 #include "support/material_checks.h"
 
 namespace fs = std::filesystem;
@@ -319,6 +320,48 @@ TEST_F(GltfTest, UnwritableOutputFailsWithWriteCodeAndLeavesNothing) {
   ConvertResult r = convertFile(dir_ / "in" / "quad.3ds", dir_ / "no_such_dir" / "quad.gltf", {});
   EXPECT_EQ(r.code, kExitWriteFailed);
   EXPECT_FALSE(fs::exists(dir_ / "no_such_dir"));
+}
+
+// Raw fields the canonical material cannot hold (MAT_ADDITIVE, map masks, map tint colours,
+// MAT_ACUBIC) are reported by the mapping, once each and for every consumer, in its words ("not
+// modelled", "kept in source_3ds only"); neither the scene nor the glTF writer repeats them, and
+// nothing but the writer gives glTF advice.
+TEST_F(GltfTest, RawOnlyLossesAreReportedOnceEach) {
+  raw::File f = fixtures::quad();
+  raw::Material& m = f.materials.at(0);
+  m.additive = true;
+  raw::MapBlock tex;
+  tex.chunk_id = 0xA200;
+  tex.file = "checkerboard.png";
+  tex.col1 = raw::Rgb8{10, 20, 30};
+  m.maps[static_cast<size_t>(raw::MapSlot::Texture1)] = tex;
+  raw::MapBlock mask;
+  mask.chunk_id = 0xA344;
+  mask.file = "checkerboard.png";
+  m.masks[static_cast<size_t>(raw::MapSlot::Bump)] = mask;
+  m.acubic = raw::Acubic{};
+  const fs::path in = dir_ / "in" / "raw_only.3ds";
+  fixtures::writeBytes(in, w3ds::write3ds(f));
+
+  auto count = [&](const Diagnostics& d, const std::string& needle) {
+    size_t n = 0;
+    for (const auto& x : d.items()) n += x.message.find(needle) != std::string::npos;
+    return n;
+  };
+  ConvertResult r = convertFile(in, dir_ / "out" / "raw_only.gltf", {});
+  ASSERT_EQ(r.code, kExitOk) << r.error;
+  EXPECT_EQ(count(r.diagnostics, "additive"), 1u);
+  EXPECT_EQ(count(r.diagnostics, "mask"), 1u);
+  EXPECT_EQ(count(r.diagnostics, "tint"), 1u);
+  EXPECT_EQ(count(r.diagnostics, "automatic reflection"), 1u);
+
+  ReadResult rr = read3dsFile(in);
+  ASSERT_TRUE(rr.ok);
+  Diagnostics d(in.string());
+  sceneFrom3ds(rr.file, d);
+  EXPECT_EQ(count(d, "glTF"), 0u);
+  for (const char* what : {"additive", "mask", "tint", "automatic reflection"})
+    EXPECT_EQ(count(d, what), 1u) << what;
 }
 
 TEST(GltfFormulas, SrgbAndRoughness) {
