@@ -1,14 +1,11 @@
 #include "converters/3ds2gltf/convert.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
 
+#include "core/file.h"
 #include "core/paths.h"
 #include "reader/reader.h"
 #include "schema/raw_json.h"
@@ -19,48 +16,27 @@ namespace p3ds {
 
 namespace {
 
-// The input's bytes with open/fstat/read: the reader's own read3dsFile goes through an
-// std::ifstream, whose first use (filebuf, locale facets, three seeks) cost ~0.35 ms of a
-// ~1.4 ms conversion of a 5 KB file; this is one open, one fstat, one read. Same messages as
-// read3dsFile for a folder, a missing or unreadable file.
+// The input's bytes (core/file.h), or the reason in the reader's words (read3dsFile's messages).
 bool readInput(const fs::path& in, std::vector<uint8_t>& bytes, std::string& why) {
-  const int fd = ::open(in.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    why = errno == ENOENT ? "no such file" : errno == EISDIR ? "is a directory, not a 3DS file" : "cannot open the file for reading";
-    return false;
-  }
-  struct stat st {};
-  bool ok = ::fstat(fd, &st) == 0;
-  if (ok && S_ISDIR(st.st_mode)) {
-    ::close(fd);
-    why = "is a directory, not a 3DS file";
-    return false;
-  }
-  if (ok && S_ISREG(st.st_mode)) bytes.resize(static_cast<size_t>(st.st_size));
-  size_t got = 0;
-  // Regular files: exactly st_size bytes (a read of 0 before that is an error); anything else
-  // (a pipe): until end of file.
-  for (;;) {
-    if (got == bytes.size()) {
-      if (S_ISREG(st.st_mode)) break;
-      bytes.resize(std::max<size_t>(bytes.size() * 2, 1 << 16));
-    }
-    const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      ok = false;
+  const FileStatus st = readWholeFile(in, bytes);
+  switch (st.kind) {
+    case FileStatus::Kind::Ok:
+      return true;
+    case FileStatus::Kind::NoSuchFile:
+      why = "no such file";
       break;
-    }
-    if (n == 0) {
-      if (S_ISREG(st.st_mode)) ok = false;
+    case FileStatus::Kind::IsDirectory:
+      why = "is a directory, not a 3DS file";
       break;
-    }
-    got += static_cast<size_t>(n);
+    case FileStatus::Kind::CannotOpen:
+      why = "cannot open the file for reading";
+      break;
+    case FileStatus::Kind::TooLarge:
+    case FileStatus::Kind::ReadFailed:
+      why = "read error";
+      break;
   }
-  ::close(fd);
-  bytes.resize(got);
-  if (!ok) why = "read error";
-  return ok;
+  return false;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/file.h"
 #include "core/paths.h"
 #include "gltf/builder.h"
 #include "gltf/uv_transform.h"
@@ -18,43 +19,6 @@ const char* imageMime(const std::vector<uint8_t>& b) {
   if (b.size() >= 8 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') return "image/png";
   if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "image/jpeg";
   return nullptr;
-}
-
-// An image's bytes with open/fstat/read: core's readFile goes through an std::ifstream, whose
-// first use in a process sets up the locale (facets, messages) — a cost of the same order as a
-// small conversion's whole writer. Same messages as readFile.
-bool readImageFile(const fs::path& path, std::vector<uint8_t>& out, std::string& error, uint64_t max_bytes) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    error = errno == EISDIR ? "is a directory" : std::string("cannot open: ") + std::strerror(errno);
-    return false;
-  }
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-    error = S_ISDIR(st.st_mode) ? "is a directory" : "cannot read";
-    ::close(fd);
-    return false;
-  }
-  if (static_cast<uint64_t>(st.st_size) > max_bytes) {
-    error = "file of " + std::to_string(st.st_size) + " bytes is larger than the limit of " +
-            std::to_string(max_bytes);
-    ::close(fd);
-    return false;
-  }
-  out.resize(static_cast<size_t>(st.st_size));
-  size_t got = 0;
-  while (got < out.size()) {
-    const ssize_t n = ::read(fd, out.data() + got, out.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    got += static_cast<size_t>(n);
-  }
-  ::close(fd);
-  if (got != out.size()) {
-    error = "cannot read";
-    return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -72,7 +36,7 @@ int Builder::addImage(const std::string& name, const std::string& where, const s
 
   std::vector<uint8_t> bytes;
   std::string err;
-  if (!readImageFile(*look.path, bytes, err, uint64_t{1} << 30)) {
+  if (!readFile(*look.path, bytes, err, uint64_t{1} << 30)) {
     diag_.warn(where, "texture '" + name + "': " + err + "; " + channel + " map left out");
     ++result_.stats.textures_missing;
     image_by_path_[key] = -1;
