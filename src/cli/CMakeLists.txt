@@ -13,7 +13,7 @@ endif()
 file(GLOB P3DS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(phong3ds main.cpp render_output.cpp ${P3DS_CLI_COMMANDS})
 target_link_libraries(phong3ds PRIVATE p3ds::cli p3ds::core p3ds::reader p3ds::model p3ds::schema p3ds::scene p3ds::image
-                      p3ds::tracer p3ds::figures p3ds::warnings)
+                      p3ds::tracer p3ds::viewer p3ds::figures p3ds::warnings)
 # `phong3ds bench` runs the benchmarks only when they are built (-DP3DS_BENCH=ON, the default).
 if(P3DS_BENCH)
   target_link_libraries(phong3ds PRIVATE p3ds::bench)
