@@ -296,13 +296,21 @@ async function main() {
     view, materials, camera, render,
     setLaw(l) { law = l; layout(); render(); },
     // RGBA bytes of a view's canvas, rows from the top, as base64.
-    pixels(which = 'max') {
+    // clear: another background colour for this read (a pixel that changes with it is not
+    // covered by an opaque surface).
+    pixels(which = 'max', clear = null) {
       const r = which === 'max' ? rMax : rPbr;
+      const saved = r.getClearColor(new THREE.Color());
+      if (clear) r.setClearColor(new THREE.Color().setRGB(clear[0], clear[1], clear[2], THREE.LinearSRGBColorSpace), 1);
       render();
       const gl = r.getContext();
       const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
       const px = new Uint8Array(w * h * 4);
       gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      if (clear) {
+        r.setClearColor(saved, 1);
+        render();
+      }
       const out = new Uint8Array(w * h * 4);
       for (let y = 0; y < h; y++) out.set(px.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
       let s = '';
