@@ -33,8 +33,12 @@ if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   apt-get install -y -qq --no-install-recommends nodejs npm
 fi
 
-# npm tools for the glTF checks, installed into tests/js/node_modules (not committed).
-if [ ! -d "$here/tests/js/node_modules/gltf-validator" ] || [ ! -d "$here/tests/js/node_modules/three" ]; then
+# npm packages, installed into tests/js/node_modules (not committed): the glTF checks
+# (gltf-validator, three), the viewer's three.js (compiled into phong3ds at build time:
+# src/viewer/CMakeLists.txt) and puppeteer-core for the viewer's browser tests (it drives
+# Debian's chromium; it downloads no browser).
+if [ ! -d "$here/tests/js/node_modules/gltf-validator" ] || [ ! -d "$here/tests/js/node_modules/three" ] ||
+   [ ! -d "$here/tests/js/node_modules/puppeteer-core" ]; then
   echo "setup: installing npm packages for tests/js"
   (cd "$here/tests/js" && npm ci --no-audit --no-fund --loglevel=error 2>/dev/null || npm install --no-audit --no-fund --loglevel=error)
 else
