@@ -54,7 +54,8 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "--serve") {
       serve = true;
     } else if (a == "--port") {
-      if (!nextArg(args, i, v) || !parseInt(v, 0, 65535, port)) return usageError("view", "--port needs an integer 0-65535");
+      if (!nextArg(args, i, v) || !parseInt(v, 0, 65535, port))
+        return usageError("view", "--port needs an integer 0-65535");
       port_given = true;
     } else if (a == "--force") {
       force = true;
@@ -107,7 +108,8 @@ int run(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
-const Registrar kView{Command{"view", "an HTML page: the model in three.js with 3ds Max's exact law and glTF PBR", run}};
+const Registrar kView{
+    Command{"view", "an HTML page: the model in three.js with 3ds Max's exact law and glTF PBR", run}};
 
 }  // namespace
 }  // namespace p3ds::cli

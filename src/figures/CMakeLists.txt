@@ -22,4 +22,4 @@ file(GLOB P3DS_FIGURES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(p3ds_figures ${P3DS_FIGURES_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp)
 add_library(p3ds::figures ALIAS p3ds_figures)
 target_link_libraries(p3ds_figures PUBLIC p3ds::core p3ds::model p3ds::scene p3ds::image p3ds::tracer glm::glm
-                      PRIVATE p3ds::warnings Threads::Threads)
+                      PRIVATE p3ds::viewer p3ds::warnings Threads::Threads)

@@ -14,6 +14,7 @@
 #include "core/progress.h"
 #include "figures/checker.h"
 #include "figures/gallery.h"
+#include "viewer/viewer.h"
 #include "figures/plot.h"
 #include "figures/rasterize.h"
 #include "figures/strip.h"
@@ -173,6 +174,7 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
     std::vector<ImageF> finals;
     std::vector<std::string> labels;
     GallerySection sec{fig.id, fig.title, fig.caption, {}, {}, {}};
+    Scene live_scene;  // the middle panel's scene, for the live panel (figures 5–7)
     for (const auto& p : fig.panels) {
       Scene scene;
       const fs::path scene_dir = out / "scenes" / sceneFolder(p);
@@ -201,6 +203,7 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
         sec.links.push_back({fig.id + "/" + stem + ".exr", p.label + " (EXR, before the clamp)"});
       }
       sec.links.push_back({"scenes/" + p.scene, p.label + " (scene file)"});
+      if (&p == &fig.panels[fig.panels.size() / 2]) live_scene = scene;
       finals.push_back(std::move(img.total));
       labels.push_back(p.label);
     }
@@ -218,6 +221,10 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
           {"scenes/fig4/checker.png", "The generated checker texture", checker.width, checker.height, checker.width / 2});
       sec.links.push_back({"scenes/fig4/checker.png", "checker texture (generated)"});
     }
+    // Figures 5–7 sweep one parameter: a live panel (viewer/) lets the reader drag it.
+    static const char* const kSwept[] = {"specular_level", "glossiness", "soften"};
+    if (fig.number >= 5 && fig.number <= 7)
+      sec.html += viewer::livePanelHtml(live_scene, fig.title + " — live", kSwept[fig.number - 5]);
     sections.push_back(std::move(sec));
   }
   progress.finish();

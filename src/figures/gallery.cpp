@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "figures/tables.h"
+#include "viewer/viewer.h"
 
 namespace p3ds::figures {
 
@@ -95,8 +96,14 @@ std::string galleryHtml(const std::vector<GallerySection>& sections, const std::
     }
     s << "</section>\n";
   }
-  s << "<pre id=\"image-check\">image check did not run (JavaScript off?)</pre>\n" << kCheckScript
-    << "</body>\n</html>\n";
+  s << "<pre id=\"image-check\">image check did not run (JavaScript off?)</pre>\n" << kCheckScript;
+  // The live panels' three.js and modules, once (viewer/viewer.h).
+  for (const auto& sec : sections)
+    if (sec.html.find("class=\"p3ds-live\"") != std::string::npos) {
+      s << viewer::liveScripts();
+      break;
+    }
+  s << "</body>\n</html>\n";
   return s.str();
 }
 

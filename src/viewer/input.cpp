@@ -7,17 +7,17 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <string>
-
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "core/atomic_file.h"
 #include "gltf/gltf_writer.h"
 #include "reader/reader.h"
-#include "schema/raw_json.h"
 #include "scene/from3ds.h"
 #include "scene/mesh_shapes.h"
 #include "scene/scene_json.h"
+#include "schema/phong_json.h"
+#include "schema/raw_json.h"
 #include "tracer/geometry.h"
 #include "tracer/presets.h"
 #include "viewer/viewer.h"
@@ -73,22 +73,24 @@ json viewOf(const Scene& scene, bool fitted_camera, bool fitted_lights, const js
     if (l.type == LightDesc::Type::Point)
       lights.push_back({{"type", "point"}, {"position", vec(conv(l.position))}, {"color", vec(l.color)}});
     else
-      lights.push_back({{"type", "directional"}, {"direction", vec(conv(l.direction))}, {"color", vec(l.color)}});
+      lights.push_back(
+          {{"type", "directional"}, {"direction", vec(conv(l.direction))}, {"color", vec(l.color)}});
   }
   v["lights"] = lights;
   v["lights_fitted"] = fitted_lights;
   v["ambient"] = vec(scene.ambient);
   v["background"] = vec(scene.image.background);
   v["image"] = {{"width", scene.image.width}, {"height", scene.image.height}};
-  v["terms"] = {{"ambient", scene.term_ambient}, {"diffuse", scene.term_diffuse}, {"specular", scene.term_specular}};
+  v["terms"] = {
+      {"ambient", scene.term_ambient}, {"diffuse", scene.term_diffuse}, {"specular", scene.term_specular}};
   v["shadows"] = scene.shadows;
   v["spheres"] = spheres;
   return v;
 }
 
 // Scene → .glb bytes through the glTF writer.
-bool toGlb(const Scene& scene, const std::vector<json>& source, const fs::path& in, const LoadOptions& options,
-           std::vector<uint8_t>& out, Diagnostics& diag) {
+bool toGlb(const Scene& scene, const std::vector<json>& source, const fs::path& in,
+           const LoadOptions& options, std::vector<uint8_t>& out, Diagnostics& diag) {
   TempDir tmp;
   if (tmp.path.empty()) {
     diag.error("", "cannot create a temporary folder for the glTF conversion");
@@ -209,7 +211,8 @@ ExitCode loadGltf(const fs::path& in, ViewerModel& out, Diagnostics& diag) {
       const fs::path p = fs::weakly_canonical(dir / name);
       const std::string rel = p.lexically_relative(dir_abs).string();
       if (name.find("://") != std::string::npos || rel.empty() || rel.rfind("..", 0) == 0) {
-        diag.error(where, "\"" + uri + "\" is outside the model's folder; the viewer embeds only files beside it");
+        diag.error(where,
+                   "\"" + uri + "\" is outside the model's folder; the viewer embeds only files beside it");
         return kExitUnsupported;
       }
       std::vector<uint8_t> data;
@@ -234,6 +237,26 @@ ExitCode loadGltf(const fs::path& in, ViewerModel& out, Diagnostics& diag) {
 }
 
 }  // namespace
+
+std::string livePanelHtml(const Scene& scene, const std::string& title, const std::string& parameter) {
+  json spheres = json::array();
+  json material = json::object();
+  for (const ObjectDesc& o : scene.objects) {
+    if (o.type != ObjectDesc::Type::Sphere) continue;
+    spheres.push_back({{"center", vec(o.center)}, {"radius", o.radius}});
+    if (material.empty() && o.material >= 0 && static_cast<size_t>(o.material) < scene.materials.size())
+      material = materialToJson(scene.materials[static_cast<size_t>(o.material)]);
+  }
+  json spec = viewOf(scene, false, false, spheres);
+  spec["image"]["background"] = vec(scene.image.background);
+  spec["title"] = title;
+  spec["parameter"] = parameter;
+  spec["material"] = material;
+  return "<div class=\"p3ds-live\"><script type=\"application/json\">" + scriptSafeJson(spec) +
+         "</script></div>\n";
+}
+
+std::string liveScripts() { return styleBlock() + moduleBlocks("p3ds/gallery.js"); }
 
 ExitCode loadModel(const fs::path& in, const LoadOptions& options, ViewerModel& out, Diagnostics& diag) {
   out.title = in.filename().string();

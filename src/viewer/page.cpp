@@ -35,11 +35,20 @@ std::string htmlEscape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -92,9 +101,11 @@ std::string moduleBlocks(std::string_view entry_module, const std::string& extra
   std::ostringstream s;
   s << extra_data;
   for (std::string_view m : kModules)
-    s << "<script type=\"application/octet-stream\" data-module=\"" << m << "\">" << base64(need(m)) << "</script>\n";
+    s << "<script type=\"application/octet-stream\" data-module=\"" << m << "\">" << base64(need(m))
+      << "</script>\n";
   for (std::string_view a : kTextAssets)
-    s << "<script type=\"application/octet-stream\" data-asset=\"" << a << "\">" << base64(need(a)) << "</script>\n";
+    s << "<script type=\"application/octet-stream\" data-asset=\"" << a << "\">" << base64(need(a))
+      << "</script>\n";
   s << "<script data-entry=\"" << entry_module << "\">\n" << need("loader.js") << "</script>\n";
   return s.str();
 }
@@ -105,11 +116,13 @@ std::string viewerPage(const ViewerModel& model, bool embed_model, const std::st
   s << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<meta name=\"generator\" content=\"phong3ds view\">\n"
+    << "<link rel=\"icon\" href=\"data:,\">\n"
     << "<title>" << title << " — phong3ds view</title>\n"
     << styleBlock() << "</head>\n<body class=\"p3ds-viewer\">\n"
     << "<div id=\"p3ds-app\" data-title=\"" << title << "\">loading…</div>\n";
   std::ostringstream data;
-  data << "<script type=\"application/json\" id=\"p3ds-view\">" << scriptSafeJson(model.view) << "</script>\n";
+  data << "<script type=\"application/json\" id=\"p3ds-view\">" << scriptSafeJson(model.view)
+       << "</script>\n";
   data << "<script type=\"application/octet-stream\" id=\"p3ds-model\" data-format=\""
        << (model.binary ? "glb" : "gltf") << "\"";
   if (embed_model) {

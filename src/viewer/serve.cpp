@@ -33,7 +33,8 @@ bool sendAll(int fd, const char* p, size_t n) {
   return true;
 }
 
-void respond(int fd, int status, const char* reason, const char* type, std::string_view body, bool head_only = false) {
+void respond(int fd, int status, const char* reason, const char* type, std::string_view body,
+             bool head_only = false) {
   std::string h = "HTTP/1.0 " + std::to_string(status) + " " + reason + "\r\nContent-Type: " + type +
                   "\r\nContent-Length: " + std::to_string(body.size()) +
                   "\r\nCache-Control: no-store\r\nX-Content-Type-Options: nosniff\r\nConnection: close\r\n";
@@ -49,7 +50,8 @@ void handle(int fd, const std::string& page, const ViewerModel& model) {
   std::string req;
   char buf[2048];
   while (req.find("\r\n\r\n") == std::string::npos && req.find("\n\n") == std::string::npos) {
-    if (req.size() > 8192) return respond(fd, 431, "Request Header Fields Too Large", "text/plain", "too large\n");
+    if (req.size() > 8192)
+      return respond(fd, 431, "Request Header Fields Too Large", "text/plain", "too large\n");
     const ssize_t r = ::recv(fd, buf, sizeof buf, 0);
     if (r < 0 && errno == EINTR && !g_stop) continue;
     if (r <= 0) return;
@@ -63,10 +65,12 @@ void handle(int fd, const std::string& page, const ViewerModel& model) {
   const bool head = method == "HEAD";
   if (method != "GET" && !head) return respond(fd, 405, "Method Not Allowed", "text/plain", "GET only\n");
   const std::string model_path = model.binary ? "/model.glb" : "/model.gltf";
-  if (path == "/" || path == "/index.html") return respond(fd, 200, "OK", "text/html; charset=utf-8", page, head);
+  if (path == "/" || path == "/index.html")
+    return respond(fd, 200, "OK", "text/html; charset=utf-8", page, head);
   if (path == model_path)
     return respond(fd, 200, "OK", model.binary ? "model/gltf-binary" : "model/gltf+json",
-                   std::string_view(reinterpret_cast<const char*>(model.gltf.data()), model.gltf.size()), head);
+                   std::string_view(reinterpret_cast<const char*>(model.gltf.data()), model.gltf.size()),
+                   head);
   respond(fd, 404, "Not Found", "text/plain", "not found\n", head);
 }
 

@@ -9,14 +9,14 @@
 // an import map, so nothing is fetched and the file opens from the file system.
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "core/diag.h"
+#include "scene/scene.h"
 
 namespace p3ds::viewer {
 
@@ -28,9 +28,9 @@ std::optional<std::string_view> asset(std::string_view name);
 // the view: camera, lights, scene ambient, background, image size, terms, analytic spheres
 // (docs/VIEWER.md, "view JSON"), all in the model's glTF (Y-up) coordinates.
 struct ViewerModel {
-  std::string title;               // the input's file name
-  std::vector<uint8_t> gltf;       // .glb bytes, or .gltf JSON text with data: URIs
-  bool binary = true;              // gltf holds a .glb
+  std::string title;          // the input's file name
+  std::vector<uint8_t> gltf;  // .glb bytes, or .gltf JSON text with data: URIs
+  bool binary = true;         // gltf holds a .glb
   nlohmann::json view = nlohmann::json::object();
 };
 
@@ -43,17 +43,26 @@ struct LoadOptions {
 // meshes; spheres are also listed so the shader intersects them exactly), or IN.gltf / IN.glb
 // (embedded as they are; external buffers and images next to the file become data: URIs).
 // On failure returns the exit code (kExitBadInput, kExitUnsupported) with errors in diag.
-ExitCode loadModel(const std::filesystem::path& in, const LoadOptions& options, ViewerModel& out, Diagnostics& diag);
+ExitCode loadModel(const std::filesystem::path& in, const LoadOptions& options, ViewerModel& out,
+                   Diagnostics& diag);
 
 // The whole page. With embed_model false the page fetches the model from `model_url`
 // (--serve: models too large to inline); three.js and the viewer stay inlined.
-std::string viewerPage(const ViewerModel& model, bool embed_model = true, const std::string& model_url = "model.glb");
+std::string viewerPage(const ViewerModel& model, bool embed_model = true,
+                       const std::string& model_url = "model.glb");
 
 // The pieces the figures gallery reuses: the <style>, and the <script> blocks that define the
 // import map and run `entry_module` (e.g. "p3ds/gallery.js"). `extra_data` is inserted before
 // the loader (data blocks the entry module reads).
 std::string styleBlock();
 std::string moduleBlocks(std::string_view entry_module, const std::string& extra_data = "");
+
+// A live panel for the figures gallery (assets/gallery.js): `scene`'s camera, lights and first
+// sphere with its material, rendered with the 3ds Max law, and the material panel whose
+// `parameter` slider ("specular_level", "glossiness", "soften") sweeps the figure. The page
+// needs liveScripts() once, after every panel.
+std::string livePanelHtml(const Scene& scene, const std::string& title, const std::string& parameter);
+std::string liveScripts();
 
 // Standard base64 (RFC 4648, with padding).
 std::string base64(std::string_view bytes);

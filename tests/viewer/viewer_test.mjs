@@ -9,8 +9,12 @@
 //   pixels   "3ds Max" mode at the file's camera vs `phong3ds render --spp 1 --no-shadows`
 //            (pixel centres, as the rasteriser samples): ≥ 99 % of the covered pixels away
 //            from silhouettes within 2/255, on figure scenes and five corpus files
+//   law      the same comparison on variants of one figure scene, one per branch of the law
+//            (Blinn, Soften, constant k inside/outside, level > 1, self-illumination, opacity)
 //   gloss    Glossiness changed in the panel's spinner matches the tracer's render of the
 //            scene with that glossiness (same criterion), and the highlight did change
+//   gallery  `phong3ds figures`' figures 5–7 have live panels; each panel's slider set to a
+//            strip value reproduces that strip panel (spp 1)
 //   offline  the page opens with the network off and asks for nothing but file:/data:/blob:
 //   serve    --serve answers GET / and the model on 127.0.0.1, 405 for POST, and the page opens
 // Exit: 0 pass, 1 fail, 77 skipped (no chromium, no puppeteer-core, or no corpus for a part that reads it).
@@ -31,7 +35,7 @@ if (!fs.existsSync(chromium) || !fs.existsSync(ppPath)) {
 const {default: puppeteer} = await import(pathToFileURL(ppPath).href);
 const out = path.resolve(args.out || 'viewer_test_out');
 fs.mkdirSync(out, {recursive: true});
-const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'gloss', 'offline', 'serve'];
+const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve'];
 let failures = 0, skipped = 0;
 const fail = (msg) => { failures++; console.log('FAIL ' + msg); };
 const pass = (msg) => console.log('ok   ' + msg);
@@ -110,9 +114,13 @@ async function viewerPixels(page, clear = null) {
 // Pixels covered by an opaque surface in the viewer (unchanged under two background colours),
 // minus silhouettes (a covered pixel with an uncovered 8-neighbour); of those, the fraction
 // whose channels all lie within 2/255 of the tracer's.
-async function compare(page, refPng, label) {
-  const a = await viewerPixels(page, [0, 0, 0]);
-  const b = await viewerPixels(page, [1, 0, 1]);
+// maskPage: where coverage is taken from (translucent surfaces change with the background, so
+// their scene's opaque twin gives it).
+async function compare(page, refPng, label, maskPage = page) {
+  const bg = await page.evaluate(() => window.p3ds.view.background);
+  const a = await viewerPixels(page, bg);
+  const a0 = await viewerPixels(maskPage, [0, 0, 0]);
+  const b = await viewerPixels(maskPage, [1, 0, 1]);
   const ref = await decodePng(page, refPng);
   if (a.width !== ref.width || a.height !== ref.height) {
     fail(`${label}: viewer ${a.width}x${a.height}, tracer ${ref.width}x${ref.height}`);
@@ -121,7 +129,7 @@ async function compare(page, refPng, label) {
   const W = a.width, H = a.height;
   const covered = new Uint8Array(W * H);
   for (let i = 0; i < W * H; i++)
-    covered[i] = a.rgba[4 * i] === b.rgba[4 * i] && a.rgba[4 * i + 1] === b.rgba[4 * i + 1] && a.rgba[4 * i + 2] === b.rgba[4 * i + 2] ? 1 : 0;
+    covered[i] = a0.rgba[4 * i] === b.rgba[4 * i] && a0.rgba[4 * i + 1] === b.rgba[4 * i + 1] && a0.rgba[4 * i + 2] === b.rgba[4 * i + 2] ? 1 : 0;
   let n = 0, good = 0, worst = 0;
   for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
     const i = y * W + x;
@@ -145,15 +153,22 @@ async function compare(page, refPng, label) {
   return {a, frac};
 }
 
-async function pixelCase(input, label) {
+async function pixelCase(input, label, maskInput = null) {
   const html = path.join(out, slug(label) + '.html');
   const ref = path.join(out, slug(label) + '_tracer.png');
   if (view(input, html) !== 0) return fail(`${label}: phong3ds view failed`);
   if (run(args.phong3ds, ['render', input, '-o', ref, '--spp', '1', '--no-shadows', '-q']) !== 0) return fail(`${label}: render failed`);
   const meta = JSON.parse(fs.readFileSync(html, 'utf8').match(/id="p3ds-view">(.*?)<\/script>/s)[1]);
   const {page, errors} = await open(pathToFileURL(html).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`);
+  let maskPage = page;
+  if (maskInput) {
+    const maskHtml = path.join(out, slug(label) + '_mask.html');
+    if (view(maskInput, maskHtml) !== 0) return fail(`${label}: phong3ds view of the mask scene failed`);
+    maskPage = (await open(pathToFileURL(maskHtml).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`)).page;
+  }
   if (errors.length) fail(`${label}: ${errors.join(' | ')}`);
-  else await compare(page, ref, label);
+  else await compare(page, ref, label, maskPage);
+  if (maskPage !== page) await maskPage.close();
   await page.close();
 }
 
@@ -195,6 +210,26 @@ if (parts.includes('pixels')) {
   }
 }
 
+if (parts.includes('law')) {
+  // The law's branches, each a variant of figure 6's 50 % sphere: Blinn, Soften wide, the two
+  // constant-k readings, an overloaded level, mono and colour self-illumination, opacity over
+  // the background (the tracer's opacity ray meets the background).
+  const base = JSON.parse(fs.readFileSync(path.join(args.figures, 'fig6/gloss_050.json'), 'utf8'));
+  const variants = {
+    blinn: {shader: 'blinn'}, blinn_soft: {shader: 'blinn', glossiness: 0.25, soften: 0.6},
+    phong_soft: {glossiness: 0.1, soften: 1}, inside_k: {k_mode: 'inside_const', k: 0.97, glossiness: 0.2},
+    outside_k: {k_mode: 'outside_const', k: 0.5}, level_3: {specular_level: 3, glossiness: 0.3},
+    self_mono: {self_illum: 0.4}, self_colour: {self_illum: [0.3, 0.1, 0.0]}, opacity: {opacity: 0.5},
+  };
+  for (const [name, change] of Object.entries(variants)) {
+    const scene = JSON.parse(JSON.stringify(base));
+    for (const m of Object.values(scene.materials)) Object.assign(m, change);
+    const file = path.join(out, `law_${name}.json`);
+    fs.writeFileSync(file, JSON.stringify(scene));
+    await pixelCase(file, `law ${name} ${JSON.stringify(change)}`, change.opacity !== undefined ? path.join(args.figures, 'fig6/gloss_050.json') : null);
+  }
+}
+
 if (parts.includes('gloss')) {
   // The panel's Glossiness spinner from 50 to 20 on figure 6's 50 % sphere.
   const src = path.join(args.figures, 'fig6/gloss_050.json');
@@ -225,6 +260,53 @@ if (parts.includes('gloss')) {
       const json = await page.evaluate(() => JSON.parse(document.querySelector('aside textarea.json').value));
       if (json.glossiness === 0.2 && json.exponent === 4) pass('gloss: extras.phong JSON says glossiness 0.2, exponent 4');
       else fail('gloss: extras.phong JSON ' + JSON.stringify({g: json.glossiness, n: json.exponent}));
+    }
+    await page.close();
+  }
+}
+
+if (parts.includes('gallery')) {
+  // `phong3ds figures` at spp 1 (pixel centres): figures 5–7 carry a live panel; the panel's
+  // slider set to a strip value must give that strip panel's image.
+  const dir = path.join(out, 'gallery');
+  if (run(args.phong3ds, ['figures', '-o', dir, '--only', '5,6,7', '--size', '128', '--spp', '1', '-q']) !== 0) {
+    fail('gallery: phong3ds figures failed');
+  } else {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e.message || e)));
+    await page.goto(pathToFileURL(path.join(dir, 'index.html')).href);
+    await page.waitForFunction(() => document.documentElement.dataset.p3dsLive, {timeout: 120000}).catch(() => {});
+    const live = await page.evaluate(() => document.documentElement.dataset.p3dsLive);
+    if (errors.length) fail('gallery: ' + errors.join(' | '));
+    else if (live !== '3') fail(`gallery: ${live} live panels, expected 3`);
+    else pass('gallery: 3 live panels, no console error');
+    const cases = [['fig5', 'specular_level', '200', 'fig5/level_200.png'], ['fig6', 'glossiness', '75', 'fig6/gloss_075.png'],
+                   ['fig7', 'soften', '0.6', 'fig7/soften_060.png']];
+    for (const [fig, key, ui, png] of cases) {
+      const got = await page.evaluate((fig, key, ui) => {
+        const p = window.p3dsGallery.panels.find((x) => x.figure === fig);
+        const box = document.querySelector(`#${fig} .p3ds-live input[type=number][data-key="${key}"]`);
+        box.value = ui;
+        box.dispatchEvent(new Event('input', {bubbles: true}));
+        return p.pixels();
+      }, fig, key, ui);
+      const a = Buffer.from(got.rgba, 'base64');
+      const ref = await decodePng(page, path.join(dir, png));
+      if (ref.width !== got.width || ref.height !== got.height) { fail(`gallery ${fig}: sizes differ`); continue; }
+      const bgc = ref.rgba.subarray(0, 3);  // the corner is background in these figures
+      let n = 0, good = 0;
+      for (let i = 0; i < got.width * got.height; i++) {
+        const isBg = (buf) => buf[4 * i] === bgc[0] && buf[4 * i + 1] === bgc[1] && buf[4 * i + 2] === bgc[2];
+        if (isBg(a) && isBg(ref.rgba)) continue;
+        n++;
+        const d = Math.max(...[0, 1, 2].map((c) => Math.abs(a[4 * i + c] - ref.rgba[4 * i + c])));
+        if (d <= 2) good++;
+      }
+      // Silhouette pixels are in n (no mask here): a 128² sphere has ~400 of ~8000.
+      const line = `gallery ${fig}: ${key} = ${ui} in the live panel vs ${png}: ${good}/${n} sphere pixels within 2/255`;
+      if (n > 1000 && good / n >= 0.9) pass(line); else fail(line);
     }
     await page.close();
   }

@@ -46,10 +46,24 @@ function live(div) {
     onChange(i, p) { for (const m of mats) setPhongParams(m, p); render(); },
   });
   render();
+  // RGBA of the live canvas, rows from the top, base64 (the browser tests compare it with the
+  // strip's panel images).
+  const pixels = () => {
+    render();
+    const gl = renderer.getContext();
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const out = new Uint8Array(w * h * 4);
+    for (let y = 0; y < h; y++) out.set(px.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+    let str = '';
+    for (let i = 0; i < out.length; i += 0x8000) str += String.fromCharCode.apply(null, out.subarray(i, i + 0x8000));
+    return {width: w, height: h, rgba: btoa(str)};
+  };
   // The figure's parameter first: its slider is the one the caption talks about.
   const row = side.querySelector(`input[type=range][data-key="${spec.parameter}"]`);
   if (row) row.closest('.row').classList.add('swept');
-  return {panel, render, renderer};
+  return {panel, render, renderer, pixels, figure: div.closest('section') && div.closest('section').id};
 }
 
 const panels = [...document.querySelectorAll('.p3ds-live')].map(live);

@@ -252,6 +252,11 @@ async function main() {
       const w = size ? Number(size[1]) : Math.max(1, c.clientWidth), h = size ? Number(size[2]) : Math.max(1, c.clientHeight);
       r.setSize(w, h, !size ? false : true);
       camera.aspect = w / h;
+      // The file's vertical fov at the file's image shape; a narrower canvas widens it so the
+      // tracer's framing stays whole (a fixed size= of that shape keeps it exactly).
+      const imageAspect = view.image ? view.image.width / view.image.height : 1;
+      const t = Math.tan(cam.fov_deg * Math.PI / 360) * Math.max(1, imageAspect / camera.aspect);
+      camera.fov = 2 * Math.atan(t) * 180 / Math.PI;
       const d = camera.position.distanceTo(box.getCenter(new THREE.Vector3()));
       camera.near = Math.max(1e-4 * (d + radius), d - 2 * radius, 1e-6);
       camera.far = d + 2 * radius;
