@@ -188,7 +188,8 @@ ExitCode loadGltf(const fs::path& in, ViewerModel& out, Diagnostics& diag) {
     return kExitBadInput;
   }
   const fs::path dir = in.parent_path().empty() ? fs::path(".") : in.parent_path();
-  const fs::path dir_abs = fs::weakly_canonical(dir);
+  std::error_code ec;
+  const fs::path dir_abs = fs::weakly_canonical(dir, ec);
   for (const char* key : {"buffers", "images"}) {
     if (!j.contains(key) || !j[key].is_array()) continue;
     for (size_t i = 0; i < j[key].size(); ++i) {
@@ -208,9 +209,9 @@ ExitCode loadGltf(const fs::path& in, ViewerModel& out, Diagnostics& diag) {
           name += uri[k];
         }
       }
-      const fs::path p = fs::weakly_canonical(dir / name);
+      const fs::path p = fs::weakly_canonical(dir / name, ec);
       const std::string rel = p.lexically_relative(dir_abs).string();
-      if (name.find("://") != std::string::npos || rel.empty() || rel.rfind("..", 0) == 0) {
+      if (ec || name.find("://") != std::string::npos || rel.empty() || rel.rfind("..", 0) == 0) {
         diag.error(where,
                    "\"" + uri + "\" is outside the model's folder; the viewer embeds only files beside it");
         return kExitUnsupported;

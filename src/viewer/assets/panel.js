@@ -65,6 +65,10 @@ function scalarRow(label, key, min, max, step, toUi, fromUi, onInput) {
 // onSelect(index) when the list changes the current material.
 export function createPanel(container, {materials, onChange = () => {}, onSelect = () => {}, title = 'Blinn Basic Parameters'}) {
   let current = 0;
+  if (!materials.length) {
+    container.append(el('h3', {text: title}), el('p', {text: 'The file has no materials.'}));
+    return {select() {}, current: () => -1, edit() {}, refresh() {}};
+  }
   const originals = materials.map((m) => JSON.parse(JSON.stringify(m.params)));
   const list = el('select', {class: 'materials', 'aria-label': 'material'});
   materials.forEach((m, i) => list.append(el('option', {value: String(i), text: m.name || `material ${i}`})));

@@ -147,6 +147,15 @@ async function main() {
     m.phong.push(phong);
     info.set(mesh, {index: byPbr.get(pbr), pbr, phong});
   }
+  // Materials no mesh uses (a material library, or spare entries the writer keeps): listed
+  // too, shown on the sample slot only.
+  const used = new Set(materials.map((m) => gltf.parser.associations.get(m.pbr)?.materials));
+  (gltf.parser.json.materials || []).forEach((jm, i) => {
+    if (used.has(i)) return;
+    const params = parsePhong(jm.extras && jm.extras.phong);
+    if (!params.name) params.name = jm.name || `material ${i}`;
+    materials.push({name: params.name, params, textures: {}, pbr: null, phong: []});
+  });
   // Two scenes share the geometry: the original tree with Phong materials, a clone with PBR.
   const sceneMax = new THREE.Scene();
   const scenePbr = new THREE.Scene();
