@@ -63,9 +63,9 @@ function fitDefaultView(box, view, needCamera, needLights) {
 
 // A glTF without a view JSON (IN.gltf / IN.glb): its first camera and its KHR_lights_punctual
 // lights (colour × intensity, no attenuation: the law's lights), else the defaults above.
-function viewFromGltf(gltf, box) {
+function viewFromGltf(gltf, root, box) {
   const view = {ambient: [0, 0, 0], background: [0.2, 0.2, 0.2], terms: {}, spheres: []};
-  gltf.scene.updateMatrixWorld(true);
+  root.updateMatrixWorld(true);
   const cam = gltf.cameras && gltf.cameras.find((c) => c.isPerspectiveCamera);
   if (cam) {
     cam.updateMatrixWorld(true);
@@ -76,7 +76,7 @@ function viewFromGltf(gltf, box) {
     view.camera = {eye: eye.toArray(), target: eye.clone().addScaledVector(dir, dist).toArray(), up: up.toArray(), fov_deg: cam.fov, fitted: false};
   }
   const lights = [];
-  gltf.scene.traverse((o) => {
+  root.traverse((o) => {
     if (!o.isLight || o.isAmbientLight) return;
     const c = o.color.toArray().map((x) => x * o.intensity);
     if (o.isDirectionalLight) {
@@ -106,11 +106,11 @@ async function main() {
   const view0 = JSON.parse(document.getElementById('p3ds-view').textContent || '{}');
   const buffer = await modelBytes();
   const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(buffer, '', resolve, reject));
-  const root = gltf.scene;
+  const root = gltf.scene || new THREE.Group();  // a material library has no scene
   root.updateMatrixWorld(true);
   const box = new THREE.Box3().setFromObject(root);
   if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
-  const view = view0.camera ? view0 : viewFromGltf(gltf, box);
+  const view = view0.camera ? view0 : viewFromGltf(gltf, root, box);
   const spheres = new Map((view.spheres || []).map((s) => [s.node, s]));
 
   // Materials: every three material on a mesh, with its extras.phong (GLTFLoader puts a
