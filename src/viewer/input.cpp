@@ -10,16 +10,16 @@
 #include <glm/geometric.hpp>
 #include <string>
 
-#include "core/atomic_file.h"
+#include "core/file.h"
 #include "gltf/gltf_writer.h"
 #include "reader/reader.h"
+#include "scene/default_view.h"
 #include "scene/from3ds.h"
 #include "scene/mesh_shapes.h"
 #include "scene/scene_json.h"
 #include "schema/phong_json.h"
 #include "schema/raw_json.h"
 #include "tracer/geometry.h"
-#include "tracer/presets.h"
 #include "viewer/viewer.h"
 
 namespace fs = std::filesystem;

@@ -39,7 +39,7 @@ struct LoadOptions {
 };
 
 // Reads IN.3ds / IN.mli (converted through the glTF writer, with the camera and lights the
-// tracer would use: tracer/presets.h fitDefaultView), SCENE.json (spheres and boxes become
+// tracer would use: scene/default_view.h fitDefaultView), SCENE.json (spheres and boxes become
 // meshes; spheres are also listed so the shader intersects them exactly), or IN.gltf / IN.glb
 // (embedded as they are; external buffers and images next to the file become data: URIs).
 // On failure returns the exit code (kExitBadInput, kExitUnsupported) with errors in diag.

@@ -16,7 +16,7 @@ function el(tag, attrs = {}, ...kids) {
   return e;
 }
 
-// The 3ds Max sample slot (tracer/presets.h swatchScene): a unit sphere, 30° camera at
+// The 3ds Max sample slot (scene/default_view.h swatchScene): a unit sphere, 30° camera at
 // distance 1/sin(atan(0.9·tan 15°)), key light toward (−1, 1, 1)/√3, back light 0.6 toward
 // (1, −1, −1)/√3, ambient 0.1, background 0.2.
 export function createSampleSlot(canvas) {

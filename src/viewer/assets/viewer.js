@@ -35,7 +35,7 @@ async function modelBytes() {
 
 function srgbToLinear(c) { return c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4); }
 
-// tracer/presets.cpp fitDefaultView for a Y-up scene: three-quarter view (1, 0.9, 1.25) fitted
+// scene/default_view.cpp fitDefaultView for a Y-up scene: three-quarter view (1, 0.9, 1.25) fitted
 // so the bounding sphere fills the 35° view; a white key point light above-left of the camera
 // at four bounding radii; ambient 0.1.
 function fitDefaultView(box, view, needCamera, needLights) {
