@@ -29,7 +29,7 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/p3ds/version.h @
 # Modules, in the order data flows through them (see docs/ARCHITECTURE.md). Every one is
 # required: a missing folder is a configuration error, never a module silently left out.
 foreach(dir
-    src/core src/reader src/writer3ds src/model src/schema src/scene src/image
+    src/core src/reader src/writer3ds src/model src/import src/schema src/scene src/image
     src/tracer src/gltf src/figures src/bench src/cli converters/3ds2gltf samples)
   add_subdirectory(${dir})
 endforeach()

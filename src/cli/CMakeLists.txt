@@ -3,7 +3,7 @@
 # its OpenImageIO plugin at run time only when a texture or an EXR is involved.
 file(GLOB P3DS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(phong3ds main.cpp render_output.cpp ${P3DS_CLI_COMMANDS})
-target_link_libraries(phong3ds PRIVATE p3ds::core p3ds::reader p3ds::model p3ds::schema p3ds::scene p3ds::image
+target_link_libraries(phong3ds PRIVATE p3ds::core p3ds::reader p3ds::import p3ds::model p3ds::schema p3ds::scene p3ds::image
                       p3ds::tracer p3ds::figures p3ds::warnings)
 # `phong3ds bench` runs the benchmarks only when they are built (-DP3DS_BENCH=ON, the default).
 if(P3DS_BENCH)

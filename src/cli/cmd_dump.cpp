@@ -1,7 +1,7 @@
 // phong3ds dump IN.3ds [--json] [--materials] [-v] [-q]   (../shared/SPEC.md §8)
 //
 // What a .3ds / .mli file holds: its materials (raw fields under their chunk names, next to the
-// canonical Phong values of model/mapping.h under the key names of extras.phong, SPEC §4), its
+// canonical Phong values of import/material.h under the key names of extras.phong, SPEC §4), its
 // objects with counts, lights, cameras, the writer (from KFHDR) and the reader's diagnostics.
 // Exit 0 when the file was read (even with diagnostics: they are part of the dump), 2 with one
 // line naming the file when it is not a 3DS file at all or cannot be read, 1 on usage errors.
@@ -17,7 +17,7 @@
 
 #include "cli/command.h"
 #include "core/diag.h"
-#include "model/mapping.h"
+#include "import/material.h"
 #include "model/material.h"
 #include "model/shading.h"
 #include "reader/reader.h"

@@ -14,7 +14,7 @@
 #include "cli/render_output.h"
 #include "core/diag.h"
 #include "core/heap.h"
-#include "model/mapping.h"
+#include "import/material.h"
 #include "reader/reader.h"
 #include "scene/default_view.h"
 #include "schema/phong_json.h"

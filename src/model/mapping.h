@@ -1,10 +1,11 @@
 #pragma once
-// The .3ds → canonical mapping (../shared/SPEC.md §3, docs/MODEL.md §4) and the texture-map
-// helpers both consumers share: the UV transform in 3ds Max's convention and how a texel
-// combines with a base value (its glTF form is gltf/uv_transform.h).
+// Texture-map helpers on the canonical TextureMap, which the tracer and the glTF writer share:
+// how a texel combines with a base value, and the UV transform in 3ds Max's convention with its
+// wrapping (its glTF form is gltf/uv_transform.h). The raw .3ds → canonical mapping is
+// import/material.h.
 //
-// UV convention (decided from the UVTransformTest files and their reference renders, see
-// docs/MODEL.md §5): TextureMap::uv_offset / uv_rotation_deg hold 3ds Max's Coordinates-rollout
+// UV convention (docs/MODEL.md §6, fitted to Assimp's UVTransformTest files and their reference
+// renders): TextureMap::uv_offset / uv_rotation_deg hold 3ds Max's Coordinates-rollout
 // values (U/V Offset, W Angle in degrees), uv_scale the U/V Tiling. The file stores U offset as
 // is, V offset and angle negated (MAT_MAP_VOFFSET = −V, MAT_MAP_ANG = −W). The lookup is
 //     t = S · Rot(W) · (uv − c − O) + c,    c = (0.5, 0.5), S = diag(U tiling, V tiling),
@@ -19,28 +20,8 @@
 #include <glm/vec3.hpp>
 
 #include "model/material.h"
-#include "reader/raw3ds.h"
 
 namespace p3ds {
-
-class Diagnostics;
-
-// ---- raw → canonical -----------------------------------------------------------------------
-
-// Every field of SPEC §3; anything lossy, odd or out of range is a warning in `diag` under
-// "MAT_ENTRY[<name>]/<CHUNK>" with the material's file offset. Absent fields keep the
-// 3ds Max defaults of material.h (specular level 0, glossiness 0.1 …), except soften, which is
-// 0.6 when MAT_PHONGSOFT is present and 0 otherwise (3ds Max's rule for old files).
-// The result always satisfies sanitizeMaterial's ranges.
-Material mapMaterial(const raw::Material& raw, Diagnostics& diag);
-
-// Which canonical channel each raw map slot fills. MAT_SHINMAP → SpecularLevel (3ds Max's own
-// importer makes the 3DS "shininess" map modulate the specular level, not glossiness).
-MapChannel channelForSlot(raw::MapSlot slot);
-
-// MAT_MAP_TILING / MAT_MAP_TILINGOLD bits → Tiling: mirror (0x2) wins; else no-wrap (0x10)
-// or decal (0x1) → Clamp; else Wrap.
-Tiling tilingFromFlags(uint16_t flags);
 
 // ---- texel combination ---------------------------------------------------------------------
 
@@ -50,7 +31,7 @@ glm::vec3 blendColorMap(glm::vec3 base, glm::vec3 texel, float amount);
 // Scalar maps (opacity, self-illum, glossiness): spinner → map value by amount.
 float blendScalarMap(float base, float texel_mono, float amount);
 // The specular-level map modulates the level: level · ((1 − amount) + amount · texel_mono).
-// White keeps the level, black removes the highlight (choice, docs/MODEL.md §4.3).
+// White keeps the level, black removes the highlight (choice, docs/MODEL.md §5.1).
 float modulateLevel(float level, float texel_mono, float amount);
 // Rec. 601 luma, the mono value 3ds Max takes of a colour map for a scalar channel.
 float monoOf(glm::vec3 texel);

@@ -1,4 +1,4 @@
-// Names of the canonical map channels: the keys of extras.phong.maps (../shared/SPEC.md §4).
+// Names of the canonical map channels: the keys of extras.phong.maps (docs/GLTF.md §3).
 #include "model/material.h"
 
 namespace p3ds {

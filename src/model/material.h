@@ -1,7 +1,7 @@
 #pragma once
 // The canonical Phong material: one exact, documented model (docs/MODEL.md), read by the glTF
 // writer and the tracer. Plain data with the defaults of a new 3ds Max Standard material
-// (SDK Reset(), ../shared/SPEC.md §2), except shader = Phong. Colours are display-space
+// (SDK Reset(), docs/MODEL.md §4), except shader = Phong. Colours are display-space
 // (gamma-corrected, as 3ds Max of the paper's era shaded) values in [0,1].
 #include <array>
 #include <cmath>
@@ -16,13 +16,13 @@ namespace p3ds {
 // Specular lobe. Phong: c = R·V, n = 2^(10g). Blinn: c = N·H, n = 4·2^(10g).
 enum class Shader { Phong, Blinn };
 
-// The paper's k in S = Sl·Sm·max(k·(R·V),0)^n (SPEC §2):
+// The paper's k in S = Sl·Sm·max(k·(R·V),0)^n (docs/MODEL.md §1):
 //  Soften       — 3ds Max: k = s(N·L/soften), s(r) = r(2−r), applied only where N·L < soften.
 //  InsideConst  — the paper's literal formula: constant k inside the power.
 //  OutsideConst — the textbook form: k·max(R·V,0)^n.
 enum class KMode { Soften, InsideConst, OutsideConst };
 
-// Map channels of extras.phong.maps (SPEC §4), in that order.
+// Map channels of extras.phong.maps (docs/GLTF.md §3), in that order.
 enum class MapChannel { Diffuse, Specular, SpecularLevel, Glossiness, Opacity, Bump, SelfIllum, Reflection, Texture2 };
 inline constexpr size_t kMapChannelCount = 9;
 const char* mapChannelName(MapChannel c);  // "diffuse", "specular", "specular_level", ...
@@ -45,7 +45,7 @@ struct TextureMap {
 
 struct Material {
   std::string name;                       // MAT_NAME
-  Shader shader = Shader::Phong;          // see MAT_SHADING mapping in model/mapping.h
+  Shader shader = Shader::Phong;          // see MAT_SHADING in import/material.cpp
   glm::vec3 ambient{150.0f / 255.0f};     // display RGB [0,1]; 3ds Max default 0.588 grey
   glm::vec3 diffuse{150.0f / 255.0f};     // display RGB [0,1]; default 0.588 grey
   glm::vec3 specular{229.0f / 255.0f};    // display RGB [0,1]; default 0.9 grey

@@ -1,7 +1,6 @@
 // The 3ds Max Phong/Blinn law. Source of every formula: the 3ds Max SDK sample shaders
-// (stdShaders.cpp, Phong/Blinn Illum(); shaderUtil.h SoftSpline2), as described in
-// ../shared/reference/phong_semantics.md §1.3 and §1.5, and ../shared/SPEC.md §2. The
-// numerics follow SPEC §6: every vector normalised here, the cosine clamped to [0,1] before the
+// (stdShaders.cpp, Phong/Blinn Illum(); shaderUtil.h SoftSpline2), as docs/MODEL.md §2 states
+// them. The numerics follow docs/MODEL.md §7: every vector normalised here, the cosine clamped to [0,1] before the
 // power, no pow of a negative base, n ≥ 1, non-finite input replaced and counted.
 #include "model/shading.h"
 
@@ -193,7 +192,7 @@ PreparedMaterial prepare(const Material& m) {
     pm.self_illum_mode = SelfIllumMode::Mono;
   }
 
-  // Exponent: n ≥ 1 always; an unusable override means no highlight (SPEC §6).
+  // Exponent: n ≥ 1 always; an unusable override means no highlight (docs/MODEL.md §7).
   bool usable = true;
   double n = specularExponent(m);
   if (!std::isfinite(n) || n <= 0.0) {

@@ -1,5 +1,5 @@
 #pragma once
-// The 3ds Max Phong/Blinn shading law (../shared/SPEC.md §2, docs/MODEL.md), as pure functions.
+// The 3ds Max Phong/Blinn shading law (docs/MODEL.md §2), as pure functions.
 //
 // Use:
 //   PreparedMaterial pm = prepare(material);          // once per material (chooses the path)

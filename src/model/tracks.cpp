@@ -6,6 +6,7 @@
 // of relative rotation keys, the squad's tangent construction and the ease curve.
 #include "model/tracks.h"
 
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -14,8 +15,8 @@ namespace p3ds {
 namespace {
 
 constexpr double kEpsilon = 1e-8;  // lib3ds' LIB3DS_EPSILON: below it an axis or angle is 0
-constexpr double kTwoPi = 6.28318530717958647692;
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kHalfPi = std::numbers::pi / 2.0;
 
 // The four tangent weights of key c (Kochanek–Bartels eq. 9–10 with the spacing adjustment of
 // §5): incoming tangent = ksm·(c − p) + ksp·(n − c), outgoing = kdm·(c − p) + kdp·(n − c).

@@ -33,10 +33,7 @@ struct ColorChunk {
   std::optional<Rgb8> lin_color_24;   // 0x0012 LIN_COLOR_24, linear colour
   std::optional<RgbF> lin_color_f;    // 0x0013 LIN_COLOR_F, linear colour
 
-  // The colour in [0,1] by Autodesk's precedence: a linear chunk wins over a display one in
-  // whatever order they came (float over byte within a kind); nullopt when none was present.
-  // Values are returned as stored (not clamped; the mapping clamps and sanitises).
-  std::optional<RgbF> resolved() const;
+  // Which one counts is the import layer's rule (import/material.h resolvedColor).
   bool empty() const { return !color_f && !color_24 && !lin_color_24 && !lin_color_f; }
 };
 

@@ -13,24 +13,6 @@
 
 namespace p3ds {
 
-namespace raw {
-
-std::optional<RgbF> ColorChunk::resolved() const {
-  // Autodesk's readers (FTK R3, 3ds Max's 3DS importer) let a linear chunk win over a display
-  // one whatever the order; within a kind the float one wins (more precise).
-  auto from8 = [](const Rgb8& c) {
-    return RgbF{static_cast<float>(c[0]) / 255.0f, static_cast<float>(c[1]) / 255.0f,
-                static_cast<float>(c[2]) / 255.0f};
-  };
-  if (lin_color_f) return *lin_color_f;
-  if (lin_color_24) return from8(*lin_color_24);
-  if (color_f) return *color_f;
-  if (color_24) return from8(*color_24);
-  return std::nullopt;
-}
-
-}  // namespace raw
-
 namespace {
 
 using namespace chunk;

@@ -1,9 +1,9 @@
 #pragma once
 // .3ds / .mli (raw::File) → canonical Scene.
 //
-// Contract (../shared/SPEC.md §3, reference/3ds_format.md §1.2, §3.5):
+// Contract (the meaning of each chunk: docs/FORMAT_3DS.md):
 //  - Materials: every MAT_ENTRY of the file, in file order, used by a mesh or not, through
-//    model/mapping.h mapMaterial. Duplicate names are all kept (each is written); a material
+//    import/material.h mapMaterial. Duplicate names are all kept (each is written); a material
 //    group naming a duplicated material uses the FIRST entry of that name (lib3ds's
 //    lib3ds_file_material_by_name rule), with a warning. A group name that matches no entry
 //    exactly but matches one case-insensitively uses it (warning); no match at all → default.
@@ -15,15 +15,10 @@
 //  - Meshes: each named object with faces becomes one TriMesh + one ObjectDesc (Type::Mesh),
 //    split into one primitive per material, primitives in order of first use by face index,
 //    faces in file order within a primitive (groups need not be contiguous).
-//  - Normals from SMOOTH_GROUP: a face with mask 0 (or whose material is MAT_SHADING flat,
-//    Material::faceted) uses its face normal; otherwise the normal of face f at corner p is the
-//    normalised sum, over the non-degenerate faces g using point p with mask_g & mask_f ≠ 0, of
-//    angle(g, p) · n_g (corner angle weighting: independent of how a surface is tessellated —
-//    Thürmer & Wüthrich 1998). Vertices are split so each output vertex has one
-//    (point, normal) pair. A zero sum (opposite faces) falls back to the face normal. Every
-//    normal is unit length and finite.
-//  - Degenerate faces (repeated index, a non-finite vertex, or |e1×e2| < 1e-6·max|e|²: a
-//    triangle flatter than float precision can tell) are dropped and counted.
+//  - Normals from SMOOTH_GROUP by scene/smoothing_normals.h (corner-angle weighted sums over
+//    the faces sharing a group bit; mask 0 faceted; vertices split per (point, normal)); a face
+//    whose material is MAT_SHADING flat (Material::faceted) counts as mask 0. Degenerate faces
+//    (as smoothing_normals.h defines them) are dropped and counted.
 //  - Positions are POINT_ARRAY as stored: already world space. MESH_MATRIX is copied into
 //    TriMesh::matrix for information and never applied. Coordinates stay Z-up
 //    (Scene::up_axis = Z); the glTF writer turns them Y-up. Lengths are file units:

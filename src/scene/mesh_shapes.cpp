@@ -1,5 +1,6 @@
 #include "scene/mesh_shapes.h"
 
+#include <numbers>
 #include <cmath>
 
 namespace p3ds {
@@ -7,11 +8,10 @@ namespace p3ds {
 TriMesh uvSphereMesh(glm::vec3 center, float radius, int rings, int segments) {
   TriMesh m;
   m.name = "sphere";
-  constexpr double kPi = 3.14159265358979323846;
   for (int i = 0; i <= rings; ++i) {
-    const double th = kPi * i / rings;
+    const double th = std::numbers::pi * i / rings;
     for (int j = 0; j <= segments; ++j) {
-      const double ph = 2.0 * kPi * j / segments;
+      const double ph = 2.0 * std::numbers::pi * j / segments;
       const glm::vec3 n(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::cos(th)),
                         static_cast<float>(std::sin(th) * std::sin(ph)));
       m.positions.push_back(center + radius * n);

@@ -1,9 +1,9 @@
 #pragma once
 // The canonical scene: what the tracer renders and the glTF writer writes. Built from a scene
-// JSON file (scene/scene_json.h, ../shared/SPEC.md §7) or from a .3ds file (scene/from3ds.h).
+// JSON file (scene/scene_json.h, docs/SCENE.md) or from a .3ds file (scene/from3ds.h).
 // Neither consumer sees the reader's raw types.
 //
-// Coordinates: right-handed, world units. Scenes from JSON are Y-up (as SPEC §7's camera);
+// Coordinates: right-handed, world units. Scenes from JSON are Y-up (as the scene file's camera, docs/SCENE.md);
 // scenes from .3ds keep the file's Z-up coordinates, and `up_axis` says which, so the glTF
 // writer turns Z-up into Y-up and the tracer's fitted camera uses the right up vector.
 #include <array>

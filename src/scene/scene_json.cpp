@@ -1,4 +1,4 @@
-// Scene JSON reader (SPEC §7) with nlohmann_json. Validation is a separate pass over the parsed
+// Scene JSON reader (docs/SCENE.md) with nlohmann_json. Validation is a separate pass over the parsed
 // document, key by key, so that every error names the key's path (cgltf's parse/validate split).
 #include "scene/scene_json.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Scene JSON (../shared/SPEC.md §7) → canonical Scene.
+// Scene JSON (docs/SCENE.md) → canonical Scene.
 //
 // Strict: an unknown key, a value of the wrong type or out of range is an error naming the
 // key's path ("objects[1].size[2]: expected a number"), reported in `diag`; the result is false

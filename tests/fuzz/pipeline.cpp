@@ -8,7 +8,7 @@
 
 #include "invariants.h"
 #include "reader/reader.h"
-#include "model/mapping.h"
+#include "import/material.h"
 #include <nlohmann/json.hpp>
 
 #include "schema/phong_json.h"

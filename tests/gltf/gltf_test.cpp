@@ -16,6 +16,7 @@
 #include "converters/3ds2gltf/convert.h"
 #include "gltf/gltf_writer.h"
 #include "gltf_read.h"
+#include "import/material.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
 #include "support/material_checks.h"

@@ -12,6 +12,7 @@
 #include "converters/3ds2gltf/convert.h"
 #include "gltf_read.h"
 #include "gltf/uv_transform.h"
+#include "import/material.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
 

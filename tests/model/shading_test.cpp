@@ -1,5 +1,6 @@
 // Hand-worked numbers for the 3ds Max law (docs/MODEL.md §2). Every expected value below is
 // derived in the comment beside it, not copied from the program's output.
+#include <numbers>
 #include <cmath>
 #include <vector>
 
@@ -26,7 +27,7 @@ Material white(float level, float gloss, float soften) {
 
 // Direction in the x-z plane at `deg` degrees from +z (N), towards +x.
 glm::vec3 dirDeg(double deg) {
-  const double r = deg * 3.14159265358979323846 / 180.0;
+  const double r = deg * std::numbers::pi / 180.0;
   return {static_cast<float>(std::sin(r)), 0.0f, static_cast<float>(std::cos(r))};
 }
 
@@ -52,7 +53,7 @@ TEST(Soften, AppliedInsideThePowerBelowThreshold) {
   // soften 0.6, N·L = 0.3 = soften/2 → s = 0.75. Put V on R so R·V = 1, g = 0 (n = 1):
   // lobe = (1·0.75)^1 = 0.75. With g = 0.1 (n = 2): 0.75² = 0.5625 (inside the power).
   const glm::vec3 N(0, 0, 1);
-  const double theta = std::acos(0.3) * 180.0 / 3.14159265358979323846;  // N·L = 0.3
+  const double theta = std::acos(0.3) * 180.0 / std::numbers::pi;  // N·L = 0.3
   const glm::vec3 L = dirDeg(theta);
   const glm::vec3 R(-L.x, -L.y, L.z);  // mirror of L about N
   for (auto [g, expect] : {std::pair{0.0f, 0.75}, std::pair{0.1f, 0.5625}}) {
@@ -62,7 +63,7 @@ TEST(Soften, AppliedInsideThePowerBelowThreshold) {
     EXPECT_NEAR(lobe, expect, 1e-6) << "g = " << g;
   }
   // Above the threshold (N·L = 0.8 > 0.6): untouched, lobe = 1.
-  const glm::vec3 L2 = dirDeg(std::acos(0.8) * 180.0 / 3.14159265358979323846);
+  const glm::vec3 L2 = dirDeg(std::acos(0.8) * 180.0 / std::numbers::pi);
   LightAccum acc;
   EXPECT_NEAR(accumulateLight(prepare(white(1.0f, 0.0f, 0.6f)), makeShadingPoint(N, glm::vec3(-L2.x, 0, L2.z)), L2,
                               glm::vec3(1.0f), acc),

@@ -7,6 +7,7 @@
 // 8-bit step is 4e-3, a half-float EXR's smallest normal 6e-5) errors are measured against 1e-6,
 // because there the reference value is itself rounding noise (N·L of nearly perpendicular
 // vectors, powers flushed below 2^-100). The worst absolute error is printed too.
+#include <numbers>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -73,7 +74,7 @@ struct Gen {
   bool p(double prob) { return u() < prob; }
 
   glm::dvec3 unitDir() {
-    const double z = 2 * u() - 1, phi = 2 * 3.14159265358979323846 * u();
+    const double z = 2 * u() - 1, phi = 2 * std::numbers::pi * u();
     const double r = std::sqrt(std::max(0.0, 1 - z * z));
     return {r * std::cos(phi), r * std::sin(phi), z};
   }
@@ -154,7 +155,7 @@ void makeGeometry(Gen& g, Sample& s) {
   else if (lc < 0.9) nl = -pow10(-12 + 9 * g.u());   // −1e-12 .. −1e-3
   else if (lc < 0.95) nl = 0.0;
   else nl = -g.u();
-  const double phi = 2 * 3.14159265358979323846 * g.u();
+  const double phi = 2 * std::numbers::pi * g.u();
   const double st = std::sqrt(std::max(0.0, 1 - nl * nl));
   const glm::dvec3 l = nl * n + st * (std::cos(phi) * t + std::sin(phi) * b);
   // V: random, exactly on R (R·V → 1), or a tiny angle away from R.

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -16,7 +17,6 @@
 namespace p3ds {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 VectorKey vkey(int32_t frame, glm::dvec3 v) {
   VectorKey k;
@@ -164,13 +164,13 @@ TEST(Tracks, NinetyDegreeKeyAboutEachAxis) {
   };
   for (const Case& k : cases) {
     RotationTrack t;
-    t.keys = {rkey(0, 0.0, k.axis), rkey(30, kPi / 2, k.axis)};
+    t.keys = {rkey(0, 0.0, k.axis), rkey(30, std::numbers::pi / 2, k.axis)};
     const RotationCurve c(t);
     expectNear(rotate(c.at(0), k.p), k.p, 1e-12, "frame 0");
     expectNear(rotate(c.at(30), k.p), k.at_key, 1e-12, "key");
     expectNear(rotate(c.at(15), k.p), k.at_half, 1e-12, "halfway");
     // Uniform angular speed: at u = ⅓ the angle is −30°.
-    const double a = -kPi / 6;
+    const double a = -std::numbers::pi / 6;
     const glm::dvec3 third = glm::dmat3(glm::rotate(glm::dmat4(1.0), a, k.axis)) * k.p;
     expectNear(rotate(c.at(10), k.p), third, 1e-12, "a third");
   }
@@ -179,14 +179,14 @@ TEST(Tracks, NinetyDegreeKeyAboutEachAxis) {
 TEST(Tracks, RelativeRotationKeysAccumulate) {
   RotationTrack t;
   // 90° about Z, then 90° about X relative to it: +X → −Y (first) → −Y about X by −90° → +Z.
-  t.keys = {rkey(0, kPi / 2, {0, 0, 1}), rkey(10, kPi / 2, {1, 0, 0})};
+  t.keys = {rkey(0, std::numbers::pi / 2, {0, 0, 1}), rkey(10, std::numbers::pi / 2, {1, 0, 0})};
   const RotationCurve c(t);
   expectNear(rotate(c.at(0), {1, 0, 0}), {0, -1, 0}, 1e-12, "first key");
   expectNear(rotate(c.at(10), {1, 0, 0}), {0, 0, 1}, 1e-12, "second key");
   // Three keys of 90° about Z each reach 270°: +X → −Y → −X → +Y.
   RotationTrack z;
-  z.keys = {rkey(0, 0.0, {0, 0, 1}), rkey(10, kPi / 2, {0, 0, 1}), rkey(20, kPi / 2, {0, 0, 1}),
-            rkey(30, kPi / 2, {0, 0, 1})};
+  z.keys = {rkey(0, 0.0, {0, 0, 1}), rkey(10, std::numbers::pi / 2, {0, 0, 1}), rkey(20, std::numbers::pi / 2, {0, 0, 1}),
+            rkey(30, std::numbers::pi / 2, {0, 0, 1})};
   const RotationCurve cz(z);
   expectNear(rotate(cz.at(30), {1, 0, 0}), {0, 1, 0}, 1e-12, "270 degrees");
   // Equal angles at equal spacing about one axis: the squad is uniform, 45° at frame 5, 135° at 15.
@@ -200,7 +200,7 @@ TEST(Tracks, RelativeRotationKeysAccumulate) {
 TEST(Keyframer, NodeMatrixIsTranslateRotateScale) {
   NodeTracks tr;
   tr.position.keys = {vkey(0, {5, 0, 0})};
-  tr.rotation.keys = {rkey(0, kPi / 2, {0, 0, 1})};
+  tr.rotation.keys = {rkey(0, std::numbers::pi / 2, {0, 0, 1})};
   tr.scale.keys = {vkey(0, {2, 3, 4})};
   const glm::dmat4 m = NodeMotion(tr).at(0).matrix();
   // (1, 1, 1) → S (2, 3, 4) → R(−90° about Z) (3, −2, 4) → T (8, −2, 4).

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "core/diag.h"
+#include "import/material.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
 

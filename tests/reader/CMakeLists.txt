@@ -3,7 +3,7 @@
 # phong3ds dump on the corpus.
 file(GLOB READER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(reader_tests ${READER_TEST_SOURCES})
-target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds p3ds::schema nlohmann_json::nlohmann_json
+target_link_libraries(reader_tests PRIVATE p3ds::reader p3ds::writer3ds p3ds::import p3ds::schema nlohmann_json::nlohmann_json
                       p3ds::test_main p3ds::warnings)
 target_compile_definitions(reader_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
 add_dependencies(reader_tests p3ds_samples)

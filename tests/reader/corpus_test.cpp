@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fixtures.h"
+#include "import/material.h"
 
 namespace p3ds::test {
 namespace {
@@ -103,7 +104,7 @@ void comparePercent(Compare& c, const std::string& file, const raw::Material& m,
 
 void compareColor(Compare& c, const std::string& what, const std::optional<raw::ColorChunk>& col, const json& lc) {
   if (!col || !lc.is_array()) return;
-  auto r = col->resolved();
+  auto r = resolvedColor(*col);
   if (!r) return;
   for (size_t i = 0; i < 3; ++i) c.num(what + "[" + std::to_string(i) + "]", (*r)[i], lc[i].get<double>(), 1.0 / 255.0 + 1e-6);
 }

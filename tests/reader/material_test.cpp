@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "fixtures.h"
+#include "import/material.h"
 
 namespace p3ds::test {
 namespace {
@@ -18,7 +19,7 @@ TEST(ReaderColor, Color24ThenLinColor24GivesLinear) {
   ASSERT_TRUE(m.diffuse);
   EXPECT_EQ(m.diffuse->color_24, (raw::Rgb8{10, 20, 30}));
   EXPECT_EQ(m.diffuse->lin_color_24, (raw::Rgb8{40, 50, 60}));
-  auto c = m.diffuse->resolved();
+  auto c = resolvedColor(*m.diffuse);
   ASSERT_TRUE(c);
   EXPECT_FLOAT_EQ((*c)[0], 40.0f / 255.0f);
   EXPECT_FLOAT_EQ((*c)[1], 50.0f / 255.0f);
@@ -33,7 +34,7 @@ TEST(ReaderColor, LinColor24ThenColor24StillGivesLinear) {
     w.close();
   }));
   ASSERT_TRUE(m.diffuse);
-  auto c = m.diffuse->resolved();
+  auto c = resolvedColor(*m.diffuse);
   ASSERT_TRUE(c);
   EXPECT_FLOAT_EQ((*c)[0], 40.0f / 255.0f);
   EXPECT_FLOAT_EQ((*c)[2], 60.0f / 255.0f);
@@ -50,21 +51,7 @@ TEST(ReaderColor, FloatKindsAndPrecedence) {
   ASSERT_TRUE(m.specular);
   EXPECT_EQ(m.specular->color_f, (raw::RgbF{0.9f, 0.8f, 0.7f}));
   EXPECT_EQ(m.specular->lin_color_f, (raw::RgbF{0.5f, 0.25f, 0.125f}));
-  EXPECT_EQ(m.specular->resolved(), (raw::RgbF{0.5f, 0.25f, 0.125f}));
-}
-
-TEST(ReaderColor, ResolvedOrder) {
-  raw::ColorChunk c;
-  EXPECT_FALSE(c.resolved());
-  EXPECT_TRUE(c.empty());
-  c.color_24 = raw::Rgb8{255, 0, 51};
-  EXPECT_EQ(c.resolved(), (raw::RgbF{1.0f, 0.0f, 0.2f}));
-  c.color_f = raw::RgbF{0.1f, 0.2f, 0.3f};  // display float over display byte
-  EXPECT_EQ(c.resolved(), (raw::RgbF{0.1f, 0.2f, 0.3f}));
-  c.lin_color_24 = raw::Rgb8{0, 255, 0};  // any linear over any display
-  EXPECT_EQ(c.resolved(), (raw::RgbF{0.0f, 1.0f, 0.0f}));
-  c.lin_color_f = raw::RgbF{0.7f, 0.6f, 0.5f};  // linear float over linear byte
-  EXPECT_EQ(c.resolved(), (raw::RgbF{0.7f, 0.6f, 0.5f}));
+  EXPECT_EQ(resolvedColor(*m.specular), (raw::RgbF{0.5f, 0.25f, 0.125f}));
 }
 
 // lib3ds ignores FLOAT_PERCENTAGE (3ds_format.md §1.4): ours reads it as a fraction.

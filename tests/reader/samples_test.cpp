@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "fixtures.h"
+#include "import/material.h"
 
 namespace p3ds::test {
 namespace {
@@ -46,7 +47,7 @@ TEST(Samples, PhongScene) {
   EXPECT_EQ(glass->transparency->kind, raw::Percent::Kind::Float);
   EXPECT_DOUBLE_EQ(glass->transparency->fraction(), 0.5);
   EXPECT_TRUE(glass->two_side);
-  EXPECT_EQ(glass->diffuse->resolved(), (raw::RgbF{100 / 255.0f, 150 / 255.0f, 225 / 255.0f}));
+  EXPECT_EQ(resolvedColor(*glass->diffuse), (raw::RgbF{100 / 255.0f, 150 / 255.0f, 225 / 255.0f}));
   EXPECT_EQ(byName(f, "LAMP")->self_ilpct->int_value, 80);
   EXPECT_EQ(byName(f, "METAL")->shading, 4);
   size_t meshes = 0, lights = 0, cameras = 0;

@@ -1,6 +1,7 @@
 // scene/from3ds: raw::File → Scene. Expected values worked out by hand in the comments.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <cmath>
 #include <limits>
 
@@ -216,7 +217,7 @@ TEST(From3ds, LightsAndCamera) {
   ASSERT_TRUE(r.scene.has_camera);
   EXPECT_EQ(r.scene.camera.eye, glm::vec3(0, -10, 0));
   // 2·atan(18/50) = 39.5978°; looking along +y with roll 0, up is +z.
-  EXPECT_NEAR(r.scene.camera.fov_deg, 2.0 * std::atan(18.0 / 50.0) * 180.0 / 3.14159265358979323846, 1e-4);
+  EXPECT_NEAR(r.scene.camera.fov_deg, 2.0 * std::atan(18.0 / 50.0) * 180.0 / std::numbers::pi, 1e-4);
   EXPECT_NEAR(r.scene.camera.up.z, 1.0f, 1e-6f);
   EXPECT_NEAR(r.scene.camera.up.x, 0.0f, 1e-6f);
 }

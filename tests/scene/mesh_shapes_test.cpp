@@ -3,6 +3,7 @@
 // out, and the triangle counts and areas of the closed forms.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -12,7 +13,6 @@
 namespace p3ds {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 glm::dvec3 dv(glm::vec3 v) { return {v.x, v.y, v.z}; }
 
@@ -47,8 +47,8 @@ TEST(MeshShapes, UvSphereLiesOnTheSphereAndFacesOut) {
   EXPECT_EQ(tris, 2 * rings * segments - 2 * segments);  // no triangle at either pole
   EXPECT_EQ(out, tris);
   // Inscribed in the sphere: a little less than 4πr², converging as 1 − O(1/rings²).
-  EXPECT_LT(area, 4.0 * kPi * 4.0);
-  EXPECT_GT(area, 0.99 * 4.0 * kPi * 4.0);
+  EXPECT_LT(area, 4.0 * std::numbers::pi * 4.0);
+  EXPECT_GT(area, 0.99 * 4.0 * std::numbers::pi * 4.0);
   ASSERT_EQ(m.primitives.size(), 1u);
   EXPECT_EQ(m.primitives[0].material, 0);
   EXPECT_EQ(m.primitives[0].index_count, m.indices.size());
