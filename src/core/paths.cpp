@@ -1,12 +1,16 @@
-// Texture lookup (see paths.h). Why each rule: 3ds_format.md §3.4 lists the real cases (upper-case
-// 8.3 names next to mixed-case files, truncated names); the refusals keep a hostile file from
-// reading outside the folders the user allowed (SPEC §3, last paragraph).
+// Texture lookup (see paths.h). Why each rule: real .3ds files store upper-case 8.3 names next
+// to mixed-case files and names cut to 12 characters, and asset trees keep their images in a
+// folder beside the models (docs/FORMAT_3DS.md, docs/GLTF.md §2); the refusals keep a hostile
+// file from reading outside the folders the user allowed.
 #include "core/paths.h"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstring>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -37,46 +41,52 @@ bool isRegularFile(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
-// Names of the entries of dir ("." and ".." left out), sorted (byte order) so that choices are
+struct Entry {
+  std::string name;
+  bool dir = false;  // a real folder (never a symbolic link to one)
+};
+
+// The entries of dir ("." and ".." left out), sorted (byte order) so that choices are
 // deterministic. readdir rather than std::filesystem::directory_iterator: the iterator builds
-// and splits a path per entry (measured: most of a small conversion's lookup cost).
-std::vector<std::string> listDir(const fs::path& dir) {
-  std::vector<std::string> names;
-  DIR* d = ::opendir(dir.c_str());
-  if (!d) return names;
+// and splits a path per entry (measured: most of a small conversion's lookup cost). d_type says
+// which entries are folders; lstat only where the file system does not.
+std::vector<Entry> listDir(const std::string& dir) {
+  std::vector<Entry> entries;
+  DIR* d = ::opendir(dir.empty() ? "." : dir.c_str());
+  if (!d) return entries;
   while (const dirent* e = ::readdir(d)) {
     const char* n = e->d_name;
     if (n[0] == '.' && (n[1] == '\0' || (n[1] == '.' && n[2] == '\0'))) continue;
-    names.emplace_back(n);
+    Entry x;
+    x.name = n;
+    if (e->d_type == DT_DIR) {
+      x.dir = true;
+    } else if (e->d_type == DT_UNKNOWN) {
+      struct stat st {};
+      const std::string p = dir.empty() ? x.name : dir + "/" + x.name;
+      x.dir = ::lstat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+    }
+    entries.push_back(std::move(x));
   }
   ::closedir(d);
-  std::sort(names.begin(), names.end());
-  return names;
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.name < b.name; });
+  return entries;
 }
 
-// The listings one resolveTexture call has made: stages 2 and 3 look at the same folders, and
-// stage 3 tries two predicates on each, so each folder is read once per call (not across calls:
-// a folder may change between conversions of a tree).
+// The listings one resolveTexture call has made (each folder is read once per call; not across
+// calls: a folder may change between conversions of a tree).
 class DirCache {
  public:
-  const std::vector<std::string>& names(const fs::path& dir) {
+  const std::vector<Entry>& entries(const fs::path& dir) {
     for (const auto& [d, n] : dirs_)
       if (d == dir.native()) return n;
-    dirs_.emplace_back(dir.native(), listDir(dir));
+    dirs_.emplace_back(dir.native(), listDir(dir.native()));
     return dirs_.back().second;
   }
 
  private:
-  std::vector<std::pair<std::string, std::vector<std::string>>> dirs_;
+  std::vector<std::pair<std::string, std::vector<Entry>>> dirs_;
 };
-
-// Matches one component in dir by a predicate; returns the on-disk name.
-template <class Pred>
-std::optional<std::string> findIn(DirCache& cache, const fs::path& dir, Pred pred) {
-  for (const std::string& n : cache.names(dir))
-    if (pred(n)) return n;
-  return std::nullopt;
-}
 
 bool match83(std::string_view wanted, std::string_view on_disk) {
   if (equalsNoCase(dosName83(on_disk), wanted)) return true;
@@ -98,23 +108,44 @@ bool match83(std::string_view wanted, std::string_view on_disk) {
   return dbase.size() >= prefix.size() && equalsNoCase(dbase.substr(0, prefix.size()), prefix);
 }
 
+size_t extensionLength(std::string_view n) {
+  const size_t dot = n.rfind('.');
+  return dot == std::string_view::npos ? 0 : n.size() - dot - 1;
+}
+
+// Rule 4 of paths.h: `stored` was cut from `on_disk`.
+bool matchCut(std::string_view stored, std::string_view on_disk) {
+  if (on_disk.size() <= stored.size()) return false;
+  if (stored.size() != 12 && extensionLength(stored) >= extensionLength(on_disk)) return false;
+  return equalsNoCase(on_disk.substr(0, stored.size()), stored);
+}
+
 bool inside(const fs::path& file, const fs::path& folder) {
   std::error_code ec1, ec2;
   fs::path f = fs::weakly_canonical(file, ec1);
-  fs::path d = fs::weakly_canonical(folder, ec2);
+  fs::path d = fs::weakly_canonical(folder.empty() ? fs::path(".") : folder, ec2);
   if (ec1 || ec2) return false;
   auto [dit, fit] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
   // d may end with an empty component when it had a trailing separator.
   return dit == d.end() || (std::next(dit) == d.end() && dit->empty());
 }
 
-// What `folder / names...` (names: on-disk names, none "." or "..") is, found with one lstat
-// per name instead of canonicalising both paths (a readlink per component of each, ~20 system
-// calls): when no name is a symbolic link, the canonical path of the file is the canonical
-// folder followed by the names, so it is inside the folder, and lstat's type is stat's.
+std::string joined(const std::string& base, const std::vector<std::string>& names) {
+  std::string q = base;
+  for (const std::string& n : names) {
+    if (!q.empty() && q.back() != '/') q.push_back('/');
+    q += n;
+  }
+  return q;
+}
+
+// What `root / names...` (names: on-disk names, none "." or "..") is, found with one lstat per
+// name instead of canonicalising both paths (a readlink per component of each, ~20 system
+// calls): when no name is a symbolic link, the canonical path of the file is the canonical root
+// followed by the names, so it is inside the root, and lstat's type is stat's.
 enum class Found { Missing, NotRegular, Regular, Symlink };
-Found lookThrough(const fs::path& folder, const std::vector<std::string>& names) {
-  std::string q = folder.native();
+Found lookThrough(const fs::path& root, const std::vector<std::string>& names) {
+  std::string q = root.native();
   struct stat st {};
   for (const std::string& n : names) {
     if (!q.empty() && q.back() != '/') q.push_back('/');
@@ -123,6 +154,205 @@ Found lookThrough(const fs::path& folder, const std::vector<std::string>& names)
     if (S_ISLNK(st.st_mode)) return Found::Symlink;
   }
   return S_ISREG(st.st_mode) ? Found::Regular : Found::NotRegular;
+}
+
+uint16_t le16(const unsigned char* b) { return static_cast<uint16_t>(b[0] | (b[1] << 8)); }
+uint32_t le32(const unsigned char* b) {
+  return static_cast<uint32_t>(b[0]) | (static_cast<uint32_t>(b[1]) << 8) | (static_cast<uint32_t>(b[2]) << 16) |
+         (static_cast<uint32_t>(b[3]) << 24);
+}
+
+// Truevision TGA 2.0 specification, "Header": no magic number, so every field is checked.
+bool plausibleTga(const unsigned char* b, size_t n, uint64_t file_size) {
+  if (n < 18) return false;
+  const unsigned id_len = b[0], cmap_type = b[1], type = b[2];
+  if (cmap_type > 1) return false;
+  if (type != 1 && type != 2 && type != 3 && type != 9 && type != 10 && type != 11) return false;
+  if ((type == 1 || type == 9) != (cmap_type == 1)) return false;
+  const unsigned cmap_len = le16(b + 5), cmap_bits = b[7];
+  if (cmap_type == 1 && (cmap_len == 0 || (cmap_bits != 15 && cmap_bits != 16 && cmap_bits != 24 && cmap_bits != 32)))
+    return false;
+  const uint64_t w = le16(b + 12), h = le16(b + 14);
+  const unsigned bpp = b[16], desc = b[17];
+  if (w == 0 || h == 0) return false;
+  if (bpp != 8 && bpp != 15 && bpp != 16 && bpp != 24 && bpp != 32) return false;
+  if ((desc & 0xC0) != 0 || (desc & 0x0F) > 8) return false;
+  const uint64_t cmap_bytes = cmap_type == 1 ? cmap_len * ((cmap_bits + 7) / 8) : 0;
+  const uint64_t pixels = type < 9 ? w * h * ((bpp + 7) / 8) : 1;  // RLE: at least one packet
+  return file_size >= 18 + id_len + cmap_bytes + pixels;
+}
+
+std::string sniffBytes(const unsigned char* b, size_t n, uint64_t file_size) {
+  auto starts = [&](const char* magic, size_t len) { return n >= len && std::memcmp(b, magic, len) == 0; };
+  if (starts("\x89PNG\r\n\x1a\n", 8)) return "PNG";
+  if (starts("\xFF\xD8\xFF", 3)) return "JPEG";
+  if (starts("GIF87a", 6) || starts("GIF89a", 6)) return "GIF";
+  if (starts("BM", 2) && n >= 18) {
+    const uint32_t dib = le32(b + 14);
+    if (dib == 12 || dib == 16 || dib == 40 || dib == 52 || dib == 56 || dib == 64 || dib == 108 || dib == 124)
+      return "BMP";
+  }
+  if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return "TIFF";
+  if (starts("DDS ", 4) && n >= 8 && le32(b + 4) == 124) return "DDS";
+  if (starts("8BPS", 4) && n >= 6 && b[4] == 0 && (b[5] == 1 || b[5] == 2)) return "PSD";
+  if (starts("\x76\x2F\x31\x01", 4)) return "EXR";
+  if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return "HDR";
+  if (n >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' && (b[2] == ' ' || b[2] == '\n' || b[2] == '\r' || b[2] == '\t'))
+    return "PNM";
+  if (n >= 3 && b[0] == 0x01 && b[1] == 0xDA && b[2] <= 1) return "SGI";
+  if (starts("\0\0\1\0", 4) && n >= 6 && le16(b + 4) > 0) return "ICO";
+  if (starts("RIFF", 4) && n >= 12 && std::memcmp(b + 8, "WEBP", 4) == 0) return "WEBP";
+  if (starts("\0\0\0\x0CjP  \r\n\x87\n", 12) || starts("\xFF\x4F\xFF\x51", 4)) return "JPEG 2000";
+  if (plausibleTga(b, n, file_size)) return "TGA";
+  return {};
+}
+
+// One folder a step searches: `root / rel...`, `distance` steps from the model's folder.
+struct Place {
+  fs::path root;
+  std::vector<std::string> rel;
+  int distance = 0;
+  fs::path dir() const { return joined(root.native(), rel); }
+};
+
+// Adds the subfolders of `root / rel` down to `depth` more levels (never through a symbolic
+// link; depth < 0: no limit), each `distance + its depth` away.
+void addSubfolders(DirCache& cache, const fs::path& root, const std::vector<std::string>& rel, int depth, int distance,
+                   std::vector<Place>& out) {
+  if (depth == 0) return;
+  for (const Entry& e : cache.entries(joined(root.native(), rel))) {
+    if (!e.dir) continue;
+    std::vector<std::string> sub = rel;
+    sub.push_back(e.name);
+    out.push_back({root, sub, distance + 1});
+    addSubfolders(cache, root, sub, depth < 0 ? -1 : depth - 1, distance + 1, out);
+  }
+}
+
+struct Candidate {
+  fs::path path;
+  Place place;
+  int rule = 0;
+  uintmax_t bytes = 0;
+  std::string format;
+};
+
+class Resolver {
+ public:
+  Resolver(std::string_view name, std::vector<std::string> comps) : name_(name), comps_(std::move(comps)) {}
+
+  // The first image `place` holds under the name (paths.h rules 1–4), if any.
+  std::optional<Candidate> findIn(const Place& place) {
+    // Rule 1 without listing the folder: one lstat per component.
+    {
+      std::vector<std::string> names = place.rel;
+      names.insert(names.end(), comps_.begin(), comps_.end());
+      if (auto c = accept(place, names, 1)) return c;
+    }
+    // The folder components, case-insensitively (the first in byte order).
+    std::vector<std::string> names = place.rel;
+    for (size_t i = 0; i + 1 < comps_.size(); ++i) {
+      const std::vector<Entry>& entries = cache_.entries(joined(place.root.native(), names));
+      auto it = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return equalsNoCase(e.name, comps_[i]); });
+      if (it == entries.end()) return std::nullopt;
+      names.push_back(it->name);
+    }
+    const std::string& last = comps_.back();
+    const std::vector<Entry>& entries = cache_.entries(joined(place.root.native(), names));
+    names.push_back({});
+    auto tryRule = [&](int rule, auto pred) -> std::optional<Candidate> {
+      for (const Entry& e : entries) {
+        if (e.dir || !pred(e.name)) continue;
+        names.back() = e.name;
+        if (auto c = accept(place, names, rule)) return c;
+      }
+      return std::nullopt;
+    };
+    if (auto c = tryRule(2, [&](const std::string& n) { return equalsNoCase(n, last); })) return c;
+    if (auto c = tryRule(3, [&](const std::string& n) { return match83(last, n); })) return c;
+    // Rule 4 needs exactly one image.
+    std::optional<Candidate> cut;
+    int images = 0;
+    for (const Entry& e : entries) {
+      if (e.dir || !matchCut(last, e.name)) continue;
+      names.back() = e.name;
+      if (auto c = accept(place, names, 4)) {
+        if (++images == 1) cut = std::move(c);
+      }
+    }
+    if (images > 1) {
+      ambiguous_ = "'" + last + "' is the start of " + std::to_string(images) + " images' names in " +
+                   place.dir().string();
+      return std::nullopt;
+    }
+    return cut;
+  }
+
+  std::string refusal_, not_image_, ambiguous_;
+
+ private:
+  std::optional<Candidate> accept(const Place& place, const std::vector<std::string>& names, int rule) {
+    const Found found = lookThrough(place.root, names);
+    if (found == Found::Missing || found == Found::NotRegular) return std::nullopt;
+    const fs::path p = joined(place.root.native(), names);
+    // A symbolic link on the way: where it leads decides (stat follows it, then both paths are
+    // canonicalised).
+    if (found == Found::Symlink) {
+      if (!isRegularFile(p)) return std::nullopt;
+      if (!inside(p, place.root)) {
+        if (refusal_.empty())
+          refusal_ = "texture '" + name_ + "' resolves outside its folder (symbolic link at " + p.string() + "); refused";
+        return std::nullopt;
+      }
+    }
+    std::string format = sniffImage(p);
+    if (format.empty()) {
+      if (not_image_.empty()) not_image_ = p.string();
+      return std::nullopt;
+    }
+    Candidate c;
+    c.path = p;
+    c.place = place;
+    c.rule = rule;
+    c.format = std::move(format);
+    std::error_code ec;
+    c.bytes = fs::file_size(p, ec);
+    return c;
+  }
+
+  std::string name_;
+  std::vector<std::string> comps_;
+  DirCache cache_;
+
+ public:
+  DirCache& cache() { return cache_; }
+};
+
+// Steps of paths.h between a folder of the tree and the model's folder (both relative to the
+// tree's root, component by component).
+int treeDistance(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  size_t common = 0;
+  while (common < a.size() && common < b.size() && a[common] == b[common]) ++common;
+  return static_cast<int>(a.size() - common + b.size() - common);
+}
+
+bool conventionalTextureFolder(std::string_view n) {
+  for (const char* c : {"textures", "texture", "maps", "images", "bitmaps", "tex"})
+    if (equalsNoCase(n, c)) return true;
+  return false;
+}
+
+std::string describe(std::string_view name, const Candidate& c, size_t candidates, bool plain_folder) {
+  static const char* how[] = {"", "", "matched case-insensitively", "matched by its 8.3 name", "matched as a cut name"};
+  std::string m = "texture '" + std::string(name) + "' ";
+  m += plain_folder ? "found as '" + c.path.filename().string() + "'" : "found as '" + c.path.string() + "'";
+  std::string notes = how[c.rule];
+  if (candidates > 1) {
+    if (!notes.empty()) notes += "; ";
+    notes += "chosen from " + std::to_string(candidates) + " candidates: the nearest folder, then the largest image";
+  }
+  if (!notes.empty()) m += " (" + notes + ")";
+  return m;
 }
 
 }  // namespace
@@ -156,7 +386,24 @@ std::string dosName83(std::string_view filename) {
   return out;
 }
 
-TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>& folders) {
+std::string sniffImage(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return {};
+  unsigned char b[32];
+  size_t n = 0;
+  while (n < sizeof b) {
+    const ssize_t r = ::read(fd, b + n, sizeof b - n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    n += static_cast<size_t>(r);
+  }
+  struct stat st {};
+  const uint64_t size = ::fstat(fd, &st) == 0 ? static_cast<uint64_t>(st.st_size) : 0;
+  ::close(fd);
+  return sniffBytes(b, n, size);
+}
+
+TextureLookup resolveTexture(std::string_view name, const TextureSearch& search) {
   TextureLookup r;
   auto refuse = [&](std::string why) {
     r.refused = true;
@@ -173,50 +420,81 @@ TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>&
   for (const std::string& c : comps)
     if (c == "..") return refuse("'..' would leave the allowed folders");
 
-  // Stage 1: as written. Stage 2: case-insensitive per component. Stage 3: like 2, with the last
-  // component also matched by its 8.3 form.
-  DirCache cache;
-  std::vector<std::string> used;  // the on-disk name of each component
-  for (int stage = 1; stage <= 3; ++stage) {
-    for (const fs::path& folder : folders) {
-      fs::path p = folder;
-      used.clear();
-      bool ok = true;
-      for (size_t i = 0; i < comps.size() && ok; ++i) {
-        const std::string& c = comps[i];
-        bool last = i + 1 == comps.size();
-        if (stage == 1) {
-          p /= c;
-          used.push_back(c);
-          continue;
-        }
-        auto hit = findIn(cache, p, [&](const std::string& n) { return equalsNoCase(n, c); });
-        if (!hit && stage == 3 && last) hit = findIn(cache, p, [&](const std::string& n) { return match83(c, n); });
-        if (!hit) ok = false;
-        else {
-          p /= *hit;
-          used.push_back(*hit);
-        }
-      }
-      if (!ok) continue;
-      const Found found = lookThrough(folder, used);
-      if (found == Found::Missing || found == Found::NotRegular) continue;
-      // A symbolic link on the way: where it leads decides (stat follows it, then both paths
-      // are canonicalised).
-      if (found == Found::Symlink && !isRegularFile(p)) continue;
-      if (found == Found::Symlink && !inside(p, folder)) {
-        r.refused = true;
-        r.message = "texture '" + std::string(name) + "' resolves outside its folder (symbolic link); refused";
-        return r;
-      }
-      r.path = p;
-      if (stage == 2) r.message = "texture '" + std::string(name) + "' matched case-insensitively as '" + p.filename().string() + "'";
-      if (stage == 3) r.message = "texture '" + std::string(name) + "' matched by its 8.3 name as '" + p.filename().string() + "'";
-      return r;
-    }
+  Resolver res(name, comps);
+  const fs::path model = search.model_dir.empty() ? fs::path(".") : search.model_dir;
+
+  // Searches the places of one step; true when it found (and chose) an image.
+  auto step = [&](const std::vector<Place>& places, bool first_step) {
+    std::vector<Candidate> found;
+    for (const Place& p : places)
+      if (auto c = res.findIn(p)) found.push_back(std::move(*c));
+    if (found.empty()) return false;
+    auto best = std::min_element(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
+      if (a.place.distance != b.place.distance) return a.place.distance < b.place.distance;
+      if (a.bytes != b.bytes) return a.bytes > b.bytes;
+      return a.path.native() < b.path.native();
+    });
+    r.path = best->path;
+    r.format = best->format;
+    if (!first_step || best->rule != 1) r.message = describe(name, *best, found.size(), first_step);
+    return true;
+  };
+
+  // (a) the model's folder.
+  if (step({Place{model, {}, 0}}, true)) return r;
+  // (b) its subfolders.
+  {
+    std::vector<Place> places;
+    addSubfolders(res.cache(), model, {}, 2, 0, places);
+    if (!places.empty() && step(places, false)) return r;
   }
-  r.message = "texture '" + std::string(name) + "' not found";
+  // (c) the conventional texture folders beside it.
+  {
+    const fs::path parent = model / "..";
+    std::vector<Place> places;
+    for (const Entry& e : res.cache().entries(parent)) {
+      if (!e.dir || !conventionalTextureFolder(e.name)) continue;
+      const fs::path root = parent / e.name;
+      places.push_back({root, {}, 2});
+      addSubfolders(res.cache(), root, {}, 2, 2, places);
+    }
+    if (!places.empty() && step(places, false)) return r;
+  }
+  // (d) the whole tree, then each extra folder.
+  if (!search.tree_root.empty()) {
+    std::error_code ec;
+    const fs::path rel = fs::relative(model, search.tree_root, ec);
+    std::vector<std::string> model_rel;
+    if (!ec)
+      for (const fs::path& c : rel)
+        if (c != ".") model_rel.push_back(c.string());
+    std::vector<Place> places = {Place{search.tree_root, {}, 0}};
+    addSubfolders(res.cache(), search.tree_root, {}, -1, 0, places);
+    for (Place& p : places) p.distance = treeDistance(p.rel, model_rel);
+    if (step(places, false)) return r;
+  }
+  for (const fs::path& extra : search.extra_dirs) {
+    std::vector<Place> places = {Place{extra, {}, 0}};
+    addSubfolders(res.cache(), extra, {}, 2, 0, places);
+    if (step(places, false)) return r;
+  }
+
+  if (!res.refusal_.empty()) {
+    r.refused = true;
+    r.message = res.refusal_;
+  } else {
+    r.message = "texture '" + std::string(name) + "' not found";
+    if (!res.ambiguous_.empty()) r.message += " (" + res.ambiguous_ + ")";
+    if (!res.not_image_.empty()) r.message += " (" + res.not_image_ + " is not an image)";
+  }
   return r;
+}
+
+TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>& folders) {
+  TextureSearch s;
+  if (!folders.empty()) s.model_dir = folders.front();
+  for (size_t i = 1; i < folders.size(); ++i) s.extra_dirs.push_back(folders[i]);
+  return resolveTexture(name, s);
 }
 
 }  // namespace p3ds

@@ -20,3 +20,18 @@ file(RELATIVE_PATH P3DS_PLUGIN_REL_DIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_
 target_compile_definitions(p3ds_image PRIVATE P3DS_PLUGIN_REL_DIR="${P3DS_PLUGIN_REL_DIR}"
                            P3DS_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:p3ds_oiio_plugin>")
 add_dependencies(p3ds_image p3ds_oiio_plugin)
+
+# The image converter for programs that cannot load the plugin (3ds2gltf is linked statically):
+# p3ds-texconv, dynamically linked, installed beside the plugin and spawned only when a texture
+# needs converting (texconv.h); p3ds_texconv is the client those programs link (core only).
+add_executable(p3ds-texconv texconv_main.cpp)
+target_link_libraries(p3ds-texconv PRIVATE p3ds::image p3ds::warnings)
+install(TARGETS p3ds-texconv RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/phong3ds)
+add_library(p3ds_texconv texconv.cpp)
+add_library(p3ds::texconv ALIAS p3ds_texconv)
+target_link_libraries(p3ds_texconv PUBLIC p3ds::core PRIVATE p3ds::warnings)
+target_compile_definitions(p3ds_texconv PRIVATE P3DS_TEXCONV_REL_DIR="${P3DS_PLUGIN_REL_DIR}"
+                           P3DS_TEXCONV_BUILD_DIR="$<TARGET_FILE_DIR:p3ds-texconv>")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(p3ds_texconv PRIVATE -ffunction-sections -fdata-sections)
+endif()

@@ -224,6 +224,8 @@ struct Plugin {
   p3ds_oiio_free_fn free_fn = nullptr;
   p3ds_oiio_free_strings_fn free_strings = nullptr;
   p3ds_oiio_text_fn text = nullptr;
+  p3ds_oiio_read_stored_fn read_stored = nullptr;
+  p3ds_oiio_write_stored_fn write_stored = nullptr;
 };
 
 Plugin g_plugin;
@@ -276,7 +278,10 @@ void loadPlugin() {
     g_plugin.free_fn = reinterpret_cast<p3ds_oiio_free_fn>(dlsym(h, "p3ds_oiio_free"));
     g_plugin.free_strings = reinterpret_cast<p3ds_oiio_free_strings_fn>(dlsym(h, "p3ds_oiio_free_strings"));
     g_plugin.text = reinterpret_cast<p3ds_oiio_text_fn>(dlsym(h, "p3ds_oiio_text"));
-    if (!g_plugin.write_exr || !g_plugin.read || !g_plugin.free_fn || !g_plugin.free_strings || !g_plugin.text) {
+    g_plugin.read_stored = reinterpret_cast<p3ds_oiio_read_stored_fn>(dlsym(h, "p3ds_oiio_read_stored"));
+    g_plugin.write_stored = reinterpret_cast<p3ds_oiio_write_stored_fn>(dlsym(h, "p3ds_oiio_write_stored"));
+    if (!g_plugin.write_exr || !g_plugin.read || !g_plugin.free_fn || !g_plugin.free_strings || !g_plugin.text ||
+        !g_plugin.read_stored || !g_plugin.write_stored) {
       g_plugin.status = c.string() + " lacks an entry point";
       return;
     }
@@ -359,6 +364,163 @@ std::string writeImage(const std::filesystem::path& path, const ImageF& image, c
     case ImageFormat::Exr: return writeExr(path, image, meta, inputs);
     default: return "unsupported output format '" + path.extension().string() + "' (use .png or .exr)";
   }
+}
+
+// ------------------------------------------------------------------------- stored pixels
+
+std::string readStoredImage(const std::filesystem::path& path, StoredImage& out) {
+  const Plugin& p = plugin();
+  if (!p.loaded) return p.status;
+  int w = 0, h = 0, ch = 0, bits = 0, frames = 0;
+  char format[64] = {0};
+  void* pixels = nullptr;
+  char err[512] = {0};
+  if (p.read_stored(path.c_str(), &w, &h, &ch, &bits, &frames, format, sizeof format, &pixels, err, sizeof err) != 0)
+    return err;
+  out = StoredImage{};
+  out.width = w;
+  out.height = h;
+  out.channels = ch;
+  out.bits = bits;
+  out.frames = frames;
+  out.format = format;
+  const auto* b = static_cast<const uint8_t*>(pixels);
+  out.data.assign(b, b + out.sampleCount() * static_cast<size_t>(bits / 8));
+  p.free_fn(pixels);
+  return {};
+}
+
+std::string writeStoredImage(const std::filesystem::path& path, const std::vector<StoredImage>& frames) {
+  if (frames.empty()) return "no frames";
+  const StoredImage& f0 = frames.front();
+  for (const StoredImage& f : frames)
+    if (f.width != f0.width || f.height != f0.height || f.channels != f0.channels || f.bits != f0.bits ||
+        f.data.size() != f0.sampleCount() * static_cast<size_t>(f0.bits / 8))
+      return "frames differ in size or layout";
+  const Plugin& p = plugin();
+  if (!p.loaded) return p.status;
+  std::vector<const void*> ptrs;
+  for (const StoredImage& f : frames) ptrs.push_back(f.data.data());
+  char err[512] = {0};
+  if (p.write_stored(path.c_str(), f0.width, f0.height, f0.channels, f0.bits, static_cast<int>(ptrs.size()), ptrs.data(),
+                     err, sizeof err) != 0)
+    return err;
+  return {};
+}
+
+namespace {
+
+int pngColorType(int channels) {
+  switch (channels) {
+    case 1: return PNG_COLOR_TYPE_GRAY;
+    case 2: return PNG_COLOR_TYPE_GRAY_ALPHA;
+    case 3: return PNG_COLOR_TYPE_RGB;
+    default: return PNG_COLOR_TYPE_RGB_ALPHA;
+  }
+}
+
+bool encodeStoredRows(std::vector<png_bytep>& rows, const StoredImage& im, std::vector<uint8_t>* out, PngErr* err) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, err, pngError, pngWarning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, out, pngWriteData, pngFlush);
+  png_set_compression_level(png, 6);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(im.width), static_cast<png_uint_32>(im.height), im.bits,
+               pngColorType(im.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_rows(png, info, rows.data());
+  // PNG stores 16-bit samples big-endian; ours are in the machine's order.
+  const uint16_t one = 1;
+  const bool little = *reinterpret_cast<const uint8_t*>(&one) == 1;
+  png_write_png(png, info, im.bits == 16 && little ? PNG_TRANSFORM_SWAP_ENDIAN : PNG_TRANSFORM_IDENTITY, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+bool decodeStoredRows(ReadCursor* cursor, StoredImage* d, PngErr* err) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, err, pngError, pngWarning);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_read_fn(png, cursor, pngReadData);
+  png_set_user_limits(png, 1u << 15, 1u << 15);
+  png_read_info(png, info);
+  png_uint_32 w = 0, h = 0;
+  int depth = 0, color = 0;
+  png_get_IHDR(png, info, &w, &h, &depth, &color, nullptr, nullptr, nullptr);
+  if (static_cast<long long>(w) * h > P3DS_MAX_READ_PIXELS) {
+    err->message = "image of " + std::to_string(w) + " x " + std::to_string(h) +
+                   " pixels is larger than the limit of 2^26 pixels";
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (depth < 8) png_set_packing(png);
+  if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  const uint16_t one = 1;
+  if (depth == 16 && *reinterpret_cast<const uint8_t*>(&one) == 1) png_set_swap(png);
+  png_read_update_info(png, info);
+  d->width = static_cast<int>(w);
+  d->height = static_cast<int>(h);
+  d->channels = png_get_channels(png, info);
+  d->bits = png_get_bit_depth(png, info);
+  const size_t row = png_get_rowbytes(png, info);
+  if (row != static_cast<size_t>(w) * static_cast<size_t>(d->channels) * static_cast<size_t>(d->bits / 8))
+    png_error(png, "unsupported PNG layout");
+  d->data.resize(row * h);
+  for (png_uint_32 y = 0; y < h; ++y) png_read_row(png, d->data.data() + static_cast<size_t>(y) * row, nullptr);
+  png_read_end(png, info);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+}  // namespace
+
+std::string encodeStoredPng(const StoredImage& image, std::vector<uint8_t>& out) {
+  if (image.width <= 0 || image.height <= 0) return "empty image";
+  if (image.channels < 1 || image.channels > 4 || (image.bits != 8 && image.bits != 16) ||
+      image.data.size() != image.sampleCount() * static_cast<size_t>(image.bits / 8))
+    return "unsupported pixel layout";
+  const size_t row = static_cast<size_t>(image.width) * static_cast<size_t>(image.channels) * static_cast<size_t>(image.bits / 8);
+  std::vector<png_bytep> rows(static_cast<size_t>(image.height));
+  // libpng reads the rows only (png_write_png with no transform that writes into them).
+  auto* base = const_cast<uint8_t*>(image.data.data());
+  for (size_t y = 0; y < rows.size(); ++y) rows[y] = base + y * row;
+  out.clear();
+  PngErr err;
+  if (!encodeStoredRows(rows, image, &out, &err))
+    return "PNG encoding failed: " + (err.message.empty() ? std::string("libpng error") : err.message);
+  return {};
+}
+
+std::string decodeStoredPng(const std::vector<uint8_t>& bytes, StoredImage& out) {
+  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) return "not a PNG file";
+  ReadCursor cursor{&bytes, 0};
+  PngErr err;
+  out = StoredImage{};
+  out.format = "png";
+  if (!decodeStoredRows(&cursor, &out, &err)) return "PNG decoding failed: " + err.message;
+  return {};
+}
+
+std::string convertToPng(const std::filesystem::path& path, PngConversion& out) {
+  StoredImage im;
+  out = PngConversion{};
+  if (std::string e = readStoredImage(path, im); !e.empty()) return e;
+  // The names users know the formats by (OpenImageIO says "targa", "openexr", ...).
+  out.format = im.format == "targa" ? "TGA" : im.format == "openexr" ? "EXR" : im.format == "jpeg2000" ? "JPEG 2000" : im.format;
+  std::transform(out.format.begin(), out.format.end(), out.format.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  if (im.frames > 1)
+    out.warning = "has " + std::to_string(im.frames) + " frames; the first is used";
+  return encodeStoredPng(im, out.png);
 }
 
 std::string drawText(ImageF& image, int x, int y, const std::string& text, int font_size, glm::vec3 color) {

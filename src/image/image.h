@@ -83,6 +83,38 @@ std::string writeImage(const std::filesystem::path& path, const ImageF& image, c
 // float RGB in [0,1] for 8/16-bit files (grey is replicated, alpha dropped). "" on success.
 std::string readImage(const std::filesystem::path& path, ImageF& out);
 
+// Pixels as a file stores them, for conversions that must not change a value: `bits` 8 (one
+// byte per channel) or 16 (native-endian uint16 in pairs of bytes), `channels` 1 (grey), 2 (grey
+// + alpha), 3 (RGB) or 4 (RGBA), alpha unassociated, rows top first.
+struct StoredImage {
+  int width = 0, height = 0, channels = 0, bits = 8;
+  std::vector<uint8_t> data;  // width·height·channels·bits/8 bytes
+  int frames = 1;             // subimages in the source (a GIF's frames); data is the first
+  std::string format;         // OpenImageIO's name of the source format ("targa", "bmp", ...)
+  size_t sampleCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels); }
+};
+// Reads the first frame of any image OpenImageIO can read, through the plugin: 8-bit sources
+// give 8 bits, anything deeper (16-bit, half, float clamped to [0,1]) 16; more than 4 channels
+// give RGB(A). "" on success.
+std::string readStoredImage(const std::filesystem::path& path, StoredImage& out);
+// Writes frames (all of one size and layout) in the format of path's extension, through the
+// plugin (several frames only where the format holds them, as GIF). For test fixtures.
+std::string writeStoredImage(const std::filesystem::path& path, const std::vector<StoredImage>& frames);
+// PNG of a stored image with every value kept (bit depth, channels, alpha), zlib level 6
+// (converted textures are kept, not previews). "" on success.
+std::string encodeStoredPng(const StoredImage& image, std::vector<uint8_t>& out);
+// Decodes a PNG keeping depth and channels (palettes expanded; depths below 8 widened to 8).
+std::string decodeStoredPng(const std::vector<uint8_t>& bytes, StoredImage& out);
+
+// A texture in a format glTF does not carry, as PNG: readStoredImage + encodeStoredPng.
+// `warning` is set when something of the source is not carried (a GIF's later frames).
+struct PngConversion {
+  std::vector<uint8_t> png;
+  std::string format;   // the source format, upper case ("TGA", "BMP", "GIF", "TIFF", ...)
+  std::string warning;  // "" or one line
+};
+std::string convertToPng(const std::filesystem::path& path, PngConversion& out);
+
 // Draws `text` (UTF-8) in `color` into `image` with its baseline-left at (x, y),
 // font size in pixels, through the plugin's OpenImageIO text rendering. "" on success.
 std::string drawText(ImageF& image, int x, int y, const std::string& text, int font_size, glm::vec3 color);

@@ -5,7 +5,7 @@
 // otherwise writes a NUL-terminated one-line reason into err (at most err_len bytes).
 #include <stddef.h>
 
-#define P3DS_OIIO_PLUGIN_ABI 1
+#define P3DS_OIIO_PLUGIN_ABI 2
 
 /* Largest image (width x height) read as a texture or EXR: 2^26 pixels (e.g. 8192 x 8192),
    768 MiB as float RGB. Larger images are refused before any pixel is allocated. */
@@ -30,6 +30,21 @@ typedef int (*p3ds_oiio_read_fn)(const char* path, int* w, int* h, float** rgb, 
                                  char*** values, char* err, size_t err_len);
 typedef void (*p3ds_oiio_free_fn)(void* p);
 typedef void (*p3ds_oiio_free_strings_fn)(char** strings, int n);
+
+// Reads the first subimage of any image OpenImageIO can read with its pixels as stored: *bits is
+// 8 (one byte per channel) or 16 (native-endian uint16; sources of more than 8 bits, float
+// included, clamped to [0,1]), *channels 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA), alpha
+// unassociated (as the file stores it), rows top first. *frames is the number of subimages (a
+// GIF's frames); format receives OpenImageIO's format name ("targa", "bmp", ...). *pixels is
+// malloc()ed, freed with p3ds_oiio_free.
+typedef int (*p3ds_oiio_read_stored_fn)(const char* path, int* w, int* h, int* channels, int* bits, int* frames,
+                                        char* format, size_t format_len, void** pixels, char* err, size_t err_len);
+
+// Writes n frames (each w*h*channels values of bits 8 or 16, rows top first, alpha unassociated)
+// to path in the format its extension names (one frame unless the format holds several, as
+// GIF). For the tests' fixtures.
+typedef int (*p3ds_oiio_write_stored_fn)(const char* path, int w, int h, int channels, int bits, int n,
+                                         const void* const* frames, char* err, size_t err_len);
 
 // Renders text into a float RGB buffer (w*h*3, row 0 on top), baseline-left at (x, y).
 typedef int (*p3ds_oiio_text_fn)(float* rgb, int w, int h, int x, int y, const char* text, int font_size,
