@@ -116,7 +116,9 @@ size_t extensionLength(std::string_view n) {
 // Rule 4 of paths.h: `stored` was cut from `on_disk`.
 bool matchCut(std::string_view stored, std::string_view on_disk) {
   if (on_disk.size() <= stored.size()) return false;
-  if (stored.size() != 12 && extensionLength(stored) >= extensionLength(on_disk)) return false;
+  // A name cut inside its extension keeps the dot ("crate-base.p", "STONE.TI").
+  const bool shorter_ext = stored.find('.') != std::string_view::npos && extensionLength(stored) < extensionLength(on_disk);
+  if (stored.size() != 12 && !shorter_ext) return false;
   return equalsNoCase(on_disk.substr(0, stored.size()), stored);
 }
 
@@ -403,7 +405,7 @@ std::string sniffImage(const fs::path& file) {
   return sniffBytes(b, n, size);
 }
 
-TextureLookup resolveTexture(std::string_view name, const TextureSearch& search) {
+TextureLookup findTexture(std::string_view name, const TextureSearch& search) {
   TextureLookup r;
   auto refuse = [&](std::string why) {
     r.refused = true;
@@ -494,7 +496,7 @@ TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>&
   TextureSearch s;
   if (!folders.empty()) s.model_dir = folders.front();
   for (size_t i = 1; i < folders.size(); ++i) s.extra_dirs.push_back(folders[i]);
-  return resolveTexture(name, s);
+  return findTexture(name, s);
 }
 
 }  // namespace p3ds

@@ -14,8 +14,8 @@
 //   3. by its 8.3 form: a file whose name, cut to 8 characters of base and 3 of extension, equals
 //      the name case-insensitively; a "PREFIX~N" base matches any base starting with PREFIX
 //      (Windows short names),
-//   4. as a cut name: when the last component is 12 characters long or its extension is shorter
-//      than the file's, and it is (case-insensitively) the start of exactly one image's name in
+//   4. as a cut name: when the last component is 12 characters long or has an extension shorter
+//      than the file's ("STONE.TI" for "stone.tiff"), and it is (case-insensitively) the start of exactly one image's name in
 //      that folder.
 // Within a rule several files (names differing only in case): the first in byte order.
 // Only files that look like images count (sniffImage: the header of a format OpenImageIO reads);
@@ -64,8 +64,8 @@ struct TextureSearch {
   std::vector<std::filesystem::path> extra_dirs;   // --texture-path folders, in order
 };
 
-TextureLookup resolveTexture(std::string_view name, const TextureSearch& search);
-// folders[0] is the model's folder, the others are extra folders (no tree).
+TextureLookup findTexture(std::string_view name, const TextureSearch& search);
+// findTexture with folders[0] as the model's folder and the others as extra folders (no tree).
 TextureLookup resolveTexture(std::string_view name, const std::vector<std::filesystem::path>& folders);
 
 // The image format a file's first bytes announce, or "" when they are not an image header:

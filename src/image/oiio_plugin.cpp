@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -128,13 +129,27 @@ __attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* pat
     std::free(dst);
     return fail(err, err_len, in->geterror());
   }
+  // OpenImageIO's GIF reader always adds an alpha channel; a GIF stores one only through a
+  // transparent palette index, so a frame with no transparent pixel is RGB.
+  int kept = nch;
+  if (std::strcmp(in->format_name(), "gif") == 0 && nch == 4 && !wide) {
+    auto* px = static_cast<uint8_t*>(dst);
+    const size_t count = static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height);
+    bool opaque = true;
+    for (size_t i = 0; i < count && opaque; ++i) opaque = px[i * 4 + 3] == 255;
+    if (opaque) {
+      for (size_t i = 0; i < count; ++i)
+        for (size_t c = 0; c < 3; ++c) px[i * 3 + c] = px[i * 4 + c];
+      kept = 3;
+    }
+  }
   int n = 1;
   while (in->seek_subimage(n, 0)) ++n;
   std::strncpy(format, in->format_name(), format_len - 1);
   format[format_len - 1] = '\0';
   *w = spec.width;
   *h = spec.height;
-  *channels = nch;
+  *channels = kept;
   *bits = wide ? 16 : 8;
   *frames = n;
   *pixels = dst;

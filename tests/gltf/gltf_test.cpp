@@ -351,7 +351,13 @@ TEST(TextureLookup, LinksInsideFollowedOutsideRefusedFilesAreNotFolders) {
   fs::remove_all(root);
   const fs::path model = root / "model";
   fs::create_directories(model / "Maps");
-  auto touch = [](const fs::path& p) { std::FILE* f = std::fopen(p.c_str(), "wb"); ASSERT_TRUE(f); std::fputs("x", f); std::fclose(f); };
+  // The lookup counts only image files: each one starts with the PNG signature.
+  auto touch = [](const fs::path& p) {
+    std::FILE* f = std::fopen(p.c_str(), "wb");
+    ASSERT_TRUE(f);
+    std::fwrite("\x89PNG\r\n\x1a\n", 1, 8, f);
+    std::fclose(f);
+  };
   touch(model / "Maps" / "Wood.png");
   touch(model / "plain.png");
   touch(root / "outside.png");
