@@ -493,6 +493,11 @@ TextureLookup findTexture(std::string_view name, const TextureSearch& search) {
 }
 
 TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>& folders) {
+  if (folders.empty()) {
+    TextureLookup r;
+    r.message = "texture '" + std::string(name.substr(0, name.find('\0'))) + "' not found (no folder to look in)";
+    return r;
+  }
   TextureSearch s;
   if (!folders.empty()) s.model_dir = folders.front();
   for (size_t i = 1; i < folders.size(); ++i) s.extra_dirs.push_back(folders[i]);

@@ -60,7 +60,8 @@ struct RenderOptions {
   uint64_t seed = kDefaultSeed;   // sample jitter
   bool terms = false;             // also fill RenderResult::ambient/diffuse/specular/coverage
   Progress* progress = nullptr;   // advanced once per image row
-  // Folders texture maps may be found in (core/paths.h resolveTexture); empty → scene.source_dir.
+  // Where texture maps are looked for (core/paths.h resolveTexture: the first is the model's
+  // folder, the others --texture-path folders); empty → scene.source_dir alone.
   std::vector<std::filesystem::path> texture_dirs;
   // Per-pixel sample counts (the adaptive sampler, tracer/adaptive.h): when set, width·height
   // entries, row-major; pixel (x, y) takes (*pixel_spp)[y·width + x] samples (≤ 4096) in place of

@@ -48,6 +48,8 @@ BoundMap bind(const std::optional<TextureMap>& map, const char* channel, const s
     diag.warn(where + "/maps/" + channel, "texture \"" + map->file + "\" not used: " + look.message);
     return b;
   }
+  // Found other than as written in the model's folder: say which file (the same as 3ds2gltf's).
+  if (!look.message.empty()) diag.info(where + "/maps/" + channel, look.message);
   std::string err;
   b.texture = cache.get(*look.path, err);
   if (!b.texture) {

@@ -1,5 +1,6 @@
 // core/paths.h: texture names resolved as written, then case-insensitively, then by their 8.3
-// form, in the allowed folders only (docs/FORMAT_3DS.md, "Texture file names").
+// form, in the allowed folders only (docs/FORMAT_3DS.md, "Texture file names"). The folder steps,
+// cut names and image sniffing are tested on real images in tests/image/texture_lookup_test.cpp.
 #include "core/paths.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 using test::writeText;
+
+// The lookup counts only image files: each fixture starts with the PNG signature.
+void writeImage(const fs::path& p, const std::string& marker) { writeText(p, std::string("\x89PNG\r\n\x1a\n", 8) + marker); }
 
 TEST(DosName83, TruncatesAndUpperCases) {
   EXPECT_EQ(dosName83("UVTransformTestImg.png"), "UVTRANSF.PNG");
@@ -36,15 +40,20 @@ TEST(EqualsNoCase, AsciiOnly) {
 TEST(ResolveTexture, StagesInOrderAcrossFolders) {
   TempDir t("stages");
   const fs::path model = t.root / "model", extra = t.root / "extra";
-  writeText(model / "test.png", "lower");
-  writeText(extra / "TEST.PNG", "upper");
-  writeText(model / "UVTransformTestImg.png", "long");
-  // As written in the second folder beats case-insensitively in the first.
+  writeImage(model / "test.png", "lower");
+  writeImage(extra / "TEST.PNG", "upper");
+  writeImage(model / "UVTransformTestImg.png", "long");
+  // The model's folder comes first whatever the rule: case-insensitively there beats as written
+  // in an extra folder.
   TextureLookup r = resolveTexture("TEST.PNG", {model, extra});
   ASSERT_TRUE(r.path);
-  EXPECT_EQ(*r.path, extra / "TEST.PNG");
+  EXPECT_EQ(*r.path, model / "test.png");
+  // As written in the model's folder: no message.
+  r = resolveTexture("test.png", {model, extra});
+  ASSERT_TRUE(r.path);
+  EXPECT_EQ(*r.path, model / "test.png");
   EXPECT_TRUE(r.message.empty()) << r.message;
-  // Only case-insensitively: the first folder, and the message says how it was found.
+  // Only case-insensitively: the message says how it was found.
   r = resolveTexture("Test.Png", {model, extra});
   ASSERT_TRUE(r.path);
   EXPECT_EQ(*r.path, model / "test.png");
@@ -63,8 +72,8 @@ TEST(ResolveTexture, StagesInOrderAcrossFolders) {
 
 TEST(ResolveTexture, WindowsShortNameWithTilde) {
   TempDir t("tilde");
-  writeText(t.root / "beretta_grip.jpg", "b");
-  writeText(t.root / "beretta_slide.jpg", "c");
+  writeImage(t.root / "beretta_grip.jpg", "b");
+  writeImage(t.root / "beretta_slide.jpg", "c");
   const TextureLookup r = resolveTexture("BERETT~1.JPG", {t.root});
   ASSERT_TRUE(r.path);
   EXPECT_EQ(*r.path, t.root / "beretta_grip.jpg");  // several candidates: the first in byte order
@@ -74,7 +83,7 @@ TEST(ResolveTexture, WindowsShortNameWithTilde) {
 
 TEST(ResolveTexture, SubFoldersWithEitherSeparatorAndAnyCase) {
   TempDir t("sub");
-  writeText(t.root / "Maps" / "Wood.png", "w");
+  writeImage(t.root / "Maps" / "Wood.png", "w");
   for (const char* name : {"Maps/Wood.png", "maps\\wood.png", "MAPS/WOOD.PNG", "./maps//wood.png"}) {
     const TextureLookup r = resolveTexture(name, {t.root});
     ASSERT_TRUE(r.path) << name << ": " << r.message;
@@ -86,9 +95,9 @@ TEST(ResolveTexture, SubFoldersWithEitherSeparatorAndAnyCase) {
 TEST(ResolveTexture, RefusesEveryEscapeEvenWhenTheTargetExists) {
   TempDir t("resolve");
   const fs::path model = t.root / "model";
-  writeText(t.root / "secret.png", "SECRET");
-  writeText(model / "ok.png", "OK");
-  writeText(model / "maps" / "wood.png", "WOOD");
+  writeImage(t.root / "secret.png", "SECRET");
+  writeImage(model / "ok.png", "OK");
+  writeImage(model / "maps" / "wood.png", "WOOD");
   const std::string abs = (t.root / "secret.png").string();
   const std::vector<std::string> hostile = {
       "../secret.png", "..\\secret.png", "maps/../../secret.png", "maps\\..\\..\\secret.png", abs,
@@ -108,8 +117,8 @@ TEST(ResolveTexture, RefusesEveryEscapeEvenWhenTheTargetExists) {
 TEST(ResolveTexture, RefusesASymlinkLeadingOutside) {
   TempDir t("symlink");
   const fs::path model = t.root / "model";
-  writeText(t.root / "secret.png", "SECRET");
-  writeText(model / "inside.png", "IN");
+  writeImage(t.root / "secret.png", "SECRET");
+  writeImage(model / "inside.png", "IN");
   fs::create_symlink(t.root / "secret.png", model / "link.png");
   fs::create_symlink(model / "inside.png", model / "alias.png");
   fs::create_directory_symlink(t.root, model / "up");
