@@ -101,6 +101,7 @@ ConvertResult convertFile(const fs::path& in, const fs::path& out, const Convert
   go.pretty = options.pretty;
   go.texture_folders.push_back(in.parent_path().empty() ? fs::path(".") : in.parent_path());
   for (const fs::path& p : options.texture_paths) go.texture_folders.push_back(p);
+  go.texture_tree = options.texture_tree;
   go.inputs.push_back(in);
   GltfWriteResult wr = writeGltf(fr.scene, source, out, go, d);
   r.diagnostics.append(d);

@@ -15,6 +15,7 @@ namespace p3ds {
 
 struct ConvertOptions {
   std::vector<std::filesystem::path> texture_paths;  // --texture-path, after the model's folder
+  std::filesystem::path texture_tree;                // tree mode: the input tree, searched for textures
   bool pretty = true;
 };
 

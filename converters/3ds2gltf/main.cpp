@@ -95,6 +95,8 @@ void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r)
                r.gltf_stats.primitives, r.gltf_stats.triangles, r.gltf_stats.vertices, r.gltf_stats.images,
                r.gltf_stats.textures_missing, r.scene_stats.faces_degenerate,
                static_cast<unsigned long long>(r.gltf_stats.bytes), r.seconds * 1000.0);
+  if (const std::string t = textureSummary(r.gltf_stats); !t.empty())
+    std::fprintf(stderr, "%s: %s\n", in.string().c_str(), t.c_str());
 }
 
 // Page faults were a quarter of a large conversion's time (perf on the corpus's 1.4 MB
@@ -164,7 +166,9 @@ int runTree(const Args& a) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress("3ds2gltf", jobs.size(), a.quiet);
-  std::atomic<size_t> next{0}, failed{0}, warnings{0};
+  std::atomic<size_t> next{0}, failed{0}, warnings{0}, textures_missing{0};
+  ConvertOptions conv = a.conv;
+  conv.texture_tree = a.in;  // step (d) of the texture lookup (core/paths.h)
   std::mutex print_mu;
   std::vector<std::string> failures;
   auto worker = [&] {
@@ -172,8 +176,9 @@ int runTree(const Args& a) {
       const Job& j = jobs[i];
       std::error_code e2;
       fs::create_directories(j.out.parent_path(), e2);
-      ConvertResult r = convertFile(j.in, j.out, a.conv);
+      ConvertResult r = convertFile(j.in, j.out, conv);
       warnings += r.diagnostics.count(Severity::Warning);
+      textures_missing += r.gltf_stats.missing_names.size();
       {
         std::lock_guard<std::mutex> lock(print_mu);
         if (r.code != kExitOk) {
@@ -199,8 +204,11 @@ int runTree(const Args& a) {
   for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.quiet || failed > 0)
-    std::fprintf(stderr, "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %.2f s (%u threads)\n",
-                 jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), secs, n);
+    std::fprintf(stderr,
+                 "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %zu textures missing, %.2f s (%u "
+                 "threads)\n",
+                 jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), textures_missing.load(), secs,
+                 n);
   return failed > 0 ? kExitBadInput : kExitOk;
 }
 

@@ -12,7 +12,9 @@ add_library(p3ds::gltf ALIAS p3ds_gltf)
 get_target_property(P3DS_TINYGLTF_INCLUDE TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(p3ds_gltf SYSTEM PRIVATE ${P3DS_TINYGLTF_INCLUDE})
 target_link_libraries(p3ds_gltf PUBLIC p3ds::core p3ds::scene p3ds::model p3ds::schema glm::glm
-                                       nlohmann_json::nlohmann_json PRIVATE p3ds::warnings)
+                                       nlohmann_json::nlohmann_json PRIVATE p3ds::texconv p3ds::warnings)
+# Images of a format glTF does not carry are converted by the p3ds-texconv helper (image/texconv.h).
+add_dependencies(p3ds_gltf p3ds-texconv)
 # One section per function and object, so that the programs' --gc-sections link drops what they
 # do not call (tinygltf's loader and file-system callbacks, unused nlohmann instantiations).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

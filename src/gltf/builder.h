@@ -20,8 +20,10 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/paths.h"
 #include "gltf/gltf_writer.h"
 #include "gltf/tinygltf.h"
+#include "image/texconv.h"
 #include "model/mapping.h"
 
 namespace p3ds::gltf {
@@ -70,8 +72,13 @@ class __attribute__((visibility("hidden"))) Builder {
   size_t binPadded() const { return (bin_size_ + 3) & ~size_t{3}; }
   std::filesystem::path binPath() const { return out_.parent_path() / (out_.stem().string() + ".bin"); }
   int addAccessorVec(size_t view, int type, size_t count, const float* data, int comps);
-  // image.cpp: the image of a texture file (-1: left out, with a warning), and a texture of it
-  // with its sampler and UV transform into `info`.
+  // image.cpp: the lookup of each texture name, once per file; the images of a format glTF does
+  // not carry converted to PNG before the materials are built, all in one run of the helper
+  // (prepareTextures); the image of a texture file (-1: left out, with a warning), and a texture
+  // of it with its sampler and UV transform into `info`.
+  const TextureLookup& lookup(const std::string& name);
+  void prepareTextures();
+  void missing(const std::string& name);
   int addImage(const std::string& name, const std::string& where, const std::string& channel);
   int addTexture(const TextureMap& map, const std::string& where, const std::string& channel,
                  tinygltf::TextureInfo& info);
@@ -105,6 +112,9 @@ class __attribute__((visibility("hidden"))) Builder {
   size_t stage_cap_ = 0;
   std::set<std::string> ext_used_;
   std::map<std::string, int> image_by_path_;        // resolved path → image index (or -1: unusable)
+  std::map<std::string, TextureLookup> lookup_by_name_;
+  std::map<std::string, TexconvResult> converted_;  // resolved path → the helper's PNG
+  std::set<std::string> found_names_, missing_names_;
   std::map<std::string, std::string> copied_name_;  // output file name → source path
   std::map<int, int> sampler_by_wrap_;
   std::vector<PendingFile> pending_;               // images to commit (gltf)

@@ -15,16 +15,20 @@
 //    KHR_materials_specular + KHR_texture_transform; material.extras.phong = materialToJson()
 //    (docs/GLTF.md §3) with "source_3ds" = the matching entry of `source_3ds` when it is an object.
 //    One warning per lossy step and material.
-//  - Textures: TextureMap::file is resolved with core/paths.h resolveTexture against
-//    options.texture_folders (the model's folder first). Not found, refused, or not PNG/JPEG
-//    (the only image formats of core glTF) → a warning and no texture for that channel; never a
-//    dangling URI. .gltf: the image is copied next to the output (name kept; a clash between two
-//    different images gets "_2", "_3"...); .glb: embedded.
+//  - Textures: TextureMap::file is resolved with core/paths.h findTexture (the model's folder
+//    options.texture_folders[0], its subfolders and sibling texture folders, options.texture_tree,
+//    then the other texture_folders). PNG and JPEG are carried as they are; any other image is
+//    converted to PNG by the p3ds-texconv helper (image/texconv.h; one spawn per file, only when
+//    such an image is used). Not found, refused or not convertible → a warning and no texture for
+//    that channel; never a dangling URI. .gltf: the image is copied next to the output (name
+//    kept, a converted one as NAME.png; a clash between two different images gets "_2",
+//    "_3"...); .glb: embedded.
 //  - UV transforms: gltf/uv_transform.h khrTextureTransform (3ds Max's convention, V flip and
 //    the (0.5, 0.5) pivot folded in). When it has no KHR_texture_transform form (non-uniform tiling
 //    with a rotation that is not a multiple of 90°), the transform is baked into an extra
 //    TEXCOORD_n set of each primitive using the material, and the texture refers to it.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,13 +43,17 @@ namespace p3ds {
 struct GltfOptions {
   bool binary = false;                                 // .glb; else .gltf + .bin
   std::vector<std::filesystem::path> texture_folders;  // model folder first, then --texture-path
+  std::filesystem::path texture_tree;                  // tree mode: the input tree (core/paths.h step d)
   std::vector<std::filesystem::path> inputs;           // never overwritten
   bool pretty = true;                                  // indent the .gltf JSON
 };
 
 struct GltfStats {
   size_t materials = 0, meshes = 0, primitives = 0, triangles = 0, vertices = 0, images = 0;
-  size_t textures_missing = 0;
+  size_t textures_missing = 0;                   // texture uses left out (one warning each)
+  size_t textures_found = 0;                     // distinct texture names carried as images
+  std::map<std::string, size_t> converted;       // source format ("TGA") → images converted to PNG
+  std::vector<std::string> missing_names;        // distinct names left out, in order of first use
   uint64_t bytes = 0;  // total bytes written
 };
 
@@ -55,6 +63,10 @@ struct GltfWriteResult {
   std::string error;        // one line when !ok
   GltfStats stats;
 };
+
+// "textures: 5 found, 2 converted from TGA, 1 missing: HORSE.JPG" (3ds2gltf -v, per file);
+// "" when the file names no texture.
+std::string textureSummary(const GltfStats& stats);
 
 // Writes `scene` to `out` (.glb when options.binary). `source_3ds[i]` (may be shorter, or hold
 // null) is stored as extras.phong.source_3ds of material i. Warnings go to diag.

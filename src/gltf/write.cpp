@@ -22,7 +22,9 @@ GltfWriteResult Builder::run() {
   result_.ok = true;
   model_.asset.version = "2.0";
   model_.asset.generator = "phong3ds 3ds2gltf";
+  prepareTextures();
   for (size_t i = 0; i < scene_.materials.size(); ++i) addMaterial(i);
+  result_.stats.textures_found = found_names_.size();
   for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
   addCamera();
   if (!scene_.lights.empty())
