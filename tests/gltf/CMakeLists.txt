@@ -12,9 +12,13 @@ gtest_discover_tests(gltf_tests DISCOVERY_TIMEOUT 60)
 add_executable(gltf_make_fixtures make_fixtures.cpp)
 target_link_libraries(gltf_make_fixtures PRIVATE p3ds::writer3ds p3ds::reader p3ds::warnings)
 
+# The asset tree of texture_fixtures.h (images in BMP, TGA, TIFF, GIF, PNG, converted by 3ds2gltf).
+add_executable(gltf_make_texture_fixtures make_texture_fixtures.cpp)
+target_link_libraries(gltf_make_texture_fixtures PRIVATE p3ds::writer3ds p3ds::reader p3ds::image p3ds::warnings)
+
 add_test(NAME gltf_validator_and_three
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.sh $<TARGET_FILE:3ds2gltf>
                  $<TARGET_FILE:gltf_make_fixtures> ${P3DS_CORPUS_DIR} ${PROJECT_SOURCE_DIR}/tests/js
-                 ${CMAKE_CURRENT_BINARY_DIR}/node_check)
+                 ${CMAKE_CURRENT_BINARY_DIR}/node_check $<TARGET_FILE:gltf_make_texture_fixtures>)
 set_tests_properties(gltf_validator_and_three PROPERTIES TIMEOUT 300)
 p3ds_skip_return_code(gltf_validator_and_three)

@@ -1,10 +1,11 @@
 #!/bin/sh
-# check_outputs.sh 3DS2GLTF MAKE_FIXTURES CORPUS JSDIR WORKDIR
-# Converts the fixtures and every corpus file (.gltf and .glb), then runs the Khronos validator
+# check_outputs.sh 3DS2GLTF MAKE_FIXTURES CORPUS JSDIR WORKDIR [MAKE_TEXTURE_FIXTURES]
+# Converts the fixtures, the texture asset tree (tests/gltf/texture_fixtures.h: images converted
+# from BMP, TGA, TIFF, GIF) and every corpus file (.gltf and .glb), then runs the Khronos validator
 # (0 errors and 0 warnings required) and three.js's GLTFLoader (material count and base colours)
 # on every output. Exit 77 (CTest "skipped") when node or tests/js/node_modules is missing.
 set -u
-EXE=$1 MKFIX=$2 CORPUS=$3 JS=$4 WORK=$5
+EXE=$1 MKFIX=$2 CORPUS=$3 JS=$4 WORK=$5 MKTEX=${6:-}
 if ! command -v node >/dev/null 2>&1 || [ ! -d "$JS/node_modules/gltf-validator" ] || [ ! -d "$JS/node_modules/three" ]; then
   echo "SKIPPED: node or $JS/node_modules (gltf-validator, three) missing; run scripts/setup.sh"
   exit 77
@@ -14,6 +15,13 @@ rm -rf "$WORK" && mkdir -p "$WORK/fixtures" "$WORK/out" || exit 1
 fail=0
 "$EXE" -q "$WORK/fixtures" -o "$WORK/out/fixtures" || { echo "FAIL: fixture conversion"; fail=1; }
 "$EXE" -q --glb "$WORK/fixtures" -o "$WORK/out/fixtures_glb" || { echo "FAIL: fixture conversion (glb)"; fail=1; }
+if [ -n "$MKTEX" ]; then
+  "$MKTEX" "$WORK/texfix" || exit 1
+  "$EXE" -q "$WORK/texfix" -o "$WORK/out/texfix" || { echo "FAIL: texture fixture conversion"; fail=1; }
+  "$EXE" -q --glb "$WORK/texfix" -o "$WORK/out/texfix_glb" || { echo "FAIL: texture fixture conversion (glb)"; fail=1; }
+  n_png=$(find "$WORK/out/texfix" -name '*.png' | wc -l)
+  [ "$n_png" -eq 7 ] || { echo "FAIL: $n_png images written beside the texture fixture's .gltf, 7 expected"; fail=1; }
+fi
 if [ -d "$CORPUS" ]; then
   for fmt in gltf glb; do
     flag=""; dest="$WORK/out/corpus"

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "gltf/fixtures.h"
+#include "fixtures.h"
 #include "image/image.h"
 
 namespace p3ds::fixtures {

@@ -53,6 +53,10 @@ const fixtures = {
   phong: { shiny: [1, 1, 1, 0.75] },  // textured (checkerboard.png found): factor white; 25 % transparent
   big: { steel: [b8(100), b8(110), b8(120), 1] },
   library: { lib_a: [b8(200), b8(100), b8(50), 1], lib_b: [b8(10), b8(200), b8(90), 1] },
+  // tests/gltf/texture_fixtures.h, converted in tree mode: every map found (EVIL.PNG in the
+  // tree's outside/ folder) gives a white factor; HORSE.JPG is missing, so its colour stays.
+  ship: Object.fromEntries(['hull', 'deck', 'lights', 'flag', 'crate', 'wood', 'evil'].map((n) => [n, [1, 1, 1, 1]])
+    .concat([['horse', [b8(51), b8(102), b8(204), 1]]])),
 };
 
 let peerNames = null;
