@@ -204,11 +204,12 @@ int runTree(const Args& a) {
   for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.quiet || failed > 0)
-    std::fprintf(stderr,
-                 "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %zu textures missing, %.2f s (%u "
-                 "threads)\n",
-                 jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), textures_missing.load(), secs,
-                 n);
+    std::fprintf(
+        stderr,
+        "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %zu textures missing, %.2f s (%u "
+        "threads)\n",
+        jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), textures_missing.load(),
+        secs, n);
   return failed > 0 ? kExitBadInput : kExitOk;
 }
 

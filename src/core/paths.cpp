@@ -117,7 +117,8 @@ size_t extensionLength(std::string_view n) {
 bool matchCut(std::string_view stored, std::string_view on_disk) {
   if (on_disk.size() <= stored.size()) return false;
   // A name cut inside its extension keeps the dot ("crate-base.p", "STONE.TI").
-  const bool shorter_ext = stored.find('.') != std::string_view::npos && extensionLength(stored) < extensionLength(on_disk);
+  const bool shorter_ext =
+      stored.find('.') != std::string_view::npos && extensionLength(stored) < extensionLength(on_disk);
   if (stored.size() != 12 && !shorter_ext) return false;
   return equalsNoCase(on_disk.substr(0, stored.size()), stored);
 }
@@ -160,8 +161,8 @@ Found lookThrough(const fs::path& root, const std::vector<std::string>& names) {
 
 uint16_t le16(const unsigned char* b) { return static_cast<uint16_t>(b[0] | (b[1] << 8)); }
 uint32_t le32(const unsigned char* b) {
-  return static_cast<uint32_t>(b[0]) | (static_cast<uint32_t>(b[1]) << 8) | (static_cast<uint32_t>(b[2]) << 16) |
-         (static_cast<uint32_t>(b[3]) << 24);
+  return static_cast<uint32_t>(b[0]) | (static_cast<uint32_t>(b[1]) << 8) |
+         (static_cast<uint32_t>(b[2]) << 16) | (static_cast<uint32_t>(b[3]) << 24);
 }
 
 // Truevision TGA 2.0 specification, "Header": no magic number, so every field is checked.
@@ -172,7 +173,8 @@ bool plausibleTga(const unsigned char* b, size_t n, uint64_t file_size) {
   if (type != 1 && type != 2 && type != 3 && type != 9 && type != 10 && type != 11) return false;
   if ((type == 1 || type == 9) != (cmap_type == 1)) return false;
   const unsigned cmap_len = le16(b + 5), cmap_bits = b[7];
-  if (cmap_type == 1 && (cmap_len == 0 || (cmap_bits != 15 && cmap_bits != 16 && cmap_bits != 24 && cmap_bits != 32)))
+  if (cmap_type == 1 &&
+      (cmap_len == 0 || (cmap_bits != 15 && cmap_bits != 16 && cmap_bits != 24 && cmap_bits != 32)))
     return false;
   const uint64_t w = le16(b + 12), h = le16(b + 14);
   const unsigned bpp = b[16], desc = b[17];
@@ -191,7 +193,8 @@ std::string sniffBytes(const unsigned char* b, size_t n, uint64_t file_size) {
   if (starts("GIF87a", 6) || starts("GIF89a", 6)) return "GIF";
   if (starts("BM", 2) && n >= 18) {
     const uint32_t dib = le32(b + 14);
-    if (dib == 12 || dib == 16 || dib == 40 || dib == 52 || dib == 56 || dib == 64 || dib == 108 || dib == 124)
+    if (dib == 12 || dib == 16 || dib == 40 || dib == 52 || dib == 56 || dib == 64 || dib == 108 ||
+        dib == 124)
       return "BMP";
   }
   if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return "TIFF";
@@ -199,7 +202,8 @@ std::string sniffBytes(const unsigned char* b, size_t n, uint64_t file_size) {
   if (starts("8BPS", 4) && n >= 6 && b[4] == 0 && (b[5] == 1 || b[5] == 2)) return "PSD";
   if (starts("\x76\x2F\x31\x01", 4)) return "EXR";
   if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return "HDR";
-  if (n >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' && (b[2] == ' ' || b[2] == '\n' || b[2] == '\r' || b[2] == '\t'))
+  if (n >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' &&
+      (b[2] == ' ' || b[2] == '\n' || b[2] == '\r' || b[2] == '\t'))
     return "PNM";
   if (n >= 3 && b[0] == 0x01 && b[1] == 0xDA && b[2] <= 1) return "SGI";
   if (starts("\0\0\1\0", 4) && n >= 6 && le16(b + 4) > 0) return "ICO";
@@ -219,8 +223,8 @@ struct Place {
 
 // Adds the subfolders of `root / rel` down to `depth` more levels (never through a symbolic
 // link; depth < 0: no limit), each `distance + its depth` away.
-void addSubfolders(DirCache& cache, const fs::path& root, const std::vector<std::string>& rel, int depth, int distance,
-                   std::vector<Place>& out) {
+void addSubfolders(DirCache& cache, const fs::path& root, const std::vector<std::string>& rel, int depth,
+                   int distance, std::vector<Place>& out) {
   if (depth == 0) return;
   for (const Entry& e : cache.entries(joined(root.native(), rel))) {
     if (!e.dir) continue;
@@ -255,7 +259,8 @@ class Resolver {
     std::vector<std::string> names = place.rel;
     for (size_t i = 0; i + 1 < comps_.size(); ++i) {
       const std::vector<Entry>& entries = cache_.entries(joined(place.root.native(), names));
-      auto it = std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return equalsNoCase(e.name, comps_[i]); });
+      auto it = std::find_if(entries.begin(), entries.end(),
+                             [&](const Entry& e) { return equalsNoCase(e.name, comps_[i]); });
       if (it == entries.end()) return std::nullopt;
       names.push_back(it->name);
     }
@@ -303,7 +308,8 @@ class Resolver {
       if (!isRegularFile(p)) return std::nullopt;
       if (!inside(p, place.root)) {
         if (refusal_.empty())
-          refusal_ = "texture '" + name_ + "' resolves outside its folder (symbolic link at " + p.string() + "); refused";
+          refusal_ = "texture '" + name_ + "' resolves outside its folder (symbolic link at " + p.string() +
+                     "); refused";
         return std::nullopt;
       }
     }
@@ -345,13 +351,15 @@ bool conventionalTextureFolder(std::string_view n) {
 }
 
 std::string describe(std::string_view name, const Candidate& c, size_t candidates, bool plain_folder) {
-  static const char* how[] = {"", "", "matched case-insensitively", "matched by its 8.3 name", "matched as a cut name"};
+  static const char* how[] = {"", "", "matched case-insensitively", "matched by its 8.3 name",
+                              "matched as a cut name"};
   std::string m = "texture '" + std::string(name) + "' ";
   m += plain_folder ? "found as '" + c.path.filename().string() + "'" : "found as '" + c.path.string() + "'";
   std::string notes = how[c.rule];
   if (candidates > 1) {
     if (!notes.empty()) notes += "; ";
-    notes += "chosen from " + std::to_string(candidates) + " candidates: the nearest folder, then the largest image";
+    notes += "chosen from " + std::to_string(candidates) +
+             " candidates: the nearest folder, then the largest image";
   }
   if (!notes.empty()) m += " (" + notes + ")";
   return m;
@@ -495,7 +503,8 @@ TextureLookup findTexture(std::string_view name, const TextureSearch& search) {
 TextureLookup resolveTexture(std::string_view name, const std::vector<fs::path>& folders) {
   if (folders.empty()) {
     TextureLookup r;
-    r.message = "texture '" + std::string(name.substr(0, name.find('\0'))) + "' not found (no folder to look in)";
+    r.message =
+        "texture '" + std::string(name.substr(0, name.find('\0'))) + "' not found (no folder to look in)";
     return r;
   }
   TextureSearch s;

@@ -15,8 +15,8 @@
 //      the name case-insensitively; a "PREFIX~N" base matches any base starting with PREFIX
 //      (Windows short names),
 //   4. as a cut name: when the last component is 12 characters long or has an extension shorter
-//      than the file's ("STONE.TI" for "stone.tiff"), and it is (case-insensitively) the start of exactly one image's name in
-//      that folder.
+//      than the file's ("STONE.TI" for "stone.tiff"), and it is (case-insensitively) the start of exactly one
+//      image's name in that folder.
 // Within a rule several files (names differing only in case): the first in byte order.
 // Only files that look like images count (sniffImage: the header of a format OpenImageIO reads);
 // a text file named "wood.png" is passed over.
@@ -59,9 +59,9 @@ struct TextureLookup {
 };
 
 struct TextureSearch {
-  std::filesystem::path model_dir;                 // the model's folder ("" means ".")
-  std::filesystem::path tree_root;                 // tree mode: the input tree; empty otherwise
-  std::vector<std::filesystem::path> extra_dirs;   // --texture-path folders, in order
+  std::filesystem::path model_dir;                // the model's folder ("" means ".")
+  std::filesystem::path tree_root;                // tree mode: the input tree; empty otherwise
+  std::vector<std::filesystem::path> extra_dirs;  // --texture-path folders, in order
 };
 
 TextureLookup findTexture(std::string_view name, const TextureSearch& search);

@@ -29,10 +29,9 @@
 //    TEXCOORD_n set of each primitive using the material, and the texture refers to it.
 #include <filesystem>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "core/diag.h"
 #include "model/material.h"
@@ -50,10 +49,10 @@ struct GltfOptions {
 
 struct GltfStats {
   size_t materials = 0, meshes = 0, primitives = 0, triangles = 0, vertices = 0, images = 0;
-  size_t textures_missing = 0;                   // texture uses left out (one warning each)
-  size_t textures_found = 0;                     // distinct texture names carried as images
-  std::map<std::string, size_t> converted;       // source format ("TGA") → images converted to PNG
-  std::vector<std::string> missing_names;        // distinct names left out, in order of first use
+  size_t textures_missing = 0;              // texture uses left out (one warning each)
+  size_t textures_found = 0;                // distinct texture names carried as images
+  std::map<std::string, size_t> converted;  // source format ("TGA") → images converted to PNG
+  std::vector<std::string> missing_names;   // distinct names left out, in order of first use
   uint64_t bytes = 0;  // total bytes written
 };
 

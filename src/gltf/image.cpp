@@ -67,7 +67,8 @@ const TextureLookup& Builder::lookup(const std::string& name) {
   TextureSearch search;
   if (!opt_.texture_folders.empty()) search.model_dir = opt_.texture_folders.front();
   search.tree_root = opt_.texture_tree;
-  for (size_t i = 1; i < opt_.texture_folders.size(); ++i) search.extra_dirs.push_back(opt_.texture_folders[i]);
+  for (size_t i = 1; i < opt_.texture_folders.size(); ++i)
+    search.extra_dirs.push_back(opt_.texture_folders[i]);
   return lookup_by_name_.emplace(name, findTexture(name, search)).first->second;
 }
 
@@ -101,8 +102,10 @@ int Builder::addImage(const std::string& name, const std::string& where, const s
   if (!look.message.empty()) diag_.info(where, look.message);
   const std::string key = look.path->string();
   if (auto it = image_by_path_.find(key); it != image_by_path_.end()) {
-    if (it->second < 0) missing(name);
-    else found_names_.insert(name);
+    if (it->second < 0)
+      missing(name);
+    else
+      found_names_.insert(name);
     return it->second;
   }
   auto unusable = [&](const std::string& why) {
@@ -119,15 +122,17 @@ int Builder::addImage(const std::string& name, const std::string& where, const s
   if (conv != converted_.end()) {
     const TexconvResult& c = conv->second;
     if (!c.ok)
-      return unusable("texture '" + name + "' (" + look.format + " file " + key + ") could not be converted to PNG: " +
-                      c.error);
-    if (!c.warning.empty()) diag_.warn(where, "texture '" + look.path->filename().string() + "' " + c.warning);
+      return unusable("texture '" + name + "' (" + look.format + " file " + key +
+                      ") could not be converted to PNG: " + c.error);
+    if (!c.warning.empty())
+      diag_.warn(where, "texture '" + look.path->filename().string() + "' " + c.warning);
     bytes = c.png;
     mime = "image/png";
     fname = look.path->stem().string() + ".png";
   } else {
     std::string err;
-    if (!readImageFile(*look.path, bytes, err, uint64_t{1} << 30)) return unusable("texture '" + name + "': " + err);
+    if (!readImageFile(*look.path, bytes, err, uint64_t{1} << 30))
+      return unusable("texture '" + name + "': " + err);
     mime = imageMime(bytes);
     if (!mime) return unusable("texture '" + look.path->filename().string() + "' is not a PNG or JPEG file");
   }

@@ -280,8 +280,8 @@ void loadPlugin() {
     g_plugin.text = reinterpret_cast<p3ds_oiio_text_fn>(dlsym(h, "p3ds_oiio_text"));
     g_plugin.read_stored = reinterpret_cast<p3ds_oiio_read_stored_fn>(dlsym(h, "p3ds_oiio_read_stored"));
     g_plugin.write_stored = reinterpret_cast<p3ds_oiio_write_stored_fn>(dlsym(h, "p3ds_oiio_write_stored"));
-    if (!g_plugin.write_exr || !g_plugin.read || !g_plugin.free_fn || !g_plugin.free_strings || !g_plugin.text ||
-        !g_plugin.read_stored || !g_plugin.write_stored) {
+    if (!g_plugin.write_exr || !g_plugin.read || !g_plugin.free_fn || !g_plugin.free_strings ||
+        !g_plugin.text || !g_plugin.read_stored || !g_plugin.write_stored) {
       g_plugin.status = c.string() + " lacks an entry point";
       return;
     }
@@ -375,7 +375,8 @@ std::string readStoredImage(const std::filesystem::path& path, StoredImage& out)
   char format[64] = {0};
   void* pixels = nullptr;
   char err[512] = {0};
-  if (p.read_stored(path.c_str(), &w, &h, &ch, &bits, &frames, format, sizeof format, &pixels, err, sizeof err) != 0)
+  if (p.read_stored(path.c_str(), &w, &h, &ch, &bits, &frames, format, sizeof format, &pixels, err,
+                    sizeof err) != 0)
     return err;
   out = StoredImage{};
   out.width = w;
@@ -402,8 +403,8 @@ std::string writeStoredImage(const std::filesystem::path& path, const std::vecto
   std::vector<const void*> ptrs;
   for (const StoredImage& f : frames) ptrs.push_back(f.data.data());
   char err[512] = {0};
-  if (p.write_stored(path.c_str(), f0.width, f0.height, f0.channels, f0.bits, static_cast<int>(ptrs.size()), ptrs.data(),
-                     err, sizeof err) != 0)
+  if (p.write_stored(path.c_str(), f0.width, f0.height, f0.channels, f0.bits, static_cast<int>(ptrs.size()),
+                     ptrs.data(), err, sizeof err) != 0)
     return err;
   return {};
 }
@@ -412,14 +413,19 @@ namespace {
 
 int pngColorType(int channels) {
   switch (channels) {
-    case 1: return PNG_COLOR_TYPE_GRAY;
-    case 2: return PNG_COLOR_TYPE_GRAY_ALPHA;
-    case 3: return PNG_COLOR_TYPE_RGB;
-    default: return PNG_COLOR_TYPE_RGB_ALPHA;
+    case 1:
+      return PNG_COLOR_TYPE_GRAY;
+    case 2:
+      return PNG_COLOR_TYPE_GRAY_ALPHA;
+    case 3:
+      return PNG_COLOR_TYPE_RGB;
+    default:
+      return PNG_COLOR_TYPE_RGB_ALPHA;
   }
 }
 
-bool encodeStoredRows(std::vector<png_bytep>& rows, const StoredImage& im, std::vector<uint8_t>* out, PngErr* err) {
+bool encodeStoredRows(std::vector<png_bytep>& rows, const StoredImage& im, std::vector<uint8_t>* out,
+                      PngErr* err) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, err, pngError, pngWarning);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -430,12 +436,14 @@ bool encodeStoredRows(std::vector<png_bytep>& rows, const StoredImage& im, std::
   png_set_write_fn(png, out, pngWriteData, pngFlush);
   png_set_compression_level(png, 6);
   png_set_IHDR(png, info, static_cast<png_uint_32>(im.width), static_cast<png_uint_32>(im.height), im.bits,
-               pngColorType(im.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               pngColorType(im.channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_set_rows(png, info, rows.data());
   // PNG stores 16-bit samples big-endian; ours are in the machine's order.
   const uint16_t one = 1;
   const bool little = *reinterpret_cast<const uint8_t*>(&one) == 1;
-  png_write_png(png, info, im.bits == 16 && little ? PNG_TRANSFORM_SWAP_ENDIAN : PNG_TRANSFORM_IDENTITY, nullptr);
+  png_write_png(png, info, im.bits == 16 && little ? PNG_TRANSFORM_SWAP_ENDIAN : PNG_TRANSFORM_IDENTITY,
+                nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
 }
@@ -475,7 +483,8 @@ bool decodeStoredRows(ReadCursor* cursor, StoredImage* d, PngErr* err) {
   if (row != static_cast<size_t>(w) * static_cast<size_t>(d->channels) * static_cast<size_t>(d->bits / 8))
     png_error(png, "unsupported PNG layout");
   d->data.resize(row * h);
-  for (png_uint_32 y = 0; y < h; ++y) png_read_row(png, d->data.data() + static_cast<size_t>(y) * row, nullptr);
+  for (png_uint_32 y = 0; y < h; ++y)
+    png_read_row(png, d->data.data() + static_cast<size_t>(y) * row, nullptr);
   png_read_end(png, info);
   png_destroy_read_struct(&png, &info, nullptr);
   return true;
@@ -488,7 +497,8 @@ std::string encodeStoredPng(const StoredImage& image, std::vector<uint8_t>& out)
   if (image.channels < 1 || image.channels > 4 || (image.bits != 8 && image.bits != 16) ||
       image.data.size() != image.sampleCount() * static_cast<size_t>(image.bits / 8))
     return "unsupported pixel layout";
-  const size_t row = static_cast<size_t>(image.width) * static_cast<size_t>(image.channels) * static_cast<size_t>(image.bits / 8);
+  const size_t row = static_cast<size_t>(image.width) * static_cast<size_t>(image.channels) *
+                     static_cast<size_t>(image.bits / 8);
   std::vector<png_bytep> rows(static_cast<size_t>(image.height));
   // libpng reads the rows only (png_write_png with no transform that writes into them).
   auto* base = const_cast<uint8_t*>(image.data.data());
@@ -515,11 +525,13 @@ std::string convertToPng(const std::filesystem::path& path, PngConversion& out) 
   out = PngConversion{};
   if (std::string e = readStoredImage(path, im); !e.empty()) return e;
   // The names users know the formats by (OpenImageIO says "targa", "openexr", ...).
-  out.format = im.format == "targa" ? "TGA" : im.format == "openexr" ? "EXR" : im.format == "jpeg2000" ? "JPEG 2000" : im.format;
+  out.format = im.format == "targa"      ? "TGA"
+               : im.format == "openexr"  ? "EXR"
+               : im.format == "jpeg2000" ? "JPEG 2000"
+                                         : im.format;
   std::transform(out.format.begin(), out.format.end(), out.format.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  if (im.frames > 1)
-    out.warning = "has " + std::to_string(im.frames) + " frames; the first is used";
+  if (im.frames > 1) out.warning = "has " + std::to_string(im.frames) + " frames; the first is used";
   return encodeStoredPng(im, out.png);
 }
 

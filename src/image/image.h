@@ -91,7 +91,9 @@ struct StoredImage {
   std::vector<uint8_t> data;  // width·height·channels·bits/8 bytes
   int frames = 1;             // subimages in the source (a GIF's frames); data is the first
   std::string format;         // OpenImageIO's name of the source format ("targa", "bmp", ...)
-  size_t sampleCount() const { return static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels); }
+  size_t sampleCount() const {
+    return static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels);
+  }
 };
 // Reads the first frame of any image OpenImageIO can read, through the plugin: 8-bit sources
 // give 8 bits, anything deeper (16-bit, half, float clamped to [0,1]) 16; more than 4 channels

@@ -7,8 +7,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -102,10 +102,10 @@ __attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int*
   return 0;
 }
 
-__attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* path, int* w, int* h, int* channels,
-                                                                  int* bits, int* frames, char* format,
-                                                                  size_t format_len, void** pixels, char* err,
-                                                                  size_t err_len) {
+__attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* path, int* w, int* h,
+                                                                 int* channels, int* bits, int* frames,
+                                                                 char* format, size_t format_len,
+                                                                 void** pixels, char* err, size_t err_len) {
   *pixels = nullptr;
   // Alpha as the file stores it: OpenImageIO otherwise premultiplies TGA, PNG and TIFF alpha.
   OIIO::ImageSpec config;
@@ -113,10 +113,12 @@ __attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* pat
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) return fail(err, err_len, OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(err, err_len, "image has no pixels");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    return fail(err, err_len, "image has no pixels");
   if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
-    return fail(err, err_len, "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                                  " pixels is larger than the limit of 2^26 pixels");
+    return fail(err, err_len,
+                "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                    " pixels is larger than the limit of 2^26 pixels");
   // More than 4 channels: RGB, and the alpha channel when it is the fourth.
   const int nch = spec.nchannels <= 4 ? spec.nchannels : (spec.alpha_channel == 3 ? 4 : 3);
   const bool wide = spec.format.size() > 1;
@@ -156,20 +158,24 @@ __attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* pat
   return 0;
 }
 
-__attribute__((visibility("default"))) int p3ds_oiio_write_stored(const char* path, int w, int h, int channels,
-                                                                   int bits, int n, const void* const* frames,
-                                                                   char* err, size_t err_len) {
+__attribute__((visibility("default"))) int p3ds_oiio_write_stored(const char* path, int w, int h,
+                                                                  int channels, int bits, int n,
+                                                                  const void* const* frames, char* err,
+                                                                  size_t err_len) {
   auto out = OIIO::ImageOutput::create(path);
-  if (!out) return fail(err, err_len, "no OpenImageIO writer for " + std::string(path) + ": " + OIIO::geterror());
+  if (!out)
+    return fail(err, err_len, "no OpenImageIO writer for " + std::string(path) + ": " + OIIO::geterror());
   const OIIO::TypeDesc type = bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
   OIIO::ImageSpec spec(w, h, channels, type);
   if (channels == 2 || channels == 4) spec.alpha_channel = channels - 1;
   spec.attribute("oiio:UnassociatedAlpha", 1);
   if (n > 1 && !out->supports("multiimage")) return fail(err, err_len, "the format holds one frame only");
   std::vector<OIIO::ImageSpec> specs(static_cast<size_t>(n), spec);
-  if (!(n > 1 ? out->open(path, n, specs.data()) : out->open(path, spec))) return fail(err, err_len, out->geterror());
+  if (!(n > 1 ? out->open(path, n, specs.data()) : out->open(path, spec)))
+    return fail(err, err_len, out->geterror());
   for (int i = 0; i < n; ++i) {
-    if (i > 0 && !out->open(path, spec, OIIO::ImageOutput::AppendSubimage)) return fail(err, err_len, out->geterror());
+    if (i > 0 && !out->open(path, spec, OIIO::ImageOutput::AppendSubimage))
+      return fail(err, err_len, out->geterror());
     if (!out->write_image(type, frames[i])) return fail(err, err_len, out->geterror());
   }
   if (!out->close()) return fail(err, err_len, out->geterror());

@@ -37,8 +37,9 @@ typedef void (*p3ds_oiio_free_strings_fn)(char** strings, int n);
 // unassociated (as the file stores it), rows top first. *frames is the number of subimages (a
 // GIF's frames); format receives OpenImageIO's format name ("targa", "bmp", ...). *pixels is
 // malloc()ed, freed with p3ds_oiio_free.
-typedef int (*p3ds_oiio_read_stored_fn)(const char* path, int* w, int* h, int* channels, int* bits, int* frames,
-                                        char* format, size_t format_len, void** pixels, char* err, size_t err_len);
+typedef int (*p3ds_oiio_read_stored_fn)(const char* path, int* w, int* h, int* channels, int* bits,
+                                        int* frames, char* format, size_t format_len, void** pixels,
+                                        char* err, size_t err_len);
 
 // Writes n frames (each w*h*channels values of bits 8 or 16, rows top first, alpha unassociated)
 // to path in the format its extension names (one frame unless the format holds several, as

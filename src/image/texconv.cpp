@@ -75,7 +75,8 @@ std::vector<TexconvResult> convertTexturesWithHelper(const std::vector<fs::path>
   if (helper.empty()) return failAll(why);
 
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return failAll(std::string("cannot create a pipe: ") + std::strerror(errno));
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    return failAll(std::string("cannot create a pipe: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);  // dup2 clears FD_CLOEXEC
@@ -129,14 +130,16 @@ std::vector<TexconvResult> convertTexturesWithHelper(const std::vector<fs::path>
     const size_t tab = rest.find('\t');
     r.format = rest.substr(0, tab);
     r.warning = tab == std::string::npos ? std::string() : rest.substr(tab + 1);
-    r.png.assign(out.begin() + static_cast<std::ptrdiff_t>(pos), out.begin() + static_cast<std::ptrdiff_t>(pos + bytes));
+    r.png.assign(out.begin() + static_cast<std::ptrdiff_t>(pos),
+                 out.begin() + static_cast<std::ptrdiff_t>(pos + bytes));
     pos += static_cast<size_t>(bytes);
     r.ok = true;
   }
   const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   return failAll(helper.string() + (exited_ok ? " gave no answer for this file"
-                                              : WIFSIGNALED(status) ? " was killed by signal " + std::to_string(WTERMSIG(status))
-                                                                    : " failed (exit " + std::to_string(WEXITSTATUS(status)) + ")"));
+                                    : WIFSIGNALED(status)
+                                        ? " was killed by signal " + std::to_string(WTERMSIG(status))
+                                        : " failed (exit " + std::to_string(WEXITSTATUS(status)) + ")"));
 }
 
 }  // namespace p3ds

@@ -89,7 +89,8 @@ std::vector<uint8_t> baseColorImage(const testgltf::Gltf& g, const fs::path& dir
 }
 
 const char* kSummary =
-    "textures: 6 found, 1 converted from BMP, 1 converted from GIF, 2 converted from TGA, 1 converted from TIFF, "
+    "textures: 6 found, 1 converted from BMP, 1 converted from GIF, 2 converted from TGA, 1 converted from "
+    "TIFF, "
     "2 missing: HORSE.JPG, EVIL.PNG";
 
 void checkShip(const fs::path& out, const fs::path& in_root) {
@@ -106,7 +107,8 @@ void checkShip(const fs::path& out, const fs::path& in_root) {
       EXPECT_EQ(mime, "image/png") << t.material;  // .glb; a .gltf's uri says .png
     }
     ASSERT_GE(bytes.size(), 8u) << t.material;
-    EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), std::string("\x89PNG\r\n\x1a\n", 8)) << t.material;
+    EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 8), std::string("\x89PNG\r\n\x1a\n", 8))
+        << t.material;
     if (t.map == "WOOD.PNG") {  // PNG: the same bytes
       EXPECT_EQ(bytes, testgltf::slurp(in_root / t.rel));
       continue;
@@ -122,8 +124,9 @@ void checkShip(const fs::path& out, const fs::path& in_root) {
   }
   // The self-illumination map of "lights" is the same image as its diffuse map.
   const auto& lights = materialNamed(g.doc, "lights");
-  EXPECT_EQ(g.doc["textures"][lights["emissiveTexture"]["index"].get<size_t>()]["source"],
-            g.doc["textures"][lights["pbrMetallicRoughness"]["baseColorTexture"]["index"].get<size_t>()]["source"]);
+  EXPECT_EQ(
+      g.doc["textures"][lights["emissiveTexture"]["index"].get<size_t>()]["source"],
+      g.doc["textures"][lights["pbrMetallicRoughness"]["baseColorTexture"]["index"].get<size_t>()]["source"]);
   EXPECT_EQ(g.doc["images"].size(), 6u);
 }
 
@@ -136,7 +139,8 @@ TEST_F(Textures, EveryImageOfTheTreeReachesTheGltfPixelForPixel) {
   EXPECT_NE(r.out.find("HORSE.JPG' not found"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("resolves outside its folder"), std::string::npos) << r.out;
   // The info line naming the choice between textures/lores and textures/medres.
-  EXPECT_NE(r.out.find("medres/hull.tga' (matched case-insensitively; chosen from 2 candidates"), std::string::npos)
+  EXPECT_NE(r.out.find("medres/hull.tga' (matched case-insensitively; chosen from 2 candidates"),
+            std::string::npos)
       << r.out;
   checkShip(out, root_ / "in");
   for (const char* f : {"hull.png", "deck.png", "lights.png", "flag.png", "crate-base.png", "wood.png"})
@@ -165,9 +169,10 @@ TEST_F(Textures, AMissingHelperCostsTheConvertedImagesNotTheConversion) {
   EXPECT_NE(r.out.find("could not be converted to PNG: the image converter p3ds-texconv was not found"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("textures: 1 found, 7 missing: HULL.TGA, DECK.TIF, LIGHTS.BMP, FLAG.GIF, crate-base.t, "
-                       "HORSE.JPG, EVIL.PNG"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("textures: 1 found, 7 missing: HULL.TGA, DECK.TIF, LIGHTS.BMP, FLAG.GIF, crate-base.t, "
+                 "HORSE.JPG, EVIL.PNG"),
+      std::string::npos)
       << r.out;
   const testgltf::Gltf g = testgltf::load(out);
   EXPECT_EQ(g.doc["images"].size(), 1u);

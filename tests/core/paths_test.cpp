@@ -19,7 +19,9 @@ using test::TempDir;
 using test::writeText;
 
 // The lookup counts only image files: each fixture starts with the PNG signature.
-void writeImage(const fs::path& p, const std::string& marker) { writeText(p, std::string("\x89PNG\r\n\x1a\n", 8) + marker); }
+void writeImage(const fs::path& p, const std::string& marker) {
+  writeText(p, std::string("\x89PNG\r\n\x1a\n", 8) + marker);
+}
 
 TEST(DosName83, TruncatesAndUpperCases) {
   EXPECT_EQ(dosName83("UVTransformTestImg.png"), "UVTRANSF.PNG");

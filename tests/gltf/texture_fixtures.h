@@ -50,7 +50,8 @@ inline StoredImage hashedPixels(int w, int h, int channels, int bits, int levels
     s ^= s << 5;
     uint32_t v = s;
     if (levels > 0)
-      v = (v % static_cast<uint32_t>(levels)) * (bits == 16 ? 65535u : 255u) / static_cast<uint32_t>(levels - 1);
+      v = (v % static_cast<uint32_t>(levels)) * (bits == 16 ? 65535u : 255u) /
+          static_cast<uint32_t>(levels - 1);
     if (bits == 16) {
       const uint16_t x = static_cast<uint16_t>(v);
       std::memcpy(&im.data[i * 2], &x, 2);
@@ -66,7 +67,10 @@ inline std::vector<ShipTexture> shipTextures() {
       {"HULL.TGA", "hull", "game/textures/medres/hull.tga", {hashedPixels(16, 8, 4, 8, 0, 1)}},
       {"DECK.TIF", "deck", "game/Maps/deck.tif", {hashedPixels(5, 7, 4, 16, 0, 2)}},
       {"LIGHTS.BMP", "lights", "game/models/sub/lights.bmp", {hashedPixels(9, 4, 3, 8, 0, 3)}},
-      {"FLAG.GIF", "flag", "game/models/flag.gif", {hashedPixels(6, 6, 3, 8, 4, 4), hashedPixels(6, 6, 3, 8, 4, 5)}},
+      {"FLAG.GIF",
+       "flag",
+       "game/models/flag.gif",
+       {hashedPixels(6, 6, 3, 8, 4, 4), hashedPixels(6, 6, 3, 8, 4, 5)}},
       {"crate-base.t", "crate", "game/textures/crate-base.tga", {hashedPixels(7, 3, 3, 8, 0, 6)}},
       {"WOOD.PNG", "wood", "game/textures/wood.png", {hashedPixels(4, 4, 3, 8, 0, 7)}},
       {"HORSE.JPG", "horse", "", {}},
@@ -119,11 +123,15 @@ inline std::string writeShipTree(const std::filesystem::path& root) {
     if (std::string e = writeStoredImage(root / t.rel, t.frames); !e.empty()) return t.rel + ": " + e;
   }
   fs::create_directories(root / "game/textures/lores");
-  if (std::string e = writeStoredImage(root / "game/textures/lores/hull.tga", {hashedPixels(4, 2, 4, 8, 0, 9)}); !e.empty())
+  if (std::string e =
+          writeStoredImage(root / "game/textures/lores/hull.tga", {hashedPixels(4, 2, 4, 8, 0, 9)});
+      !e.empty())
     return e;
   std::ofstream(root / "game/models/wood.png") << "not an image, whatever its name says\n";
   fs::create_directories(root / "outside");
-  if (std::string e = writeStoredImage(root / "outside/evil.png", {hashedPixels(2, 2, 3, 8, 0, 10)}); !e.empty()) return e;
+  if (std::string e = writeStoredImage(root / "outside/evil.png", {hashedPixels(2, 2, 3, 8, 0, 10)});
+      !e.empty())
+    return e;
   std::error_code ec;
   fs::create_symlink("../../outside/evil.png", root / "game/textures/evil.png", ec);
   return ec ? "symlink: " + ec.message() : std::string();

@@ -2,6 +2,7 @@
 // fixtures written through OpenImageIO in BMP, TGA 24/32-bit, TIFF 8/16-bit and GIF; the PNG
 // decoded by libpng must hold exactly the pixels that were written (and that OpenImageIO decodes
 // from the source), with the source's depth and channels.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -11,8 +12,6 @@
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "image/image.h"
 #include "image/texconv.h"
@@ -44,7 +43,9 @@ StoredImage pattern(int w, int h, int channels, int bits, int levels = 0, uint32
     s ^= s >> 17;
     s ^= s << 5;
     uint32_t v = s;
-    if (levels > 0) v = (v % static_cast<uint32_t>(levels)) * (bits == 16 ? 65535u : 255u) / static_cast<uint32_t>(levels - 1);
+    if (levels > 0)
+      v = (v % static_cast<uint32_t>(levels)) * (bits == 16 ? 65535u : 255u) /
+          static_cast<uint32_t>(levels - 1);
     if (bits == 16) {
       const uint16_t x = static_cast<uint16_t>(v);
       std::memcpy(&im.data[i * 2], &x, 2);
@@ -75,9 +76,9 @@ struct Case {
 TEST(TextureConvert, EveryFormatGivesThePngOfExactlyItsPixels) {
   const fs::path dir = tempDir("formats");
   const std::vector<Case> cases = {
-      {"rgb.bmp", 3, 8, 0, "BMP"},        {"rgb.tga", 3, 8, 0, "TGA"},  {"rgba.tga", 4, 8, 0, "TGA"},
-      {"rgb.tif", 3, 8, 0, "TIFF"},       {"rgba16.tif", 4, 16, 0, "TIFF"}, {"grey16.tif", 1, 16, 0, "TIFF"},
-      {"grey.tif", 1, 8, 0, "TIFF"},      {"palette.gif", 3, 8, 4, "GIF"},
+      {"rgb.bmp", 3, 8, 0, "BMP"},   {"rgb.tga", 3, 8, 0, "TGA"},      {"rgba.tga", 4, 8, 0, "TGA"},
+      {"rgb.tif", 3, 8, 0, "TIFF"},  {"rgba16.tif", 4, 16, 0, "TIFF"}, {"grey16.tif", 1, 16, 0, "TIFF"},
+      {"grey.tif", 1, 8, 0, "TIFF"}, {"palette.gif", 3, 8, 4, "GIF"},
   };
   for (const Case& c : cases) {
     const StoredImage src = pattern(13, 7, c.channels, c.bits, c.levels);
@@ -100,7 +101,8 @@ TEST(TextureConvert, EveryFormatGivesThePngOfExactlyItsPixels) {
 
 TEST(TextureConvert, AGifOfSeveralFramesGivesItsFirstFrameAndAWarning) {
   const fs::path dir = tempDir("gif");
-  const StoredImage f0 = pattern(9, 5, 3, 8, 4, 1), f1 = pattern(9, 5, 3, 8, 4, 2), f2 = pattern(9, 5, 3, 8, 4, 3);
+  const StoredImage f0 = pattern(9, 5, 3, 8, 4, 1), f1 = pattern(9, 5, 3, 8, 4, 2),
+                    f2 = pattern(9, 5, 3, 8, 4, 3);
   ASSERT_NE(f0.data, f1.data);
   const fs::path file = dir / "anim.gif";
   ASSERT_EQ(writeStoredImage(file, {f0, f1, f2}), "");
@@ -160,8 +162,10 @@ TEST(TextureConvert, AMissingHelperIsAnErrorThatSaysWhereItWasLookedFor) {
   const std::string saved = old ? old : "";
   ::setenv("P3DS_TEXCONV", (dir / "no-such-helper").c_str(), 1);
   const std::vector<TexconvResult> r = convertTexturesWithHelper({dir / "a.tga"});
-  if (old) ::setenv("P3DS_TEXCONV", saved.c_str(), 1);
-  else ::unsetenv("P3DS_TEXCONV");
+  if (old)
+    ::setenv("P3DS_TEXCONV", saved.c_str(), 1);
+  else
+    ::unsetenv("P3DS_TEXCONV");
   ASSERT_EQ(r.size(), 1u);
   EXPECT_FALSE(r[0].ok);
   EXPECT_NE(r[0].error.find("p3ds-texconv was not found"), std::string::npos) << r[0].error;

@@ -2,14 +2,13 @@
 // through OpenImageIO: models beside textures/medres, a sibling Textures/ in another case, cut
 // names, several candidates, a link leading out, non-images with a matching name, the tree and
 // --texture-path steps, and the order of the steps.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/paths.h"
 #include "image/image.h"
@@ -52,7 +51,9 @@ struct Tree {
   }
 };
 
-std::string found(const TextureLookup& r) { return r.path ? r.path->lexically_normal().string() : "(none: " + r.message + ")"; }
+std::string found(const TextureLookup& r) {
+  return r.path ? r.path->lexically_normal().string() : "(none: " + r.message + ")";
+}
 std::string norm(const fs::path& p) { return p.lexically_normal().string(); }
 
 TEST(TextureLookup, SniffKnowsTheFormatsByTheirHeadersNotTheirNames) {
@@ -169,11 +170,11 @@ TEST(TextureLookup, TheStepsInOrderAndTheFirstStepWithAMatchStops) {
   // (a): a case-insensitive match in the model's folder beats an exact one anywhere else.
   EXPECT_EQ(found(resolveTexture("wood.png", {m, extra})), norm(here));
   fs::remove(here);
-  EXPECT_EQ(found(resolveTexture("wood.png", {m, extra})), norm(m / "sub/wood.png"));     // (b)
+  EXPECT_EQ(found(resolveTexture("wood.png", {m, extra})), norm(m / "sub/wood.png"));  // (b)
   fs::remove_all(m / "sub");
   EXPECT_EQ(found(resolveTexture("wood.png", {m, extra})), norm(t.root / "textures/wood.png"));  // (c)
   fs::remove_all(t.root / "textures");
-  EXPECT_EQ(found(resolveTexture("wood.png", {m, extra})), norm(extra / "wood.png"));     // (d)
+  EXPECT_EQ(found(resolveTexture("wood.png", {m, extra})), norm(extra / "wood.png"));  // (d)
   // Subfolders of a --texture-path down to depth 2, not deeper.
   fs::remove(extra / "wood.png");
   const fs::path d2 = t.image("extra/one/two/wood.png");
@@ -240,7 +241,8 @@ TEST(TextureLookup, TodaysRefusalsStay) {
   const fs::path m = t.dir("m");
   t.image("m/ok.png");
   t.image("textures/ok.png");
-  for (const char* name : {"../textures/ok.png", "/etc/passwd", "C:\\maps\\ok.png", "c:ok.png", "sub/../ok.png"}) {
+  for (const char* name :
+       {"../textures/ok.png", "/etc/passwd", "C:\\maps\\ok.png", "c:ok.png", "sub/../ok.png"}) {
     TextureLookup r = resolveTexture(name, {m});
     EXPECT_FALSE(r.path.has_value()) << name;
     EXPECT_TRUE(r.refused) << name;
