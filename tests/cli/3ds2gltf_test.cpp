@@ -122,13 +122,14 @@ TEST_F(Cli3ds2gltf, SingleFileQuietAndVerbose) {
 }
 
 TEST_F(Cli3ds2gltf, TexturePathIsSearchedAfterTheModelFolder) {
-  fs::create_directories(dir_ / "maps");
-  fs::rename(dir_ / "in" / "checkerboard.png", dir_ / "maps" / "CheckerBoard.png");
+  // "extra" is not a conventional texture folder name: only --texture-path makes it searched.
+  fs::create_directories(dir_ / "extra");
+  fs::rename(dir_ / "in" / "checkerboard.png", dir_ / "extra" / "CheckerBoard.png");
   CliRun without = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "a.gltf"));
   EXPECT_EQ(without.code, 0);
   EXPECT_NE(without.out.find("CHECKERB.PNG' not found"), std::string::npos) << without.out;
   EXPECT_FALSE(fs::exists(dir_ / "CheckerBoard.png"));
-  CliRun with = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " + q(dir_ / "maps"));
+  CliRun with = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " + q(dir_ / "extra"));
   EXPECT_EQ(with.code, 0);
   EXPECT_EQ(with.out.find("CHECKERB.PNG' not found"), std::string::npos) << with.out;
   EXPECT_TRUE(fs::exists(dir_ / "CheckerBoard.png"));  // copied next to the output

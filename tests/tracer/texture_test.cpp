@@ -73,7 +73,10 @@ TEST(Texture, DiffuseMapTexelsAtTexelCentres) {
   RenderResult r;
   Diagnostics diag;
   ASSERT_TRUE(render(s, opt, r, diag));
-  for (const auto& d : diag.items()) ADD_FAILURE() << d.str();
+  // One info line naming the file found (the lookup's report, as 3ds2gltf's -v prints it).
+  for (const auto& d : diag.items())
+    if (d.severity != Severity::Info || d.message.find("found as 'Tex.png' (matched case-insensitively)") == std::string::npos)
+      ADD_FAILURE() << d.str();
   EXPECT_EQ(r.stats.textures_loaded, 1u);
   // W = 12: pixel 3k+1 is at the centre of texel column k (u = (3k+1.5)/12 = (k+0.5)/4).
   for (int rr = 0; rr < 4; ++rr)
