@@ -69,7 +69,8 @@ ConvertResult convertFile(const fs::path& in, const fs::path& out, const Convert
   std::vector<nlohmann::json> source;
   source.reserve(fr.material_source.size());
   for (int i : fr.material_source)
-    source.push_back(i >= 0 ? rawMaterialToJson(rr.file.materials[static_cast<size_t>(i)]) : nlohmann::json());
+    source.push_back(i >= 0 ? rawMaterialToJson(rr.file.materials[static_cast<size_t>(i)])
+                            : nlohmann::json());
 
   GltfOptions go;
   std::string ext = out.extension().string();

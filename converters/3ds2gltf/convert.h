@@ -20,9 +20,9 @@ struct ConvertOptions {
 };
 
 struct ConvertResult {
-  ExitCode code = kExitOk;   // kExitBadInput: not a 3DS/MLI file or unreadable; kExitWriteFailed
-  std::string error;         // one line when code != ok
-  Diagnostics diagnostics;   // everything the reader, the mapping and the writer said
+  ExitCode code = kExitOk;  // kExitBadInput: not a 3DS/MLI file or unreadable; kExitWriteFailed
+  std::string error;        // one line when code != ok
+  Diagnostics diagnostics;  // everything the reader, the mapping and the writer said
   From3dsStats scene_stats;
   GltfStats gltf_stats;
   double seconds = 0;

@@ -42,7 +42,8 @@ void printHelp() {
       "  --help, --version\n\n"
       "Materials: PBR approximation + KHR_materials_specular + KHR_texture_transform, the exact\n"
       "3ds Max Phong material in material.extras.phong (docs/GLTF.md).\n"
-      "exit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 output not written\n",
+      "exit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 output not "
+      "written\n",
       P3DS_VERSION);
 }
 
@@ -112,7 +113,8 @@ int runTree(const Args& a) {
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (ec) {
-    std::fprintf(stderr, "error: %s: cannot create output folder: %s\n", a.out.string().c_str(), ec.message().c_str());
+    std::fprintf(stderr, "error: %s: cannot create output folder: %s\n", a.out.string().c_str(),
+                 ec.message().c_str());
     return kExitWriteFailed;
   }
   const fs::path out_canon = fs::weakly_canonical(a.out, ec);
@@ -136,7 +138,8 @@ int runTree(const Args& a) {
     fs::path rel = fs::relative(p, a.in);
     fs::path o = a.out / rel.parent_path() / (rel.stem().string() + ext);
     std::string key = o.string();
-    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(key.begin(), key.end(), key.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (!taken.insert(key).second) {  // "a.3ds" and "a.mli": keep the full name
       o = a.out / rel.parent_path() / (rel.filename().string() + ext);
       taken.insert(o.string());
@@ -184,11 +187,12 @@ int runTree(const Args& a) {
   for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.quiet || failed > 0)
-    std::fprintf(stderr,
-                 "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %zu textures missing, %.2f s "
-                 "(%d threads)\n",
-                 jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(),
-                 textures_missing.load(), secs, n);
+    std::fprintf(
+        stderr,
+        "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %zu textures missing, %.2f s "
+        "(%d threads)\n",
+        jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), textures_missing.load(),
+        secs, n);
   return failed > 0 ? kExitBadInput : kExitOk;
 }
 
@@ -237,7 +241,8 @@ int main(int argc, char** argv) {
   a.in = pos[0];
   std::error_code ec;
   if (fs::is_directory(a.in, ec)) {
-    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return usage("-o must be a folder when the input is a folder");
+    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
+      return usage("-o must be a folder when the input is a folder");
     return runTree(a);
   }
   if (!fs::exists(a.in, ec)) {
@@ -245,9 +250,11 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   std::string ext = a.out.extension().string();
-  if (!equalsNoCase(ext, ".gltf") && !equalsNoCase(ext, ".glb")) return usage("output must end in .gltf or .glb");
+  if (!equalsNoCase(ext, ".gltf") && !equalsNoCase(ext, ".glb"))
+    return usage("output must end in .gltf or .glb");
   if (sameFile(a.in, a.out)) {
-    std::fprintf(stderr, "error: %s: output is the input; refusing to overwrite it\n", a.out.string().c_str());
+    std::fprintf(stderr, "error: %s: output is the input; refusing to overwrite it\n",
+                 a.out.string().c_str());
     return kExitWriteFailed;
   }
   if (const uintmax_t size = fs::file_size(a.in, ec); !ec) prefaultForInput(a.in, size);

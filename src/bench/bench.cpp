@@ -59,11 +59,12 @@ std::vector<std::filesystem::path> corpusFiles(const std::filesystem::path& dir)
   std::vector<std::filesystem::path> out;
   std::error_code ec;
   if (dir.empty() || !std::filesystem::is_directory(dir, ec)) return out;
-  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec); !ec && it != std::filesystem::end(it);
-       it.increment(ec)) {
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::end(it); it.increment(ec)) {
     if (!it->is_regular_file(ec)) continue;
     std::string ext = it->path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
     if (ext == ".3ds") out.push_back(it->path());
   }
   std::sort(out.begin(), out.end());
@@ -72,7 +73,8 @@ std::vector<std::filesystem::path> corpusFiles(const std::filesystem::path& dir)
 
 std::filesystem::path corpusDir(const BenchOptions& opt) {
   std::error_code ec;
-  if (!opt.corpus_dir.empty()) return std::filesystem::is_directory(opt.corpus_dir, ec) ? opt.corpus_dir : std::filesystem::path();
+  if (!opt.corpus_dir.empty())
+    return std::filesystem::is_directory(opt.corpus_dir, ec) ? opt.corpus_dir : std::filesystem::path();
   const std::filesystem::path d = "../shared/corpus";
   return std::filesystem::is_directory(d, ec) ? d : std::filesystem::path();
 }
@@ -109,8 +111,10 @@ ProcessRun runProcess(const std::vector<std::string>& argv, const std::vector<st
   }
   r.seconds = secondsSince(t0);
   r.pid = pid;
-  if (WIFEXITED(status)) r.status = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) r.status = 128 + WTERMSIG(status);
+  if (WIFEXITED(status))
+    r.status = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    r.status = 128 + WTERMSIG(status);
   return r;
 }
 
@@ -134,7 +138,8 @@ std::filesystem::path onPath(const std::string& program) {
   return {};
 }
 
-std::string svgToPng(const std::filesystem::path& svg, const std::filesystem::path& png, int w, int h, std::string& why) {
+std::string svgToPng(const std::filesystem::path& svg, const std::filesystem::path& png, int w, int h,
+                     std::string& why) {
 #if defined(P3DS_BENCH_HAVE_FIGURES)
   const auto r = figures::rasterizeSvg(svg, png, w, h);
   if (!r.error.empty()) {
@@ -168,12 +173,13 @@ std::string firstLine(const std::string& path, const std::string& key) {
 
 std::string machineText() {
   std::string s = "## Machine\n\n";
-  s += "- CPU: " + firstLine("/proc/cpuinfo", "model name") + " (" + std::to_string(std::thread::hardware_concurrency()) +
-       " hardware threads)\n";
+  s += "- CPU: " + firstLine("/proc/cpuinfo", "model name") + " (" +
+       std::to_string(std::thread::hardware_concurrency()) + " hardware threads)\n";
   const std::string flags = firstLine("/proc/cpuinfo", "flags");
   std::string simd;
   for (const char* f : {"avx2", "avx512f", "fma"})
-    if ((" " + flags + " ").find(std::string(" ") + f + " ") != std::string::npos) simd += std::string(simd.empty() ? "" : ", ") + f;
+    if ((" " + flags + " ").find(std::string(" ") + f + " ") != std::string::npos)
+      simd += std::string(simd.empty() ? "" : ", ") + f;
   s += "- SIMD: " + (simd.empty() ? std::string("none of avx2/avx512f/fma") : simd) + "\n";
   s += "- Memory: " + firstLine("/proc/meminfo", "MemTotal") + "\n";
   std::ifstream la("/proc/loadavg");
@@ -206,8 +212,8 @@ int runBench(const BenchOptions& opt, Diagnostics& diag) {
   Context c{opt, opt.out_dir, tmp, diag};
   const auto t_all = std::chrono::steady_clock::now();
   std::string summary = "# phong3ds bench results\n\n";
-  summary += "Command: `" + (opt.command_line.empty() ? std::string("phong3ds bench") : opt.command_line) + "`" +
-             (opt.quick ? " (quick mode: reduced sizes, not the documented figures)" : "") + "\n\n";
+  summary += "Command: `" + (opt.command_line.empty() ? std::string("phong3ds bench") : opt.command_line) +
+             "`" + (opt.quick ? " (quick mode: reduced sizes, not the documented figures)" : "") + "\n\n";
   std::vector<std::string> headlines;
   bool all_ok = true;
   PartOutput summary_files;
@@ -216,11 +222,16 @@ int runBench(const BenchOptions& opt, Diagnostics& diag) {
     const auto t0 = std::chrono::steady_clock::now();
     c.say("part " + p + " ...");
     bool ok = false;
-    if (p == "render") ok = partRender(c, po);
-    else if (p == "parse") ok = partParse(c, po);
-    else if (p == "convert") ok = partConvert(c, po);
-    else if (p == "rays") ok = partRays(c, po);
-    else if (p == "skips") ok = partSkips(c, po);
+    if (p == "render")
+      ok = partRender(c, po);
+    else if (p == "parse")
+      ok = partParse(c, po);
+    else if (p == "convert")
+      ok = partConvert(c, po);
+    else if (p == "rays")
+      ok = partRays(c, po);
+    else if (p == "skips")
+      ok = partSkips(c, po);
     const double sec = secondsSince(t0);
     all_ok = all_ok && ok;
     std::string md, tsv;

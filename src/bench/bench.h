@@ -26,19 +26,19 @@ namespace p3ds::bench {
 struct BenchOptions {
   bool quick = false;
   std::filesystem::path out_dir = "bench-out";
-  std::vector<std::string> parts;          // empty: all, in the order above
-  std::filesystem::path corpus_dir;        // "" → ../shared/corpus when it exists
-  std::filesystem::path scenes_dir;        // figure scenes; "" → the copies compiled into figures
-  std::filesystem::path converter;         // 3ds2gltf; "" → next to this program, the build tree, PATH
-  std::string assimp = "assimp";           // the Assimp command-line tool
-  std::filesystem::path self_exe;          // phong3ds itself (process start-up); "" → /proc/self/exe
-  int threads = 0;                         // render threads; 0 = every core
+  std::vector<std::string> parts;    // empty: all, in the order above
+  std::filesystem::path corpus_dir;  // "" → ../shared/corpus when it exists
+  std::filesystem::path scenes_dir;  // figure scenes; "" → the copies compiled into figures
+  std::filesystem::path converter;   // 3ds2gltf; "" → next to this program, the build tree, PATH
+  std::string assimp = "assimp";     // the Assimp command-line tool
+  std::filesystem::path self_exe;    // phong3ds itself (process start-up); "" → /proc/self/exe
+  int threads = 0;                   // render threads; 0 = every core
   // Render part overrides (0 / empty: the defaults of docs/PERFORMANCE.md).
   int render_size = 0;                     // longer image side of every render scene
   int reference_spp = 0;                   // spp of the reference renders (≤ 4096)
   std::vector<std::string> render_scenes;  // only these scenes ("swatch", "fig5_level_200", ...)
   bool verbose = false, quiet = false;
-  std::string command_line;                // recorded in summary.md
+  std::string command_line;  // recorded in summary.md
 };
 
 // Names of the parts in their order.

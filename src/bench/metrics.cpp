@@ -44,7 +44,8 @@ double costAtError(std::vector<CurvePoint> curve, double error) {
                              [](const CurvePoint& p) { return !(p.cost > 0.0) || !(p.error > 0.0); }),
               curve.end());
   if (curve.empty() || !(error > 0.0)) return -1.0;
-  std::sort(curve.begin(), curve.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.error < b.error; });
+  std::sort(curve.begin(), curve.end(),
+            [](const CurvePoint& a, const CurvePoint& b) { return a.error < b.error; });
   if (error < curve.front().error || error > curve.back().error) return -1.0;
   for (size_t i = 0; i + 1 < curve.size(); ++i) {
     const CurvePoint& lo = curve[i];

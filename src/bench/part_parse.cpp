@@ -61,7 +61,8 @@ raw::Object benchMesh() {
   m.faces.resize(nf);
   for (int f = 0; f < nf; ++f) {
     const auto a = static_cast<uint16_t>(f % (nv - 2));
-    m.faces[static_cast<size_t>(f)] = raw::Face{a, static_cast<uint16_t>(a + 1), static_cast<uint16_t>(a + 2), 7};
+    m.faces[static_cast<size_t>(f)] =
+        raw::Face{a, static_cast<uint16_t>(a + 1), static_cast<uint16_t>(a + 2), 7};
   }
   m.smoothing.assign(nf, 1u);
   raw::MaterialGroup g;
@@ -120,12 +121,15 @@ bool partParse(Context& c, PartOutput& po) {
     sink += s;
   });
   size_t mat_count = 0, obj_count = 0, faces = 0;
-  const double mat_only = timeMedian(reps, [&] {
-    ReadResult r = read3ds(big, "bench_big.3ds", ReadOptions::materialsOnly());
-    mat_count = r.file.materials.size();
-    obj_count = r.file.objects.size();
-    ok = ok && r.ok;
-  }, 1);
+  const double mat_only = timeMedian(
+      reps,
+      [&] {
+        ReadResult r = read3ds(big, "bench_big.3ds", ReadOptions::materialsOnly());
+        mat_count = r.file.materials.size();
+        obj_count = r.file.objects.size();
+        ok = ok && r.ok;
+      },
+      1);
   const double full = timeMedian(quick ? 1 : 3, [&] {
     ReadResult r = read3ds(big, "bench_big.3ds");
     faces = 0;
@@ -133,22 +137,28 @@ bool partParse(Context& c, PartOutput& po) {
       if (ob.mesh) faces += ob.mesh->faces.size();
     ok = ok && r.ok && !r.diagnostics.hasErrors();
   });
-  const std::string name = "generated (" + std::to_string(meshes) + " meshes × 60k vertices, " + std::to_string(materials) + " materials)";
-  t.rows.push_back({name, fmtFixed(mb, 1), "touch every byte (floor)", fmtNum(touch * 1e3), fmtNum(mb / touch, 4), ""});
-  t.rows.push_back({name, fmtFixed(mb, 1), "materials only", fmtNum(mat_only * 1e3), fmtNum(mb / mat_only, 4),
-                    std::to_string(mat_count) + " materials, " + std::to_string(obj_count) + " objects decoded"});
-  t.rows.push_back({name, fmtFixed(mb, 1), "full parse", fmtNum(full * 1e3), fmtNum(mb / full, 4), std::to_string(faces) + " faces"});
+  const std::string name = "generated (" + std::to_string(meshes) + " meshes × 60k vertices, " +
+                           std::to_string(materials) + " materials)";
+  t.rows.push_back(
+      {name, fmtFixed(mb, 1), "touch every byte (floor)", fmtNum(touch * 1e3), fmtNum(mb / touch, 4), ""});
+  t.rows.push_back(
+      {name, fmtFixed(mb, 1), "materials only", fmtNum(mat_only * 1e3), fmtNum(mb / mat_only, 4),
+       std::to_string(mat_count) + " materials, " + std::to_string(obj_count) + " objects decoded"});
+  t.rows.push_back({name, fmtFixed(mb, 1), "full parse", fmtNum(full * 1e3), fmtNum(mb / full, 4),
+                    std::to_string(faces) + " faces"});
   t.notes = {"Generated in memory by writer3ds in " + fmtFixed(gen, 2) + " s (" + std::to_string(big.size()) +
                  " bytes); times are medians of " + std::to_string(reps) + " runs (full parse: " +
                  std::to_string(quick ? 1 : 3) + "), one thread, from memory (no file I/O).",
              "Target: materials-only parse of 100 MB in < 50 ms."};
   if (mat_count != static_cast<size_t>(materials)) {
-    c.diag.error("parse", "materials-only read found " + std::to_string(mat_count) + " materials, expected " + std::to_string(materials));
+    c.diag.error("parse", "materials-only read found " + std::to_string(mat_count) + " materials, expected " +
+                              std::to_string(materials));
     ok = false;
   }
-  po.headlines.push_back("materials-only parse of " + fmtFixed(mb, 1) + " MB: " + fmtNum(mat_only * 1e3) + " ms (" +
-                         fmtNum(mb / mat_only, 4) + " MB/s); full parse " + fmtNum(full * 1e3) + " ms (" + fmtNum(mb / full, 3) +
-                         " MB/s); " + fmtNum(full / mat_only, 3) + "× less time for materials only");
+  po.headlines.push_back("materials-only parse of " + fmtFixed(mb, 1) + " MB: " + fmtNum(mat_only * 1e3) +
+                         " ms (" + fmtNum(mb / mat_only, 4) + " MB/s); full parse " + fmtNum(full * 1e3) +
+                         " ms (" + fmtNum(mb / full, 3) + " MB/s); " + fmtNum(full / mat_only, 3) +
+                         "× less time for materials only");
   po.tables.push_back(std::move(t));
 
   // The corpus.
@@ -156,7 +166,9 @@ bool partParse(Context& c, PartOutput& po) {
   auto files = corpusFiles(dir);
   Table ct;
   ct.title = "Parse throughput: corpus";
-  ct.columns = {"file", "KB", "materials", "objects", "materials only µs", "full µs", "materials only MB/s", "full MB/s"};
+  ct.columns = {
+      "file",     "KB", "materials", "objects", "materials only µs", "full µs", "materials only MB/s",
+      "full MB/s"};
   if (files.empty()) {
     ct.notes.push_back("No corpus folder (../shared/corpus or --corpus): not measured.");
   } else {
@@ -182,21 +194,28 @@ bool partParse(Context& c, PartOutput& po) {
         once(ro);
         const double one = std::max(secondsSince(t0), 1e-7);
         const int n = static_cast<int>(std::clamp(target / one, 1.0, 2000.0));
-        return timeMedian(3, [&] {
-                 for (int k = 0; k < n; ++k) once(ro);
-               }) / n;
+        return timeMedian(3,
+                          [&] {
+                            for (int k = 0; k < n; ++k) once(ro);
+                          }) /
+               n;
       };
       const double tm = measure(ReadOptions::materialsOnly()), tf = measure(ReadOptions{});
       sum_mat += tm, sum_full += tf, sum_mb += fmb;
-      ct.rows.push_back({std::filesystem::relative(f, dir).string(), fmtFixed(static_cast<double>(bytes.size()) / 1e3, 1),
-                         std::to_string(nm), std::to_string(no), fmtNum(tm * 1e6), fmtNum(tf * 1e6), fmtNum(fmb / tm, 4),
+      ct.rows.push_back({std::filesystem::relative(f, dir).string(),
+                         fmtFixed(static_cast<double>(bytes.size()) / 1e3, 1), std::to_string(nm),
+                         std::to_string(no), fmtNum(tm * 1e6), fmtNum(tf * 1e6), fmtNum(fmb / tm, 4),
                          fmtNum(fmb / tf, 4)});
     }
-    ct.rows.push_back({"all " + std::to_string(files.size()) + " files", fmtFixed(sum_mb * 1e3, 1), "", "", fmtNum(sum_mat * 1e6),
-                       fmtNum(sum_full * 1e6), fmtNum(sum_mb / sum_mat, 4), fmtNum(sum_mb / sum_full, 4)});
-    ct.notes.push_back("From memory, one thread; each time the median of 3 measurements of enough repetitions to last ≥ 10 ms.");
-    po.headlines.push_back("corpus (" + std::to_string(files.size()) + " files, " + fmtFixed(sum_mb, 2) + " MB): materials only " +
-                           fmtNum(sum_mb / sum_mat, 4) + " MB/s, full " + fmtNum(sum_mb / sum_full, 4) + " MB/s");
+    ct.rows.push_back({"all " + std::to_string(files.size()) + " files", fmtFixed(sum_mb * 1e3, 1), "", "",
+                       fmtNum(sum_mat * 1e6), fmtNum(sum_full * 1e6), fmtNum(sum_mb / sum_mat, 4),
+                       fmtNum(sum_mb / sum_full, 4)});
+    ct.notes.push_back(
+        "From memory, one thread; each time the median of 3 measurements of enough repetitions to last ≥ 10 "
+        "ms.");
+    po.headlines.push_back("corpus (" + std::to_string(files.size()) + " files, " + fmtFixed(sum_mb, 2) +
+                           " MB): materials only " + fmtNum(sum_mb / sum_mat, 4) + " MB/s, full " +
+                           fmtNum(sum_mb / sum_full, 4) + " MB/s");
   }
   po.tables.push_back(std::move(ct));
   if (sink == 42) std::fprintf(stderr, " ");  // keep the checksum loop

@@ -62,7 +62,8 @@ Scene floorScene(int size, int spp) {
 Scene meshScene(const Scene& analytic) {
   Scene s = analytic;
   s.objects.clear();
-  s.meshes = {uvSphereMesh(glm::vec3(0, 1, 0), 1.0f, 100, 100), boxMesh(glm::vec3(0, -0.25f, 0), glm::vec3(5, 0.5f, 5))};
+  s.meshes = {uvSphereMesh(glm::vec3(0, 1, 0), 1.0f, 100, 100),
+              boxMesh(glm::vec3(0, -0.25f, 0), glm::vec3(5, 0.5f, 5))};
   for (int i = 0; i < 2; ++i) {
     ObjectDesc o;
     o.type = ObjectDesc::Type::Mesh;
@@ -145,8 +146,9 @@ bool partRays(Context& c, PartOutput& po) {
   // The tracer's whole pipeline.
   double tracer_all = 0, tracer_1 = 0;
   for (const auto* sc : {&analytic, &meshes}) {
-    const std::string what = sc == &analytic ? "tracer render(): analytic sphere + box, shading and shadows"
-                                             : "tracer render(): 19,800-triangle sphere + box through Embree, shading and shadows";
+    const std::string what =
+        sc == &analytic ? "tracer render(): analytic sphere + box, shading and shadows"
+                        : "tracer render(): 19,800-triangle sphere + box through Embree, shading and shadows";
     for (int th : thread_counts) {
       RenderOptions o;
       o.threads = th;
@@ -163,7 +165,8 @@ bool partRays(Context& c, PartOutput& po) {
         rays = r.stats.primary_rays + r.stats.shadow_rays;
       }
       const double sec = median(ts);
-      t.rows.push_back({what, std::to_string(th), std::to_string(rays), fmtNum(sec, 3), fmtNum(static_cast<double>(rays) / sec / 1e6, 3),
+      t.rows.push_back({what, std::to_string(th), std::to_string(rays), fmtNum(sec, 3),
+                        fmtNum(static_cast<double>(rays) / sec / 1e6, 3),
                         std::to_string(r.stats.shaded_samples) + " shaded"});
       if (sc == &analytic) (th == 1 ? tracer_1 : tracer_all) = static_cast<double>(rays) / sec;
     }
@@ -220,19 +223,22 @@ bool partRays(Context& c, PartOutput& po) {
   bg.center = glm::vec3(0, -0.25f, 0);
   bg.half = glm::vec3(2.5f, 0.25f, 2.5f);
   uint64_t hits = 0;
-  const double t_analytic = timeMedian(reps, [&] {
-    hits = 0;
-    for (const Ray& ray : aos) {
-      float tmax = std::numeric_limits<float>::infinity(), tt;
-      glm::vec3 local;
-      int axis;
-      float sign;
-      bool any = false;
-      if (intersectSphere(sg, ray, 0.0f, tmax, tt, local)) tmax = tt, any = true;
-      if (intersectBox(bg, ray, 0.0f, tmax, tt, local, axis, sign)) tmax = tt, any = true;
-      hits += any;
-    }
-  }, 1);
+  const double t_analytic = timeMedian(
+      reps,
+      [&] {
+        hits = 0;
+        for (const Ray& ray : aos) {
+          float tmax = std::numeric_limits<float>::infinity(), tt;
+          glm::vec3 local;
+          int axis;
+          float sign;
+          bool any = false;
+          if (intersectSphere(sg, ray, 0.0f, tmax, tt, local)) tmax = tt, any = true;
+          if (intersectBox(bg, ray, 0.0f, tmax, tt, local, axis, sign)) tmax = tt, any = true;
+          hits += any;
+        }
+      },
+      1);
   row("analytic floor: tracer/geometry.h sphere + box, nearest hit, scalar", 1, t_analytic, hits);
 
   // Embree: the tracer's nearest-hit code, MeshAccel::intersect, and Embree's own calls on the
@@ -255,13 +261,16 @@ bool partRays(Context& c, PartOutput& po) {
     ok = false;
   } else {
     uint64_t h1 = 0;
-    const double t1 = timeMedian(reps, [&] {
-      h1 = 0;
-      for (const Ray& ray : aos) {
-        MeshHit mh;
-        h1 += accel.intersect(ray, 0.0f, std::numeric_limits<float>::infinity(), mh);
-      }
-    }, 1);
+    const double t1 = timeMedian(
+        reps,
+        [&] {
+          h1 = 0;
+          for (const Ray& ray : aos) {
+            MeshHit mh;
+            h1 += accel.intersect(ray, 0.0f, std::numeric_limits<float>::infinity(), mh);
+          }
+        },
+        1);
     row("MeshAccel::intersect (rtcIntersect1 + the hit record), same rays, 19,812 triangles", 1, t1, h1);
     uint64_t hr = 0;
     const double tr = timeMedian(
@@ -269,28 +278,31 @@ bool partRays(Context& c, PartOutput& po) {
         1);
     const double raw1 = row("raw Embree rtcIntersect1, same scene and rays", 1, tr, hr);
     uint64_t h16 = 0;
-    const double t16 = timeMedian(reps, [&] {
-      h16 = 0;
-      alignas(64) int valid[16];
-      alignas(64) float tout[16];
-      for (size_t i = 0; i < n; i += 16) {
-        const size_t m = std::min<size_t>(16, n - i);
-        for (size_t k = 0; k < 16; ++k) valid[k] = k < m ? -1 : 0;
-        if (m == 16) {
-          h16 += static_cast<uint64_t>(raw.intersect16(valid, &rays.ox[i], &rays.oy[i], &rays.oz[i],
-                                                       &rays.dx[i], &rays.dy[i], &rays.dz[i],
-                                                       std::numeric_limits<float>::infinity(), tout));
-        } else {
-          alignas(64) float b[6][16] = {};
-          for (size_t k = 0; k < m; ++k) {
-            b[0][k] = rays.ox[i + k], b[1][k] = rays.oy[i + k], b[2][k] = rays.oz[i + k];
-            b[3][k] = rays.dx[i + k], b[4][k] = rays.dy[i + k], b[5][k] = rays.dz[i + k];
+    const double t16 = timeMedian(
+        reps,
+        [&] {
+          h16 = 0;
+          alignas(64) int valid[16];
+          alignas(64) float tout[16];
+          for (size_t i = 0; i < n; i += 16) {
+            const size_t m = std::min<size_t>(16, n - i);
+            for (size_t k = 0; k < 16; ++k) valid[k] = k < m ? -1 : 0;
+            if (m == 16) {
+              h16 += static_cast<uint64_t>(raw.intersect16(valid, &rays.ox[i], &rays.oy[i], &rays.oz[i],
+                                                           &rays.dx[i], &rays.dy[i], &rays.dz[i],
+                                                           std::numeric_limits<float>::infinity(), tout));
+            } else {
+              alignas(64) float b[6][16] = {};
+              for (size_t k = 0; k < m; ++k) {
+                b[0][k] = rays.ox[i + k], b[1][k] = rays.oy[i + k], b[2][k] = rays.oz[i + k];
+                b[3][k] = rays.dx[i + k], b[4][k] = rays.dy[i + k], b[5][k] = rays.dz[i + k];
+              }
+              h16 += static_cast<uint64_t>(raw.intersect16(valid, b[0], b[1], b[2], b[3], b[4], b[5],
+                                                           std::numeric_limits<float>::infinity(), tout));
+            }
           }
-          h16 += static_cast<uint64_t>(raw.intersect16(valid, b[0], b[1], b[2], b[3], b[4], b[5],
-                                                       std::numeric_limits<float>::infinity(), tout));
-        }
-      }
-    }, 1);
+        },
+        1);
     const double raw16 = row("raw Embree rtcIntersect16, same scene and rays", 1, t16, h16);
     po.headlines.push_back(
         "tracer " + fmtNum(tracer_1 / 1e6, 3) + " M rays/s (1 thread), " + fmtNum(tracer_all / 1e6, 3) +

@@ -75,8 +75,8 @@ bool partRender(Context& c, PartOutput& po) {
   if (c.opt.render_size > 0) cfg.swatch_size = cfg.figure_size = c.opt.render_size;
   if (c.opt.reference_spp > 0) cfg.ref_spp = std::min(c.opt.reference_spp, 4096);
   auto wanted = [&](const std::string& name) {
-    return c.opt.render_scenes.empty() ||
-           std::find(c.opt.render_scenes.begin(), c.opt.render_scenes.end(), name) != c.opt.render_scenes.end();
+    return c.opt.render_scenes.empty() || std::find(c.opt.render_scenes.begin(), c.opt.render_scenes.end(),
+                                                    name) != c.opt.render_scenes.end();
   };
   struct Item {
     std::string name;
@@ -99,18 +99,34 @@ bool partRender(Context& c, PartOutput& po) {
 
   Table t;
   t.title = "Render time against error (uniform stratified vs adaptive)";
-  t.columns = {"scene", "size", "sampler", "spp", "mean spp", "passes", "refined after the first test", "time s", "RMSE", "max error",
-               "uniform time at this RMSE s", "speed-up at equal RMSE", "sample ratio at equal RMSE"};
+  t.columns = {"scene",
+               "size",
+               "sampler",
+               "spp",
+               "mean spp",
+               "passes",
+               "refined after the first test",
+               "time s",
+               "RMSE",
+               "max error",
+               "uniform time at this RMSE s",
+               "speed-up at equal RMSE",
+               "sample ratio at equal RMSE"};
   t.notes = {
       "Error: displayed values (clamped to [0,1]) against a uniform " + std::to_string(cfg.ref_spp) +
-          "-spp render with another seed; RMSE over all pixels and channels, max error the largest channel difference.",
-      "Adaptive: tracer/adaptive.h, batches of " + std::to_string(AdaptiveOptions{}.batch_spp) + " spp, at least " +
-          std::to_string(AdaptiveOptions{}.min_batches) + " batches, tolerance " + fmtNum(cfg.tolerance) +
+          "-spp render with another seed; RMSE over all pixels and channels, max error the largest channel "
+          "difference.",
+      "Adaptive: tracer/adaptive.h, batches of " + std::to_string(AdaptiveOptions{}.batch_spp) +
+          " spp, at least " + std::to_string(AdaptiveOptions{}.min_batches) + " batches, tolerance " +
+          fmtNum(cfg.tolerance) +
           " on the standard error of each pixel, neighbour radius 1; `spp` is its max_spp.",
-      "Speed-up at equal RMSE: the uniform time interpolated (log-log) at the adaptive RMSE, over the adaptive time; "
+      "Speed-up at equal RMSE: the uniform time interpolated (log-log) at the adaptive RMSE, over the "
+      "adaptive time; "
       "sample ratio: the same with samples per pixel instead of seconds (independent of timing noise).",
       "Threads: " + std::string(c.opt.threads > 0 ? std::to_string(c.opt.threads) : "all cores") +
-          "; times are medians of " + std::to_string(cfg.reps) + " runs below 1 s, taken in rounds (every configuration once per round), so that a drift of the machine's speed reaches uniform and adaptive alike."};
+          "; times are medians of " + std::to_string(cfg.reps) +
+          " runs below 1 s, taken in rounds (every configuration once per round), so that a drift of the "
+          "machine's speed reaches uniform and adaptive alike."};
 
   for (auto& it : items) {
     const Scene& s = it.scene;
@@ -134,7 +150,8 @@ bool partRender(Context& c, PartOutput& po) {
     };
     std::vector<Slot> slots;
     for (int spp = 1; spp <= cfg.max_uniform; spp *= 2) slots.push_back({false, spp, {}, {}, {}});
-    for (int mx = cfg.max_adaptive_min; mx <= cfg.max_adaptive; mx *= 2) slots.push_back({true, mx, {}, {}, {}});
+    for (int mx = cfg.max_adaptive_min; mx <= cfg.max_adaptive; mx *= 2)
+      slots.push_back({true, mx, {}, {}, {}});
     bool good = true;
     for (int round = 0; round < std::max(cfg.reps, 1) && good; ++round)
       for (Slot& sl : slots) {
@@ -166,11 +183,12 @@ bool partRender(Context& c, PartOutput& po) {
     ImageF last_image;
     for (Slot& sl : slots) {
       if (!sl.adaptive) {
-        runs.push_back({"uniform", sl.spp, static_cast<double>(sl.spp), median(sl.ts), imageError(sl.r.image, ref.image), 1, 1.0});
+        runs.push_back({"uniform", sl.spp, static_cast<double>(sl.spp), median(sl.ts),
+                        imageError(sl.r.image, ref.image), 1, 1.0});
         continue;
       }
-      runs.push_back({"adaptive", sl.spp, sl.st.mean_spp, median(sl.ts), imageError(sl.r.image, ref.image), sl.st.passes,
-                      sl.st.active_fraction_after_min});
+      runs.push_back({"adaptive", sl.spp, sl.st.mean_spp, median(sl.ts), imageError(sl.r.image, ref.image),
+                      sl.st.passes, sl.st.active_fraction_after_min});
       last_stats = sl.st;
       last_image = sl.r.image;
     }
@@ -182,9 +200,16 @@ bool partRender(Context& c, PartOutput& po) {
       }
     double best = 0, at_top = 0, best_samples = 0;
     for (const auto& r : runs) {
-      std::vector<std::string> row = {it.name, size, r.sampler, std::to_string(r.spp), fmtNum(r.mean_spp), std::to_string(r.passes),
-                                      r.sampler == "adaptive" ? fmtFixed(100 * r.refined, 1) + " %" : "", fmtNum(r.seconds, 3),
-                                      fmtNum(r.err.rmse), fmtNum(r.err.max_abs)};
+      std::vector<std::string> row = {it.name,
+                                      size,
+                                      r.sampler,
+                                      std::to_string(r.spp),
+                                      fmtNum(r.mean_spp),
+                                      std::to_string(r.passes),
+                                      r.sampler == "adaptive" ? fmtFixed(100 * r.refined, 1) + " %" : "",
+                                      fmtNum(r.seconds, 3),
+                                      fmtNum(r.err.rmse),
+                                      fmtNum(r.err.max_abs)};
       if (r.sampler == "adaptive") {
         const double tu = costAtError(u_time, r.err.rmse);
         const double su = costAtError(u_spp, r.err.rmse);
@@ -201,15 +226,19 @@ bool partRender(Context& c, PartOutput& po) {
       }
       t.rows.push_back(row);
     }
-    std::string h = it.name + " (" + size + "): adaptive at max " + std::to_string(cfg.max_adaptive) + " spp ";
-    h += at_top > 0 ? "is " + fmtNum(at_top, 3) + "× faster than uniform at equal RMSE" : "has no uniform point of equal RMSE";
+    std::string h =
+        it.name + " (" + size + "): adaptive at max " + std::to_string(cfg.max_adaptive) + " spp ";
+    h += at_top > 0 ? "is " + fmtNum(at_top, 3) + "× faster than uniform at equal RMSE"
+                    : "has no uniform point of equal RMSE";
     h += "; best " + fmtNum(best, 3) + "× (time), " + fmtNum(best_samples, 3) + "× (samples)";
     po.headlines.push_back(h);
 
     // Plot and images.
     LogLogPlot plot;
     plot.title = it.name + " " + size + ": error against render time";
-    plot.x_label = "render time (s, wall, " + std::string(c.opt.threads > 0 ? std::to_string(c.opt.threads) + " threads" : "all cores") + ")";
+    plot.x_label = "render time (s, wall, " +
+                   std::string(c.opt.threads > 0 ? std::to_string(c.opt.threads) + " threads" : "all cores") +
+                   ")";
     plot.y_label = "error against the " + std::to_string(cfg.ref_spp) + "-spp reference";
     PlotSeries ur{"uniform RMSE", "#1f77b4", {}, {}}, ar{"adaptive RMSE", "#d62728", {}, {}};
     PlotSeries um{"uniform max", "#9ecae1", {}, {}}, am{"adaptive max", "#fcae91", {}, {}};
@@ -223,18 +252,27 @@ bool partRender(Context& c, PartOutput& po) {
     const std::string stem = "render_" + it.name;
     if (c.write(po, stem + ".svg", svgLogLog(plot))) {
       std::string why;
-      const std::string tool = svgToPng(c.out / (stem + ".svg"), c.out / (stem + ".png"), plot.width, plot.height, why);
-      if (!tool.empty()) po.files.push_back(stem + ".png");
-      else if (it.name == "swatch") t.notes.push_back("Plots: SVG only (" + why + ").");
+      const std::string tool =
+          svgToPng(c.out / (stem + ".svg"), c.out / (stem + ".png"), plot.width, plot.height, why);
+      if (!tool.empty())
+        po.files.push_back(stem + ".png");
+      else if (it.name == "swatch")
+        t.notes.push_back("Plots: SVG only (" + why + ").");
     }
-    if (writePng(c.out / (stem + "_reference.png"), ref.image).empty()) po.files.push_back(stem + "_reference.png");
-    if (!last_image.empty() && writePng(c.out / (stem + "_adaptive.png"), last_image).empty()) po.files.push_back(stem + "_adaptive.png");
+    if (writePng(c.out / (stem + "_reference.png"), ref.image).empty())
+      po.files.push_back(stem + "_reference.png");
+    if (!last_image.empty() && writePng(c.out / (stem + "_adaptive.png"), last_image).empty())
+      po.files.push_back(stem + "_adaptive.png");
     if (!last_stats.spp.empty() &&
-        writePng(c.out / (stem + "_adaptive_spp.png"), sppHeatmap(last_stats, s.image.width, s.image.height, cfg.max_adaptive)).empty())
+        writePng(c.out / (stem + "_adaptive_spp.png"),
+                 sppHeatmap(last_stats, s.image.width, s.image.height, cfg.max_adaptive))
+            .empty())
       po.files.push_back(stem + "_adaptive_spp.png");
   }
-  t.notes.push_back("Images: `render_<scene>_reference.png` (the reference), `render_<scene>_adaptive.png` (the adaptive render at the largest max_spp), `render_<scene>_adaptive_spp.png` (samples per "
-                    "pixel of the adaptive render at the largest max_spp, log scale, blue few → yellow many).");
+  t.notes.push_back(
+      "Images: `render_<scene>_reference.png` (the reference), `render_<scene>_adaptive.png` (the adaptive "
+      "render at the largest max_spp), `render_<scene>_adaptive_spp.png` (samples per "
+      "pixel of the adaptive render at the largest max_spp, log scale, blue few → yellow many).");
   po.tables.push_back(std::move(t));
   return ok;
 }

@@ -100,8 +100,8 @@ bool partSkips(Context& c, PartOutput& po) {
   t.title = "Work skipped when a scene does not need it";
   t.columns = {"skip", "A: skip applies", "B: work done", "A ms", "B ms", "gain (B / A)", "evidence"};
   bool ok = true;
-  auto row = [&](const std::string& skip, const std::string& a, const std::string& b, const Measured& ma, const Measured& mb,
-                 const std::string& ev) {
+  auto row = [&](const std::string& skip, const std::string& a, const std::string& b, const Measured& ma,
+                 const Measured& mb, const std::string& ev) {
     ok = ok && ma.ok && mb.ok;
     t.rows.push_back({skip, a, b, ms(ma.seconds), ms(mb.seconds), gain(ma.seconds, mb.seconds), ev});
   };
@@ -115,19 +115,23 @@ bool partSkips(Context& c, PartOutput& po) {
     b2.term_specular = false;
     b2.materials[0].specular_level = 1.0f;
     const auto [ma, mb] = measurePair(c, a, b, reps);
-    row("specular when Specular Level is 0", "swatch, level 0", "swatch, level 1e-4", ma, mb, "SpecularPath::None chosen by prepare()");
+    row("specular when Specular Level is 0", "swatch, level 0", "swatch, level 1e-4", ma, mb,
+        "SpecularPath::None chosen by prepare()");
     Scene full = sized(sw, size, spp);
     const auto [mc, mf] = measurePair(c, b2, full, reps);
-    row("specular when the term is not requested", "swatch, level 1, terms ambient+diffuse", "swatch, level 1, all terms", mc, mf, "");
+    row("specular when the term is not requested", "swatch, level 1, terms ambient+diffuse",
+        "swatch, level 1, all terms", mc, mf, "");
   }
   // 2. Texture lookups only with maps.
   {
     Scene a, b;
-    if (loadFigureScene(c, "fig4/mid_green.json", size, a) && loadFigureScene(c, "fig4/checker_100.json", size, b)) {
+    if (loadFigureScene(c, "fig4/mid_green.json", size, a) &&
+        loadFigureScene(c, "fig4/checker_100.json", size, b)) {
       a = sized(a, size, spp), b = sized(b, size, spp);
       const auto [ma, mb] = measurePair(c, a, b, reps);
       row("texture lookups without maps", "fig4 mid_green (no map)", "fig4 checker_100 (diffuse map)", ma, mb,
-          std::to_string(ma.stats.texture_lookups) + " vs " + std::to_string(mb.stats.texture_lookups) + " lookups");
+          std::to_string(ma.stats.texture_lookups) + " vs " + std::to_string(mb.stats.texture_lookups) +
+              " lookups");
     } else {
       ok = false;
     }
@@ -140,22 +144,25 @@ bool partSkips(Context& c, PartOutput& po) {
       a.shadows = false;
       const auto [ma, mb] = measurePair(c, a, b, reps);
       row("shadow rays when shadows are off", "fig1 all, shadows off", "fig1 all, shadows on", ma, mb,
-          std::to_string(ma.stats.shadow_rays) + " vs " + std::to_string(mb.stats.shadow_rays) + " shadow rays");
+          std::to_string(ma.stats.shadow_rays) + " vs " + std::to_string(mb.stats.shadow_rays) +
+              " shadow rays");
     } else {
       ok = false;
     }
     Scene a = sized(sw, size, spp);
     a.shadows = true;  // one convex object: the tracer traces no shadow ray
     Scene b = a;
-    ObjectDesc far;     // a second sphere behind the camera: it can never occlude, but now the
+    ObjectDesc far;  // a second sphere behind the camera: it can never occlude, but now the
     far.type = ObjectDesc::Type::Sphere;  // scene has two objects and shadow rays are traced
     far.center = glm::vec3(0.0f, 0.0f, 50.0f);
     far.radius = 0.01f;
     far.material = 0;
     b.objects.push_back(far);
     const auto [ma, mb] = measurePair(c, a, b, reps);
-    row("shadow rays when nothing can occlude", "swatch (one sphere), shadows on", "same + a 0.01 sphere behind the camera", ma, mb,
-        std::to_string(ma.stats.shadow_rays) + " vs " + std::to_string(mb.stats.shadow_rays) + " shadow rays");
+    row("shadow rays when nothing can occlude", "swatch (one sphere), shadows on",
+        "same + a 0.01 sphere behind the camera", ma, mb,
+        std::to_string(ma.stats.shadow_rays) + " vs " + std::to_string(mb.stats.shadow_rays) +
+            " shadow rays");
   }
   // 4. Lights behind the surface: one dot product, no shading, no shadow ray.
   {
@@ -165,11 +172,11 @@ bool partSkips(Context& c, PartOutput& po) {
     LightDesc lb = one.lights[0];
     lb.direction = glm::vec3(0.0f, 0.0f, 1.0f);  // travels toward the camera: N·L < 0 on everything seen
     behind.lights.push_back(lb);
-    front.lights.push_back(one.lights[0]);        // the key light twice: the work is done
+    front.lights.push_back(one.lights[0]);  // the key light twice: the work is done
     const auto [mb, mf] = measurePair(c, behind, front, reps);
     const auto [m1, m1b] = measurePair(c, one, behind, reps);
-    row("a light behind every visible surface", "swatch, key + a light from behind", "swatch, key + a second front light", mb, mf,
-        "key light alone: " + ms(m1.seconds) + " ms");
+    row("a light behind every visible surface", "swatch, key + a light from behind",
+        "swatch, key + a second front light", mb, mf, "key light alone: " + ms(m1.seconds) + " ms");
     (void)m1b;
   }
   // 5. Background pixels are not shaded.
@@ -180,24 +187,28 @@ bool partSkips(Context& c, PartOutput& po) {
     filled.camera.eye = glm::vec3(0.0f, 0.0f, 1.6f);  // the sphere covers the whole image
     const auto [ma, mb] = measurePair(c, empty, filled, reps);
     row("shading of background samples", "no objects (all background)", "sphere filling the image", ma, mb,
-        std::to_string(ma.stats.shaded_samples) + " vs " + std::to_string(mb.stats.shaded_samples) + " shaded samples");
+        std::to_string(ma.stats.shaded_samples) + " vs " + std::to_string(mb.stats.shaded_samples) +
+            " shaded samples");
   }
   // 6. Ambient only: no light loop.
   {
     Scene a = sized(sw, size, spp), b = a;
     a.term_diffuse = a.term_specular = false;
     const auto [ma, mb] = measurePair(c, a, b, reps);
-    row("light loop when only the ambient term is asked", "swatch, terms ambient", "swatch, all terms", ma, mb, "");
+    row("light loop when only the ambient term is asked", "swatch, terms ambient", "swatch, all terms", ma,
+        mb, "");
   }
   // 7. Mesh chunks skipped by a materials-only read.
   {
     const std::vector<uint8_t> big = makeBigFile(quick ? 4 : 10, 200);
     Measured ma, mb;
     ma.ok = mb.ok = true;
-    ma.seconds = timeMedian(reps, [&] { (void)read3ds(big, "big.3ds", ReadOptions::materialsOnly()); }, 1);
+    ma.seconds = timeMedian(
+        reps, [&] { (void)read3ds(big, "big.3ds", ReadOptions::materialsOnly()); }, 1);
     mb.seconds = timeMedian(std::max(1, reps / 2), [&] { (void)read3ds(big, "big.3ds"); });
     row("mesh chunks when only materials are read", "read3ds materialsOnly()", "read3ds full", ma, mb,
-        fmtFixed(static_cast<double>(big.size()) / 1e6, 1) + " MB generated file (see the parse part for 100 MB)");
+        fmtFixed(static_cast<double>(big.size()) / 1e6, 1) +
+            " MB generated file (see the parse part for 100 MB)");
   }
   // 8. A shading path chosen once per material, not per sample.
   {
@@ -221,22 +232,29 @@ bool partSkips(Context& c, PartOutput& po) {
     };
     Measured ma, mb;
     ma.ok = mb.ok = true;
-    ma.seconds = timeMedian(reps, [&] { body(false); }, 1);
-    mb.seconds = timeMedian(reps, [&] { body(true); }, 1);
-    row("choosing the shading path per sample", "prepare() once per material", "prepare() for every sample", ma, mb,
-        std::to_string(n) + " evaluations of one light, " + fmtNum(ma.seconds / n * 1e9, 3) + " vs " + fmtNum(mb.seconds / n * 1e9, 3) + " ns each");
+    ma.seconds = timeMedian(
+        reps, [&] { body(false); }, 1);
+    mb.seconds = timeMedian(
+        reps, [&] { body(true); }, 1);
+    row("choosing the shading path per sample", "prepare() once per material", "prepare() for every sample",
+        ma, mb,
+        std::to_string(n) + " evaluations of one light, " + fmtNum(ma.seconds / n * 1e9, 3) + " vs " +
+            fmtNum(mb.seconds / n * 1e9, 3) + " ns each");
   }
   // 9. Libraries: a PNG swatch never loads OpenImageIO; an EXR one must.
   {
     const auto self = c.opt.self_exe.empty() ? selfExe() : c.opt.self_exe;
-    const std::filesystem::path png = c.tmp / "skip_swatch.png", exr = c.tmp / "skip_swatch.exr", ld = c.tmp / "ld";
+    const std::filesystem::path png = c.tmp / "skip_swatch.png", exr = c.tmp / "skip_swatch.exr",
+                                ld = c.tmp / "ld";
     auto args = [&](const std::filesystem::path& out) {
-      return std::vector<std::string>{self.string(), "swatch", "--params", "specular_level=1,glossiness=0.3", "--size", "64",
-                                      "--spp", "1", "-q", "-o", out.string()};
+      return std::vector<std::string>{self.string(), "swatch", "--params",  "specular_level=1,glossiness=0.3",
+                                      "--size",      "64",     "--spp",     "1",
+                                      "-q",          "-o",     out.string()};
     };
     const ProcessRun probe = runProcess(args(png));
     if (self.empty() || probe.status != 0) {
-      t.notes.push_back("Library loading not measured: `phong3ds swatch` did not run (status " + std::to_string(probe.status) + ").");
+      t.notes.push_back("Library loading not measured: `phong3ds swatch` did not run (status " +
+                        std::to_string(probe.status) + ").");
     } else {
       std::vector<double> tp, te;
       int se = 0;
@@ -252,21 +270,28 @@ bool partSkips(Context& c, PartOutput& po) {
       Measured ma, mb;
       ma.ok = mb.ok = true;
       ma.seconds = median(tp), mb.seconds = median(te);
-      std::string ev = lp.ok && le.ok ? "LD_DEBUG=files: " + std::to_string(lp.objects) + " objects initialised, OpenImageIO " +
-                                            (lp.oiio ? "LOADED" : "not loaded") + " (PNG) vs " + std::to_string(le.objects) +
-                                            ", OpenImageIO " + (le.oiio ? "loaded" : "not loaded") + " (EXR)"
-                                      : "LD_DEBUG output not found";
+      std::string ev = lp.ok && le.ok
+                           ? "LD_DEBUG=files: " + std::to_string(lp.objects) +
+                                 " objects initialised, OpenImageIO " + (lp.oiio ? "LOADED" : "not loaded") +
+                                 " (PNG) vs " + std::to_string(le.objects) + ", OpenImageIO " +
+                                 (le.oiio ? "loaded" : "not loaded") + " (EXR)"
+                           : "LD_DEBUG output not found";
       if (se != 0) ev += "; the EXR run exited " + std::to_string(se);
-      row("OpenImageIO for a PNG-only run (whole process)", "phong3ds swatch 64² 1 spp → PNG", "same → EXR (needs OpenImageIO)", ma, mb, ev);
+      row("OpenImageIO for a PNG-only run (whole process)", "phong3ds swatch 64² 1 spp → PNG",
+          "same → EXR (needs OpenImageIO)", ma, mb, ev);
       if (lp.ok && lp.oiio) {
         c.diag.warn("skips", "a PNG swatch loaded OpenImageIO");
       }
     }
   }
-  t.notes.push_back("Renders: " + std::to_string(size) + "² at " + std::to_string(spp) + " spp, one thread, A and B alternately after one warm-up run "
-                    "each, median of " + std::to_string(reps) + " runs of RenderStats::seconds (rendering only).");
-  t.notes.push_back(std::string("In this bench process the OpenImageIO plugin is ") + (oiioPluginLoaded() ? "loaded" : "not loaded") +
-                    " at the end (figure 4's checker texture is read through it, so the texture row loads it).");
+  t.notes.push_back("Renders: " + std::to_string(size) + "² at " + std::to_string(spp) +
+                    " spp, one thread, A and B alternately after one warm-up run "
+                    "each, median of " +
+                    std::to_string(reps) + " runs of RenderStats::seconds (rendering only).");
+  t.notes.push_back(
+      std::string("In this bench process the OpenImageIO plugin is ") +
+      (oiioPluginLoaded() ? "loaded" : "not loaded") +
+      " at the end (figure 4's checker texture is read through it, so the texture row loads it).");
   po.headlines.push_back(std::to_string(t.rows.size()) + " skips measured (table skips.md)");
   po.tables.push_back(std::move(t));
   return ok;

@@ -20,8 +20,8 @@ struct PartOutput {
 
 struct Context {
   const BenchOptions& opt;
-  std::filesystem::path out;   // output folder (exists)
-  std::filesystem::path tmp;   // scratch folder inside it (exists; removed at the end)
+  std::filesystem::path out;  // output folder (exists)
+  std::filesystem::path tmp;  // scratch folder inside it (exists; removed at the end)
   Diagnostics& diag;
   mutable bool write_failed = false;
   void say(const std::string& line) const;  // progress line on stderr unless quiet
@@ -66,6 +66,7 @@ std::filesystem::path onPath(const std::string& program);
 
 // SVG → PNG next to it when a rasteriser exists (figures/rasterize.h); returns the tool used or
 // "" (and why in `why`).
-std::string svgToPng(const std::filesystem::path& svg, const std::filesystem::path& png, int w, int h, std::string& why);
+std::string svgToPng(const std::filesystem::path& svg, const std::filesystem::path& png, int w, int h,
+                     std::string& why);
 
 }  // namespace p3ds::bench

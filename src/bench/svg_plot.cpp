@@ -20,11 +20,16 @@ std::string num(double v) {
 std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
   }
   return o;
 }
@@ -61,10 +66,11 @@ std::string svgLogLog(const LogLogPlot& p) {
 
   std::string s;
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(p.width) + "\" height=\"" +
-       std::to_string(p.height) + "\" viewBox=\"0 0 " + std::to_string(p.width) + " " + std::to_string(p.height) +
-       "\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n";
+       std::to_string(p.height) + "\" viewBox=\"0 0 " + std::to_string(p.width) + " " +
+       std::to_string(p.height) + "\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s += "<text x=\"" + num(W / 2 - R / 2 + L / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + esc(p.title) + "</text>\n";
+  s += "<text x=\"" + num(W / 2 - R / 2 + L / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" +
+       esc(p.title) + "</text>\n";
   auto ticks = [](double l0, double l1) {
     std::vector<std::pair<double, bool>> t;  // value, major
     const bool minor = (l1 - l0) < 3;
@@ -92,11 +98,12 @@ std::string svgLogLog(const LogLogPlot& p) {
     s += "<text x=\"" + num(L - 6) + "\" y=\"" + num(y + 4) + "\" text-anchor=\"end\"" +
          (major ? "" : " font-size=\"10\" fill=\"#666\"") + ">" + tickLabel(v) + "</text>\n";
   }
-  s += "<rect x=\"" + num(L) + "\" y=\"" + num(T) + "\" width=\"" + num(W - L - R) + "\" height=\"" + num(H - T - B) +
-       "\" fill=\"none\" stroke=\"black\"/>\n";
-  s += "<text x=\"" + num(L + (W - L - R) / 2) + "\" y=\"" + num(H - 16) + "\" text-anchor=\"middle\">" + esc(p.x_label) + "</text>\n";
-  s += "<text transform=\"translate(18 " + num(T + (H - T - B) / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
-       esc(p.y_label) + "</text>\n";
+  s += "<rect x=\"" + num(L) + "\" y=\"" + num(T) + "\" width=\"" + num(W - L - R) + "\" height=\"" +
+       num(H - T - B) + "\" fill=\"none\" stroke=\"black\"/>\n";
+  s += "<text x=\"" + num(L + (W - L - R) / 2) + "\" y=\"" + num(H - 16) + "\" text-anchor=\"middle\">" +
+       esc(p.x_label) + "</text>\n";
+  s += "<text transform=\"translate(18 " + num(T + (H - T - B) / 2) +
+       ") rotate(-90)\" text-anchor=\"middle\">" + esc(p.y_label) + "</text>\n";
   double ly = T + 10;
   for (const auto& ser : p.series) {
     std::string path;
@@ -104,15 +111,16 @@ std::string svgLogLog(const LogLogPlot& p) {
       const auto& q = ser.points[i];
       if (!(q.cost > 0) || !(q.error > 0) || !std::isfinite(q.cost) || !std::isfinite(q.error)) continue;
       path += (path.empty() ? "M" : " L") + num(X(q.cost)) + " " + num(Y(q.error));
-      s += "<circle cx=\"" + num(X(q.cost)) + "\" cy=\"" + num(Y(q.error)) + "\" r=\"3\" fill=\"" + ser.color + "\"/>\n";
+      s += "<circle cx=\"" + num(X(q.cost)) + "\" cy=\"" + num(Y(q.error)) + "\" r=\"3\" fill=\"" +
+           ser.color + "\"/>\n";
       if (i < ser.point_labels.size() && !ser.point_labels[i].empty())
-        s += "<text x=\"" + num(X(q.cost) + 5) + "\" y=\"" + num(Y(q.error) - 5) + "\" font-size=\"9\" fill=\"" +
-             ser.color + "\">" + esc(ser.point_labels[i]) + "</text>\n";
+        s += "<text x=\"" + num(X(q.cost) + 5) + "\" y=\"" + num(Y(q.error) - 5) +
+             "\" font-size=\"9\" fill=\"" + ser.color + "\">" + esc(ser.point_labels[i]) + "</text>\n";
     }
     if (!path.empty())
       s += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + ser.color + "\" stroke-width=\"1.8\"/>\n";
-    s += "<line x1=\"" + num(W - R + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" + num(W - R + 36) + "\" y2=\"" + num(ly) +
-         "\" stroke=\"" + ser.color + "\" stroke-width=\"2\"/>\n";
+    s += "<line x1=\"" + num(W - R + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" + num(W - R + 36) + "\" y2=\"" +
+         num(ly) + "\" stroke=\"" + ser.color + "\" stroke-width=\"2\"/>\n";
     s += "<text x=\"" + num(W - R + 42) + "\" y=\"" + num(ly + 4) + "\">" + esc(ser.label) + "</text>\n";
     ly += 18;
   }

@@ -10,8 +10,8 @@ namespace p3ds::bench {
 
 struct PlotSeries {
   std::string label;
-  std::string color = "#1f77b4";    // SVG colour
-  std::vector<CurvePoint> points;  // x = cost, y = error; points ≤ 0 are left out
+  std::string color = "#1f77b4";          // SVG colour
+  std::vector<CurvePoint> points;         // x = cost, y = error; points ≤ 0 are left out
   std::vector<std::string> point_labels;  // optional, one per point (e.g. "64 spp")
 };
 

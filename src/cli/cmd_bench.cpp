@@ -119,7 +119,8 @@ int run(const std::vector<std::string>& args) {
 }
 #endif
 
-const Registrar reg({"bench", "benchmarks: time against error, parse/convert throughput, rays/s, skipped work", run});
+const Registrar reg({"bench",
+                     "benchmarks: time against error, parse/convert throughput, rays/s, skipped work", run});
 
 }  // namespace
 }  // namespace p3ds::cli

@@ -48,13 +48,18 @@ constexpr const char* kHelp =
 
 // Every JSON text goes through here: strings are valid UTF-8 already (jsonText), and the replace
 // handler is the second line of defence (a name from materialToJson, say).
-std::string dumpJ(const json& j, int indent = -1) { return j.dump(indent, ' ', false, json::error_handler_t::replace); }
+std::string dumpJ(const json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, json::error_handler_t::replace);
+}
 
 const char* severityName(Severity s) {
   switch (s) {
-    case Severity::Info: return "info";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Info:
+      return "info";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Error:
+      return "error";
   }
   return "error";
 }
@@ -62,7 +67,9 @@ const char* severityName(Severity s) {
 json diagnosticsJson(const Diagnostics& d) {
   json a = json::array();
   for (const auto& x : d.items()) {
-    json e = {{"severity", severityName(x.severity)}, {"where", jsonText(x.where)}, {"message", jsonText(x.message)}};
+    json e = {{"severity", severityName(x.severity)},
+              {"where", jsonText(x.where)},
+              {"message", jsonText(x.message)}};
     if (x.offset) e["offset"] = *x.offset;
     a.push_back(e);
   }
@@ -71,7 +78,8 @@ json diagnosticsJson(const Diagnostics& d) {
 
 // "KEY: value" lines of a JSON object, values compact.
 void printObjectLines(const json& j, const char* indent) {
-  for (auto it = j.begin(); it != j.end(); ++it) std::printf("%s%s: %s\n", indent, it.key().c_str(), dumpJ(it.value()).c_str());
+  for (auto it = j.begin(); it != j.end(); ++it)
+    std::printf("%s%s: %s\n", indent, it.key().c_str(), dumpJ(it.value()).c_str());
 }
 
 // The keyframer, one node per line and one line per track with its keys.
@@ -82,14 +90,15 @@ void printKeyframer(const json& kf) {
   std::printf(", %zu node(s)\n", kf["nodes"].size());
   size_t i = 0;
   for (const json& n : kf["nodes"]) {
-    std::printf("  [%zu] %s @%s", i++, n["tag"].get<std::string>().c_str(), hexOffset(n["offset"].get<uint64_t>()).c_str());
+    std::printf("  [%zu] %s @%s", i++, n["tag"].get<std::string>().c_str(),
+                hexOffset(n["offset"].get<uint64_t>()).c_str());
     for (const char* k : {"NODE_ID", "NODE_HDR", "INSTANCE_NAME", "PIVOT", "BOUNDBOX", "MORPH_SMOOTH"})
       if (n.contains(k)) std::printf(", %s %s", k, dumpJ(n[k]).c_str());
     std::printf("\n");
     for (const auto& [k, v] : n.items()) {
       if (k.size() < 10 || k.compare(k.size() - 10, 10, "_TRACK_TAG") != 0) continue;
-      std::printf("    %s flags %s, %zu of %s key(s): %s\n", k.c_str(), dumpJ(v["flags"]).c_str(), v["keys"].size(),
-                  dumpJ(v["key_count"]).c_str(), dumpJ(v["keys"]).c_str());
+      std::printf("    %s flags %s, %zu of %s key(s): %s\n", k.c_str(), dumpJ(v["flags"]).c_str(),
+                  v["keys"].size(), dumpJ(v["key_count"]).c_str(), dumpJ(v["keys"]).c_str());
     }
   }
 }
@@ -102,15 +111,20 @@ int run(const std::vector<std::string>& args) {
       std::fputs(kHelp, stdout);
       return kExitOk;
     }
-    if (a == "--json") as_json = true;
-    else if (a == "--materials") materials_only = true;
-    else if (a == "-v" || a == "--verbose") verbose = true;
-    else if (a == "-q" || a == "--quiet") quiet = true;
+    if (a == "--json")
+      as_json = true;
+    else if (a == "--materials")
+      materials_only = true;
+    else if (a == "-v" || a == "--verbose")
+      verbose = true;
+    else if (a == "-q" || a == "--quiet")
+      quiet = true;
     else if (a.size() > 1 && a[0] == '-')
       return usageError("phong3ds dump", "unknown option '" + a + "'");
     else if (!input.empty())
       return usageError("phong3ds dump", "one input file only ('" + input + "' and '" + a + "')");
-    else input = a;
+    else
+      input = a;
   }
   if (input.empty()) return usageError("phong3ds dump", "missing input file");
   if (verbose && quiet) return usageError("phong3ds dump", "-v and -q exclude each other");
@@ -120,7 +134,8 @@ int run(const std::vector<std::string>& args) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!r.ok) {
     // One line naming the file and what is wrong.
-    std::string line = r.diagnostics.items().empty() ? input + ": not a 3DS file" : r.diagnostics.items().front().str();
+    std::string line =
+        r.diagnostics.items().empty() ? input + ": not a 3DS file" : r.diagnostics.items().front().str();
     std::fprintf(stderr, "phong3ds dump: %s\n", line.c_str());
     return kExitBadInput;
   }
@@ -137,15 +152,19 @@ int run(const std::vector<std::string>& args) {
   json summary = rawFileSummaryToJson(f);
   json objects = json::array(), lights = json::array(), cameras = json::array();
   for (auto& o : summary["objects"]) {
-    if (o.contains("light")) lights.push_back(o);
-    else if (o.contains("camera")) cameras.push_back(o);
-    else objects.push_back(o);
+    if (o.contains("light"))
+      lights.push_back(o);
+    else if (o.contains("camera"))
+      cameras.push_back(o);
+    else
+      objects.push_back(o);
   }
 
   if (as_json) {
     json out = json::object();
     out["file"] = jsonText(input);
-    for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT", "KFHDR", "KFDATA", "writer"})
+    for (const char* k : {"root", "size", "M3D_VERSION", "MESH_VERSION", "MASTER_SCALE", "AMBIENT_LIGHT",
+                          "KFHDR", "KFDATA", "writer"})
       if (summary.contains(k)) out[k] = summary[k];
     if (materials_only) out.erase("writer");  // the keyframer header was not read
     out["read"] = materials_only ? "materials" : "all";
@@ -165,10 +184,14 @@ int run(const std::vector<std::string>& args) {
     out["diagnostics"] = diagnosticsJson(all);
     std::printf("%s\n", dumpJ(out, 2).c_str());
   } else {
-    std::printf("file: %s (%llu bytes, root %s)\n", input.c_str(), static_cast<unsigned long long>(f.size), chunkName(f.root_id).c_str());
-    if (materials_only) std::printf("writer: not read (--materials skips the keyframer)");
-    else std::printf("writer: %s", writerHint(f).c_str());
-    if (f.keyframer) std::printf(" (KFHDR revision %d, name \"%s\")", f.keyframer->revision, f.keyframer->name.c_str());
+    std::printf("file: %s (%llu bytes, root %s)\n", input.c_str(), static_cast<unsigned long long>(f.size),
+                chunkName(f.root_id).c_str());
+    if (materials_only)
+      std::printf("writer: not read (--materials skips the keyframer)");
+    else
+      std::printf("writer: %s", writerHint(f).c_str());
+    if (f.keyframer)
+      std::printf(" (KFHDR revision %d, name \"%s\")", f.keyframer->revision, f.keyframer->name.c_str());
     std::printf("\n");
     if (f.m3d_version) std::printf("M3D_VERSION: %u\n", *f.m3d_version);
     if (f.mesh_version) std::printf("MESH_VERSION: %u\n", *f.mesh_version);
@@ -191,31 +214,39 @@ int run(const std::vector<std::string>& args) {
         std::printf("  \"%s\"", o["name"].get<std::string>().c_str());
         if (o.contains("mesh")) {
           const json& me = o["mesh"];
-          std::printf(": %s points, %s faces, %s uvs, %s smoothing entries, %zu material group(s)", dumpJ(me["points"]).c_str(),
-                      dumpJ(me["faces"]).c_str(), dumpJ(me["uvs"]).c_str(), dumpJ(me["smoothing"]).c_str(), me["groups"].size());
-          for (const auto& g : me["groups"]) std::printf(" [\"%s\": %s]", g["material"].get<std::string>().c_str(), dumpJ(g["faces"]).c_str());
+          std::printf(": %s points, %s faces, %s uvs, %s smoothing entries, %zu material group(s)",
+                      dumpJ(me["points"]).c_str(), dumpJ(me["faces"]).c_str(), dumpJ(me["uvs"]).c_str(),
+                      dumpJ(me["smoothing"]).c_str(), me["groups"].size());
+          for (const auto& g : me["groups"])
+            std::printf(" [\"%s\": %s]", g["material"].get<std::string>().c_str(), dumpJ(g["faces"]).c_str());
           if (me.contains("MESH_MATRIX")) std::printf(", MESH_MATRIX");
         }
         if (o.contains("flags")) std::printf(", flags %s", dumpJ(o["flags"]).c_str());
         std::printf("\n");
       }
       std::printf("\nlights: %zu\n", lights.size());
-      for (const auto& o : lights) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["light"]).c_str());
+      for (const auto& o : lights)
+        std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["light"]).c_str());
       std::printf("\ncameras: %zu\n", cameras.size());
-      for (const auto& o : cameras) std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["camera"]).c_str());
+      for (const auto& o : cameras)
+        std::printf("  \"%s\": %s\n", o["name"].get<std::string>().c_str(), dumpJ(o["camera"]).c_str());
       if (summary.contains("KFDATA")) printKeyframer(summary["KFDATA"]);
     }
     std::printf("\ndiagnostics: %zu\n", all.items().size());
     for (const auto& d : all.items()) std::printf("  %s\n", d.str().c_str());
   }
   if (verbose)
-    std::fprintf(stderr, "phong3ds dump: %s: %llu bytes, %zu materials, %zu objects, %zu diagnostics, read in %.2f ms\n", input.c_str(),
-                 static_cast<unsigned long long>(f.size), f.materials.size(), f.objects.size(), all.items().size(), ms);
+    std::fprintf(
+        stderr,
+        "phong3ds dump: %s: %llu bytes, %zu materials, %zu objects, %zu diagnostics, read in %.2f ms\n",
+        input.c_str(), static_cast<unsigned long long>(f.size), f.materials.size(), f.objects.size(),
+        all.items().size(), ms);
   (void)quiet;  // nothing else goes to stderr
   return kExitOk;
 }
 
-const Registrar kDump{Command{"dump", "print a .3ds/.mli file's materials (raw and canonical), objects, lights, cameras, writer", run}};
+const Registrar kDump{Command{
+    "dump", "print a .3ds/.mli file's materials (raw and canonical), objects, lights, cameras, writer", run}};
 
 }  // namespace
 }  // namespace p3ds::cli

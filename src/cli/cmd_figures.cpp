@@ -97,6 +97,7 @@ int run(const std::vector<std::string>& args) {
   return rc;
 }
 
-const p3ds::cli::Registrar kRegistrar({"figures", "the paper's figures as PNG/SVG/HTML with an index.html", run});
+const p3ds::cli::Registrar kRegistrar({"figures", "the paper's figures as PNG/SVG/HTML with an index.html",
+                                       run});
 
 }  // namespace

@@ -89,7 +89,8 @@ int run(const std::vector<std::string>& args) {
       seed = s32;
     } else if (a == "--frame") {
       int f = 0;
-      if (!value(v) || !parseInt(v, -2147483647, 2147483647, f)) return usageError("render", "--frame needs an integer");
+      if (!value(v) || !parseInt(v, -2147483647, 2147483647, f))
+        return usageError("render", "--frame needs an integer");
       frame = f;
     } else if (a == "--no-shadows") {
       no_shadows = true;
@@ -123,7 +124,8 @@ int run(const std::vector<std::string>& args) {
   std::string ext = std::filesystem::path(input).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::vector<std::filesystem::path> inputs{input};
-  if (ext == ".json" && frame) return usageError("render", "--frame needs a .3ds input (a scene JSON file has no keyframer)");
+  if (ext == ".json" && frame)
+    return usageError("render", "--frame needs a .3ds input (a scene JSON file has no keyframer)");
   if (ext == ".json") {
     if (!readSceneJson(input, scene, diag)) {
       printDiagnostics("render", diag, quiet);
@@ -134,7 +136,8 @@ int run(const std::vector<std::string>& args) {
     if (!rr.ok) {
       diag.append(rr.diagnostics);
       printDiagnostics("render", diag, false);
-      if (!diag.hasErrors()) std::fprintf(stderr, "phong3ds render: %s: not a .3ds/.mli file\n", input.c_str());
+      if (!diag.hasErrors())
+        std::fprintf(stderr, "phong3ds render: %s: not a .3ds/.mli file\n", input.c_str());
       return kExitBadInput;
     }
     diag.append(rr.diagnostics);
@@ -172,27 +175,30 @@ int run(const std::vector<std::string>& args) {
   if (!ok) return kExitBadInput;
   // An output never replaces an input: the scene file and every texture the render read.
   inputs.insert(inputs.end(), result.textures_read.begin(), result.textures_read.end());
-  const std::string e = writeRender(output, result, renderMetadata(scene, opt, result.stats), inputs, terms_prefix);
+  const std::string e =
+      writeRender(output, result, renderMetadata(scene, opt, result.stats), inputs, terms_prefix);
   if (!e.empty()) {
     std::fprintf(stderr, "phong3ds render: cannot write %s\n", e.c_str());
     return kExitWriteFailed;
   }
   if (verbose && !quiet) {
     const RenderStats& s = result.stats;
-    std::fprintf(stderr,
-                 "phong3ds render: %dx%d at %d spp, %zu objects, %zu meshes, %zu lights; %llu primary + %llu shadow "
-                 "rays, %llu shaded samples, %zu textures; prepare %.1f ms, render %.1f ms on %d threads (%.1f M "
-                 "primary rays/s)\n",
-                 scene.image.width, scene.image.height, scene.image.spp, scene.objects.size(), scene.meshes.size(),
-                 scene.lights.size(), static_cast<unsigned long long>(s.primary_rays),
-                 static_cast<unsigned long long>(s.shadow_rays), static_cast<unsigned long long>(s.shaded_samples),
-                 s.textures_loaded, s.prepare_seconds * 1e3, s.seconds * 1e3, s.threads,
-                 s.seconds > 0 ? static_cast<double>(s.primary_rays) / s.seconds * 1e-6 : 0.0);
+    std::fprintf(
+        stderr,
+        "phong3ds render: %dx%d at %d spp, %zu objects, %zu meshes, %zu lights; %llu primary + %llu shadow "
+        "rays, %llu shaded samples, %zu textures; prepare %.1f ms, render %.1f ms on %d threads (%.1f M "
+        "primary rays/s)\n",
+        scene.image.width, scene.image.height, scene.image.spp, scene.objects.size(), scene.meshes.size(),
+        scene.lights.size(), static_cast<unsigned long long>(s.primary_rays),
+        static_cast<unsigned long long>(s.shadow_rays), static_cast<unsigned long long>(s.shaded_samples),
+        s.textures_loaded, s.prepare_seconds * 1e3, s.seconds * 1e3, s.threads,
+        s.seconds > 0 ? static_cast<double>(s.primary_rays) / s.seconds * 1e-6 : 0.0);
   }
   return kExitOk;
 }
 
-const Registrar kRender{Command{"render", "ray-trace a scene JSON or a .3ds file to PNG/EXR (exact 3ds Max Phong)", run}};
+const Registrar kRender{
+    Command{"render", "ray-trace a scene JSON or a .3ds file to PNG/EXR (exact 3ds Max Phong)", run}};
 
 }  // namespace
 }  // namespace p3ds::cli

@@ -172,7 +172,8 @@ int run(const std::vector<std::string>& args) {
     diag.append(rr.diagnostics);
     if (!rr.ok) {
       printDiagnostics("swatch", diag, false);
-      if (!diag.hasErrors()) std::fprintf(stderr, "phong3ds swatch: %s: not a .3ds/.mli file\n", input.c_str());
+      if (!diag.hasErrors())
+        std::fprintf(stderr, "phong3ds swatch: %s: not a .3ds/.mli file\n", input.c_str());
       return kExitBadInput;
     }
     for (const auto& raw : rr.file.materials) materials.push_back(mapMaterial(raw, diag));
@@ -188,8 +189,8 @@ int run(const std::vector<std::string>& args) {
       if (pick.empty()) {
         std::string names;
         for (const auto& m : materials) names += (names.empty() ? "" : ", ") + ("\"" + m.name + "\"");
-        std::fprintf(stderr, "phong3ds swatch: %s: no material named \"%s\" (it has: %s)\n", input.c_str(), only.c_str(),
-                     names.empty() ? "none" : names.c_str());
+        std::fprintf(stderr, "phong3ds swatch: %s: no material named \"%s\" (it has: %s)\n", input.c_str(),
+                     only.c_str(), names.empty() ? "none" : names.c_str());
         return kExitBadInput;
       }
       materials = pick;
@@ -231,8 +232,8 @@ int run(const std::vector<std::string>& args) {
   opt.texture_dirs.emplace_back(source_dir);
   for (const auto& d : texture_dirs) opt.texture_dirs.push_back(d);
   // An output never replaces an input: the .3ds and (added after rendering) every texture read.
-  std::vector<std::filesystem::path> inputs = input.empty() ? std::vector<std::filesystem::path>{}
-                                                             : std::vector<std::filesystem::path>{input};
+  std::vector<std::filesystem::path> inputs =
+      input.empty() ? std::vector<std::filesystem::path>{} : std::vector<std::filesystem::path>{input};
   const std::filesystem::path out_path(output);
   const std::string stem = (out_path.parent_path() / out_path.stem()).string();
   const std::string ext = out_path.extension().string();
@@ -249,7 +250,8 @@ int run(const std::vector<std::string>& args) {
   for (size_t i = 0; i < materials.size(); ++i) {
     scenes.push_back(swatchScene(materials[i], so));
     AdaptiveStats st;
-    if (adaptive ? !renderAdaptive(scenes.back(), opt, ao, results[i], st, diag) : !render(scenes.back(), opt, results[i], diag)) {
+    if (adaptive ? !renderAdaptive(scenes.back(), opt, ao, results[i], st, diag)
+                 : !render(scenes.back(), opt, results[i], diag)) {
       printDiagnostics("swatch", diag, quiet);
       return kExitBadInput;
     }
@@ -274,7 +276,8 @@ int run(const std::vector<std::string>& args) {
       for (int k = 0; k < n; ++k) {
         const int ox = (k % cols) * so.size, oy = (k / cols) * (so.size + label);
         for (int y = 0; y < so.size; ++y)
-          for (int x = 0; x < so.size; ++x) combined.image.set(ox + x, oy + y, results[static_cast<size_t>(k)].image.at(x, y));
+          for (int x = 0; x < so.size; ++x)
+            combined.image.set(ox + x, oy + y, results[static_cast<size_t>(k)].image.at(x, y));
         if (names_ok) {
           // Names through the OpenImageIO plugin (loaded for the sheet only).
           // Cut to what fits the cell (DejaVu Sans capitals are ~0.7 em wide).
@@ -290,9 +293,11 @@ int run(const std::vector<std::string>& args) {
           }
         }
       }
-      if (!names_ok && !quiet) std::fprintf(stderr, "phong3ds swatch: warning: names left out of the sheet: %s\n", why.c_str());
+      if (!names_ok && !quiet)
+        std::fprintf(stderr, "phong3ds swatch: warning: names left out of the sheet: %s\n", why.c_str());
     }
-    const std::string e = writeRender(output, combined, renderMetadata(scenes[0], opt, combined.stats), inputs);
+    const std::string e =
+        writeRender(output, combined, renderMetadata(scenes[0], opt, combined.stats), inputs);
     if (!e.empty()) {
       std::fprintf(stderr, "phong3ds swatch: cannot write %s\n", e.c_str());
       return kExitWriteFailed;
@@ -303,7 +308,8 @@ int run(const std::vector<std::string>& args) {
       std::string name = safeName(materials[i].name);
       if (int& count = used[name]; count++ > 0) name += "_" + std::to_string(count);
       const std::filesystem::path path = stem + "_" + name + ext;
-      const std::string e = writeRender(path, results[i], renderMetadata(scenes[i], opt, results[i].stats), inputs);
+      const std::string e =
+          writeRender(path, results[i], renderMetadata(scenes[i], opt, results[i].stats), inputs);
       if (!e.empty()) {
         std::fprintf(stderr, "phong3ds swatch: cannot write %s\n", e.c_str());
         return kExitWriteFailed;
@@ -312,12 +318,14 @@ int run(const std::vector<std::string>& args) {
     }
   }
   if (verbose && !quiet)
-    std::fprintf(stderr, "phong3ds swatch: %zu material(s), %d² at %d spp, render %.2f ms on %d threads\n", materials.size(),
-                 so.size, so.spp, render_ms, results.empty() ? 0 : results[0].stats.threads);
+    std::fprintf(stderr, "phong3ds swatch: %zu material(s), %d² at %d spp, render %.2f ms on %d threads\n",
+                 materials.size(), so.size, so.spp, render_ms,
+                 results.empty() ? 0 : results[0].stats.threads);
   return kExitOk;
 }
 
-const Registrar kSwatch{Command{"swatch", "render a material sample slot (3ds Max Material Editor) to PNG/EXR", run}};
+const Registrar kSwatch{
+    Command{"swatch", "render a material sample slot (3ds Max Material Editor) to PNG/EXR", run}};
 
 }  // namespace
 }  // namespace p3ds::cli

@@ -28,12 +28,17 @@ void printDiagnostics(const std::string& cmd, const Diagnostics& diag, bool quie
 namespace {
 
 void printHelp() {
-  std::printf("phong3ds %s — 3D Studio / 3ds Max Phong materials: inspect, preview, reproduce the paper's figures\n\n", P3DS_VERSION);
+  std::printf(
+      "phong3ds %s — 3D Studio / 3ds Max Phong materials: inspect, preview, reproduce the paper's "
+      "figures\n\n",
+      P3DS_VERSION);
   std::printf("usage: phong3ds COMMAND [options]   (phong3ds COMMAND --help for each)\n\ncommands:\n");
   auto commands = p3ds::cli::registry();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& c : commands) std::printf("  %-8s  %s\n", c.name.c_str(), c.summary.c_str());
-  std::printf("\nexit codes: 0 ok, 1 usage, 2 unreadable or invalid input, 3 unsupported feature, 4 output not written\n");
+  std::printf(
+      "\nexit codes: 0 ok, 1 usage, 2 unreadable or invalid input, 3 unsupported feature, 4 output not "
+      "written\n");
 }
 
 }  // namespace

@@ -21,8 +21,9 @@ std::vector<std::filesystem::path> termPaths(const std::string& prefix, const st
   return {prefix + "_ambient" + ext, prefix + "_diffuse" + ext, prefix + "_specular" + ext};
 }
 
-std::string writeRender(const std::filesystem::path& out, const RenderResult& result, const ImageMetadata& meta,
-                        const std::vector<std::filesystem::path>& inputs, const std::string& terms_prefix) {
+std::string writeRender(const std::filesystem::path& out, const RenderResult& result,
+                        const ImageMetadata& meta, const std::vector<std::filesystem::path>& inputs,
+                        const std::string& terms_prefix) {
   std::string e = writeImage(out, result.image, meta, inputs);
   if (!e.empty()) return out.string() + ": " + e;
   if (!terms_prefix.empty()) {

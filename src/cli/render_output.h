@@ -20,7 +20,8 @@ std::vector<std::filesystem::path> termPaths(const std::string& prefix, const st
 // Writes out (and, with a non-empty terms_prefix, the three term images in the format of
 // `out`'s extension; RenderOptions::terms must have been set). Returns "" or a one-line reason
 // naming the file that could not be written.
-std::string writeRender(const std::filesystem::path& out, const RenderResult& result, const ImageMetadata& meta,
-                        const std::vector<std::filesystem::path>& inputs, const std::string& terms_prefix = {});
+std::string writeRender(const std::filesystem::path& out, const RenderResult& result,
+                        const ImageMetadata& meta, const std::vector<std::filesystem::path>& inputs,
+                        const std::string& terms_prefix = {});
 
 }  // namespace p3ds

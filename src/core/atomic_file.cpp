@@ -47,7 +47,8 @@ void installCleanupHandlers() {
   std::call_once(once, [] {
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
       struct sigaction old {};
-      if (::sigaction(sig, nullptr, &old) != 0 || (old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) continue;
+      if (::sigaction(sig, nullptr, &old) != 0 || (old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL)
+        continue;
       struct sigaction sa {};
       sa.sa_handler = removeTemporariesAndReraise;
       sigemptyset(&sa.sa_mask);
@@ -78,7 +79,8 @@ void releaseTemporary(int slot) {
 }  // namespace
 
 bool sameFile(const fs::path& a, const fs::path& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
   return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
@@ -155,14 +157,17 @@ bool AtomicFile::commit() {
   return true;
 }
 
-std::string writeFileAtomic(const fs::path& path, std::span<const uint8_t> bytes, const std::vector<fs::path>& inputs) {
+std::string writeFileAtomic(const fs::path& path, std::span<const uint8_t> bytes,
+                            const std::vector<fs::path>& inputs) {
   AtomicFile f(path, inputs);
   if (!f.write(bytes) || !f.commit()) return f.error();
   return {};
 }
 
-std::string writeFileAtomic(const fs::path& path, const std::string& text, const std::vector<fs::path>& inputs) {
-  return writeFileAtomic(path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()), inputs);
+std::string writeFileAtomic(const fs::path& path, const std::string& text,
+                            const std::vector<fs::path>& inputs) {
+  return writeFileAtomic(
+      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()), inputs);
 }
 
 }  // namespace p3ds

@@ -423,7 +423,8 @@ TextureLookup findTexture(std::string_view name, const TextureSearch& search) {
   if (name.empty()) return refuse("empty name");
   if (name.find('\0') != std::string_view::npos) return refuse("contains a NUL byte");
   if (name.front() == '/' || name.front() == '\\') return refuse("absolute path");
-  if (name.size() >= 2 && name[1] == ':' && ((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= 'a' && name[0] <= 'z')))
+  if (name.size() >= 2 && name[1] == ':' &&
+      ((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= 'a' && name[0] <= 'z')))
     return refuse("drive letter");
   std::vector<std::string> comps = splitComponents(name);
   if (comps.empty()) return refuse("no file name");

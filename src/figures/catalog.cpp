@@ -12,7 +12,10 @@ namespace {
 std::vector<FigureDef> build() {
   std::vector<FigureDef> out;
   {
-    FigureDef f{1, "fig1", FigureKind::Strip, "Figure 1: the three terms and their sum",
+    FigureDef f{1,
+                "fig1",
+                FigureKind::Strip,
+                "Figure 1: the three terms and their sum",
                 "Sphere and box with Phong materials: the ambient, diffuse and specular terms, and their "
                 "sum I = A + D + S. Each panel renders the same scene with only the named terms summed "
                 "(the scene's \"terms\"); the background is black so that the three term panels add up "
@@ -24,20 +27,30 @@ std::vector<FigureDef> build() {
                 {"fig1/all.json", "Ambient + Diffuse + Specular", 0}};
     out.push_back(std::move(f));
   }
-  out.push_back({2, "fig2", FigureKind::Plot, "Figure 2: cos\u207F\u03B8",
-                 "cos^n(\u03B8) for \u03B8 from 0\u00B0 to 90\u00B0 and several exponents n: the bigger n, the "
-                 "narrower the curve, hence the smaller and sharper the highlight. n = 1, 2, 4, 8, 32, 128, "
-                 "1024 are 3ds Max's exponents n = 2^(glossiness/10) for glossiness 0, 10, 20, 30, 50, 70 "
-                 "and 100.",
-                 {}});
-  out.push_back({3, "fig3", FigureKind::Table, "Figure 3: the Phong material parameters",
+  out.push_back(
+      {2,
+       "fig2",
+       FigureKind::Plot,
+       "Figure 2: cos\u207F\u03B8",
+       "cos^n(\u03B8) for \u03B8 from 0\u00B0 to 90\u00B0 and several exponents n: the bigger n, the "
+       "narrower the curve, hence the smaller and sharper the highlight. n = 1, 2, 4, 8, 32, 128, "
+       "1024 are 3ds Max's exponents n = 2^(glossiness/10) for glossiness 0, 10, 20, 30, 50, 70 "
+       "and 100.",
+       {}});
+  out.push_back({3,
+                 "fig3",
+                 FigureKind::Table,
+                 "Figure 3: the Phong material parameters",
                  "The 3ds Max Phong material parameter panel, reproduced as the table of the parameters of "
                  "every material these figures render: ambient, diffuse and specular colours, diffuse map "
                  "and its amount, Specular Level, Glossiness (with the exponent n it gives), Soften, "
                  "self-illumination and opacity.",
                  {}});
   {
-    FigureDef f{4, "fig4", FigureKind::Strip, "Figure 4: diffuse components",
+    FigureDef f{4,
+                "fig4",
+                FigureKind::Strip,
+                "Figure 4: diffuse components",
                 "Several diffuse components: three diffuse colours, and a diffuse map (a checker the "
                 "project generates) at amount 100 % and 50 % over the middle green. Specular Level is 0 % "
                 "so that only the diffuse and ambient terms show (ambient locked to diffuse).",
@@ -50,7 +63,10 @@ std::vector<FigureDef> build() {
     out.push_back(std::move(f));
   }
   {
-    FigureDef f{5, "fig5", FigureKind::Strip, "Figure 5: Specular Level",
+    FigureDef f{5,
+                "fig5",
+                FigureKind::Strip,
+                "Figure 5: Specular Level",
                 "Several Specular Level values (glossiness 30, soften 0.1). The level scales the highlight "
                 "linearly; from 100 % on the peak saturates (clamped to white) and the saturated core "
                 "widens (3ds Max's \"overloading\").",
@@ -64,7 +80,10 @@ std::vector<FigureDef> build() {
     out.push_back(std::move(f));
   }
   {
-    FigureDef f{6, "fig6", FigureKind::Strip, "Figure 6: Glossiness",
+    FigureDef f{6,
+                "fig6",
+                FigureKind::Strip,
+                "Figure 6: Glossiness",
                 "Several Glossiness values (Specular Level 100 %, soften 0.1): the bigger the glossiness, "
                 "the smaller and sharper the highlight (n = 2^(glossiness/10) = 1, 2, 5.7, 32, 181, 1024); "
                 "its peak stays the same.",
@@ -78,7 +97,10 @@ std::vector<FigureDef> build() {
     out.push_back(std::move(f));
   }
   {
-    FigureDef f{7, "fig7", FigureKind::Strip, "Figure 7: Soften",
+    FigureDef f{7,
+                "fig7",
+                FigureKind::Strip,
+                "Figure 7: Soften",
                 "Several Soften values (Specular Level 200 %, glossiness 10, key light about 110\u00B0 from "
                 "the camera so that the terminator crosses the broad highlight): Soften smooths the "
                 "gradient between the highlight and the rest of the surface, removing the hard edge "

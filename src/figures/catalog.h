@@ -23,11 +23,11 @@ struct PanelDef {
 enum class FigureKind { Strip, Plot, Table };
 
 struct FigureDef {
-  int number = 0;         // the paper's figure number, 1–7
-  std::string id;         // "fig5": folder of the scene files and output file stem
+  int number = 0;  // the paper's figure number, 1–7
+  std::string id;  // "fig5": folder of the scene files and output file stem
   FigureKind kind = FigureKind::Strip;
-  std::string title;      // short heading
-  std::string caption;    // the paper's caption (its content) and our panel choice
+  std::string title;             // short heading
+  std::string caption;           // the paper's caption (its content) and our panel choice
   std::vector<PanelDef> panels;  // strips only
 };
 

@@ -21,7 +21,8 @@ std::optional<std::string_view> embeddedScene(std::string_view relative_path) {
 
 std::vector<std::string> embeddedScenePaths() {
   std::vector<std::string> out;
-  for (unsigned i = 0; i < detail::kEmbeddedSceneCount; ++i) out.emplace_back(detail::kEmbeddedScenes[i].first);
+  for (unsigned i = 0; i < detail::kEmbeddedSceneCount; ++i)
+    out.emplace_back(detail::kEmbeddedScenes[i].first);
   std::sort(out.begin(), out.end());
   return out;
 }

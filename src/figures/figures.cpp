@@ -14,12 +14,12 @@
 #include "core/progress.h"
 #include "figures/checker.h"
 #include "figures/gallery.h"
-#include "viewer/viewer.h"
 #include "figures/plot.h"
 #include "figures/rasterize.h"
 #include "figures/strip.h"
 #include "figures/tables.h"
 #include "scene/scene_json.h"
+#include "viewer/viewer.h"
 
 namespace p3ds::figures {
 
@@ -29,9 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 bool wanted(const FiguresOptions& opt, int number) {
   return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), number) != opt.only.end();
@@ -113,7 +111,8 @@ void overrideImage(Scene& scene, int size, int spp) {
 
 std::string writeChecker(const fs::path& dir) {
   makeDirs(dir);
-  return writePng(dir / "checker.png", makeChecker(), {{"phong3ds:generator", "figures/checker.h makeChecker()"}});
+  return writePng(dir / "checker.png", makeChecker(),
+                  {{"phong3ds:generator", "figures/checker.h makeChecker()"}});
 }
 
 bool collectMaterialRows(const fs::path& scenes_dir, const fs::path& base_dir, std::vector<MaterialRow>& rows,
@@ -193,7 +192,8 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
       const std::string stem = panelStem(p);
       makeDirs(out / fig.id);
       const fs::path png = out / fig.id / (stem + ".png");
-      const ImageMetadata meta = {{"phong3ds:scene", "scenes/" + p.scene}, {"phong3ds:panel", p.label},
+      const ImageMetadata meta = {{"phong3ds:scene", "scenes/" + p.scene},
+                                  {"phong3ds:panel", p.label},
                                   {"phong3ds:spp", std::to_string(scene.image.spp)}};
       w.check(writePng(png, img.total, meta), png);
       sec.links.push_back({fig.id + "/" + stem + ".png", p.label + " (PNG)"});
@@ -214,11 +214,12 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
     }
     const fs::path strip_png = out / (fig.id + ".png");
     w.check(writePng(strip_png, strip, {{"phong3ds:figure", std::to_string(fig.number)}}), strip_png);
-    sec.images.insert(sec.images.begin(), GalleryImage{fig.id + ".png", fig.title, strip.width, strip.height});
+    sec.images.insert(sec.images.begin(),
+                      GalleryImage{fig.id + ".png", fig.title, strip.width, strip.height});
     if (fig.number == 4) {
       const ImageF checker = makeChecker();
-      sec.images.push_back(
-          {"scenes/fig4/checker.png", "The generated checker texture", checker.width, checker.height, checker.width / 2});
+      sec.images.push_back({"scenes/fig4/checker.png", "The generated checker texture", checker.width,
+                            checker.height, checker.width / 2});
       sec.links.push_back({"scenes/fig4/checker.png", "checker texture (generated)"});
     }
     // Figures 5–7 sweep one parameter: a live panel (viewer/) lets the reader drag it.
@@ -243,7 +244,8 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
       if (r.error.empty()) {
         ++stats.files_written;
         stats.rasterizer = r.tool;
-        sec.images.push_back({"fig2.png", "The same plot as PNG (thumbnail)", plot.width, plot.height, plot.width / 4});
+        sec.images.push_back(
+            {"fig2.png", "The same plot as PNG (thumbnail)", plot.width, plot.height, plot.width / 4});
         sec.links.push_back({"fig2.png", "plot (PNG, rendered by " + r.tool + ")"});
       } else {
         diag.warn("fig2.png", "not written: " + r.error);
@@ -260,19 +262,24 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
     if (!collectMaterialRows(out / "scenes", out / "scenes" / "fig4", merged, diag)) return kExitBadInput;
     w.check(writeFileAtomic(out / "fig3.md", materialTableMarkdown(merged, fig.caption)), out / "fig3.md");
     w.check(writeFileAtomic(out / "fig3.html", materialTableHtml(merged, fig.caption)), out / "fig3.html");
-    GallerySection sec{fig.id, fig.title, fig.caption, {}, materialTableHtmlFragment(merged),
+    GallerySection sec{fig.id,
+                       fig.title,
+                       fig.caption,
+                       {},
+                       materialTableHtmlFragment(merged),
                        {{"fig3.html", "table (HTML)"}, {"fig3.md", "table (Markdown)"}}};
     // Keep the paper's order: 1, 2, 3, 4, …
-    auto pos = std::find_if(sections.begin(), sections.end(), [](const GallerySection& s) {
-      return s.id != "fig1" && s.id != "fig2";
-    });
+    auto pos = std::find_if(sections.begin(), sections.end(),
+                            [](const GallerySection& s) { return s.id != "fig1" && s.id != "fig2"; });
     sections.insert(pos, std::move(sec));
   }
 
   // 5. index.html.
   const std::string intro =
-      "The figures of \"Illumination models: Phong analysis\" (E. Gonz\u00E1lez Monta\u00F1a, 2007), rendered by "
-      "phong3ds with the 3ds Max Phong law (n = 2^(10\u00B7glossiness), Specular Level a linear factor, Soften "
+      "The figures of \"Illumination models: Phong analysis\" (E. Gonz\u00E1lez Monta\u00F1a, 2007), "
+      "rendered by "
+      "phong3ds with the 3ds Max Phong law (n = 2^(10\u00B7glossiness), Specular Level a linear factor, "
+      "Soften "
       "inside the power). Every panel links to the scene file that produced it.";
   w.check(writeFileAtomic(out / "index.html", galleryHtml(sections, intro)), out / "index.html");
   stats.total_seconds = secondsSince(t0);

@@ -35,11 +35,11 @@ struct FiguresOptions {
 
 struct FiguresStats {
   int panels = 0;
-  long long samples = 0;           // camera samples traced
-  double render_seconds = 0;       // wall time inside the tracer
+  long long samples = 0;      // camera samples traced
+  double render_seconds = 0;  // wall time inside the tracer
   double total_seconds = 0;
   int files_written = 0;
-  std::string rasterizer;          // what rasterised fig2.svg ("" when not done)
+  std::string rasterizer;  // what rasterised fig2.svg ("" when not done)
 };
 
 // Runs everything; returns an ExitCode (core/diag.h). Problems go to diag (an error for each
@@ -60,8 +60,8 @@ bool loadPanelScene(const PanelDef& panel, const std::filesystem::path& scenes_d
 void overrideImage(Scene& scene, int size, int spp);
 
 struct PanelImages {
-  ImageF total;                      // the scene's selected terms summed, unclamped
-  ImageF ambient, diffuse, specular; // each term alone, unclamped (background 0)
+  ImageF total;                       // the scene's selected terms summed, unclamped
+  ImageF ambient, diffuse, specular;  // each term alone, unclamped (background 0)
 };
 
 // Renders with the tracer (src/tracer). Returns "" on success.

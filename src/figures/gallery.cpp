@@ -62,17 +62,20 @@ std::string galleryHtml(const std::vector<GallerySection>& sections, const std::
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<title>Illumination models: Phong analysis — the figures, reproduced</title>\n"
     << "<style>\n"
-       "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em auto;max-width:1700px;color:#111;padding:0 1em}\n"
+       "body{font-family:'DejaVu Sans',Arial,sans-serif;margin:1.5em "
+       "auto;max-width:1700px;color:#111;padding:0 1em}\n"
        "figure{margin:0.5em 0 1em 0}figure img{max-width:100%;height:auto;border:1px solid #ccc}\n"
        "figcaption{font-size:15px;max-width:70em;margin-top:0.4em}\n"
        "section{margin-bottom:2.5em}ul.links{font-size:13px;columns:3}\n"
        "table.params{border-collapse:collapse;font-size:12px}table.params th,table.params td"
-       "{border:1px solid #999;padding:3px 6px;text-align:left;vertical-align:top}table.params th{background:#eee}\n"
+       "{border:1px solid #999;padding:3px 6px;text-align:left;vertical-align:top}table.params "
+       "th{background:#eee}\n"
        "#image-check{font-size:12px;color:#555}\n"
        "</style>\n</head>\n<body>\n"
     << "<h1>Illumination models: Phong analysis — the figures, reproduced</h1>\n"
     << "<p>" << htmlEscape(intro) << "</p>\n<nav><ul>\n";
-  for (const auto& sec : sections) s << "<li><a href=\"#" << sec.id << "\">" << htmlEscape(sec.title) << "</a></li>\n";
+  for (const auto& sec : sections)
+    s << "<li><a href=\"#" << sec.id << "\">" << htmlEscape(sec.title) << "</a></li>\n";
   s << "</ul></nav>\n";
   for (const auto& sec : sections) {
     s << "<section id=\"" << sec.id << "\">\n<h2>" << htmlEscape(sec.title) << "</h2>\n<figure>\n";

@@ -10,23 +10,23 @@
 namespace p3ds::figures {
 
 struct GalleryImage {
-  std::string src;       // relative path, '/'-separated
+  std::string src;  // relative path, '/'-separated
   std::string alt;
   int width = 0, height = 0;  // natural size expected
   int display_width = 0;      // > 0: shown this wide (a thumbnail); else at natural size
 };
 
 struct GalleryLink {
-  std::string href;      // relative
+  std::string href;  // relative
   std::string text;
 };
 
 struct GallerySection {
-  std::string id;        // "fig5" (anchor)
+  std::string id;  // "fig5" (anchor)
   std::string title;
-  std::string caption;   // plain text (escaped here)
+  std::string caption;  // plain text (escaped here)
   std::vector<GalleryImage> images;
-  std::string html;      // extra trusted HTML (figure 3's table), may be empty
+  std::string html;                // extra trusted HTML (figure 3's table), may be empty
   std::vector<GalleryLink> links;  // panels, scene files, EXRs, ...
 };
 

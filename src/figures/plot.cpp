@@ -27,8 +27,10 @@ const char* const kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#946
 
 std::string formatExponent(double n) {
   char buf[32];
-  if (n == std::floor(n) && n < 1e9) std::snprintf(buf, sizeof buf, "%.0f", n);
-  else std::snprintf(buf, sizeof buf, "%.3g", n);
+  if (n == std::floor(n) && n < 1e9)
+    std::snprintf(buf, sizeof buf, "%.0f", n);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g", n);
   return buf;
 }
 
@@ -74,8 +76,8 @@ CosPowerPlot makeCosPowerPlot(const std::vector<double>& exponents, int samples,
   // Grid and ticks.
   s << "<g class=\"grid\" stroke=\"#dddddd\" stroke-width=\"1\">\n";
   for (int t = 0; t <= 90; t += 15)
-    s << "  <line x1=\"" << svgNumber(px(t)) << "\" y1=\"" << svgNumber(p.y_top) << "\" x2=\"" << svgNumber(px(t))
-      << "\" y2=\"" << svgNumber(p.y_bottom) << "\"/>\n";
+    s << "  <line x1=\"" << svgNumber(px(t)) << "\" y1=\"" << svgNumber(p.y_top) << "\" x2=\""
+      << svgNumber(px(t)) << "\" y2=\"" << svgNumber(p.y_bottom) << "\"/>\n";
   for (int k = 0; k <= 5; ++k)
     s << "  <line x1=\"" << svgNumber(p.x_left) << "\" y1=\"" << svgNumber(py(k / 5.0)) << "\" x2=\""
       << svgNumber(p.x_right) << "\" y2=\"" << svgNumber(py(k / 5.0)) << "\"/>\n";
@@ -86,8 +88,8 @@ CosPowerPlot makeCosPowerPlot(const std::vector<double>& exponents, int samples,
     << "  <line x1=\"" << svgNumber(p.x_left) << "\" y1=\"" << svgNumber(p.y_bottom) << "\" x2=\""
     << svgNumber(p.x_left) << "\" y2=\"" << svgNumber(p.y_top) << "\"/>\n";
   for (int t = 0; t <= 90; t += 15)
-    s << "  <line x1=\"" << svgNumber(px(t)) << "\" y1=\"" << svgNumber(p.y_bottom) << "\" x2=\"" << svgNumber(px(t))
-      << "\" y2=\"" << svgNumber(p.y_bottom + 6) << "\"/>\n";
+    s << "  <line x1=\"" << svgNumber(px(t)) << "\" y1=\"" << svgNumber(p.y_bottom) << "\" x2=\""
+      << svgNumber(px(t)) << "\" y2=\"" << svgNumber(p.y_bottom + 6) << "\"/>\n";
   for (int k = 0; k <= 5; ++k)
     s << "  <line x1=\"" << svgNumber(p.x_left - 6) << "\" y1=\"" << svgNumber(py(k / 5.0)) << "\" x2=\""
       << svgNumber(p.x_left) << "\" y2=\"" << svgNumber(py(k / 5.0)) << "\"/>\n";
@@ -105,8 +107,10 @@ CosPowerPlot makeCosPowerPlot(const std::vector<double>& exponents, int samples,
   s << "</g>\n";
   s << "<text " << font << " font-size=\"15\" x=\"" << svgNumber((p.x_left + p.x_right) / 2) << "\" y=\""
     << svgNumber(height - 18.0) << "\" text-anchor=\"middle\">\u03B8 (degrees)</text>\n";
-  s << "<text " << font << " font-size=\"15\" transform=\"translate(20 " << svgNumber((p.y_top + p.y_bottom) / 2)
-    << ") rotate(-90)\" text-anchor=\"middle\">cos<tspan baseline-shift=\"super\" font-size=\"10\">n</tspan>\u03B8</text>\n";
+  s << "<text " << font << " font-size=\"15\" transform=\"translate(20 "
+    << svgNumber((p.y_top + p.y_bottom) / 2)
+    << ") rotate(-90)\" text-anchor=\"middle\">cos<tspan baseline-shift=\"super\" "
+       "font-size=\"10\">n</tspan>\u03B8</text>\n";
   s << "<text " << font << " font-size=\"17\" x=\"" << svgNumber((p.x_left + p.x_right) / 2) << "\" y=\"30\""
     << " text-anchor=\"middle\">cos<tspan baseline-shift=\"super\" font-size=\"11\">n</tspan>\u03B8, "
     << "\u03B8 \u2208 [0\u00B0, 90\u00B0]</text>\n";
@@ -123,7 +127,8 @@ CosPowerPlot makeCosPowerPlot(const std::vector<double>& exponents, int samples,
   const double lx = p.x_right + 20, ly = p.y_top + 10;
   s << "<g class=\"legend\" " << font << " font-size=\"14\">\n"
     << "  <rect x=\"" << svgNumber(lx - 10) << "\" y=\"" << svgNumber(ly - 14) << "\" width=\"120\" height=\""
-    << svgNumber(26.0 * static_cast<double>(p.curves.size()) + 12) << "\" fill=\"#ffffff\" stroke=\"#999999\"/>\n";
+    << svgNumber(26.0 * static_cast<double>(p.curves.size()) + 12)
+    << "\" fill=\"#ffffff\" stroke=\"#999999\"/>\n";
   for (size_t i = 0; i < p.curves.size(); ++i) {
     const double y = ly + 26.0 * static_cast<double>(i);
     s << "  <line x1=\"" << svgNumber(lx) << "\" y1=\"" << svgNumber(y) << "\" x2=\"" << svgNumber(lx + 30)

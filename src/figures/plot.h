@@ -22,11 +22,11 @@ struct PlotCurve {
 };
 
 struct CosPowerPlot {
-  int width = 0, height = 0;      // SVG size in px
+  int width = 0, height = 0;  // SVG size in px
   // Pixel frame of the axes: θ = 0° at x_left, 90° at x_right; value 0 at y_bottom, 1 at y_top.
   double x_left = 0, x_right = 0, y_bottom = 0, y_top = 0;
   std::vector<PlotCurve> curves;
-  std::string svg;                // the whole document
+  std::string svg;  // the whole document
 };
 
 // The exponents of the paper's figure 2: 1, 2, 4, 8, 32, 128, 1024.

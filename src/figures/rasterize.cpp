@@ -35,7 +35,8 @@ std::string findOnPath(const std::string& program) {
     const fs::path dir = end > start ? fs::path(p.substr(start, end - start)) : fs::path(".");
     const fs::path candidate = dir / program;
     std::error_code ec;
-    if (::access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate, ec)) return candidate.string();
+    if (::access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate, ec))
+      return candidate.string();
     start = end + 1;
   }
   return {};
@@ -57,7 +58,8 @@ namespace {
 
 // Runs argv with stdout to `stdout_file` (or /dev/null) and stderr to /dev/null. Returns "" when
 // the program exited 0 within `timeout`.
-std::string run(const std::vector<std::string>& argv, const std::string& stdout_file, std::chrono::seconds timeout) {
+std::string run(const std::vector<std::string>& argv, const std::string& stdout_file,
+                std::chrono::seconds timeout) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
@@ -85,7 +87,8 @@ std::string run(const std::vector<std::string>& argv, const std::string& stdout_
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return argv[0] + ": failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")";
+    return argv[0] + ": failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+           ")";
   return {};
 }
 

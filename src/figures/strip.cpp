@@ -2,7 +2,6 @@
 #include "figures/strip.h"
 
 #include <algorithm>
-
 #include <glm/common.hpp>
 
 namespace p3ds::figures {
@@ -36,8 +35,9 @@ StripLayout layoutStrip(const std::vector<std::pair<int, int>>& sizes, const Str
 
 std::string composeStrip(const std::vector<ImageF>& panels, const std::vector<std::string>& labels,
                          const std::string& title, ImageF& out, const StripStyle& style) {
-  if (panels.size() != labels.size()) return "strip: " + std::to_string(panels.size()) + " panels but " +
-                                              std::to_string(labels.size()) + " labels";
+  if (panels.size() != labels.size())
+    return "strip: " + std::to_string(panels.size()) + " panels but " + std::to_string(labels.size()) +
+           " labels";
   std::vector<std::pair<int, int>> sizes;
   for (const auto& p : panels) {
     if (p.empty()) return "strip: empty panel";
@@ -57,7 +57,8 @@ std::string composeStrip(const std::vector<ImageF>& panels, const std::vector<st
   }
   for (size_t i = 0; i < labels.size(); ++i) {
     const PanelRect& r = l.panels[i];
-    if (auto e = drawText(out, r.caption_x, r.caption_y, labels[i], style.caption_font, ink); !e.empty()) return e;
+    if (auto e = drawText(out, r.caption_x, r.caption_y, labels[i], style.caption_font, ink); !e.empty())
+      return e;
   }
   return {};
 }

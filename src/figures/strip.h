@@ -12,11 +12,11 @@
 namespace p3ds::figures {
 
 struct StripStyle {
-  int margin = 12;         // page margin and gap between panels, px
-  int title_height = 34;   // band above the panels
-  int caption_height = 30; // band under the panels
-  int title_font = 18;     // px
-  int caption_font = 14;   // px
+  int margin = 12;          // page margin and gap between panels, px
+  int title_height = 34;    // band above the panels
+  int caption_height = 30;  // band under the panels
+  int title_font = 18;      // px
+  int caption_font = 14;    // px
 };
 
 struct PanelRect {
@@ -26,7 +26,7 @@ struct PanelRect {
 
 struct StripLayout {
   int width = 0, height = 0;
-  int title_x = 0, title_y = 0;             // title baseline-left
+  int title_x = 0, title_y = 0;  // title baseline-left
   std::vector<PanelRect> panels;
 };
 

@@ -26,9 +26,10 @@ std::string fmt(const char (&f)[N], double v) {
 // "(0.10, 0.55, 0.10) = 26/140/26": the 0–1 value and the 8-bit swatch 3ds Max shows.
 std::string colour(glm::vec3 c) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f) = %d/%d/%d", static_cast<double>(c.x), static_cast<double>(c.y),
-                static_cast<double>(c.z), static_cast<int>(std::lround(c.x * 255.0f)),
-                static_cast<int>(std::lround(c.y * 255.0f)), static_cast<int>(std::lround(c.z * 255.0f)));
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f) = %d/%d/%d", static_cast<double>(c.x),
+                static_cast<double>(c.y), static_cast<double>(c.z),
+                static_cast<int>(std::lround(c.x * 255.0f)), static_cast<int>(std::lround(c.y * 255.0f)),
+                static_cast<int>(std::lround(c.z * 255.0f)));
   return buf;
 }
 
@@ -41,8 +42,10 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 std::string mdEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else
+      out += c;
   }
   return out;
 }
@@ -53,26 +56,39 @@ std::string htmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
 std::vector<std::string> tableHeader() {
-  return {"Material", "Shader", "Ambient", "Diffuse", "Diffuse map", "Specular", "Specular Level",
-          "Glossiness", "Exponent n", "Soften", "Self-Illumination", "Opacity", "Used in"};
+  return {"Material",          "Shader",         "Ambient",    "Diffuse",    "Diffuse map",
+          "Specular",          "Specular Level", "Glossiness", "Exponent n", "Soften",
+          "Self-Illumination", "Opacity",        "Used in"};
 }
 
 std::vector<std::string> tableCells(const MaterialRow& row) {
   const Material& m = row.material;
   std::string map = "none";
-  if (const auto& d = m.map(MapChannel::Diffuse)) map = d->file + ", amount " + fmt("%.0f %%", static_cast<double>(d->amount) * 100.0);
+  if (const auto& d = m.map(MapChannel::Diffuse))
+    map = d->file + ", amount " + fmt("%.0f %%", static_cast<double>(d->amount) * 100.0);
   return {m.name,
           m.shader == Shader::Phong ? "Phong" : "Blinn",
           colour(m.ambient),
@@ -148,7 +164,8 @@ std::string materialTableHtml(const std::vector<MaterialRow>& rows, const std::s
        "text-align:left;vertical-align:top}th{background:#eee}</style>\n</head>\n<body>\n"
     << "<h1>Figure 3 — the Phong material parameters</h1>\n<p>" << htmlEscape(caption) << "</p>\n"
     << materialTableHtmlFragment(rows)
-    << "<p>Colours: display-space values 0–1 and the 8-bit swatch 0–255. Exponent n = 2<sup>glossiness/10</sup> "
+    << "<p>Colours: display-space values 0–1 and the 8-bit swatch 0–255. Exponent n = "
+       "2<sup>glossiness/10</sup> "
        "(3ds Max Phong).</p>\n</body>\n</html>\n";
   return s.str();
 }

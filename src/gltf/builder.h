@@ -111,7 +111,7 @@ class __attribute__((visibility("hidden"))) Builder {
   std::unique_ptr<uint8_t[]> stage_;
   size_t stage_cap_ = 0;
   std::set<std::string> ext_used_;
-  std::map<std::string, int> image_by_path_;        // resolved path → image index (or -1: unusable)
+  std::map<std::string, int> image_by_path_;  // resolved path → image index (or -1: unusable)
   std::map<std::string, TextureLookup> lookup_by_name_;
   std::map<std::string, TexconvResult> converted_;  // resolved path → the helper's PNG
   std::set<std::string> found_names_, missing_names_;

@@ -53,7 +53,7 @@ struct GltfStats {
   size_t textures_found = 0;                // distinct texture names carried as images
   std::map<std::string, size_t> converted;  // source format ("TGA") → images converted to PNG
   std::vector<std::string> missing_names;   // distinct names left out, in order of first use
-  uint64_t bytes = 0;  // total bytes written
+  uint64_t bytes = 0;                       // total bytes written
 };
 
 struct GltfWriteResult {
@@ -74,17 +74,18 @@ GltfWriteResult writeGltf(const Scene& scene, const std::vector<nlohmann::json>&
 
 // Reads a .gltf / .glb written by writeGltf and returns its materials from extras.phong
 // (materialFromJson), in order. A material without extras.phong is an error.
-bool readGltfPhongMaterials(const std::filesystem::path& file, std::vector<Material>& out, std::string& error);
+bool readGltfPhongMaterials(const std::filesystem::path& file, std::vector<Material>& out,
+                            std::string& error);
 
 // The glTF values of one material, exposed for tests and docs/GLTF.md.
 struct PbrApprox {
-  float base_color[4];       // linear RGB + alpha
+  float base_color[4];  // linear RGB + alpha
   float roughness;
   float metallic;
-  float specular_factor;     // KHR_materials_specular
-  float specular_color[3];   // linear
-  float emissive[3];         // linear, [0,1]
-  bool blend;                // alphaMode BLEND
+  float specular_factor;    // KHR_materials_specular
+  float specular_color[3];  // linear
+  float emissive[3];        // linear, [0,1]
+  bool blend;               // alphaMode BLEND
 };
 PbrApprox pbrApproximation(const Material& m);
 

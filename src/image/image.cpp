@@ -51,7 +51,8 @@ void toBytes(const float* __restrict in, uint8_t* __restrict out, size_t n) {
 
 ImageFormat imageFormatFor(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".png") return ImageFormat::Png;
   if (ext == ".exr") return ImageFormat::Exr;
   return ImageFormat::Unknown;
@@ -151,7 +152,8 @@ bool decodeRows(ReadCursor* cursor, Decoded* d, PngErr* err) {
   d->w = w;
   d->h = h;
   d->pixels.resize(static_cast<size_t>(w) * h * 3);
-  for (png_uint_32 y = 0; y < h; ++y) png_read_row(png, d->pixels.data() + static_cast<size_t>(y) * w * 3, nullptr);
+  for (png_uint_32 y = 0; y < h; ++y)
+    png_read_row(png, d->pixels.data() + static_cast<size_t>(y) * w * 3, nullptr);
   png_read_end(png, info);
   png_textp text = nullptr;
   int n = 0;
@@ -163,7 +165,8 @@ bool decodeRows(ReadCursor* cursor, Decoded* d, PngErr* err) {
 
 }  // namespace
 
-std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out, int compression) {
+std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out,
+                      int compression) {
   if (image.empty()) return "empty image";
   const size_t w = static_cast<size_t>(image.width), h = static_cast<size_t>(image.height);
   std::vector<uint8_t> pixels(w * h * 3);
@@ -319,10 +322,11 @@ std::string writeExr(const std::filesystem::path& path, const ImageF& image, con
   AtomicFile file(path, inputs);
   if (!file.ok()) return file.error();
   char err[512] = {0};
-  if (p.write_exr(file.tempPath().c_str(), image.width, image.height, clean.data(), static_cast<int>(keys.size()),
-                  keys.data(), values.data(), err, sizeof err) != 0)
+  if (p.write_exr(file.tempPath().c_str(), image.width, image.height, clean.data(),
+                  static_cast<int>(keys.size()), keys.data(), values.data(), err, sizeof err) != 0)
     return std::string("EXR writing failed: ") + err;
-  if (!file.commit()) return file.error().empty() ? std::string("cannot write ") + path.string() : file.error();
+  if (!file.commit())
+    return file.error().empty() ? std::string("cannot write ") + path.string() : file.error();
   return {};
 }
 
@@ -335,8 +339,8 @@ std::string readThroughPlugin(const std::filesystem::path& path, ImageF& out, Im
   char** keys = nullptr;
   char** values = nullptr;
   char err[512] = {0};
-  if (p.read(path.c_str(), &w, &h, &rgb, meta ? &n : nullptr, meta ? &keys : nullptr, meta ? &values : nullptr, err,
-             sizeof err) != 0)
+  if (p.read(path.c_str(), &w, &h, &rgb, meta ? &n : nullptr, meta ? &keys : nullptr,
+             meta ? &values : nullptr, err, sizeof err) != 0)
     return err;
   out = ImageF(w, h);
   std::memcpy(out.rgb.data(), rgb, out.rgb.size() * sizeof(float));
@@ -355,14 +359,19 @@ std::string readExr(const std::filesystem::path& path, ImageF& out, ImageMetadat
   return readThroughPlugin(path, out, meta);
 }
 
-std::string readImage(const std::filesystem::path& path, ImageF& out) { return readThroughPlugin(path, out, nullptr); }
+std::string readImage(const std::filesystem::path& path, ImageF& out) {
+  return readThroughPlugin(path, out, nullptr);
+}
 
 std::string writeImage(const std::filesystem::path& path, const ImageF& image, const ImageMetadata& meta,
                        const std::vector<std::filesystem::path>& inputs) {
   switch (imageFormatFor(path)) {
-    case ImageFormat::Png: return writePng(path, image, meta, inputs);
-    case ImageFormat::Exr: return writeExr(path, image, meta, inputs);
-    default: return "unsupported output format '" + path.extension().string() + "' (use .png or .exr)";
+    case ImageFormat::Png:
+      return writePng(path, image, meta, inputs);
+    case ImageFormat::Exr:
+      return writeExr(path, image, meta, inputs);
+    default:
+      return "unsupported output format '" + path.extension().string() + "' (use .png or .exr)";
   }
 }
 
@@ -541,7 +550,8 @@ std::string drawText(ImageF& image, int x, int y, const std::string& text, int f
   if (!p.loaded) return p.status;
   const float c[3] = {color.x, color.y, color.z};
   char err[512] = {0};
-  if (p.text(image.rgb.data(), image.width, image.height, x, y, text.c_str(), font_size, c, err, sizeof err) != 0)
+  if (p.text(image.rgb.data(), image.width, image.height, x, y, text.c_str(), font_size, c, err,
+             sizeof err) != 0)
     return std::string("text rendering failed: ") + err;
   return {};
 }

@@ -11,11 +11,10 @@
 // build tree.
 #include <cstdint>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 namespace p3ds {
 
@@ -61,9 +60,11 @@ inline constexpr int kDefaultPngCompression = 1;
 // Writes an 8-bit RGB PNG (zlib level `compression`, 0–9) atomically (core/atomic_file.h),
 // refusing to overwrite any of `inputs`. Returns "" on success, else a one-line reason.
 std::string writePng(const std::filesystem::path& path, const ImageF& image, const ImageMetadata& meta = {},
-                     const std::vector<std::filesystem::path>& inputs = {}, int compression = kDefaultPngCompression);
+                     const std::vector<std::filesystem::path>& inputs = {},
+                     int compression = kDefaultPngCompression);
 // Encodes a PNG into memory (for tests and for writers that compose files).
-std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out, int compression = kDefaultPngCompression);
+std::string encodePng(const ImageF& image, const ImageMetadata& meta, std::vector<uint8_t>& out,
+                      int compression = kDefaultPngCompression);
 // Decodes an 8-bit RGB/RGBA/grey PNG into an ImageF (values byte/255) and its text chunks.
 // Returns "" on success. (libpng only; used by tests and by the texture loader for .png files.)
 std::string decodePng(const std::vector<uint8_t>& bytes, ImageF& out, ImageMetadata* meta = nullptr);

@@ -41,9 +41,11 @@ extern "C" {
 
 __attribute__((visibility("default"))) int p3ds_oiio_abi(void) { return P3DS_OIIO_PLUGIN_ABI; }
 
-__attribute__((visibility("default"))) int p3ds_oiio_write_exr(const char* path, int w, int h, const float* rgb, int n,
-                                                                const char* const* keys, const char* const* values,
-                                                                char* err, size_t err_len) {
+__attribute__((visibility("default"))) int p3ds_oiio_write_exr(const char* path, int w, int h,
+                                                               const float* rgb, int n,
+                                                               const char* const* keys,
+                                                               const char* const* values, char* err,
+                                                               size_t err_len) {
   // The destination is a temporary name without an extension (core/atomic_file.h), so the
   // format is chosen by name, not by the path.
   auto out = OIIO::ImageOutput::create("openexr");
@@ -57,8 +59,9 @@ __attribute__((visibility("default"))) int p3ds_oiio_write_exr(const char* path,
   return 0;
 }
 
-__attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int* w, int* h, float** rgb, int* n,
-                                                           char*** keys, char*** values, char* err, size_t err_len) {
+__attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int* w, int* h, float** rgb,
+                                                          int* n, char*** keys, char*** values, char* err,
+                                                          size_t err_len) {
   *rgb = nullptr;
   if (n) *n = 0;
   auto in = OIIO::ImageInput::open(path);
@@ -67,11 +70,14 @@ __attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int*
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     return fail(err, err_len, "image has no pixels");
   if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
-    return fail(err, err_len, "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                                  " pixels is larger than the limit of 2^26 pixels");
+    return fail(err, err_len,
+                "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                    " pixels is larger than the limit of 2^26 pixels");
   const int nch = spec.nchannels;
-  std::vector<float> all(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) * static_cast<size_t>(nch));
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, all.data())) return fail(err, err_len, in->geterror());
+  std::vector<float> all(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
+                         static_cast<size_t>(nch));
+  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, all.data()))
+    return fail(err, err_len, in->geterror());
   const size_t count = static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height);
   float* dst = static_cast<float*>(std::malloc(count * 3 * sizeof(float)));
   if (!dst) return fail(err, err_len, "out of memory");
@@ -190,9 +196,9 @@ __attribute__((visibility("default"))) void p3ds_oiio_free_strings(char** string
   std::free(strings);
 }
 
-__attribute__((visibility("default"))) int p3ds_oiio_text(float* rgb, int w, int h, int x, int y, const char* text,
-                                                           int font_size, const float* color3, char* err,
-                                                           size_t err_len) {
+__attribute__((visibility("default"))) int p3ds_oiio_text(float* rgb, int w, int h, int x, int y,
+                                                          const char* text, int font_size,
+                                                          const float* color3, char* err, size_t err_len) {
   OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
   OIIO::ImageBuf buf(spec, rgb);  // wraps the caller's pixels
   const float color[3] = {color3[0], color3[1], color3[2]};

@@ -51,7 +51,8 @@ int wrapIndex(int i, int n, TexWrap wrap) {
       return m < n ? m : period - 1 - m;
     }
     case TexWrap::Clamp:
-    default: return std::clamp(i, 0, n - 1);
+    default:
+      return std::clamp(i, 0, n - 1);
   }
 }
 

@@ -6,10 +6,9 @@
 // u = (i + 0.5)/w, v = 1 − (j + 0.5)/h. The pyramid halves each axis (2×2 box filter; an odd
 // edge folds its last texel in) down to 1×1. lod is log2 of the footprint in level-0 texels:
 // lod ≤ 0 samples level 0 bilinearly, fractional lods blend the two nearest levels.
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "image/image.h"
 

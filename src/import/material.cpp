@@ -25,14 +25,17 @@ struct Ctx {
   Diagnostics& diag;
   std::string base;  // "MAT_ENTRY[name]"
   uint64_t offset;
-  void warn(const std::string& chunk, const std::string& msg) const { diag.warnAt(offset, base + "/" + chunk, msg); }
+  void warn(const std::string& chunk, const std::string& msg) const {
+    diag.warnAt(offset, base + "/" + chunk, msg);
+  }
   void info(const std::string& chunk, const std::string& msg) const {
     diag.add(Severity::Info, offset, base + "/" + chunk, msg);
   }
 };
 
 // A colour chunk → [0,1] colour (resolvedColor's precedence).
-glm::vec3 mapColor(const std::optional<raw::ColorChunk>& cc, glm::vec3 fallback, const char* chunk, const Ctx& ctx) {
+glm::vec3 mapColor(const std::optional<raw::ColorChunk>& cc, glm::vec3 fallback, const char* chunk,
+                   const Ctx& ctx) {
   if (!cc) return fallback;
   const std::optional<raw::RgbF> rgb = resolvedColor(*cc);
   if (!rgb) {
@@ -40,7 +43,8 @@ glm::vec3 mapColor(const std::optional<raw::ColorChunk>& cc, glm::vec3 fallback,
     return fallback;
   }
   if ((cc->lin_color_24 || cc->lin_color_f) && (cc->color_24 || cc->color_f)) {
-    ctx.info(chunk, "both display and linear colours present; the linear one is used (Autodesk's precedence)");
+    ctx.info(chunk,
+             "both display and linear colours present; the linear one is used (Autodesk's precedence)");
   }
   glm::vec3 out;
   for (int i = 0; i < 3; ++i) {
@@ -59,7 +63,8 @@ glm::vec3 mapColor(const std::optional<raw::ColorChunk>& cc, glm::vec3 fallback,
 }
 
 // A percentage → fraction, clamped to [lo, hi] with a warning; NaN → fallback.
-float mapFraction(const raw::Percent& p, float lo_f, float hi_f, float fallback, const char* chunk, const Ctx& ctx) {
+float mapFraction(const raw::Percent& p, float lo_f, float hi_f, float fallback, const char* chunk,
+                  const Ctx& ctx) {
   const double f = p.fraction(), lo = static_cast<double>(lo_f), hi = static_cast<double>(hi_f);
   if (std::isnan(f)) {
     ctx.warn(chunk, "percentage is NaN; using the default " + fmt(static_cast<double>(fallback)));
@@ -67,8 +72,8 @@ float mapFraction(const raw::Percent& p, float lo_f, float hi_f, float fallback,
   }
   if (f < lo || f > hi) {
     const double c = std::clamp(f, lo, hi);
-    ctx.warn(chunk, "percentage " + fmt(f * 100.0) + " % outside [" + fmt(lo * 100.0) + ", " + fmt(hi * 100.0) +
-                        "] %; clamped to " + fmt(c * 100.0) + " %");
+    ctx.warn(chunk, "percentage " + fmt(f * 100.0) + " % outside [" + fmt(lo * 100.0) + ", " +
+                        fmt(hi * 100.0) + "] %; clamped to " + fmt(c * 100.0) + " %");
     return static_cast<float>(c);
   }
   return static_cast<float>(f);
@@ -76,23 +81,32 @@ float mapFraction(const raw::Percent& p, float lo_f, float hi_f, float fallback,
 
 const char* slotChunkName(raw::MapSlot s) {
   switch (s) {
-    case raw::MapSlot::Texture1: return "MAT_TEXMAP";
-    case raw::MapSlot::Texture2: return "MAT_TEX2MAP";
-    case raw::MapSlot::Opacity: return "MAT_OPACMAP";
-    case raw::MapSlot::Bump: return "MAT_BUMPMAP";
-    case raw::MapSlot::Specular: return "MAT_SPECMAP";
-    case raw::MapSlot::Shininess: return "MAT_SHINMAP";
-    case raw::MapSlot::SelfIllum: return "MAT_SELFIMAP";
-    case raw::MapSlot::Reflection: return "MAT_REFLMAP";
+    case raw::MapSlot::Texture1:
+      return "MAT_TEXMAP";
+    case raw::MapSlot::Texture2:
+      return "MAT_TEX2MAP";
+    case raw::MapSlot::Opacity:
+      return "MAT_OPACMAP";
+    case raw::MapSlot::Bump:
+      return "MAT_BUMPMAP";
+    case raw::MapSlot::Specular:
+      return "MAT_SPECMAP";
+    case raw::MapSlot::Shininess:
+      return "MAT_SHINMAP";
+    case raw::MapSlot::SelfIllum:
+      return "MAT_SELFIMAP";
+    case raw::MapSlot::Reflection:
+      return "MAT_REFLMAP";
   }
   return "MAT_?MAP";
 }
 
 constexpr uint16_t TEX_DECAL = 0x0001, TEX_MIRROR = 0x0002, TEX_INVERT = 0x0008, TEX_NOWRAP = 0x0010,
-                   TEX_SAT = 0x0020, TEX_ALPHA_SOURCE = 0x0040, TEX_TINT = 0x0080, TEX_DONT_USE_ALPHA = 0x0100,
-                   TEX_RGB_TINT = 0x0200;
+                   TEX_SAT = 0x0020, TEX_ALPHA_SOURCE = 0x0040, TEX_TINT = 0x0080,
+                   TEX_DONT_USE_ALPHA = 0x0100, TEX_RGB_TINT = 0x0200;
 
-float finiteOr(std::optional<float> v, float fallback, const std::string& chunk, const char* what, const Ctx& ctx) {
+float finiteOr(std::optional<float> v, float fallback, const std::string& chunk, const char* what,
+               const Ctx& ctx) {
   if (!v) return fallback;
   if (!std::isfinite(*v)) {
     ctx.warn(chunk, std::string(what) + " is not finite; using " + fmt(fallback));
@@ -123,13 +137,17 @@ std::optional<TextureMap> mapTexture(const raw::MapBlock& blk, raw::MapSlot slot
   m.invert = (f & TEX_INVERT) != 0;
   m.alpha_source = (f & TEX_ALPHA_SOURCE) != 0;
   if ((f & TEX_DECAL) && !(f & TEX_NOWRAP) && !(f & TEX_MIRROR)) {
-    mctx.warn(chunk + "/MAT_MAP_TILING", "decal with tiling (\"Both\") has no documented compositing; treated as no repeat");
+    mctx.warn(chunk + "/MAT_MAP_TILING",
+              "decal with tiling (\"Both\") has no documented compositing; treated as no repeat");
   }
-  if (f & (TEX_TINT | TEX_RGB_TINT)) mctx.warn(chunk + "/MAT_MAP_TILING", "map tint (luma/RGB) is not modelled; ignored");
-  if (f & TEX_SAT) mctx.info(chunk + "/MAT_MAP_TILING", "summed-area filtering requested; ordinary filtering is used");
-  if (f & TEX_DONT_USE_ALPHA) mctx.info(chunk + "/MAT_MAP_TILING", "ignore-alpha flag kept only in source_3ds");
-  if (f & ~(TEX_DECAL | TEX_MIRROR | 0x0004 | TEX_INVERT | TEX_NOWRAP | TEX_SAT | TEX_ALPHA_SOURCE | TEX_TINT |
-            TEX_DONT_USE_ALPHA | TEX_RGB_TINT)) {
+  if (f & (TEX_TINT | TEX_RGB_TINT))
+    mctx.warn(chunk + "/MAT_MAP_TILING", "map tint (luma/RGB) is not modelled; ignored");
+  if (f & TEX_SAT)
+    mctx.info(chunk + "/MAT_MAP_TILING", "summed-area filtering requested; ordinary filtering is used");
+  if (f & TEX_DONT_USE_ALPHA)
+    mctx.info(chunk + "/MAT_MAP_TILING", "ignore-alpha flag kept only in source_3ds");
+  if (f & ~(TEX_DECAL | TEX_MIRROR | 0x0004 | TEX_INVERT | TEX_NOWRAP | TEX_SAT | TEX_ALPHA_SOURCE |
+            TEX_TINT | TEX_DONT_USE_ALPHA | TEX_RGB_TINT)) {
     mctx.warn(chunk + "/MAT_MAP_TILING", "unknown tiling bits " + hexOffset(f) + " ignored");
   }
 
@@ -167,7 +185,9 @@ std::optional<TextureMap> mapTexture(const raw::MapBlock& blk, raw::MapSlot slot
   if (blk.col1 || blk.col2 || blk.rcol || blk.gcol || blk.bcol) {
     if (!(f & (TEX_TINT | TEX_RGB_TINT))) mctx.info(chunk, "tint colours present but tinting is off");
   }
-  if (blk.bump_percent) mctx.info(chunk + "/MAT_BUMP_PERCENT", "bump amount " + std::to_string(*blk.bump_percent) + " kept in source_3ds");
+  if (blk.bump_percent)
+    mctx.info(chunk + "/MAT_BUMP_PERCENT",
+              "bump amount " + std::to_string(*blk.bump_percent) + " kept in source_3ds");
   return m;
 }
 
@@ -175,14 +195,22 @@ std::optional<TextureMap> mapTexture(const raw::MapBlock& blk, raw::MapSlot slot
 
 MapChannel channelForSlot(raw::MapSlot slot) {
   switch (slot) {
-    case raw::MapSlot::Texture1: return MapChannel::Diffuse;
-    case raw::MapSlot::Texture2: return MapChannel::Texture2;
-    case raw::MapSlot::Opacity: return MapChannel::Opacity;
-    case raw::MapSlot::Bump: return MapChannel::Bump;
-    case raw::MapSlot::Specular: return MapChannel::Specular;
-    case raw::MapSlot::Shininess: return MapChannel::SpecularLevel;
-    case raw::MapSlot::SelfIllum: return MapChannel::SelfIllum;
-    case raw::MapSlot::Reflection: return MapChannel::Reflection;
+    case raw::MapSlot::Texture1:
+      return MapChannel::Diffuse;
+    case raw::MapSlot::Texture2:
+      return MapChannel::Texture2;
+    case raw::MapSlot::Opacity:
+      return MapChannel::Opacity;
+    case raw::MapSlot::Bump:
+      return MapChannel::Bump;
+    case raw::MapSlot::Specular:
+      return MapChannel::Specular;
+    case raw::MapSlot::Shininess:
+      return MapChannel::SpecularLevel;
+    case raw::MapSlot::SelfIllum:
+      return MapChannel::SelfIllum;
+    case raw::MapSlot::Reflection:
+      return MapChannel::Reflection;
   }
   return MapChannel::Diffuse;
 }
@@ -209,9 +237,12 @@ Material mapMaterial(const raw::Material& raw, Diagnostics& diag) {
 
   // Glossiness = MAT_SHININESS as a fraction (3ds Max Glossiness, NOT an exponent);
   // level = MAT_SHIN2PCT / 100, range [0, 9.99] (SDK paramblock 0–999 %).
-  if (raw.shininess) m.glossiness = mapFraction(*raw.shininess, 0.0f, 1.0f, def.glossiness, "MAT_SHININESS", ctx);
-  if (raw.shin2pct) m.specular_level = mapFraction(*raw.shin2pct, 0.0f, 9.99f, def.specular_level, "MAT_SHIN2PCT", ctx);
-  if (raw.shin3pct) ctx.info("MAT_SHIN3PCT", "undocumented third shininess percentage; kept in source_3ds only");
+  if (raw.shininess)
+    m.glossiness = mapFraction(*raw.shininess, 0.0f, 1.0f, def.glossiness, "MAT_SHININESS", ctx);
+  if (raw.shin2pct)
+    m.specular_level = mapFraction(*raw.shin2pct, 0.0f, 9.99f, def.specular_level, "MAT_SHIN2PCT", ctx);
+  if (raw.shin3pct)
+    ctx.info("MAT_SHIN3PCT", "undocumented third shininess percentage; kept in source_3ds only");
 
   if (raw.transparency) {
     const float t = mapFraction(*raw.transparency, 0.0f, 1.0f, 0.0f, "MAT_TRANSPARENCY", ctx);
@@ -220,14 +251,17 @@ Material mapMaterial(const raw::Material& raw, Diagnostics& diag) {
   if (raw.xpfall || raw.use_xpfall || raw.xpfallin) {
     if (raw.use_xpfall) ctx.warn("MAT_XPFALL", "transparency falloff is not modelled; kept in source_3ds");
   }
-  if (raw.refblur && raw.use_refblur) ctx.warn("MAT_REFBLUR", "reflection blur is not modelled; kept in source_3ds");
-  if (raw.additive) ctx.warn("MAT_ADDITIVE", "additive transparency is not modelled (filter opacity is used)");
+  if (raw.refblur && raw.use_refblur)
+    ctx.warn("MAT_REFBLUR", "reflection blur is not modelled; kept in source_3ds");
+  if (raw.additive)
+    ctx.warn("MAT_ADDITIVE", "additive transparency is not modelled (filter opacity is used)");
   if (raw.decal) ctx.info("MAT_DECAL", "material decal flag kept in source_3ds only");
   if (raw.facemap) ctx.warn("MAT_FACEMAP", "face mapping is not modelled; the mesh UVs are used");
   if (raw.supersample) ctx.info("MAT_SUPERSMP", "supersampling flag kept in source_3ds only");
   if (raw.wireabs || raw.wire_size) {
     // MAT_WIRESIZE is written by 3ds Max on every material (1.0): only odd values are news.
-    if (raw.wire && raw.wire_size && *raw.wire_size != 1.0f) ctx.info("MAT_WIRESIZE", "wire size kept in source_3ds only");
+    if (raw.wire && raw.wire_size && *raw.wire_size != 1.0f)
+      ctx.info("MAT_WIRESIZE", "wire size kept in source_3ds only");
   }
   if (raw.acubic) ctx.info("MAT_ACUBIC", "automatic reflection map parameters kept in source_3ds only");
 
@@ -255,11 +289,21 @@ Material mapMaterial(const raw::Material& raw, Diagnostics& diag) {
         m.wire = true;
         ctx.warn("MAT_SHADING", "wire shading (0) is rendered as a solid Phong surface");
         break;
-      case 1: m.faceted = true; break;
-      case 2: ctx.warn("MAT_SHADING", "Gouraud shading (2) is evaluated per pixel with the Phong law"); break;
-      case 3: break;
-      case 4: ctx.warn("MAT_SHADING", "metal shading (4) is approximated by Phong (specular colour kept as stored)"); break;
-      default: ctx.warn("MAT_SHADING", "unknown shading value " + std::to_string(*raw.shading) + "; using Phong"); break;
+      case 1:
+        m.faceted = true;
+        break;
+      case 2:
+        ctx.warn("MAT_SHADING", "Gouraud shading (2) is evaluated per pixel with the Phong law");
+        break;
+      case 3:
+        break;
+      case 4:
+        ctx.warn("MAT_SHADING",
+                 "metal shading (4) is approximated by Phong (specular colour kept as stored)");
+        break;
+      default:
+        ctx.warn("MAT_SHADING", "unknown shading value " + std::to_string(*raw.shading) + "; using Phong");
+        break;
     }
   }
 
@@ -269,7 +313,8 @@ Material mapMaterial(const raw::Material& raw, Diagnostics& diag) {
       if (auto tm = mapTexture(*blk, slot, ctx)) m.map(channelForSlot(slot)) = std::move(*tm);
     }
     if (const auto& mask = raw.masks[i]) {
-      ctx.diag.warnAt(mask->offset, ctx.base + "/" + slotChunkName(slot) + " mask", "map masks are not modelled; ignored");
+      ctx.diag.warnAt(mask->offset, ctx.base + "/" + slotChunkName(slot) + " mask",
+                      "map masks are not modelled; ignored");
     }
   }
   if (m.map(MapChannel::SpecularLevel) && m.specular_level == 0.0f) {

@@ -41,7 +41,8 @@ UvAffine uvAffine(const TextureMap& map) {
   m.b = -k * su * sw;
   m.c = k * sv * sw;
   m.d = k * sv * cw;
-  const double px = 0.5 + static_cast<double>(map.uv_offset.x), py = 0.5 + static_cast<double>(map.uv_offset.y);
+  const double px = 0.5 + static_cast<double>(map.uv_offset.x),
+               py = 0.5 + static_cast<double>(map.uv_offset.y);
   m.tx = -(m.a * px + m.b * py) + k * 0.5;
   m.ty = -(m.c * px + m.d * py) + k * 0.5;
   return m;

@@ -14,10 +14,9 @@
 //     doubling is about the UV origin); Clamp → t when inside [0,1]², else no texel (the base
 //     colour shows, as in 3ds Max with tiling off).
 // A positive U offset moves the map right on the surface, a positive W turns it clockwise.
-#include <optional>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 
 #include "model/material.h"
 

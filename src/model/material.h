@@ -5,11 +5,10 @@
 // (gamma-corrected, as 3ds Max of the paper's era shaded) values in [0,1].
 #include <array>
 #include <cmath>
-#include <optional>
-#include <string>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
+#include <string>
 
 namespace p3ds {
 
@@ -23,7 +22,17 @@ enum class Shader { Phong, Blinn };
 enum class KMode { Soften, InsideConst, OutsideConst };
 
 // Map channels of extras.phong.maps (docs/GLTF.md §3), in that order.
-enum class MapChannel { Diffuse, Specular, SpecularLevel, Glossiness, Opacity, Bump, SelfIllum, Reflection, Texture2 };
+enum class MapChannel {
+  Diffuse,
+  Specular,
+  SpecularLevel,
+  Glossiness,
+  Opacity,
+  Bump,
+  SelfIllum,
+  Reflection,
+  Texture2
+};
 inline constexpr size_t kMapChannelCount = 9;
 const char* mapChannelName(MapChannel c);  // "diffuse", "specular", "specular_level", ...
 
@@ -38,29 +47,29 @@ struct TextureMap {
   glm::vec2 uv_offset{0.0f};     // MAT_MAP_UOFFSET / VOFFSET
   float uv_rotation_deg = 0.0f;  // MAT_MAP_ANG, degrees
   Tiling tiling = Tiling::Wrap;
-  float blur = 0.0f;             // MAT_MAP_TEXBLUR fraction
-  bool invert = false;           // TEX_INVERT
-  bool alpha_source = false;     // TEX_ALPHA_SOURCE
+  float blur = 0.0f;          // MAT_MAP_TEXBLUR fraction
+  bool invert = false;        // TEX_INVERT
+  bool alpha_source = false;  // TEX_ALPHA_SOURCE
 };
 
 struct Material {
-  std::string name;                       // MAT_NAME
-  Shader shader = Shader::Phong;          // see MAT_SHADING in import/material.cpp
-  glm::vec3 ambient{150.0f / 255.0f};     // display RGB [0,1]; 3ds Max default 0.588 grey
-  glm::vec3 diffuse{150.0f / 255.0f};     // display RGB [0,1]; default 0.588 grey
-  glm::vec3 specular{229.0f / 255.0f};    // display RGB [0,1]; default 0.9 grey
-  float specular_level = 0.0f;            // fraction [0, 9.99] (UI %/100), linear outside the power
-  float glossiness = 0.1f;                // fraction [0, 1] (UI/100); n = 2^(10g) (Phong)
-  std::optional<float> exponent_override; // n >= 1 directly (figure 2, tests); unset = from glossiness
-  float soften = 0.1f;                    // [0, 1]
+  std::string name;                        // MAT_NAME
+  Shader shader = Shader::Phong;           // see MAT_SHADING in import/material.cpp
+  glm::vec3 ambient{150.0f / 255.0f};      // display RGB [0,1]; 3ds Max default 0.588 grey
+  glm::vec3 diffuse{150.0f / 255.0f};      // display RGB [0,1]; default 0.588 grey
+  glm::vec3 specular{229.0f / 255.0f};     // display RGB [0,1]; default 0.9 grey
+  float specular_level = 0.0f;             // fraction [0, 9.99] (UI %/100), linear outside the power
+  float glossiness = 0.1f;                 // fraction [0, 1] (UI/100); n = 2^(10g) (Phong)
+  std::optional<float> exponent_override;  // n >= 1 directly (figure 2, tests); unset = from glossiness
+  float soften = 0.1f;                     // [0, 1]
   KMode k_mode = KMode::Soften;
-  float k = 1.0f;                         // constant k for InsideConst / OutsideConst
-  float self_illum = 0.0f;                // mono self-illumination [0, 1]
+  float k = 1.0f;                             // constant k for InsideConst / OutsideConst
+  float self_illum = 0.0f;                    // mono self-illumination [0, 1]
   std::optional<glm::vec3> self_illum_color;  // colour mode self-illumination (display RGB)
-  float opacity = 1.0f;                   // [0, 1]; does not dim the highlight
-  bool two_sided = false;                 // MAT_TWO_SIDE
-  bool faceted = false;                   // MAT_SHADING flat: face normals
-  bool wire = false;                      // MAT_WIRE (kept; rendered solid)
+  float opacity = 1.0f;                       // [0, 1]; does not dim the highlight
+  bool two_sided = false;                     // MAT_TWO_SIDE
+  bool faceted = false;                       // MAT_SHADING flat: face normals
+  bool wire = false;                          // MAT_WIRE (kept; rendered solid)
   std::array<std::optional<TextureMap>, kMapChannelCount> maps;
 
   const std::optional<TextureMap>& map(MapChannel c) const { return maps[static_cast<size_t>(c)]; }

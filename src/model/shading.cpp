@@ -1,13 +1,12 @@
 // The 3ds Max Phong/Blinn law. Source of every formula: the 3ds Max SDK sample shaders
 // (stdShaders.cpp, Phong/Blinn Illum(); shaderUtil.h SoftSpline2), as docs/MODEL.md §2 states
-// them. The numerics follow docs/MODEL.md §7: every vector normalised here, the cosine clamped to [0,1] before the
-// power, no pow of a negative base, n ≥ 1, non-finite input replaced and counted.
+// them. The numerics follow docs/MODEL.md §7: every vector normalised here, the cosine clamped to [0,1]
+// before the power, no pow of a negative base, n ≥ 1, non-finite input replaced and counted.
 #include "model/shading.h"
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
@@ -26,7 +25,8 @@ float clampf(float v, float lo, float hi, float fallback) {
 }
 
 glm::vec3 clamp01(glm::vec3 v, glm::vec3 fallback) {
-  return {clampf(v.x, 0.0f, 1.0f, fallback.x), clampf(v.y, 0.0f, 1.0f, fallback.y), clampf(v.z, 0.0f, 1.0f, fallback.z)};
+  return {clampf(v.x, 0.0f, 1.0f, fallback.x), clampf(v.y, 0.0f, 1.0f, fallback.y),
+          clampf(v.z, 0.0f, 1.0f, fallback.z)};
 }
 
 // Normalises a float vector in double. Float magnitudes (denormal 1.4e-45 up to 3.4e38)
@@ -110,8 +110,8 @@ Material sanitizeMaterial(const Material& in, Diagnostics& diag, const std::stri
       v = fallback;
     } else if (v < lo || v > hi) {
       const float c = std::clamp(v, lo, hi);
-      diag.warn(at(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                             "]; clamped to " + std::to_string(c));
+      diag.warn(at(key), "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "]; clamped to " + std::to_string(c));
       v = c;
     }
   };
@@ -131,7 +131,8 @@ Material sanitizeMaterial(const Material& in, Diagnostics& diag, const std::stri
   if (m.exponent_override) {
     float& n = *m.exponent_override;
     if (!std::isfinite(n) || n <= 0.0f) {
-      diag.warn(at("exponent"), "specular exponent " + std::to_string(n) + " is not a usable power; no highlight");
+      diag.warn(at("exponent"),
+                "specular exponent " + std::to_string(n) + " is not a usable power; no highlight");
       m.exponent_override.reset();
       m.specular_level = 0.0f;
     } else if (n < 1.0f) {
@@ -150,7 +151,8 @@ Material sanitizeMaterial(const Material& in, Diagnostics& diag, const std::stri
         v = fallback;
       } else if (v < lo || v > hi) {
         const float c = std::clamp(v, lo, hi);
-        diag.warn(at(key.c_str()), "value " + std::to_string(v) + " out of range; clamped to " + std::to_string(c));
+        diag.warn(at(key.c_str()),
+                  "value " + std::to_string(v) + " out of range; clamped to " + std::to_string(c));
         v = c;
       }
     };
@@ -240,7 +242,8 @@ ShadingPoint makeShadingPoint(glm::vec3 N, glm::vec3 V) {
   return sp;
 }
 
-double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::vec3 L, glm::vec3 C, LightAccum& acc) {
+double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::vec3 L, glm::vec3 C,
+                       LightAccum& acc) {
   double l[3];
   if (!sp.valid || !normalize3(L, l)) {
     ++acc.rejected;
@@ -267,7 +270,8 @@ double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::
   const double nl = std::min(NL, 1.0);
 
   // 2. diffuse accumulator += (N·L)·C (kL = N·L for default lights: contrast 0, soft edge 0).
-  for (int i = 0; i < 3; ++i) acc.diffuse[i] = toFiniteFloat(static_cast<double>(acc.diffuse[i]) + nl * c3[i]);
+  for (int i = 0; i < 3; ++i)
+    acc.diffuse[i] = toFiniteFloat(static_cast<double>(acc.diffuse[i]) + nl * c3[i]);
 
   if (pm.path == SpecularPath::None) return 0.0;
 
@@ -320,7 +324,8 @@ double accumulateLight(const PreparedMaterial& pm, const ShadingPoint& sp, glm::
   if (lobe <= 0.0) return 0.0;
   // specular accumulator += lobe·C (the level is applied in finish(): it is the same for every
   // light of a hit, so level·Σ lobe·C = Σ level·lobe·C as in the SDK).
-  for (int i = 0; i < 3; ++i) acc.specular[i] = toFiniteFloat(static_cast<double>(acc.specular[i]) + lobe * c3[i]);
+  for (int i = 0; i < 3; ++i)
+    acc.specular[i] = toFiniteFloat(static_cast<double>(acc.specular[i]) + lobe * c3[i]);
   return lobe;
 }
 
@@ -335,8 +340,8 @@ HitColors baseColors(const PreparedMaterial& pm) {
   return hc;
 }
 
-ShadeResult finish(const PreparedMaterial& pm, const HitColors& hc_in, const LightAccum& acc_in, glm::vec3 scene_ambient,
-                   TermMask terms) {
+ShadeResult finish(const PreparedMaterial& pm, const HitColors& hc_in, const LightAccum& acc_in,
+                   glm::vec3 scene_ambient, TermMask terms) {
   ShadeResult r;
   uint32_t rej = 0;
   const glm::vec3 amb_col = cleanColor(hc_in.ambient, rej);
@@ -401,8 +406,8 @@ namespace {
 LD clampLD(LD v, LD lo, LD hi) { return v < lo ? lo : (v > hi ? hi : v); }
 }  // namespace
 
-ReferenceResult shadeReference(const Material& m, glm::vec3 Nf, glm::vec3 Vf, std::span<const LightSample> lights,
-                               glm::vec3 scene_ambient, TermMask terms) {
+ReferenceResult shadeReference(const Material& m, glm::vec3 Nf, glm::vec3 Vf,
+                               std::span<const LightSample> lights, glm::vec3 scene_ambient, TermMask terms) {
   ReferenceResult out{};
   // Exponent, straight from the law.
   const LD g = clampLD(static_cast<LD>(m.glossiness), 0, 1);
@@ -422,7 +427,8 @@ ReferenceResult shadeReference(const Material& m, glm::vec3 Nf, glm::vec3 Vf, st
       LD L[3];
       if (!normalizeLD(ls.L, L)) continue;
       LD C[3];
-      for (int i = 0; i < 3; ++i) C[i] = (std::isfinite(ls.C[i]) && ls.C[i] >= 0) ? static_cast<LD>(ls.C[i]) : 0;
+      for (int i = 0; i < 3; ++i)
+        C[i] = (std::isfinite(ls.C[i]) && ls.C[i] >= 0) ? static_cast<LD>(ls.C[i]) : 0;
       const LD NL = dotLD(N, L);
       if (NL <= 0) continue;
       for (int i = 0; i < 3; ++i) accD[i] += std::min(NL, 1.0L) * C[i];

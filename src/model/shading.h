@@ -29,9 +29,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <span>
-
 #include <glm/vec3.hpp>
+#include <span>
 
 #include "model/material.h"
 
@@ -60,11 +59,11 @@ Material sanitizeMaterial(const Material& m, Diagnostics& diag, const std::strin
 
 // The specular code path, chosen once from the material's feature set.
 enum class SpecularPath : uint8_t {
-  None,               // level 0 and no specular-level map: no highlight at all
-  PhongSoften,        // c = R·V, k = s(N·L/soften) inside the power (3ds Max)
-  PhongInside,        // c = R·V, x = k·c inside the power (KMode::InsideConst, or Soften with soften 0)
-  PhongOutside,       // c = R·V, k·c^n (KMode::OutsideConst)
-  BlinnSoften,        // c = N·H, same variants
+  None,          // level 0 and no specular-level map: no highlight at all
+  PhongSoften,   // c = R·V, k = s(N·L/soften) inside the power (3ds Max)
+  PhongInside,   // c = R·V, x = k·c inside the power (KMode::InsideConst, or Soften with soften 0)
+  PhongOutside,  // c = R·V, k·c^n (KMode::OutsideConst)
+  BlinnSoften,   // c = N·H, same variants
   BlinnInside,
   BlinnOutside,
 };
@@ -73,13 +72,13 @@ enum class SelfIllumMode : uint8_t { None, Mono, Color };
 
 struct PreparedMaterial {
   SpecularPath path = SpecularPath::None;
-  double n = 1.0;             // exponent, ≥ 1
-  double soften = 0.0;        // (0,1] when the path is *Soften
-  double inv_soften = 0.0;    // 1 / soften
-  double k = 1.0;             // [0,1]: constant k for *Inside / *Outside (1 for Soften with soften 0)
-  float level = 0.0f;         // base specular level [0, 9.99]
-  float opacity = 1.0f;       // base opacity [0,1]
-  float self_illum = 0.0f;    // base mono self-illum [0,1]
+  double n = 1.0;           // exponent, ≥ 1
+  double soften = 0.0;      // (0,1] when the path is *Soften
+  double inv_soften = 0.0;  // 1 / soften
+  double k = 1.0;           // [0,1]: constant k for *Inside / *Outside (1 for Soften with soften 0)
+  float level = 0.0f;       // base specular level [0, 9.99]
+  float opacity = 1.0f;     // base opacity [0,1]
+  float self_illum = 0.0f;  // base mono self-illum [0,1]
   SelfIllumMode self_illum_mode = SelfIllumMode::None;
   glm::vec3 self_illum_color{0.0f};
   glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};  // base colours, [0,1]
@@ -95,10 +94,10 @@ PreparedMaterial prepare(const Material& m);
 struct ShadingPoint {
   double N[3] = {0, 0, 1};
   double V[3] = {0, 0, 1};
-  double NV = 1.0;      // N·V
-  bool valid = false;   // false: N or V was NaN/Inf/zero — no light contributes
+  double NV = 1.0;     // N·V
+  bool valid = false;  // false: N or V was NaN/Inf/zero — no light contributes
   glm::vec3 N_in{0.0f, 0.0f, 1.0f}, V_in{0.0f, 0.0f, 1.0f};  // as given: the rare ill-conditioned
-                                                              // cases are recomputed from these
+                                                             // cases are recomputed from these
 };
 
 // Normalises N and V (double; scale by the largest component first so huge and tiny
@@ -136,12 +135,12 @@ struct TermMask {
 };
 
 struct ShadeResult {
-  glm::vec3 ambient{0.0f};   // (1−si)·scene_ambient·ambient colour            (before opacity)
-  glm::vec3 diffuse{0.0f};   // (1−si)·acc.diffuse·diffuse colour              (before opacity)
-  glm::vec3 self_illum{0.0f};// si·diffuse colour (mono) or the self-illum colour (colour mode)
-  glm::vec3 specular{0.0f};  // level·acc.specular·specular colour (never dimmed by opacity)
-  glm::vec3 total{0.0f};     // opacity·(selected of ambient, diffuse + self) + selected specular; unclamped
-  uint32_t rejected = 0;     // non-finite inputs replaced by 0
+  glm::vec3 ambient{0.0f};     // (1−si)·scene_ambient·ambient colour            (before opacity)
+  glm::vec3 diffuse{0.0f};     // (1−si)·acc.diffuse·diffuse colour              (before opacity)
+  glm::vec3 self_illum{0.0f};  // si·diffuse colour (mono) or the self-illum colour (colour mode)
+  glm::vec3 specular{0.0f};    // level·acc.specular·specular colour (never dimmed by opacity)
+  glm::vec3 total{0.0f};  // opacity·(selected of ambient, diffuse + self) + selected specular; unclamped
+  uint32_t rejected = 0;  // non-finite inputs replaced by 0
 };
 
 // After all lights. final = opacity·(ambient + diffuse + self) + specular, each term included
@@ -178,7 +177,8 @@ inline float cleanScalar(float v, float lo, float hi, uint32_t& rejected) {
   return std::clamp(v, lo, hi);
 }
 inline glm::vec3 cleanVec(glm::vec3 v, float lo, float hi, uint32_t& rejected) {
-  return {cleanScalar(v.x, lo, hi, rejected), cleanScalar(v.y, lo, hi, rejected), cleanScalar(v.z, lo, hi, rejected)};
+  return {cleanScalar(v.x, lo, hi, rejected), cleanScalar(v.y, lo, hi, rejected),
+          cleanScalar(v.z, lo, hi, rejected)};
 }
 
 // ---- reference -----------------------------------------------------------------------------
@@ -189,7 +189,8 @@ inline glm::vec3 cleanVec(glm::vec3 v, float lo, float hi, uint32_t& rejected) {
 struct ReferenceResult {
   long double ambient[3], diffuse[3], self_illum[3], specular[3], total[3];
 };
-ReferenceResult shadeReference(const Material& m, glm::vec3 N, glm::vec3 V, std::span<const LightSample> lights,
-                               glm::vec3 scene_ambient, TermMask terms = {});
+ReferenceResult shadeReference(const Material& m, glm::vec3 N, glm::vec3 V,
+                               std::span<const LightSample> lights, glm::vec3 scene_ambient,
+                               TermMask terms = {});
 
 }  // namespace p3ds

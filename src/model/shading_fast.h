@@ -22,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -46,7 +45,8 @@ inline FastMaterial makeFastMaterial(const PreparedMaterial& pm) {
             pm.path == SpecularPath::BlinnOutside;
   f.n = static_cast<float>(pm.n);
   switch (pm.path) {
-    case SpecularPath::None: break;
+    case SpecularPath::None:
+      break;
     case SpecularPath::PhongSoften:
     case SpecularPath::BlinnSoften:
       f.kout = 1.0f;
@@ -54,9 +54,13 @@ inline FastMaterial makeFastMaterial(const PreparedMaterial& pm) {
       f.inv_soften = static_cast<float>(pm.inv_soften);
       break;
     case SpecularPath::PhongInside:
-    case SpecularPath::BlinnInside: f.kout = 1.0f, f.kin = static_cast<float>(pm.k); break;
+    case SpecularPath::BlinnInside:
+      f.kout = 1.0f, f.kin = static_cast<float>(pm.k);
+      break;
     case SpecularPath::PhongOutside:
-    case SpecularPath::BlinnOutside: f.kout = static_cast<float>(pm.k); break;
+    case SpecularPath::BlinnOutside:
+      f.kout = static_cast<float>(pm.k);
+      break;
   }
   return f;
 }
@@ -92,14 +96,17 @@ inline float safePowFast(float x, float n) {
   m = big ? 0.5f * m : m;
   e = big ? e + 1 : e;
   const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
-  const float series = t * (2.0f + t2 * (2.0f / 3.0f + t2 * (2.0f / 5.0f + t2 * (2.0f / 7.0f + t2 * (2.0f / 9.0f)))));
+  const float series =
+      t * (2.0f + t2 * (2.0f / 3.0f + t2 * (2.0f / 5.0f + t2 * (2.0f / 7.0f + t2 * (2.0f / 9.0f)))));
   return static_cast<float>(e) + series * 1.44269504088896341f;  // ln m / ln 2
 }
 [[gnu::always_inline]] inline float exp2Poly(float y) {  // y ∈ [−126, 0]
   const int ii = static_cast<int>(y - 0.5f);  // y ≤ 0: rounds to nearest (halves down), f ∈ [−½, ½]
   const float f = (y - static_cast<float>(ii)) * 0.693147180559945309f;  // ln 2
   const float p =
-      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+      1.0f +
+      f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 +
+                                                                    f * (1.0f / 720 + f * (1.0f / 5040)))))));
   const uint32_t scale_bits = static_cast<uint32_t>(ii + 127) << 23;
   float scale;
   std::memcpy(&scale, &scale_bits, 4);
@@ -122,8 +129,8 @@ inline float safePowFast(float x, float n) {
 // One light of one hit: accumulateLight() for unit N, V (NV = N·V), L towards the light (any
 // length), C the light colour. Returns false, having added nothing, when the light must be
 // evaluated by accumulateLight() (L zero or non-finite, |N·L| < 1e-4, Blinn with |L̂ + V|² < 1e-4).
-[[gnu::always_inline]] inline bool accumulateLightFast(const FastMaterial& fm, glm::vec3 N, glm::vec3 V, float NV, glm::vec3 L, glm::vec3 C,
-                                LightAccum& acc) {
+[[gnu::always_inline]] inline bool accumulateLightFast(const FastMaterial& fm, glm::vec3 N, glm::vec3 V,
+                                                       float NV, glm::vec3 L, glm::vec3 C, LightAccum& acc) {
   const float len2 = glm::dot(L, L);
   if (!(len2 > 0.0f) || !(len2 < FLT_MAX)) return false;
   const glm::vec3 l = L * (1.0f / std::sqrt(len2));
@@ -167,7 +174,8 @@ namespace fast_detail {
 // overflow (they cannot when every input is in range and light colours are ≤ 1e30).
 // finish()'s step 4 in float: mono self-illumination si shows si·diffuse and dims ambient and
 // diffuse by (1 − si); the colour mode adds its colour and dims nothing.
-inline void selfIllumination(const PreparedMaterial& pm, float si, glm::vec3 dif_col, float& scale, glm::vec3& self) {
+inline void selfIllumination(const PreparedMaterial& pm, float si, glm::vec3 dif_col, float& scale,
+                             glm::vec3& self) {
   if (pm.self_illum_mode == SelfIllumMode::Mono) {
     scale = 1.0f - si;
     self = si * dif_col;
@@ -176,9 +184,11 @@ inline void selfIllumination(const PreparedMaterial& pm, float si, glm::vec3 dif
   }
 }
 
-[[gnu::always_inline]] inline ShadeResult combine(const PreparedMaterial& pm, glm::vec3 amb_col, glm::vec3 dif_col, glm::vec3 spe_col, float level,
-                           float opacity, float si, glm::vec3 ambient_light, glm::vec3 acc_d, glm::vec3 acc_s, TermMask terms,
-                           bool checked) {
+[[gnu::always_inline]] inline ShadeResult combine(const PreparedMaterial& pm, glm::vec3 amb_col,
+                                                  glm::vec3 dif_col, glm::vec3 spe_col, float level,
+                                                  float opacity, float si, glm::vec3 ambient_light,
+                                                  glm::vec3 acc_d, glm::vec3 acc_s, TermMask terms,
+                                                  bool checked) {
   ShadeResult r;
   float scale = 1.0f;
   glm::vec3 self(0.0f);
@@ -226,8 +236,8 @@ inline UntexturedTerms untexturedTerms(const PreparedMaterial& pm, glm::vec3 sce
 }
 
 // finish() in float (same cleaning, same rules, same outputs).
-inline ShadeResult finishFast(const PreparedMaterial& pm, const HitColors& hc, const LightAccum& acc, glm::vec3 scene_ambient,
-                              TermMask terms = {}) {
+inline ShadeResult finishFast(const PreparedMaterial& pm, const HitColors& hc, const LightAccum& acc,
+                              glm::vec3 scene_ambient, TermMask terms = {}) {
   uint32_t rej = 0;
   const glm::vec3 amb_col = cleanVec(hc.ambient, 0.0f, 1.0f, rej);
   const glm::vec3 dif_col = cleanVec(hc.diffuse, 0.0f, 1.0f, rej);
@@ -238,7 +248,8 @@ inline ShadeResult finishFast(const PreparedMaterial& pm, const HitColors& hc, c
   const glm::vec3 ambient_light = cleanVec(scene_ambient, 0.0f, FLT_MAX, rej);
   const glm::vec3 acc_d = cleanVec(acc.diffuse, 0.0f, FLT_MAX, rej);
   const glm::vec3 acc_s = cleanVec(acc.specular, 0.0f, FLT_MAX, rej);
-  ShadeResult r = fast_detail::combine(pm, amb_col, dif_col, spe_col, level, opacity, si, ambient_light, acc_d, acc_s, terms, true);
+  ShadeResult r = fast_detail::combine(pm, amb_col, dif_col, spe_col, level, opacity, si, ambient_light,
+                                       acc_d, acc_s, terms, true);
   r.rejected = rej;
   return r;
 }
@@ -247,10 +258,11 @@ inline ShadeResult finishFast(const PreparedMaterial& pm, const HitColors& hc, c
 // applied: prepare() has cleaned them), with a finite scene ambient in [0, 1e30] and an
 // accumulator filled by accumulateLightFast()/accumulateLight() from lights meeting
 // fastLightOk() (at most 1e6 of them): nothing can be non-finite or overflow, so nothing is checked.
-[[gnu::always_inline]] inline ShadeResult finishFastUntextured(const PreparedMaterial& pm, const LightAccum& acc, glm::vec3 scene_ambient,
-                                        TermMask terms = {}) {
-  return fast_detail::combine(pm, pm.ambient, pm.diffuse, pm.specular, pm.level, pm.opacity, pm.self_illum, scene_ambient,
-                              acc.diffuse, acc.specular, terms, false);
+[[gnu::always_inline]] inline ShadeResult finishFastUntextured(const PreparedMaterial& pm,
+                                                               const LightAccum& acc, glm::vec3 scene_ambient,
+                                                               TermMask terms = {}) {
+  return fast_detail::combine(pm, pm.ambient, pm.diffuse, pm.specular, pm.level, pm.opacity, pm.self_illum,
+                              scene_ambient, acc.diffuse, acc.specular, terms, false);
 }
 
 }  // namespace p3ds

@@ -6,10 +6,10 @@
 // of relative rotation keys, the squad's tangent construction and the ease curve.
 #include "model/tracks.h"
 
-#include <numbers>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <numbers>
 
 namespace p3ds {
 namespace {

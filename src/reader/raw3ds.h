@@ -10,12 +10,11 @@
 // keyframer's types (KFDATA) are in raw_keyframer.h.
 #include <array>
 #include <cstdint>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
 
 #include "reader/chunk_ids.h"
 #include "reader/raw_keyframer.h"
@@ -28,10 +27,10 @@ using RgbF = std::array<float, 3>;
 // The colour sub-chunks of one colour chunk (MAT_AMBIENT, MAT_DIFFUSE, MAT_SPECULAR,
 // AMBIENT_LIGHT, a light's colour). A repeated sub-chunk of one kind: the last one wins.
 struct ColorChunk {
-  std::optional<RgbF> color_f;        // 0x0010 COLOR_F, display (gamma-corrected) colour
-  std::optional<Rgb8> color_24;       // 0x0011 COLOR_24, display colour (3ds Max writes only this)
-  std::optional<Rgb8> lin_color_24;   // 0x0012 LIN_COLOR_24, linear colour
-  std::optional<RgbF> lin_color_f;    // 0x0013 LIN_COLOR_F, linear colour
+  std::optional<RgbF> color_f;       // 0x0010 COLOR_F, display (gamma-corrected) colour
+  std::optional<Rgb8> color_24;      // 0x0011 COLOR_24, display colour (3ds Max writes only this)
+  std::optional<Rgb8> lin_color_24;  // 0x0012 LIN_COLOR_24, linear colour
+  std::optional<RgbF> lin_color_f;   // 0x0013 LIN_COLOR_F, linear colour
 
   // Which one counts is the import layer's rule (import/material.h resolvedColor).
   bool empty() const { return !color_f && !color_24 && !lin_color_24 && !lin_color_f; }
@@ -42,8 +41,8 @@ struct ColorChunk {
 struct Percent {
   enum class Kind : uint8_t { Int, Float };
   Kind kind = Kind::Int;
-  int16_t int_value = 0;   // valid when kind == Int
-  float float_value = 0;   // valid when kind == Float
+  int16_t int_value = 0;  // valid when kind == Int
+  float float_value = 0;  // valid when kind == Float
   // As a fraction: int_value / 100, or float_value as is.
   double fraction() const { return kind == Kind::Int ? int_value / 100.0 : static_cast<double>(float_value); }
 };
@@ -98,36 +97,36 @@ struct Acubic {
 
 // One MAT_ENTRY 0xAFFF.
 struct Material {
-  std::optional<std::string> name;                   // 0xA000 MAT_NAME
-  std::optional<ColorChunk> ambient;                 // 0xA010 MAT_AMBIENT
-  std::optional<ColorChunk> diffuse;                 // 0xA020 MAT_DIFFUSE
-  std::optional<ColorChunk> specular;                // 0xA030 MAT_SPECULAR
-  std::optional<Percent> shininess;                  // 0xA040 MAT_SHININESS (3ds Max Glossiness)
-  std::optional<Percent> shin2pct;                   // 0xA041 MAT_SHIN2PCT (Specular Level)
-  std::optional<Percent> shin3pct;                   // 0xA042 MAT_SHIN3PCT (meaning undocumented)
-  std::optional<Percent> transparency;               // 0xA050 MAT_TRANSPARENCY
-  std::optional<Percent> xpfall;                     // 0xA052 MAT_XPFALL
-  std::optional<Percent> refblur;                    // 0xA053 MAT_REFBLUR
-  std::optional<Percent> self_ilpct;                 // 0xA084 MAT_SELF_ILPCT
-  std::optional<float> wire_size;                    // 0xA087 MAT_WIRESIZE
-  std::optional<int16_t> shading;                    // 0xA100 MAT_SHADING (0 wire..4 metal)
-  std::optional<Acubic> acubic;                      // 0xA310 MAT_ACUBIC
+  std::optional<std::string> name;      // 0xA000 MAT_NAME
+  std::optional<ColorChunk> ambient;    // 0xA010 MAT_AMBIENT
+  std::optional<ColorChunk> diffuse;    // 0xA020 MAT_DIFFUSE
+  std::optional<ColorChunk> specular;   // 0xA030 MAT_SPECULAR
+  std::optional<Percent> shininess;     // 0xA040 MAT_SHININESS (3ds Max Glossiness)
+  std::optional<Percent> shin2pct;      // 0xA041 MAT_SHIN2PCT (Specular Level)
+  std::optional<Percent> shin3pct;      // 0xA042 MAT_SHIN3PCT (meaning undocumented)
+  std::optional<Percent> transparency;  // 0xA050 MAT_TRANSPARENCY
+  std::optional<Percent> xpfall;        // 0xA052 MAT_XPFALL
+  std::optional<Percent> refblur;       // 0xA053 MAT_REFBLUR
+  std::optional<Percent> self_ilpct;    // 0xA084 MAT_SELF_ILPCT
+  std::optional<float> wire_size;       // 0xA087 MAT_WIRESIZE
+  std::optional<int16_t> shading;       // 0xA100 MAT_SHADING (0 wire..4 metal)
+  std::optional<Acubic> acubic;         // 0xA310 MAT_ACUBIC
   // Flag chunks (no payload): true when present.
-  bool self_illum = false;   // 0xA080 MAT_SELF_ILLUM
-  bool two_side = false;     // 0xA081 MAT_TWO_SIDE
-  bool decal = false;        // 0xA082 MAT_DECAL
-  bool additive = false;     // 0xA083 MAT_ADDITIVE
-  bool wire = false;         // 0xA085 MAT_WIRE
-  bool supersample = false;  // 0xA086 MAT_SUPERSMP
-  bool facemap = false;      // 0xA088 MAT_FACEMAP
-  bool xpfallin = false;     // 0xA08A MAT_XPFALLIN
-  bool phongsoft = false;    // 0xA08C MAT_PHONGSOFT
-  bool wireabs = false;      // 0xA08E MAT_WIREABS
-  bool use_xpfall = false;   // 0xA240 MAT_USE_XPFALL
-  bool use_refblur = false;  // 0xA250 MAT_USE_REFBLUR
+  bool self_illum = false;                                   // 0xA080 MAT_SELF_ILLUM
+  bool two_side = false;                                     // 0xA081 MAT_TWO_SIDE
+  bool decal = false;                                        // 0xA082 MAT_DECAL
+  bool additive = false;                                     // 0xA083 MAT_ADDITIVE
+  bool wire = false;                                         // 0xA085 MAT_WIRE
+  bool supersample = false;                                  // 0xA086 MAT_SUPERSMP
+  bool facemap = false;                                      // 0xA088 MAT_FACEMAP
+  bool xpfallin = false;                                     // 0xA08A MAT_XPFALLIN
+  bool phongsoft = false;                                    // 0xA08C MAT_PHONGSOFT
+  bool wireabs = false;                                      // 0xA08E MAT_WIREABS
+  bool use_xpfall = false;                                   // 0xA240 MAT_USE_XPFALL
+  bool use_refblur = false;                                  // 0xA250 MAT_USE_REFBLUR
   std::array<std::optional<MapBlock>, kMapSlotCount> maps;   // indexed by MapSlot
   std::array<std::optional<MapBlock>, kMapSlotCount> masks;  // indexed by MapSlot
-  uint64_t offset = 0;  // byte offset of the MAT_ENTRY header
+  uint64_t offset = 0;                                       // byte offset of the MAT_ENTRY header
 
   const std::optional<MapBlock>& map(MapSlot s) const { return maps[static_cast<size_t>(s)]; }
   const std::optional<MapBlock>& mask(MapSlot s) const { return masks[static_cast<size_t>(s)]; }
@@ -147,37 +146,37 @@ struct MaterialGroup {
 
 // N_TRI_OBJECT 0x4100.
 struct Mesh {
-  std::vector<glm::vec3> points;           // 0x4110 POINT_ARRAY, already in world space
-  std::vector<uint16_t> point_flags;       // 0x4111 POINT_FLAG_ARRAY
-  std::vector<glm::vec2> uvs;              // 0x4140 TEX_VERTS, one per point, V up
-  std::vector<Face> faces;                 // 0x4120 FACE_ARRAY (indices checked against points)
-  std::vector<MaterialGroup> groups;       // 0x4130 MSH_MAT_GROUP, in file order
-  std::vector<uint32_t> smoothing;         // 0x4150 SMOOTH_GROUP, empty or one per face
+  std::vector<glm::vec3> points;                // 0x4110 POINT_ARRAY, already in world space
+  std::vector<uint16_t> point_flags;            // 0x4111 POINT_FLAG_ARRAY
+  std::vector<glm::vec2> uvs;                   // 0x4140 TEX_VERTS, one per point, V up
+  std::vector<Face> faces;                      // 0x4120 FACE_ARRAY (indices checked against points)
+  std::vector<MaterialGroup> groups;            // 0x4130 MSH_MAT_GROUP, in file order
+  std::vector<uint32_t> smoothing;              // 0x4150 SMOOTH_GROUP, empty or one per face
   std::optional<std::array<float, 12>> matrix;  // 0x4160 MESH_MATRIX: X, Y, Z axes, origin
-  std::optional<uint8_t> color;            // 0x4165 MESH_COLOR
-  std::vector<std::string> boxmap;         // 0x4190 MSH_BOXMAP (6 names when present)
+  std::optional<uint8_t> color;                 // 0x4165 MESH_COLOR
+  std::vector<std::string> boxmap;              // 0x4190 MSH_BOXMAP (6 names when present)
 };
 
 // N_DIRECT_LIGHT 0x4600.
 struct Light {
   glm::vec3 position{0.0f};
-  std::optional<ColorChunk> color;          // COLOR_F etc. directly inside the light
-  std::optional<float> multiplier;          // 0x465B DL_MULTIPLIER
-  bool off = false;                         // 0x4620 DL_OFF
+  std::optional<ColorChunk> color;  // COLOR_F etc. directly inside the light
+  std::optional<float> multiplier;  // 0x465B DL_MULTIPLIER
+  bool off = false;                 // 0x4620 DL_OFF
   struct Spot {
     glm::vec3 target{0.0f};
     float hotspot_deg = 0, falloff_deg = 0;
   };
-  std::optional<Spot> spot;                 // 0x4610 DL_SPOTLIGHT
+  std::optional<Spot> spot;                                   // 0x4610 DL_SPOTLIGHT
   std::optional<float> attenuation_inner, attenuation_outer;  // 0x4659 / 0x465A DL_INNER/OUTER_RANGE
-  bool attenuate = false;                   // 0x4625 DL_ATTENUATE
+  bool attenuate = false;                                     // 0x4625 DL_ATTENUATE
 };
 
 // N_CAMERA 0x4700.
 struct Camera {
   glm::vec3 position{0.0f}, target{0.0f};
   float roll_deg = 0;
-  float lens_mm = 0;  // focal length of a 35 mm camera; fov_h = 2·atan(18 / lens)
+  float lens_mm = 0;                           // focal length of a 35 mm camera; fov_h = 2·atan(18 / lens)
   std::optional<float> near_range, far_range;  // 0x4720 CAM_RANGES
 };
 
@@ -192,16 +191,16 @@ struct Object {
 };
 
 struct File {
-  uint16_t root_id = 0;                       // 0x4D4D M3DMAGIC or 0x3DAA MLIBMAGIC
-  std::optional<uint32_t> m3d_version;        // 0x0002 M3D_VERSION
-  std::optional<uint32_t> mesh_version;       // 0x3D3E MESH_VERSION
-  std::optional<float> master_scale;          // 0x0100 MASTER_SCALE
-  std::optional<ColorChunk> ambient_light;    // 0x2100 AMBIENT_LIGHT (scene ambient)
-  std::vector<Material> materials;            // in file order (duplicates kept)
-  std::vector<Object> objects;                // in file order
-  std::optional<KeyframerHeader> keyframer;   // 0xB00A KFHDR (raw_keyframer.h)
-  std::optional<Keyframer> kfdata;            // 0xB000 KFDATA: segment and nodes (raw_keyframer.h)
-  uint64_t size = 0;                          // bytes of the file
+  uint16_t root_id = 0;                      // 0x4D4D M3DMAGIC or 0x3DAA MLIBMAGIC
+  std::optional<uint32_t> m3d_version;       // 0x0002 M3D_VERSION
+  std::optional<uint32_t> mesh_version;      // 0x3D3E MESH_VERSION
+  std::optional<float> master_scale;         // 0x0100 MASTER_SCALE
+  std::optional<ColorChunk> ambient_light;   // 0x2100 AMBIENT_LIGHT (scene ambient)
+  std::vector<Material> materials;           // in file order (duplicates kept)
+  std::vector<Object> objects;               // in file order
+  std::optional<KeyframerHeader> keyframer;  // 0xB00A KFHDR (raw_keyframer.h)
+  std::optional<Keyframer> kfdata;           // 0xB000 KFDATA: segment and nodes (raw_keyframer.h)
+  uint64_t size = 0;                         // bytes of the file
 };
 
 }  // namespace p3ds::raw

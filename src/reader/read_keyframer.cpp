@@ -36,7 +36,8 @@ bool keyHeader(Cursor& cur, raw::KeyHeader& h) {
 }
 
 template <class V, class ReadValue>
-std::optional<raw::Track<V>> track(Walker& w, const Chunk& c, uint64_t min_value_bytes, ReadValue&& readValue) {
+std::optional<raw::Track<V>> track(Walker& w, const Chunk& c, uint64_t min_value_bytes,
+                                   ReadValue&& readValue) {
   Cursor cur = w.payload(c);
   raw::Track<V> t;
   t.offset = c.start;
@@ -57,7 +58,8 @@ std::optional<raw::Track<V>> track(Walker& w, const Chunk& c, uint64_t min_value
     const uint64_t at = cur.pos();
     if (!keyHeader(cur, k.header) || !readValue(cur, k.value)) {
       w.error(at, "key " + std::to_string(i) + " of " + std::to_string(t.key_count) +
-                      " cut short by the end of the chunk; " + std::to_string(t.keys.size()) + " key(s) kept");
+                      " cut short by the end of the chunk; " + std::to_string(t.keys.size()) +
+                      " key(s) kept");
       return t;
     }
     t.keys.push_back(std::move(k));
@@ -86,7 +88,8 @@ raw::KeyframerNode node(Walker& w, const Chunk& nc) {
         Cursor cur = w.payload(c);
         raw::NodeHeader h;
         cur.str(h.name);
-        if (cur.u16(h.flags1) && cur.u16(h.flags2) && cur.u16(h.parent)) n.header = std::move(h);
+        if (cur.u16(h.flags1) && cur.u16(h.flags2) && cur.u16(h.parent))
+          n.header = std::move(h);
         else
           w.error(c.start, "node header cut short after the name \"" + h.name +
                                "\" (flags and parent need 6 bytes); ignored");
@@ -102,38 +105,57 @@ raw::KeyframerNode node(Walker& w, const Chunk& nc) {
       case PIVOT: {
         Cursor cur = w.payload(c);
         glm::vec3 v{0.0f};
-        if (cur.vec3(v)) n.pivot = v;
-        else w.shortPayload(c, 12);
+        if (cur.vec3(v))
+          n.pivot = v;
+        else
+          w.shortPayload(c, 12);
         break;
       }
       case BOUNDBOX: {
         Cursor cur = w.payload(c);
         std::array<glm::vec3, 2> b{};
-        if (cur.vec3(b[0]) && cur.vec3(b[1])) n.bound_box = b;
-        else w.shortPayload(c, 24);
+        if (cur.vec3(b[0]) && cur.vec3(b[1]))
+          n.bound_box = b;
+        else
+          w.shortPayload(c, 24);
         break;
       }
       case MORPH_SMOOTH:
         if (auto v = w.leaf<float>(c)) n.morph_smooth = *v;
         break;
-      case POS_TRACK_TAG: n.position = track<glm::vec3>(w, c, 12, vec3Value); break;
-      case SCL_TRACK_TAG: n.scale = track<glm::vec3>(w, c, 12, vec3Value); break;
-      case COL_TRACK_TAG: n.color = track<glm::vec3>(w, c, 12, vec3Value); break;
+      case POS_TRACK_TAG:
+        n.position = track<glm::vec3>(w, c, 12, vec3Value);
+        break;
+      case SCL_TRACK_TAG:
+        n.scale = track<glm::vec3>(w, c, 12, vec3Value);
+        break;
+      case COL_TRACK_TAG:
+        n.color = track<glm::vec3>(w, c, 12, vec3Value);
+        break;
       case ROT_TRACK_TAG:
         n.rotation = track<raw::RotationValue>(
             w, c, 16, [](Cursor& k, raw::RotationValue& v) { return k.f32(v.angle) && k.vec3(v.axis); });
         break;
-      case FOV_TRACK_TAG: n.fov = track<float>(w, c, 4, floatValue); break;
-      case ROLL_TRACK_TAG: n.roll = track<float>(w, c, 4, floatValue); break;
-      case HOT_TRACK_TAG: n.hotspot = track<float>(w, c, 4, floatValue); break;
-      case FALL_TRACK_TAG: n.falloff = track<float>(w, c, 4, floatValue); break;
+      case FOV_TRACK_TAG:
+        n.fov = track<float>(w, c, 4, floatValue);
+        break;
+      case ROLL_TRACK_TAG:
+        n.roll = track<float>(w, c, 4, floatValue);
+        break;
+      case HOT_TRACK_TAG:
+        n.hotspot = track<float>(w, c, 4, floatValue);
+        break;
+      case FALL_TRACK_TAG:
+        n.falloff = track<float>(w, c, 4, floatValue);
+        break;
       case MORPH_TRACK_TAG:
         n.morph = track<std::string>(w, c, 1, [](Cursor& k, std::string& v) { return k.str(v); });
         break;
       case HIDE_TRACK_TAG:
         n.hide = track<raw::NoValue>(w, c, 0, [](Cursor&, raw::NoValue&) { return true; });
         break;
-      default: break;
+      default:
+        break;
     }
   });
   return n;
@@ -145,12 +167,16 @@ void readKeyframer(Walker& w, const Chunk& kc, raw::File& file) {
   raw::Keyframer kf;
   w.walk(kc.payload(), kc.end, [&](const Chunk& c) {
     switch (c.id) {
-      case KFHDR: header(w, c, file); break;
+      case KFHDR:
+        header(w, c, file);
+        break;
       case KFSEG: {
         Cursor cur = w.payload(c);
         std::array<int32_t, 2> seg{};
-        if (cur.i32(seg[0]) && cur.i32(seg[1])) kf.segment = seg;
-        else w.shortPayload(c, 8);
+        if (cur.i32(seg[0]) && cur.i32(seg[1]))
+          kf.segment = seg;
+        else
+          w.shortPayload(c, 8);
         break;
       }
       case KFCURTIME:
@@ -162,8 +188,11 @@ void readKeyframer(Walker& w, const Chunk& kc, raw::File& file) {
       case TARGET_NODE_TAG:
       case LIGHT_NODE_TAG:
       case L_TARGET_NODE_TAG:
-      case SPOTLIGHT_NODE_TAG: kf.nodes.push_back(node(w, c)); break;
-      default: break;
+      case SPOTLIGHT_NODE_TAG:
+        kf.nodes.push_back(node(w, c));
+        break;
+      default:
+        break;
     }
   });
   file.kfdata = std::move(kf);

@@ -23,11 +23,11 @@
 namespace p3ds {
 
 struct ReadOptions {
-  bool materials = true;  // MAT_ENTRY
-  bool meshes = true;     // N_TRI_OBJECT contents (points, faces, groups, UVs, matrix)
-  bool lights = true;     // N_DIRECT_LIGHT
-  bool cameras = true;    // N_CAMERA
-  bool keyframer = true;  // KFDATA: KFHDR, KFSEG, KFCURTIME and every node with its tracks
+  bool materials = true;    // MAT_ENTRY
+  bool meshes = true;       // N_TRI_OBJECT contents (points, faces, groups, UVs, matrix)
+  bool lights = true;       // N_DIRECT_LIGHT
+  bool cameras = true;      // N_CAMERA
+  bool keyframer = true;    // KFDATA: KFHDR, KFSEG, KFCURTIME and every node with its tracks
   unsigned max_depth = 32;  // chunk nesting deeper than this is skipped with a diagnostic
 
   static ReadOptions materialsOnly() {
@@ -43,7 +43,8 @@ struct ReadResult {
   bool ok = false;  // false: not a 3DS/MLI file (diagnostics say why)
 };
 
-ReadResult read3ds(std::span<const uint8_t> bytes, const std::string& filename, const ReadOptions& options = {});
+ReadResult read3ds(std::span<const uint8_t> bytes, const std::string& filename,
+                   const ReadOptions& options = {});
 // Reads the file from disk first; an unreadable file gives ok = false with one error.
 ReadResult read3dsFile(const std::filesystem::path& path, const ReadOptions& options = {});
 

@@ -60,7 +60,8 @@ void fitDefaultView(Scene& scene) {
     }
   for (const auto& o : scene.objects) {
     if (o.type == ObjectDesc::Type::Mesh) continue;
-    const glm::vec3 e = o.type == ObjectDesc::Type::Sphere ? glm::vec3(o.radius) : glm::vec3(0.87f * glm::length(o.size));
+    const glm::vec3 e =
+        o.type == ObjectDesc::Type::Sphere ? glm::vec3(o.radius) : glm::vec3(0.87f * glm::length(o.size));
     lo = glm::min(lo, o.center - e);
     hi = glm::max(hi, o.center + e);
     any = true;

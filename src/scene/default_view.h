@@ -6,10 +6,10 @@
 namespace p3ds {
 
 struct SwatchOptions {
-  int size = 256;           // square image side, pixels
+  int size = 256;  // square image side, pixels
   int spp = 16;
-  bool checker = false;     // the sample slot's checkered Background
-  bool backlight = true;    // the sample slot's Backlight button (on by default in 3ds Max)
+  bool checker = false;   // the sample slot's checkered Background
+  bool backlight = true;  // the sample slot's Backlight button (on by default in 3ds Max)
 };
 
 // The sample slot (3ds Max's Material Editor; our numbers where its manuals give none):

@@ -7,12 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 #include <numbers>
 #include <string>
 #include <unordered_map>
-
-#include <glm/geometric.hpp>
-#include <glm/vec3.hpp>
 
 #include "core/paths.h"
 #include "import/material.h"

@@ -46,12 +46,12 @@ namespace p3ds {
 inline constexpr const char* kDefaultMaterialName = "3ds Max default";
 
 struct From3dsStats {
-  size_t objects = 0;            // NAMED_OBJECTs seen
-  size_t meshes = 0;             // TriMeshes made
-  size_t faces_in = 0;           // FACE_ARRAY entries read
-  size_t faces_degenerate = 0;   // dropped
-  size_t triangles = 0;          // written
-  size_t vertices = 0;           // output vertices (after splitting)
+  size_t objects = 0;           // NAMED_OBJECTs seen
+  size_t meshes = 0;            // TriMeshes made
+  size_t faces_in = 0;          // FACE_ARRAY entries read
+  size_t faces_degenerate = 0;  // dropped
+  size_t triangles = 0;         // written
+  size_t vertices = 0;          // output vertices (after splitting)
   size_t default_material_faces = 0;
 };
 

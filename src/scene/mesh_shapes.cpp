@@ -1,7 +1,7 @@
 #include "scene/mesh_shapes.h"
 
-#include <numbers>
 #include <cmath>
+#include <numbers>
 
 namespace p3ds {
 
@@ -16,7 +16,8 @@ TriMesh uvSphereMesh(glm::vec3 center, float radius, int rings, int segments) {
                         static_cast<float>(std::sin(th) * std::sin(ph)));
       m.positions.push_back(center + radius * n);
       m.normals.push_back(n);
-      m.uvs.emplace_back(static_cast<float>(j) / static_cast<float>(segments), 1.0f - static_cast<float>(i) / static_cast<float>(rings));
+      m.uvs.emplace_back(static_cast<float>(j) / static_cast<float>(segments),
+                         1.0f - static_cast<float>(i) / static_cast<float>(rings));
     }
   }
   const auto idx = [&](int i, int j) { return static_cast<uint32_t>(i * (segments + 1) + j); };

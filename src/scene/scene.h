@@ -3,17 +3,16 @@
 // JSON file (scene/scene_json.h, docs/SCENE.md) or from a .3ds file (scene/from3ds.h).
 // Neither consumer sees the reader's raw types.
 //
-// Coordinates: right-handed, world units. Scenes from JSON are Y-up (as the scene file's camera, docs/SCENE.md);
-// scenes from .3ds keep the file's Z-up coordinates, and `up_axis` says which, so the glTF
+// Coordinates: right-handed, world units. Scenes from JSON are Y-up (as the scene file's camera,
+// docs/SCENE.md); scenes from .3ds keep the file's Z-up coordinates, and `up_axis` says which, so the glTF
 // writer turns Z-up into Y-up and the tracer's fitted camera uses the right up vector.
 #include <array>
 #include <cstdint>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
 
 #include "model/keyframer.h"
 #include "model/material.h"
@@ -31,30 +30,30 @@ struct CameraDesc {
 
 struct ImageDesc {
   int width = 512, height = 512;
-  int spp = 16;                        // samples per pixel (stratified, fixed seed)
-  glm::vec3 background{0.2f};          // display RGB
-  bool checker = false;                // checkered background (sample slot's Background button)
+  int spp = 16;                // samples per pixel (stratified, fixed seed)
+  glm::vec3 background{0.2f};  // display RGB
+  bool checker = false;        // checkered background (sample slot's Background button)
 };
 
 struct LightDesc {
   enum class Type { Point, Directional };
   Type type = Type::Point;
-  glm::vec3 position{0.0f};            // point lights
+  glm::vec3 position{0.0f};                // point lights
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // directional: the direction the light travels
-  glm::vec3 color{1.0f};               // colour × multiplier; no distance attenuation
+  glm::vec3 color{1.0f};                   // colour × multiplier; no distance attenuation
 };
 
 // Indexed triangle mesh, split into primitives by material. Vertices are unique per
 // (position, normal, uv) so each attribute array has one entry per vertex.
 struct TriMesh {
   std::string name;
-  std::vector<glm::vec3> positions;    // world space (the .3ds POINT_ARRAY convention)
-  std::vector<glm::vec3> normals;      // unit length, from smoothing groups
-  std::vector<glm::vec2> uvs;          // empty, or one per vertex; 3ds convention (V up)
-  std::vector<uint32_t> indices;       // 3 per triangle
+  std::vector<glm::vec3> positions;  // world space (the .3ds POINT_ARRAY convention)
+  std::vector<glm::vec3> normals;    // unit length, from smoothing groups
+  std::vector<glm::vec2> uvs;        // empty, or one per vertex; 3ds convention (V up)
+  std::vector<uint32_t> indices;     // 3 per triangle
   struct Primitive {
-    int material = -1;                 // index into Scene::materials
-    uint32_t first_index = 0;          // offset into indices
+    int material = -1;         // index into Scene::materials
+    uint32_t first_index = 0;  // offset into indices
     uint32_t index_count = 0;
   };
   std::vector<Primitive> primitives;
@@ -64,12 +63,12 @@ struct TriMesh {
 struct ObjectDesc {
   enum class Type { Sphere, Box, Mesh };
   Type type = Type::Sphere;
-  int material = -1;                   // index into Scene::materials (spheres, boxes)
+  int material = -1;  // index into Scene::materials (spheres, boxes)
   glm::vec3 center{0.0f};
-  float radius = 1.0f;                 // sphere
-  glm::vec3 size{1.0f};                // box edge lengths
-  glm::vec3 rotation_deg{0.0f};        // box: rotations about X, then Y, then Z (degrees)
-  int mesh = -1;                       // index into Scene::meshes
+  float radius = 1.0f;           // sphere
+  glm::vec3 size{1.0f};          // box edge lengths
+  glm::vec3 rotation_deg{0.0f};  // box: rotations about X, then Y, then Z (degrees)
+  int mesh = -1;                 // index into Scene::meshes
 };
 
 // A keyframer node (.3ds KFDATA, docs/MODEL.md §13): the hierarchy that places mesh instances,
@@ -90,20 +89,20 @@ struct SceneNode {
 
 struct Scene {
   CameraDesc camera;
-  bool has_camera = true;              // false: the tracer fits a three-quarter view to the bounds
+  bool has_camera = true;  // false: the tracer fits a three-quarter view to the bounds
   ImageDesc image;
-  glm::vec3 ambient{0.0f};             // scene ambient light (display RGB)
+  glm::vec3 ambient{0.0f};  // scene ambient light (display RGB)
   bool shadows = true;
   bool term_ambient = true, term_diffuse = true, term_specular = true;
-  std::vector<LightDesc> lights;       // empty from a .3ds without lights: the tracer adds a key light
+  std::vector<LightDesc> lights;  // empty from a .3ds without lights: the tracer adds a key light
   std::vector<Material> materials;
   std::vector<TriMesh> meshes;
   std::vector<ObjectDesc> objects;
-  std::vector<SceneNode> nodes;        // empty: no keyframer (meshes drawn as stored)
+  std::vector<SceneNode> nodes;             // empty: no keyframer (meshes drawn as stored)
   int32_t first_frame = 0, last_frame = 0;  // the keyframer's segment (KFSEG), frames
   UpAxis up_axis = UpAxis::Y;
-  float master_scale = 1.0f;           // .3ds MASTER_SCALE (file units per... as stored; see from3ds.h)
-  std::string source_dir;              // folder of the scene file: relative texture names resolve here
+  float master_scale = 1.0f;  // .3ds MASTER_SCALE (file units per... as stored; see from3ds.h)
+  std::string source_dir;     // folder of the scene file: relative texture names resolve here
 };
 
 }  // namespace p3ds

@@ -5,9 +5,8 @@
 #include <cmath>
 #include <initializer_list>
 #include <map>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "core/file.h"
 #include "reader/reader.h"
@@ -28,14 +27,16 @@ class Checker : public JsonChecks {
   void keys(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) {
     allowOnly(obj, where, allowed);
   }
-  bool number(const json& v, const std::string& where, float& out, double lo, double hi, bool lo_open = false) {
+  bool number(const json& v, const std::string& where, float& out, double lo, double hi,
+              bool lo_open = false) {
     if (!v.is_number()) {
       error(where, "expected a number, got " + typeName(v));
       return false;
     }
     const double d = v.get<double>();
     if (!std::isfinite(d) || d < lo || d > hi || (lo_open && d <= lo)) {
-      error(where, "value " + v.dump() + " out of range " + (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
+      error(where,
+            "value " + v.dump() + " out of range " + (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
       return false;
     }
     out = static_cast<float>(d);
@@ -48,7 +49,8 @@ class Checker : public JsonChecks {
     }
     const double d = v.get<double>();
     if (d < static_cast<double>(lo) || d > static_cast<double>(hi)) {
-      error(where, "value " + v.dump() + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      error(where,
+            "value " + v.dump() + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
       return false;
     }
     out = static_cast<int>(d);
@@ -57,12 +59,15 @@ class Checker : public JsonChecks {
   bool vec3(const json& v, const std::string& where, glm::vec3& out, double lo = -1e30, double hi = 1e30,
             bool lo_open = false) {
     if (!v.is_array() || v.size() != 3) {
-      error(where, "expected an array of 3 numbers, got " + (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
+      error(where, "expected an array of 3 numbers, got " +
+                       (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
       return false;
     }
     glm::vec3 r;
     bool good = true;
-    for (size_t i = 0; i < 3; ++i) good = number(v[i], where + "[" + std::to_string(i) + "]", r[static_cast<int>(i)], lo, hi, lo_open) && good;
+    for (size_t i = 0; i < 3; ++i)
+      good = number(v[i], where + "[" + std::to_string(i) + "]", r[static_cast<int>(i)], lo, hi, lo_open) &&
+             good;
     if (good) out = r;
     return good;
   }
@@ -89,8 +94,10 @@ void readCamera(Checker& c, const json& j, CameraDesc& cam) {
   if (!(glm::vec3(d.x * d.x, d.y * d.y, d.z * d.z) != glm::vec3(0.0f)))
     c.error("camera", "eye and target are the same point");
   else {
-    const glm::vec3 cr(d.y * cam.up.z - d.z * cam.up.y, d.z * cam.up.x - d.x * cam.up.z, d.x * cam.up.y - d.y * cam.up.x);
-    if (cr.x == 0.0f && cr.y == 0.0f && cr.z == 0.0f) c.error("camera.up", "up is zero or parallel to the view direction");
+    const glm::vec3 cr(d.y * cam.up.z - d.z * cam.up.y, d.z * cam.up.x - d.x * cam.up.z,
+                       d.x * cam.up.y - d.y * cam.up.x);
+    if (cr.x == 0.0f && cr.y == 0.0f && cr.z == 0.0f)
+      c.error("camera.up", "up is zero or parallel to the view direction");
   }
 }
 
@@ -126,8 +133,10 @@ void readLights(Checker& c, const json& j, std::vector<LightDesc>& lights) {
     if (type == "point") {
       d.type = LightDesc::Type::Point;
       c.keys(l, where, {"type", "position", "color", "multiplier"});
-      if (l.contains("position")) c.vec3(l["position"], where + ".position", d.position);
-      else c.error(where + ".position", "missing (a point light needs a position)");
+      if (l.contains("position"))
+        c.vec3(l["position"], where + ".position", d.position);
+      else
+        c.error(where + ".position", "missing (a point light needs a position)");
     } else if (type == "directional") {
       d.type = LightDesc::Type::Directional;
       c.keys(l, where, {"type", "direction", "color", "multiplier"});
@@ -150,8 +159,8 @@ void readLights(Checker& c, const json& j, std::vector<LightDesc>& lights) {
 }
 
 // Merges a .3ds file's meshes and materials into `scene`.
-void merge3ds(Checker& c, const json& o, const std::string& where, const std::filesystem::path& base_dir, Scene& scene,
-              int material_override) {
+void merge3ds(Checker& c, const json& o, const std::string& where, const std::filesystem::path& base_dir,
+              Scene& scene, int material_override) {
   std::string file;
   if (!o.contains("file")) {
     c.error(where + ".file", "missing (a \"3ds\" object needs a file)");
@@ -179,15 +188,18 @@ void merge3ds(Checker& c, const json& o, const std::string& where, const std::fi
   ReadResult rr = read3dsFile(path);
   Diagnostics sub(path.string());
   if (!rr.ok) {
-    std::string why = rr.diagnostics.items().empty() ? "not a .3ds file" : rr.diagnostics.items().back().str();
+    std::string why =
+        rr.diagnostics.items().empty() ? "not a .3ds file" : rr.diagnostics.items().back().str();
     c.error(where + ".file", "cannot read \"" + file + "\": " + why);
     return;
   }
   From3dsResult fr = sceneFrom3ds(rr.file, sub);
   for (const auto& d : rr.diagnostics.items())
-    if (d.severity != Severity::Info) c.diag().add(Severity::Warning, d.offset, where + " (" + file + ") " + d.where, d.message);
+    if (d.severity != Severity::Info)
+      c.diag().add(Severity::Warning, d.offset, where + " (" + file + ") " + d.where, d.message);
   for (const auto& d : sub.items())
-    if (d.severity != Severity::Info) c.diag().add(Severity::Warning, d.offset, where + " (" + file + ") " + d.where, d.message);
+    if (d.severity != Severity::Info)
+      c.diag().add(Severity::Warning, d.offset, where + " (" + file + ") " + d.where, d.message);
   const int mat_base = static_cast<int>(scene.materials.size());
   if (material_override < 0)
     for (auto& m : fr.scene.materials) scene.materials.push_back(std::move(m));
@@ -199,7 +211,8 @@ void merge3ds(Checker& c, const json& o, const std::string& where, const std::fi
     if (up == "z")
       for (auto& n : mesh.normals) n = glm::vec3(n.x, n.z, -n.y);
     for (auto& prim : mesh.primitives)
-      prim.material = material_override >= 0 ? material_override : (prim.material >= 0 ? prim.material + mat_base : -1);
+      prim.material =
+          material_override >= 0 ? material_override : (prim.material >= 0 ? prim.material + mat_base : -1);
     ObjectDesc od;
     od.type = ObjectDesc::Type::Mesh;
     od.mesh = static_cast<int>(scene.meshes.size());
@@ -210,7 +223,8 @@ void merge3ds(Checker& c, const json& o, const std::string& where, const std::fi
 
 }  // namespace
 
-bool sceneFromJsonText(const std::string& text, const std::filesystem::path& base_dir, Scene& out, Diagnostics& diag) {
+bool sceneFromJsonText(const std::string& text, const std::filesystem::path& base_dir, Scene& out,
+                       Diagnostics& diag) {
   json doc;
   try {
     doc = json::parse(text);
@@ -240,10 +254,14 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
         std::string s;
         const std::string where = "terms[" + std::to_string(i) + "]";
         if (!c.string(t[i], where, s)) continue;
-        if (s == "ambient") scene.term_ambient = true;
-        else if (s == "diffuse") scene.term_diffuse = true;
-        else if (s == "specular") scene.term_specular = true;
-        else c.error(where, "unknown term \"" + s + "\" (expected ambient, diffuse or specular)");
+        if (s == "ambient")
+          scene.term_ambient = true;
+        else if (s == "diffuse")
+          scene.term_diffuse = true;
+        else if (s == "specular")
+          scene.term_specular = true;
+        else
+          c.error(where, "unknown term \"" + s + "\" (expected ambient, diffuse or specular)");
       }
     }
   }
@@ -317,7 +335,8 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
           c.keys(o, where, {"type", "center", "size", "rotation_deg", "material"});
           if (o.contains("center")) c.vec3(o["center"], where + ".center", od.center);
           if (o.contains("size")) c.vec3(o["size"], where + ".size", od.size, 0.0, 1e15, true);
-          if (o.contains("rotation_deg")) c.vec3(o["rotation_deg"], where + ".rotation_deg", od.rotation_deg, -1e6, 1e6);
+          if (o.contains("rotation_deg"))
+            c.vec3(o["rotation_deg"], where + ".rotation_deg", od.rotation_deg, -1e6, 1e6);
           od.material = materialFor(o, where);
           scene.objects.push_back(od);
         } else if (type == "3ds") {
@@ -325,7 +344,8 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
           const int mat = o.contains("material") ? materialFor(o, where) : -1;
           merge3ds(c, o, where, base_dir, scene, mat);
         } else {
-          c.error(where + ".type", "unknown object type \"" + type + "\" (expected \"sphere\", \"box\" or \"3ds\")");
+          c.error(where + ".type",
+                  "unknown object type \"" + type + "\" (expected \"sphere\", \"box\" or \"3ds\")");
         }
       }
     }

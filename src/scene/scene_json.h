@@ -35,7 +35,8 @@ inline constexpr long long kMaxImagePixels = 1LL << 26;
 inline constexpr int kMaxSpp = 4096;
 
 // Parses JSON text. `base_dir` is where relative file names ("3ds" objects, maps) resolve.
-bool sceneFromJsonText(const std::string& text, const std::filesystem::path& base_dir, Scene& out, Diagnostics& diag);
+bool sceneFromJsonText(const std::string& text, const std::filesystem::path& base_dir, Scene& out,
+                       Diagnostics& diag);
 // Reads the file (at most 64 MiB); diag's file name is the path as given.
 bool readSceneJson(const std::filesystem::path& path, Scene& out, Diagnostics& diag);
 

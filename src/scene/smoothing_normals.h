@@ -17,10 +17,9 @@
 //  - Every normal is unit length to float precision, finite, and has no −0 component.
 #include <array>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <span>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 namespace p3ds {
 

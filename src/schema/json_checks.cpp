@@ -6,19 +6,28 @@ using nlohmann::json;
 
 std::string JsonChecks::typeName(const json& v) {
   switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 
-std::string JsonChecks::join(const std::string& where, const std::string& key) { return where.empty() ? key : where + "." + key; }
+std::string JsonChecks::join(const std::string& where, const std::string& key) {
+  return where.empty() ? key : where + "." + key;
+}
 
 bool JsonChecks::object(const json& v, const std::string& where) {
   if (v.is_object()) return true;
@@ -26,7 +35,8 @@ bool JsonChecks::object(const json& v, const std::string& where) {
   return false;
 }
 
-void JsonChecks::allowOnly(const json& obj, const std::string& where, std::initializer_list<const char*> allowed) {
+void JsonChecks::allowOnly(const json& obj, const std::string& where,
+                           std::initializer_list<const char*> allowed) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     bool known = false;
     for (const char* a : allowed) known = known || it.key() == a;

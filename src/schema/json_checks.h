@@ -4,9 +4,8 @@
 // "lights.0.color"): a type mismatch says what was found instead, an unknown key lists the
 // keys allowed there. Readers derive from JsonChecks and add their own typed, ranged getters.
 #include <initializer_list>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/diag.h"
 
@@ -30,7 +29,8 @@ class JsonChecks {
 
   bool object(const nlohmann::json& v, const std::string& where);
   // Reports every key of obj not in `allowed`, at where.key.
-  void allowOnly(const nlohmann::json& obj, const std::string& where, std::initializer_list<const char*> allowed);
+  void allowOnly(const nlohmann::json& obj, const std::string& where,
+                 std::initializer_list<const char*> allowed);
   bool boolean(const nlohmann::json& v, const std::string& where, bool& out);
   bool string(const nlohmann::json& v, const std::string& where, std::string& out);
 

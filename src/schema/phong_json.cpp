@@ -31,17 +31,23 @@ json vec2Json(glm::vec2 v) { return json::array({shortest(v.x), shortest(v.y)});
 const char* shaderName(Shader s) { return s == Shader::Blinn ? "blinn" : "phong"; }
 const char* kModeName(KMode k) {
   switch (k) {
-    case KMode::Soften: return "soften";
-    case KMode::InsideConst: return "inside_const";
-    case KMode::OutsideConst: return "outside_const";
+    case KMode::Soften:
+      return "soften";
+    case KMode::InsideConst:
+      return "inside_const";
+    case KMode::OutsideConst:
+      return "outside_const";
   }
   return "soften";
 }
 const char* tilingName(Tiling t) {
   switch (t) {
-    case Tiling::Wrap: return "wrap";
-    case Tiling::Mirror: return "mirror";
-    case Tiling::Clamp: return "clamp";
+    case Tiling::Wrap:
+      return "wrap";
+    case Tiling::Mirror:
+      return "mirror";
+    case Tiling::Clamp:
+      return "clamp";
   }
   return "wrap";
 }
@@ -69,7 +75,8 @@ class Reader : public JsonChecks {
     }
     for (int i = 0; i < N; ++i) {
       if (!v[static_cast<size_t>(i)].is_number()) {
-        error(join(where, std::to_string(i)), "expected a number, got " + typeName(v[static_cast<size_t>(i)]));
+        error(join(where, std::to_string(i)),
+              "expected a number, got " + typeName(v[static_cast<size_t>(i)]));
         return false;
       }
       out[i] = static_cast<float>(v[static_cast<size_t>(i)].get<double>());
@@ -88,7 +95,6 @@ class Reader : public JsonChecks {
     out = {a[0], a[1]};
     return true;
   }
-
 };
 
 }  // namespace
@@ -144,28 +150,32 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
   Material m;
   Reader r(diag);
   if (!r.object(j, where)) return m;
-  r.allowOnly(j, where,
-              {"version", "name", "shader", "ambient", "diffuse", "specular", "specular_level", "glossiness", "exponent",
-               "exponent_override", "soften", "k_mode", "k", "self_illum", "opacity", "two_sided", "faceted", "wire", "maps",
-               "source_3ds"});
+  r.allowOnly(j, where, {"version",   "name",           "shader",     "ambient",    "diffuse",
+                         "specular",  "specular_level", "glossiness", "exponent",   "exponent_override",
+                         "soften",    "k_mode",         "k",          "self_illum", "opacity",
+                         "two_sided", "faceted",        "wire",       "maps",       "source_3ds"});
   auto key = [&](const char* k) { return Reader::join(where, k); };
 
   if (j.contains("version")) {
     const json& v = j["version"];
     if (!v.is_number_integer() && !v.is_number_unsigned()) {
-      r.error(key("version"), "expected an integer, got " + (v.is_number() ? v.dump() : JsonChecks::typeName(v)));
+      r.error(key("version"),
+              "expected an integer, got " + (v.is_number() ? v.dump() : JsonChecks::typeName(v)));
     } else if (v.get<long long>() != kPhongJsonVersion) {
-      r.error(key("version"), "unsupported extras.phong version " + v.dump() + " (this program reads version " +
-                                  std::to_string(kPhongJsonVersion) + ")");
+      r.error(key("version"), "unsupported extras.phong version " + v.dump() +
+                                  " (this program reads version " + std::to_string(kPhongJsonVersion) + ")");
     }
   }
   if (j.contains("name")) r.string(j["name"], key("name"), m.name);
   if (j.contains("shader")) {
     std::string s;
     if (r.string(j["shader"], key("shader"), s)) {
-      if (s == "phong") m.shader = Shader::Phong;
-      else if (s == "blinn") m.shader = Shader::Blinn;
-      else r.error(key("shader"), "unknown shader \"" + s + "\" (expected phong or blinn)");
+      if (s == "phong")
+        m.shader = Shader::Phong;
+      else if (s == "blinn")
+        m.shader = Shader::Blinn;
+      else
+        r.error(key("shader"), "unknown shader \"" + s + "\" (expected phong or blinn)");
     }
   }
   if (j.contains("ambient")) r.vec3(j["ambient"], key("ambient"), m.ambient);
@@ -177,10 +187,15 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
   if (j.contains("k_mode")) {
     std::string s;
     if (r.string(j["k_mode"], key("k_mode"), s)) {
-      if (s == "soften") m.k_mode = KMode::Soften;
-      else if (s == "inside_const") m.k_mode = KMode::InsideConst;
-      else if (s == "outside_const") m.k_mode = KMode::OutsideConst;
-      else r.error(key("k_mode"), "unknown k_mode \"" + s + "\" (expected soften, inside_const or outside_const)");
+      if (s == "soften")
+        m.k_mode = KMode::Soften;
+      else if (s == "inside_const")
+        m.k_mode = KMode::InsideConst;
+      else if (s == "outside_const")
+        m.k_mode = KMode::OutsideConst;
+      else
+        r.error(key("k_mode"),
+                "unknown k_mode \"" + s + "\" (expected soften, inside_const or outside_const)");
     }
   }
   if (j.contains("k")) r.number(j["k"], key("k"), m.k);
@@ -192,7 +207,8 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
     } else if (v.is_number()) {
       r.number(v, key("self_illum"), m.self_illum);
     } else {
-      r.error(key("self_illum"), "expected a number (mono) or an array of 3 numbers (colour), got " + JsonChecks::typeName(v));
+      r.error(key("self_illum"),
+              "expected a number (mono) or an array of 3 numbers (colour), got " + JsonChecks::typeName(v));
     }
   }
   if (j.contains("opacity")) r.number(j["opacity"], key("opacity"), m.opacity);
@@ -224,13 +240,17 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
         for (size_t c = 0; c < kMapChannelCount; ++c)
           if (it.key() == mapChannelName(static_cast<MapChannel>(c))) channel = static_cast<int>(c);
         if (channel < 0) {
-          r.error(cw, "unknown map channel (expected diffuse, specular, specular_level, glossiness, opacity, bump, "
-                      "self_illum, reflection or texture2)");
+          r.error(
+              cw,
+              "unknown map channel (expected diffuse, specular, specular_level, glossiness, opacity, bump, "
+              "self_illum, reflection or texture2)");
           continue;
         }
         const json& mj = it.value();
         if (!r.object(mj, cw)) continue;
-        r.allowOnly(mj, cw, {"file", "amount", "uv_scale", "uv_offset", "uv_rotation_deg", "tiling", "blur", "invert", "alpha_source"});
+        r.allowOnly(mj, cw,
+                    {"file", "amount", "uv_scale", "uv_offset", "uv_rotation_deg", "tiling", "blur", "invert",
+                     "alpha_source"});
         TextureMap t;
         auto mk = [&](const char* k) { return Reader::join(cw, k); };
         if (!mj.contains("file")) {
@@ -241,14 +261,19 @@ Material materialFromJson(const json& j, Diagnostics& diag, const std::string& w
         if (mj.contains("amount")) r.number(mj["amount"], mk("amount"), t.amount);
         if (mj.contains("uv_scale")) r.vec2(mj["uv_scale"], mk("uv_scale"), t.uv_scale);
         if (mj.contains("uv_offset")) r.vec2(mj["uv_offset"], mk("uv_offset"), t.uv_offset);
-        if (mj.contains("uv_rotation_deg")) r.number(mj["uv_rotation_deg"], mk("uv_rotation_deg"), t.uv_rotation_deg);
+        if (mj.contains("uv_rotation_deg"))
+          r.number(mj["uv_rotation_deg"], mk("uv_rotation_deg"), t.uv_rotation_deg);
         if (mj.contains("tiling")) {
           std::string s;
           if (r.string(mj["tiling"], mk("tiling"), s)) {
-            if (s == "wrap") t.tiling = Tiling::Wrap;
-            else if (s == "mirror") t.tiling = Tiling::Mirror;
-            else if (s == "clamp") t.tiling = Tiling::Clamp;
-            else r.error(mk("tiling"), "unknown tiling \"" + s + "\" (expected wrap, mirror or clamp)");
+            if (s == "wrap")
+              t.tiling = Tiling::Wrap;
+            else if (s == "mirror")
+              t.tiling = Tiling::Mirror;
+            else if (s == "clamp")
+              t.tiling = Tiling::Clamp;
+            else
+              r.error(mk("tiling"), "unknown tiling \"" + s + "\" (expected wrap, mirror or clamp)");
           }
         }
         if (mj.contains("blur")) r.number(mj["blur"], mk("blur"), t.blur);

@@ -32,9 +32,8 @@
 // `where` is the key path: `where` + "." + key (e.g. "materials.green.maps.diffuse.tiling").
 // Out-of-range numbers are clamped with a warning (model/shading.h sanitizeMaterial). Missing
 // keys keep the 3ds Max defaults of model/material.h.
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "model/material.h"
 

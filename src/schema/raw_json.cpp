@@ -33,10 +33,14 @@ bool getFloat(const json& j, float& out) {
   }
   if (j.is_string()) {
     const auto& s = j.get_ref<const std::string&>();
-    if (s == "nan") out = std::nanf("");
-    else if (s == "inf") out = INFINITY;
-    else if (s == "-inf") out = -INFINITY;
-    else return false;
+    if (s == "nan")
+      out = std::nanf("");
+    else if (s == "inf")
+      out = INFINITY;
+    else if (s == "-inf")
+      out = -INFINITY;
+    else
+      return false;
     return true;
   }
   return false;
@@ -71,11 +75,16 @@ bool colorFromJson(const json& j, raw::ColorChunk& c, std::string& err, const st
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     bool ok = false;
-    if (k == "COLOR_F") ok = getRgbf(*it, c.color_f.emplace());
-    else if (k == "LIN_COLOR_F") ok = getRgbf(*it, c.lin_color_f.emplace());
-    else if (k == "COLOR_24") ok = getRgb8(*it, c.color_24.emplace());
-    else if (k == "LIN_COLOR_24") ok = getRgb8(*it, c.lin_color_24.emplace());
-    else return err = key + "." + k + ": unknown colour sub-chunk", false;
+    if (k == "COLOR_F")
+      ok = getRgbf(*it, c.color_f.emplace());
+    else if (k == "LIN_COLOR_F")
+      ok = getRgbf(*it, c.lin_color_f.emplace());
+    else if (k == "COLOR_24")
+      ok = getRgb8(*it, c.color_24.emplace());
+    else if (k == "LIN_COLOR_24")
+      ok = getRgb8(*it, c.lin_color_24.emplace());
+    else
+      return err = key + "." + k + ": unknown colour sub-chunk", false;
     if (!ok) return err = key + "." + k + ": expected 3 numbers", false;
   }
   return true;
@@ -103,9 +112,9 @@ struct MapFloat {
   std::optional<float> raw::MapBlock::*field;
 };
 constexpr MapFloat kMapFloats[] = {
-    {"MAT_MAP_TEXBLUR", &raw::MapBlock::blur},       {"MAT_MAP_TEXBLUR_OLD", &raw::MapBlock::blur_old},
-    {"MAT_MAP_USCALE", &raw::MapBlock::u_scale},     {"MAT_MAP_VSCALE", &raw::MapBlock::v_scale},
-    {"MAT_MAP_UOFFSET", &raw::MapBlock::u_offset},   {"MAT_MAP_VOFFSET", &raw::MapBlock::v_offset},
+    {"MAT_MAP_TEXBLUR", &raw::MapBlock::blur},     {"MAT_MAP_TEXBLUR_OLD", &raw::MapBlock::blur_old},
+    {"MAT_MAP_USCALE", &raw::MapBlock::u_scale},   {"MAT_MAP_VSCALE", &raw::MapBlock::v_scale},
+    {"MAT_MAP_UOFFSET", &raw::MapBlock::u_offset}, {"MAT_MAP_VOFFSET", &raw::MapBlock::v_offset},
     {"MAT_MAP_ANG", &raw::MapBlock::rotation_deg},
 };
 struct MapRgb {
@@ -113,24 +122,26 @@ struct MapRgb {
   std::optional<raw::Rgb8> raw::MapBlock::*field;
 };
 constexpr MapRgb kMapRgbs[] = {
-    {"MAT_MAP_COL1", &raw::MapBlock::col1}, {"MAT_MAP_COL2", &raw::MapBlock::col2}, {"MAT_MAP_RCOL", &raw::MapBlock::rcol},
-    {"MAT_MAP_GCOL", &raw::MapBlock::gcol}, {"MAT_MAP_BCOL", &raw::MapBlock::bcol},
+    {"MAT_MAP_COL1", &raw::MapBlock::col1}, {"MAT_MAP_COL2", &raw::MapBlock::col2},
+    {"MAT_MAP_RCOL", &raw::MapBlock::rcol}, {"MAT_MAP_GCOL", &raw::MapBlock::gcol},
+    {"MAT_MAP_BCOL", &raw::MapBlock::bcol},
 };
 
 struct MatColor {
   const char* name;
   std::optional<raw::ColorChunk> raw::Material::*field;
 };
-constexpr MatColor kMatColors[] = {
-    {"MAT_AMBIENT", &raw::Material::ambient}, {"MAT_DIFFUSE", &raw::Material::diffuse}, {"MAT_SPECULAR", &raw::Material::specular}};
+constexpr MatColor kMatColors[] = {{"MAT_AMBIENT", &raw::Material::ambient},
+                                   {"MAT_DIFFUSE", &raw::Material::diffuse},
+                                   {"MAT_SPECULAR", &raw::Material::specular}};
 struct MatPercent {
   const char* name;
   std::optional<raw::Percent> raw::Material::*field;
 };
 constexpr MatPercent kMatPercents[] = {
-    {"MAT_SHININESS", &raw::Material::shininess},       {"MAT_SHIN2PCT", &raw::Material::shin2pct},
-    {"MAT_SHIN3PCT", &raw::Material::shin3pct},         {"MAT_TRANSPARENCY", &raw::Material::transparency},
-    {"MAT_XPFALL", &raw::Material::xpfall},             {"MAT_REFBLUR", &raw::Material::refblur},
+    {"MAT_SHININESS", &raw::Material::shininess},   {"MAT_SHIN2PCT", &raw::Material::shin2pct},
+    {"MAT_SHIN3PCT", &raw::Material::shin3pct},     {"MAT_TRANSPARENCY", &raw::Material::transparency},
+    {"MAT_XPFALL", &raw::Material::xpfall},         {"MAT_REFBLUR", &raw::Material::refblur},
     {"MAT_SELF_ILPCT", &raw::Material::self_ilpct},
 };
 struct MatFlag {
@@ -138,12 +149,18 @@ struct MatFlag {
   bool raw::Material::*field;
 };
 constexpr MatFlag kMatFlags[] = {
-    {"MAT_SELF_ILLUM", &raw::Material::self_illum}, {"MAT_TWO_SIDE", &raw::Material::two_side},
-    {"MAT_DECAL", &raw::Material::decal},           {"MAT_ADDITIVE", &raw::Material::additive},
-    {"MAT_WIRE", &raw::Material::wire},             {"MAT_SUPERSMP", &raw::Material::supersample},
-    {"MAT_FACEMAP", &raw::Material::facemap},       {"MAT_XPFALLIN", &raw::Material::xpfallin},
-    {"MAT_PHONGSOFT", &raw::Material::phongsoft},   {"MAT_WIREABS", &raw::Material::wireabs},
-    {"MAT_USE_XPFALL", &raw::Material::use_xpfall}, {"MAT_USE_REFBLUR", &raw::Material::use_refblur},
+    {"MAT_SELF_ILLUM", &raw::Material::self_illum},
+    {"MAT_TWO_SIDE", &raw::Material::two_side},
+    {"MAT_DECAL", &raw::Material::decal},
+    {"MAT_ADDITIVE", &raw::Material::additive},
+    {"MAT_WIRE", &raw::Material::wire},
+    {"MAT_SUPERSMP", &raw::Material::supersample},
+    {"MAT_FACEMAP", &raw::Material::facemap},
+    {"MAT_XPFALLIN", &raw::Material::xpfallin},
+    {"MAT_PHONGSOFT", &raw::Material::phongsoft},
+    {"MAT_WIREABS", &raw::Material::wireabs},
+    {"MAT_USE_XPFALL", &raw::Material::use_xpfall},
+    {"MAT_USE_REFBLUR", &raw::Material::use_refblur},
 };
 
 bool mapFromJson(const json& j, raw::MapBlock& m, std::string& err, const std::string& key) {
@@ -202,8 +219,10 @@ json rawPercentToJson(const raw::Percent& p) {
 json rawMapToJson(const raw::MapBlock& m) {
   json j = json::object();
   if (m.amount) {
-    if (m.amount->kind == raw::Percent::Kind::Int) j["INT_PERCENTAGE"] = m.amount->int_value;
-    else j["FLOAT_PERCENTAGE"] = jf(m.amount->float_value);
+    if (m.amount->kind == raw::Percent::Kind::Int)
+      j["INT_PERCENTAGE"] = m.amount->int_value;
+    else
+      j["FLOAT_PERCENTAGE"] = jf(m.amount->float_value);
   }
   if (m.file) j["MAT_MAPNAME"] = jsonText(*m.file);
   if (m.tiling) j["MAT_MAP_TILING"] = *m.tiling;
@@ -226,8 +245,11 @@ json rawMaterialToJson(const raw::Material& m) {
   if (m.wire_size) j["MAT_WIRESIZE"] = jf(*m.wire_size);
   if (m.shading) j["MAT_SHADING"] = *m.shading;
   if (m.acubic)
-    j["MAT_ACUBIC"] = {{"shade", m.acubic->shade}, {"antialias", m.acubic->antialias}, {"flags", m.acubic->flags},
-                       {"map_size", m.acubic->map_size}, {"nth_frame", m.acubic->nth_frame}};
+    j["MAT_ACUBIC"] = {{"shade", m.acubic->shade},
+                       {"antialias", m.acubic->antialias},
+                       {"flags", m.acubic->flags},
+                       {"map_size", m.acubic->map_size},
+                       {"nth_frame", m.acubic->nth_frame}};
   for (const auto& f : kMatFlags)
     if (m.*f.field) j[f.name] = true;
   for (size_t i = 0; i < raw::kMapSlotCount; ++i) {
@@ -258,8 +280,9 @@ bool rawMaterialFromJson(const json& j, raw::Material& out, std::string& err) {
     }
     if (k == "MAT_ACUBIC") {
       raw::Acubic a;
-      if (!v.is_object() || v.size() != 5 || !getInt(v.value("shade", json()), a.shade) || !getInt(v.value("antialias", json()), a.antialias) ||
-          !getInt(v.value("flags", json()), a.flags) || !getInt(v.value("map_size", json()), a.map_size) ||
+      if (!v.is_object() || v.size() != 5 || !getInt(v.value("shade", json()), a.shade) ||
+          !getInt(v.value("antialias", json()), a.antialias) || !getInt(v.value("flags", json()), a.flags) ||
+          !getInt(v.value("map_size", json()), a.map_size) ||
           !getInt(v.value("nth_frame", json()), a.nth_frame))
         return err = k + ": expected {shade, antialias, flags, map_size, nth_frame} integers", false;
       m.acubic = a;
@@ -309,10 +332,14 @@ json objectFlagsJson(uint32_t flags) {
 }
 
 json meshSummary(const raw::Mesh& m) {
-  json j = {{"points", m.points.size()}, {"faces", m.faces.size()}, {"uvs", m.uvs.size()},
-            {"point_flags", m.point_flags.size()}, {"smoothing", m.smoothing.size()}};
+  json j = {{"points", m.points.size()},
+            {"faces", m.faces.size()},
+            {"uvs", m.uvs.size()},
+            {"point_flags", m.point_flags.size()},
+            {"smoothing", m.smoothing.size()}};
   json groups = json::array();
-  for (const auto& g : m.groups) groups.push_back({{"material", jsonText(g.material)}, {"faces", g.faces.size()}});
+  for (const auto& g : m.groups)
+    groups.push_back({{"material", jsonText(g.material)}, {"faces", g.faces.size()}});
   j["groups"] = groups;
   if (m.matrix) {
     json a = json::array();
@@ -339,13 +366,19 @@ json lightJson(const raw::Light& l) {
   if (l.attenuation_inner) j["DL_INNER_RANGE"] = jf(*l.attenuation_inner);
   if (l.attenuation_outer) j["DL_OUTER_RANGE"] = jf(*l.attenuation_outer);
   if (l.spot)
-    j["DL_SPOTLIGHT"] = {{"target", vec3(l.spot->target)}, {"hotspot_deg", jf(l.spot->hotspot_deg)}, {"falloff_deg", jf(l.spot->falloff_deg)}};
+    j["DL_SPOTLIGHT"] = {{"target", vec3(l.spot->target)},
+                         {"hotspot_deg", jf(l.spot->hotspot_deg)},
+                         {"falloff_deg", jf(l.spot->falloff_deg)}};
   return j;
 }
 
 json cameraJson(const raw::Camera& c) {
-  json j = {{"position", vec3(c.position)}, {"target", vec3(c.target)}, {"roll_deg", jf(c.roll_deg)}, {"lens_mm", jf(c.lens_mm)}};
-  if (c.near_range || c.far_range) j["CAM_RANGES"] = {jf(c.near_range.value_or(0.0f)), jf(c.far_range.value_or(0.0f))};
+  json j = {{"position", vec3(c.position)},
+            {"target", vec3(c.target)},
+            {"roll_deg", jf(c.roll_deg)},
+            {"lens_mm", jf(c.lens_mm)}};
+  if (c.near_range || c.far_range)
+    j["CAM_RANGES"] = {jf(c.near_range.value_or(0.0f)), jf(c.far_range.value_or(0.0f))};
   return j;
 }
 
@@ -435,7 +468,9 @@ json rawFileSummaryToJson(const raw::File& f) {
   }
   j["objects"] = objs;
   if (f.keyframer)
-    j["KFHDR"] = {{"revision", f.keyframer->revision}, {"name", jsonText(f.keyframer->name)}, {"animation_length", f.keyframer->animation_length}};
+    j["KFHDR"] = {{"revision", f.keyframer->revision},
+                  {"name", jsonText(f.keyframer->name)},
+                  {"animation_length", f.keyframer->animation_length}};
   if (f.kfdata) j["KFDATA"] = rawKeyframerToJson(*f.kfdata);
   j["writer"] = jsonText(writerHint(f));
   return j;

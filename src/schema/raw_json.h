@@ -20,10 +20,9 @@
 // (schema/json_text.h), so dump() never throws.
 // Floats are written with the shortest decimal that reads back as the same float; non-finite
 // floats (hostile files) as the strings "nan", "inf", "-inf" (JSON has no such numbers).
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "reader/raw3ds.h"
 #include "schema/json_text.h"

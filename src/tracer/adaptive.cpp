@@ -23,11 +23,11 @@ namespace p3ds {
 namespace {
 
 struct PixelAcc {
-  double sum[3] = {0, 0, 0};    // Σ n_b·m_b (unclamped: the output mean)
-  double csum[3] = {0, 0, 0};   // Σ n_b·clamp(m_b)
-  double csq[3] = {0, 0, 0};    // Σ n_b·clamp(m_b)²
-  uint32_t n = 0;               // samples
-  uint32_t k = 0;               // batches
+  double sum[3] = {0, 0, 0};   // Σ n_b·m_b (unclamped: the output mean)
+  double csum[3] = {0, 0, 0};  // Σ n_b·clamp(m_b)
+  double csq[3] = {0, 0, 0};   // Σ n_b·clamp(m_b)²
+  uint32_t n = 0;              // samples
+  uint32_t k = 0;              // batches
 };
 
 inline double clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
@@ -59,11 +59,14 @@ uint32_t squareBelow(uint32_t n, uint32_t floor) {
 
 }  // namespace
 
-uint64_t batchSeed(uint64_t seed, int batch) { return splitMix64(seed + static_cast<uint64_t>(batch) * 0x632BE59BD9B4E019ull); }
+uint64_t batchSeed(uint64_t seed, int batch) {
+  return splitMix64(seed + static_cast<uint64_t>(batch) * 0x632BE59BD9B4E019ull);
+}
 
 bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error) {
   if (o.batch_spp < 2 || o.batch_spp > 4096) {
-    error = "adaptive batch_spp " + std::to_string(o.batch_spp) + " out of range [2, 4096] (1 sample is the pixel centre: batches would agree)";
+    error = "adaptive batch_spp " + std::to_string(o.batch_spp) +
+            " out of range [2, 4096] (1 sample is the pixel centre: batches would agree)";
     return false;
   }
   if (o.min_batches < 2) {
@@ -89,12 +92,15 @@ bool validAdaptiveOptions(const AdaptiveOptions& o, std::string& error) {
   return true;
 }
 
-bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const BatchRenderer& render_batch, uint64_t seed,
-                    ImageF& out, AdaptiveStats& stats, std::string& error, const ParallelFor* parallel) {
+bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const BatchRenderer& render_batch,
+                    uint64_t seed, ImageF& out, AdaptiveStats& stats, std::string& error,
+                    const ParallelFor* parallel) {
   // body(begin, end) over [0, n): through `parallel` when given, else here.
   auto forRange = [parallel](size_t n, const std::function<void(size_t, size_t)>& body) {
-    if (parallel && n > 0) (*parallel)(n, body);
-    else if (n > 0) body(0, n);
+    if (parallel && n > 0)
+      (*parallel)(n, body);
+    else if (n > 0)
+      body(0, n);
   };
   const auto t0 = std::chrono::steady_clock::now();
   stats = AdaptiveStats{};
@@ -190,7 +196,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
         if (r > 0) {
           const size_t y0 = y >= static_cast<size_t>(r) ? y - static_cast<size_t>(r) : 0;
           const size_t x0 = x >= static_cast<size_t>(r) ? x - static_cast<size_t>(r) : 0;
-          const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)), x1 = std::min(W - 1, x + static_cast<size_t>(r));
+          const size_t y1 = std::min(H - 1, y + static_cast<size_t>(r)),
+                       x1 = std::min(W - 1, x + static_cast<size_t>(r));
           double sum = 0.0;
           for (size_t yy = y0; yy <= y1; ++yy)
             for (size_t xx = x0; xx <= x1; ++xx) sum += err[yy * W + xx];
@@ -239,7 +246,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
       if (e > tol) {
         // Samples to reach the tolerance if the error falls as 1/√N, between ×1.5 and ×2 of N
         // (fewer passes than small steps, and re-tested before the cap).
-        const double want = std::clamp(N * (e / tol) * (e / tol) - N, std::max(static_cast<double>(o.batch_spp), 0.5 * N), N);
+        const double want =
+            std::clamp(N * (e / tol) * (e / tol) - N, std::max(static_cast<double>(o.batch_spp), 0.5 * N), N);
         n = static_cast<uint32_t>(std::ceil(want));
       }
       n = std::min(n, max_spp - acc[i].n);
@@ -278,8 +286,8 @@ bool adaptiveSample(int width, int height, const AdaptiveOptions& o, const Batch
   return true;
 }
 
-bool renderAdaptive(const Scene& scene, const RenderOptions& options, const AdaptiveOptions& adaptive, RenderResult& out,
-                    AdaptiveStats& stats, Diagnostics& diag) {
+bool renderAdaptive(const Scene& scene, const RenderOptions& options, const AdaptiveOptions& adaptive,
+                    RenderResult& out, AdaptiveStats& stats, Diagnostics& diag) {
   const auto t0 = std::chrono::steady_clock::now();
   RenderStats total;
   std::vector<std::filesystem::path> textures_read;  // the maps, read once by prepare()
@@ -308,8 +316,11 @@ bool renderAdaptive(const Scene& scene, const RenderOptions& options, const Adap
   };
   std::string error;
   out = RenderResult{};
-  const ParallelFor parallel = [&renderer](size_t n, const std::function<void(size_t, size_t)>& body) { renderer.parallelFor(n, body); };
-  if (!adaptiveSample(scene.image.width, scene.image.height, adaptive, batch, options.seed, out.image, stats, error, &parallel)) {
+  const ParallelFor parallel = [&renderer](size_t n, const std::function<void(size_t, size_t)>& body) {
+    renderer.parallelFor(n, body);
+  };
+  if (!adaptiveSample(scene.image.width, scene.image.height, adaptive, batch, options.seed, out.image, stats,
+                      error, &parallel)) {
     if (!error.empty() && error != "batch render failed") diag.error("adaptive", error);
     return false;
   }

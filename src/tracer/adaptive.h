@@ -46,25 +46,26 @@
 namespace p3ds {
 
 struct AdaptiveOptions {
-  int batch_spp = 4;          // samples per pixel in each of the first batches (2×2 jittered grid), 2…4096; a square is best
-  int min_batches = 3;        // batches every pixel gets before it may stop, ≥ 2. 3, not 2: with
-                              // two batches e has 1 degree of freedom and a pixel whose two batches
-                              // agree by chance stops; on the swatch 3 halves the max error
-                              // (0.033 → 0.019) for the same time at equal RMSE (docs/PERFORMANCE.md)
-  int max_spp = 256;          // cap per pixel, ≥ batch_spp·min_batches, ≤ 4096
+  int batch_spp =
+      4;  // samples per pixel in each of the first batches (2×2 jittered grid), 2…4096; a square is best
+  int min_batches = 3;  // batches every pixel gets before it may stop, ≥ 2. 3, not 2: with
+                        // two batches e has 1 degree of freedom and a pixel whose two batches
+                        // agree by chance stops; on the swatch 3 halves the max error
+                        // (0.033 → 0.019) for the same time at equal RMSE (docs/PERFORMANCE.md)
+  int max_spp = 256;    // cap per pixel, ≥ batch_spp·min_batches, ≤ 4096
   float tolerance = 1.0f / 1024.0f;  // target standard error of a pixel (display units, [0,1] scale)
-  int neighbour_radius = 1;   // 0 disables the neighbour check
-  float spread = 0.1f;        // spread-check threshold (display units); > 1 disables it
+  int neighbour_radius = 1;          // 0 disables the neighbour check
+  float spread = 0.1f;               // spread-check threshold (display units); > 1 disables it
 };
 
 struct AdaptiveStats {
-  int passes = 0;             // batch-renderer calls
-  uint64_t samples = 0;       // Σ samples over all pixels
-  double mean_spp = 0.0;      // samples / pixels
-  int max_pixel_spp = 0;      // most samples any pixel got
+  int passes = 0;                          // batch-renderer calls
+  uint64_t samples = 0;                    // Σ samples over all pixels
+  double mean_spp = 0.0;                   // samples / pixels
+  int max_pixel_spp = 0;                   // most samples any pixel got
   double active_fraction_after_min = 0.0;  // fraction of pixels refined after the first test
-  std::vector<uint16_t> spp;  // final samples per pixel, row-major (for plots and tests)
-  double seconds = 0.0;       // wall time of the whole adaptive render
+  std::vector<uint16_t> spp;               // final samples per pixel, row-major (for plots and tests)
+  double seconds = 0.0;                    // wall time of the whole adaptive render
 };
 
 // Renders one batch: for every pixel i with counts[i] > 0, writes into out(x, y) the mean of

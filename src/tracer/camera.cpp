@@ -1,7 +1,6 @@
 #include "tracer/camera.h"
 
 #include <cmath>
-
 #include <glm/trigonometric.hpp>
 
 #include "tracer/render.h"

@@ -8,10 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <mutex>
-
-#include <glm/geometric.hpp>
 
 #include "tracer/embree_scene.h"
 
@@ -30,12 +29,13 @@ const EmbreeApi& embreeApi() {
     void* h = dlopen(kEmbreeLibrary, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
       const char* e = dlerror();
-      a.error = std::string("cannot load ") + kEmbreeLibrary + " (Debian package libembree3-3): " + (e ? e : "dlopen failed");
+      a.error = std::string("cannot load ") + kEmbreeLibrary +
+                " (Debian package libembree3-3): " + (e ? e : "dlopen failed");
       return a;
     }
-#define P3DS_EMBREE_LOOKUP(name)                                                                  \
-    a.name = reinterpret_cast<decltype(a.name)>(dlsym(h, #name));                                 \
-    if (!a.name && a.error.empty()) a.error = std::string(kEmbreeLibrary) + " has no symbol " #name;
+#define P3DS_EMBREE_LOOKUP(name)                                \
+  a.name = reinterpret_cast<decltype(a.name)>(dlsym(h, #name)); \
+  if (!a.name && a.error.empty()) a.error = std::string(kEmbreeLibrary) + " has no symbol " #name;
     P3DS_EMBREE_FUNCTIONS(P3DS_EMBREE_LOOKUP)
 #undef P3DS_EMBREE_LOOKUP
     return a;  // the handle stays open for the life of the process
@@ -48,7 +48,8 @@ namespace {
 void onEmbreeError(void* user, RTCError code, const char* str) {
   auto* sink = static_cast<EmbreeScene::ErrorSink*>(user);
   std::lock_guard<std::mutex> lock(sink->mu);
-  if (sink->first.empty()) sink->first = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
+  if (sink->first.empty())
+    sink->first = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (str ? str : "");
 }
 
 // Intersection filter: rejects a hit on a one-sided triangle seen from behind, so the ray goes
@@ -92,7 +93,9 @@ std::string EmbreeScene::build(const std::vector<TriMesh>& meshes,
     for (const auto& mesh : meshes) triangles += mesh.indices.size() / 3;
     // Below ~100k triangles a one-thread build is faster than starting Embree's thread pool.
     m.device = E.rtcNewDevice(triangles < 100000 ? "threads=1" : nullptr);
-    if (!m.device) return "Embree: cannot create a device (error " + std::to_string(static_cast<int>(E.rtcGetDeviceError(nullptr))) + ")";
+    if (!m.device)
+      return "Embree: cannot create a device (error " +
+             std::to_string(static_cast<int>(E.rtcGetDeviceError(nullptr))) + ")";
     E.rtcSetDeviceErrorFunction(m.device, onEmbreeError, &m.errors);
   }
   if (m.scene) E.rtcReleaseScene(m.scene);
@@ -115,10 +118,10 @@ std::string EmbreeScene::build(const std::vector<TriMesh>& meshes,
       copy[v * 3 + 1] = mesh.positions[v].y;
       copy[v * 3 + 2] = mesh.positions[v].z;
     }
-    E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, copy.data(), 0, 3 * sizeof(float),
-                               mesh.positions.size());
+    E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, copy.data(), 0,
+                                 3 * sizeof(float), mesh.positions.size());
     E.rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.indices.data(), 0,
-                               3 * sizeof(uint32_t), ntri);
+                                 3 * sizeof(uint32_t), ntri);
     if (i < one_sided.size() &&
         std::any_of(one_sided[i].begin(), one_sided[i].end(), [](uint8_t f) { return f != 0; })) {
       m.filters[i] = OneSided{&mesh, one_sided[i]};

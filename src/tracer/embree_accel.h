@@ -3,11 +3,10 @@
 // MeshAccel with one error callback; one triangle geometry per TriMesh, geometry id = index in
 // the vector given.
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "scene/scene.h"
 #include "tracer/geometry.h"
@@ -18,10 +17,10 @@ struct EmbreeScene;
 
 struct MeshHit {
   float t = 0.0f;
-  unsigned mesh = 0;       // index into the meshes given to build()
-  unsigned triangle = 0;   // triangle index within the mesh (indices[3*triangle ..])
+  unsigned mesh = 0;         // index into the meshes given to build()
+  unsigned triangle = 0;     // triangle index within the mesh (indices[3*triangle ..])
   float u = 0.0f, v = 0.0f;  // barycentrics: P = (1−u−v)·p0 + u·p1 + v·p2
-  glm::vec3 Ng{0.0f};      // unnormalised geometric normal (Embree's: (p1−p0)×(p2−p0)... as returned)
+  glm::vec3 Ng{0.0f};        // unnormalised geometric normal (Embree's: (p1−p0)×(p2−p0)... as returned)
 };
 
 class MeshAccel {

@@ -10,7 +10,6 @@
 // (ObjectDesc::rotation_deg), the ray brought into that frame relative to the centre.
 // Contract: d is unit length; a hit has t in (t_min, t_max); misses return false.
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
@@ -39,7 +38,8 @@ struct BoxGeom {
 glm::mat3 rotationXYZ(glm::vec3 deg);
 
 // Near intersection in (t_min, t_max). On a hit, t and `local` (hit point minus centre).
-inline bool intersectSphere(const SphereGeom& s, const Ray& ray, float t_min, float t_max, float& t, glm::vec3& local) {
+inline bool intersectSphere(const SphereGeom& s, const Ray& ray, float t_min, float t_max, float& t,
+                            glm::vec3& local) {
   const glm::vec3 f = ray.o - s.center;
   const float b = glm::dot(f, ray.d);  // d unit: a = 1, half-b form
   const glm::vec3 g = f - b * ray.d;
@@ -48,7 +48,7 @@ inline bool intersectSphere(const SphereGeom& s, const Ray& ray, float t_min, fl
   const float c = glm::dot(f, f) - s.r2;
   const float sq = std::sqrt(disc);
   const float q = b > 0.0f ? -b - sq : -b + sq;  // same sign as −b: no cancellation
-  float t0 = c / q, t1 = q;                        // roots of t² + 2bt + c (product c, sum −2b)
+  float t0 = c / q, t1 = q;                      // roots of t² + 2bt + c (product c, sum −2b)
   if (q == 0.0f) t0 = t1 = 0.0f;
   if (t0 > t1) std::swap(t0, t1);
   float th = t0;
@@ -62,8 +62,8 @@ inline bool intersectSphere(const SphereGeom& s, const Ray& ray, float t_min, fl
 }
 
 // On a hit: t, the local hit point and the outward face axis (0..2) and sign (±1).
-inline bool intersectBox(const BoxGeom& b, const Ray& ray, float t_min, float t_max, float& t, glm::vec3& local,
-                         int& axis, float& sign) {
+inline bool intersectBox(const BoxGeom& b, const Ray& ray, float t_min, float t_max, float& t,
+                         glm::vec3& local, int& axis, float& sign) {
   const glm::vec3 o = b.Rt * (ray.o - b.center);
   const glm::vec3 d = b.Rt * ray.d;
   float t_near = t_min, t_far = t_max;

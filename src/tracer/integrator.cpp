@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <limits>
 #include <optional>
-
-#include <glm/geometric.hpp>
 
 #include "model/shading.h"
 #include "model/shading_fast.h"

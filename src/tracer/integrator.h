@@ -3,7 +3,6 @@
 // (model/shading_fast.h, or model/shading.h when the fast path's preconditions fail or
 // RenderOptions::exact_shading), texture maps, and what lies behind a transparent surface.
 #include <cstdint>
-
 #include <glm/vec3.hpp>
 
 #include "tracer/geometry.h"

@@ -3,10 +3,9 @@
 // (tracer/geometry.h) and Embree meshes (tracer/embree_accel.h), and the surface at a hit:
 // position, normals facing the viewer, UVs and their footprint, material slot.
 #include <cstdint>
-#include <limits>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <limits>
 
 #include "tracer/embree_accel.h"
 #include "tracer/geometry.h"

@@ -5,7 +5,6 @@
 // surfaceAt(), model/shading_fast.h) operation for operation, so a lane's value is the one
 // the per-hit path gives.
 #include <cstdint>
-
 #include <glm/vec3.hpp>
 
 #include "tracer/embree_accel.h"

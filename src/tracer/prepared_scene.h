@@ -3,9 +3,8 @@
 // primitives, Embree's meshes, each material prepared for the exact and the fast law with its
 // texture maps, the lights, and which paths the scene may take (packet, fast, shadows).
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "core/diag.h"
 #include "model/shading.h"

@@ -56,10 +56,10 @@ namespace p3ds {
 inline constexpr uint64_t kDefaultSeed = 0x3D5u;
 
 struct RenderOptions {
-  int threads = 0;                // 0: every core (std::thread::hardware_concurrency)
-  uint64_t seed = kDefaultSeed;   // sample jitter
-  bool terms = false;             // also fill RenderResult::ambient/diffuse/specular/coverage
-  Progress* progress = nullptr;   // advanced once per image row
+  int threads = 0;               // 0: every core (std::thread::hardware_concurrency)
+  uint64_t seed = kDefaultSeed;  // sample jitter
+  bool terms = false;            // also fill RenderResult::ambient/diffuse/specular/coverage
+  Progress* progress = nullptr;  // advanced once per image row
   // Where texture maps are looked for (core/paths.h resolveTexture: the first is the model's
   // folder, the others --texture-path folders); empty → scene.source_dir alone.
   std::vector<std::filesystem::path> texture_dirs;
@@ -82,16 +82,16 @@ struct RenderStats {
   uint64_t packet_samples = 0;  // of shaded_samples, those shaded a packet at a time (tracer/packet.h)
   int threads = 0;
   size_t textures_loaded = 0;
-  double seconds = 0.0;         // rendering only (after preparation)
-  double prepare_seconds = 0.0; // building Embree, loading textures
-  uint32_t rejected = 0;        // shading inputs replaced by 0 (model/shading.h)
+  double seconds = 0.0;          // rendering only (after preparation)
+  double prepare_seconds = 0.0;  // building Embree, loading textures
+  uint32_t rejected = 0;         // shading inputs replaced by 0 (model/shading.h)
 };
 
 struct RenderResult {
-  ImageF image;                          // total, mean of samples, unclamped
-  ImageF ambient, diffuse, specular;     // with RenderOptions::terms: opacity·ambient,
-                                         // opacity·(diffuse + self-illum), specular; 0 on background
-  std::vector<float> coverage;           // with terms: fraction of samples that hit a surface
+  ImageF image;                       // total, mean of samples, unclamped
+  ImageF ambient, diffuse, specular;  // with RenderOptions::terms: opacity·ambient,
+                                      // opacity·(diffuse + self-illum), specular; 0 on background
+  std::vector<float> coverage;        // with terms: fraction of samples that hit a surface
   RenderStats stats;
   std::vector<std::filesystem::path> textures_read;  // resolved paths of the textures loaded
 };
@@ -119,7 +119,8 @@ class Renderer {
   // out.image is reused when it has the image's size already: then only the pixels sampled are
   // written (with pixel_spp, pixels of count 0 keep what they held). The term images, with
   // options.terms, are always fresh.
-  bool run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progress* progress, RenderResult& out, Diagnostics& diag);
+  bool run(uint64_t seed, const std::vector<uint16_t>* pixel_spp, Progress* progress, RenderResult& out,
+           Diagnostics& diag);
   // body(begin, end) over disjoint chunks covering [0, n), on the worker threads and the caller
   // (the adaptive sampler's per-pixel loops, between runs); returns when all are done. After
   // a successful prepare() only.

@@ -3,14 +3,14 @@
 // row's samples into packets of kPacket, traces them (tracer/packet.h) and shades each lane on
 // the packet path or per hit (tracer/integrator.h). Threads set FTZ/DAZ first: x^n at large n
 // produces denormals, which slow SSE/AVX arithmetic ~100× (docs/PERFORMANCE.md).
-#include "tracer/render.h"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
+
+#include "tracer/render.h"
 
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>

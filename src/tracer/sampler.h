@@ -3,9 +3,8 @@
 // an m×m jittered grid; otherwise spp strata along x with a shuffled y stratum each (Latin
 // hypercube). The jitter is a hash of (seed, pixel): the same for any thread count.
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec2.hpp>
+#include <vector>
 
 namespace p3ds::tracer {
 

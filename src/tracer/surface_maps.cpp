@@ -38,8 +38,9 @@ namespace {
 // the seam for a repeating map and clamps for mirrored (continuous at the edge) and clamped ones.
 TexWrap wrapFor(Tiling t) { return t == Tiling::Wrap ? TexWrap::Repeat : TexWrap::Clamp; }
 
-BoundMap bind(const std::optional<TextureMap>& map, const char* channel, const std::vector<std::filesystem::path>& dirs,
-              TextureCache& cache, Diagnostics& diag, const std::string& where) {
+BoundMap bind(const std::optional<TextureMap>& map, const char* channel,
+              const std::vector<std::filesystem::path>& dirs, TextureCache& cache, Diagnostics& diag,
+              const std::string& where) {
   BoundMap b;
   if (!map || map->file.empty()) return b;
   if (!(map->amount > 0.0f)) return b;  // amount 0: the map has no effect, never loaded
@@ -67,7 +68,8 @@ BoundMap bind(const std::optional<TextureMap>& map, const char* channel, const s
 inline std::optional<glm::vec3> lookup(const BoundMap& b, glm::vec2 uv, float uv_footprint) {
   const std::optional<glm::vec2> t = textureLookupUv(b.params, uv);
   if (!t) return std::nullopt;
-  const float texels = uv_footprint * b.uv_scale * static_cast<float>(std::max(b.texture->width(), b.texture->height()));
+  const float texels =
+      uv_footprint * b.uv_scale * static_cast<float>(std::max(b.texture->width(), b.texture->height()));
   // 3ds Max's texture blur widens the filter: blur 1 doubles the footprint (our choice).
   const float lod = texels > 0.0f ? std::log2(texels * (1.0f + b.params.blur)) : 0.0f;
   glm::vec3 c = b.texture->sample(*t, lod, b.wrap);
@@ -77,8 +79,9 @@ inline std::optional<glm::vec3> lookup(const BoundMap& b, glm::vec2 uv, float uv
 
 }  // namespace
 
-SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,
-                               Diagnostics& diag, const std::string& where, bool specular_lobe) {
+SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs,
+                               TextureCache& cache, Diagnostics& diag, const std::string& where,
+                               bool specular_lobe) {
   SurfaceMaps s;
   s.diffuse = bind(m.map(MapChannel::Diffuse), "diffuse", dirs, cache, diag, where);
   s.specular = bind(m.map(MapChannel::Specular), "specular", dirs, cache, diag, where);
@@ -95,7 +98,8 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
   if (m.exponent_override && m.map(MapChannel::Glossiness) && !m.map(MapChannel::Glossiness)->file.empty())
     ignored += "glossiness (exponent override)";
   for (MapChannel c : {MapChannel::Bump, MapChannel::Reflection, MapChannel::Texture2})
-    if (m.map(c) && !m.map(c)->file.empty()) ignored += (ignored.empty() ? "" : ", ") + std::string(mapChannelName(c));
+    if (m.map(c) && !m.map(c)->file.empty())
+      ignored += (ignored.empty() ? "" : ", ") + std::string(mapChannelName(c));
   if (m.self_illum_color && m.map(MapChannel::SelfIllum) && !m.map(MapChannel::SelfIllum)->file.empty())
     ignored += (ignored.empty() ? "" : ", ") + std::string("self_illum (colour mode)");
   if (!ignored.empty()) diag.warn(where + "/maps", "not rendered by the previewer: " + ignored);
@@ -105,7 +109,8 @@ SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesys
 unsigned applySurfaceMaps(const SurfaceMaps& maps, glm::vec2 uv, float uv_footprint, HitColors& hc) {
   unsigned n = 0;
   if (maps.diffuse) {
-    if (auto c = lookup(maps.diffuse, uv, uv_footprint)) hc.diffuse = blendColorMap(hc.diffuse, *c, maps.diffuse.params.amount);
+    if (auto c = lookup(maps.diffuse, uv, uv_footprint))
+      hc.diffuse = blendColorMap(hc.diffuse, *c, maps.diffuse.params.amount);
     ++n;
   }
   if (maps.specular) {
@@ -114,7 +119,8 @@ unsigned applySurfaceMaps(const SurfaceMaps& maps, glm::vec2 uv, float uv_footpr
     ++n;
   }
   if (maps.level) {
-    if (auto c = lookup(maps.level, uv, uv_footprint)) hc.level = modulateLevel(hc.level, monoOf(*c), maps.level.params.amount);
+    if (auto c = lookup(maps.level, uv, uv_footprint))
+      hc.level = modulateLevel(hc.level, monoOf(*c), maps.level.params.amount);
     ++n;
   }
   if (maps.opacity) {

@@ -13,13 +13,12 @@
 // outside [0,1]² leaves the base value. Filtering: bilinear + mip-maps, the level of detail
 // from the sample's footprint scaled by the transform's |det A|^½.
 #include <filesystem>
+#include <glm/vec2.hpp>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec2.hpp>
 
 #include "core/diag.h"
 #include "image/texture.h"
@@ -50,7 +49,7 @@ struct BoundMap {
   const MipTexture* texture = nullptr;
   TextureMap params;
   TexWrap wrap = TexWrap::Repeat;  // filter wrap at the edges of [0,1]² after textureLookupUv
-  float uv_scale = 1.0f;            // |det A|^½ of the map's UV transform
+  float uv_scale = 1.0f;           // |det A|^½ of the map's UV transform
   explicit operator bool() const { return texture != nullptr; }
 };
 
@@ -61,8 +60,9 @@ struct SurfaceMaps {
 
 // `specular_lobe`: the material's specular term is computed at all (PreparedMaterial::path is
 // not None); without it a glossiness map has no effect and is not loaded.
-SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs, TextureCache& cache,
-                               Diagnostics& diag, const std::string& where, bool specular_lobe);
+SurfaceMaps resolveSurfaceMaps(const Material& m, const std::vector<std::filesystem::path>& dirs,
+                               TextureCache& cache, Diagnostics& diag, const std::string& where,
+                               bool specular_lobe);
 
 // Applies the maps at uv; uv_footprint is the sample's footprint in UV units (before the map's
 // scale). Returns the number of texture lookups.

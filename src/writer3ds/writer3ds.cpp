@@ -92,8 +92,10 @@ void writeColorChunk(ChunkWriter& w, uint16_t id, const raw::ColorChunk& c) {
 }
 
 void writePercent(ChunkWriter& w, uint16_t id, const raw::Percent& p) {
-  if (p.kind == raw::Percent::Kind::Int) w.intPercent(id, p.int_value);
-  else w.floatPercent(id, p.float_value);
+  if (p.kind == raw::Percent::Kind::Int)
+    w.intPercent(id, p.int_value);
+  else
+    w.floatPercent(id, p.float_value);
 }
 
 void writeMapBlock(ChunkWriter& w, const raw::MapBlock& m) {

@@ -71,7 +71,8 @@ class ChunkWriter {
 };
 
 // Structures, each as one chunk with only its present fields.
-void writeColorChunk(ChunkWriter& w, uint16_t id, const raw::ColorChunk& c);  // COLOR_F, COLOR_24, LIN_COLOR_24, LIN_COLOR_F
+void writeColorChunk(ChunkWriter& w, uint16_t id,
+                     const raw::ColorChunk& c);  // COLOR_F, COLOR_24, LIN_COLOR_24, LIN_COLOR_F
 void writePercent(ChunkWriter& w, uint16_t id, const raw::Percent& p);
 void writeMapBlock(ChunkWriter& w, const raw::MapBlock& m);  // uses m.chunk_id
 void writeMaterial(ChunkWriter& w, const raw::Material& m);  // MAT_ENTRY

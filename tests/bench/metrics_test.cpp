@@ -1,12 +1,13 @@
 // The benchmark's error metrics, curve interpolation, tables and log-log plot (bench/), against
 // values worked by hand.
+#include "bench/metrics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "bench/metrics.h"
 #include "bench/svg_plot.h"
 
 namespace p3ds::bench {
@@ -58,7 +59,8 @@ TEST(CostAtError, ExactOnAPowerLaw) {
 
 TEST(CostAtError, UnsortedAndNonPositivePointsIgnored) {
   std::vector<CurvePoint> c = {{100, 0.01}, {0, 0.5}, {1, 0.1}, {-3, 0.05}};
-  EXPECT_NEAR(costAtError(c, std::sqrt(0.1 * 0.01)), 10.0, 1e-9);  // midway in log between (1, 0.1) and (100, 0.01)
+  EXPECT_NEAR(costAtError(c, std::sqrt(0.1 * 0.01)), 10.0,
+              1e-9);  // midway in log between (1, 0.1) and (100, 0.01)
 }
 
 TEST(Table, MarkdownAndTsv) {

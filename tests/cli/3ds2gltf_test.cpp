@@ -169,7 +169,8 @@ TEST_F(Cli3ds2gltf, TexturePathIsSearchedAfterTheModelFolder) {
   EXPECT_EQ(without.code, 0);
   EXPECT_NE(without.out.find("CHECKERB.PNG' not found"), std::string::npos) << without.out;
   EXPECT_FALSE(fs::exists(dir_ / "CheckerBoard.png"));
-  CliRun with = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " + q(dir_ / "extra"));
+  CliRun with = run(q(dir_ / "in" / "phong.3ds") + " -o " + q(dir_ / "b.gltf") + " --texture-path " +
+                    q(dir_ / "extra"));
   EXPECT_EQ(with.code, 0);
   EXPECT_EQ(with.out.find("CHECKERB.PNG' not found"), std::string::npos) << with.out;
   EXPECT_TRUE(fs::exists(dir_ / "CheckerBoard.png"));  // copied next to the output

@@ -1,15 +1,14 @@
 // phong3ds render / swatch as a user runs them: exit codes, outputs, metadata, and the lean
 // start-up (a PNG swatch works with the OpenImageIO plugin unreachable).
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
 #include "core/file.h"
@@ -77,9 +76,9 @@ TEST(CliPhong3ds, RenderSceneJsonAndTerms) {
     "materials": {"g": {"ambient": [0.1, 0.3, 0.1], "diffuse": [0.2, 0.55, 0.1], "specular_level": 0}},
     "objects": [{"type": "sphere", "material": "g"}]})")),
             "");
-  EXPECT_EQ(run((t.dir / "s.json").string() + " -o " + (t.dir / "o.png").string(), "") , 1);  // no command
-  EXPECT_EQ(run("render " + (t.dir / "s.json").string() + " -o " + (t.dir / "o.png").string() + " --terms-out " +
-                (t.dir / "t").string()),
+  EXPECT_EQ(run((t.dir / "s.json").string() + " -o " + (t.dir / "o.png").string(), ""), 1);  // no command
+  EXPECT_EQ(run("render " + (t.dir / "s.json").string() + " -o " + (t.dir / "o.png").string() +
+                " --terms-out " + (t.dir / "t").string()),
             0);
   ImageF img = readPng(t.dir / "o.png");
   // Centre pixel, head-on: ambient 0.15·0.3 + diffuse 0.55 (N·L = 1) → byte round(0.595·255).
@@ -112,7 +111,9 @@ TEST(CliPhong3ds, ExitCodes) {
   EXPECT_EQ(run("render " + (t.dir / "junk.3ds").string() + " -o " + out), 2);
   EXPECT_FALSE(fs::exists(out));
   // An output folder that does not exist: nothing written, exit 4.
-  EXPECT_EQ(run("swatch --params 'specular_level=1' --size 16 -o " + (t.dir / "no" / "such" / "dir.png").string()), 4);
+  EXPECT_EQ(
+      run("swatch --params 'specular_level=1' --size 16 -o " + (t.dir / "no" / "such" / "dir.png").string()),
+      4);
   // EXR without the plugin: exit 4 and no file.
   EXPECT_EQ(run("swatch --params 'specular_level=1' --size 16 -o " + (t.dir / "x.exr").string(),
                 "P3DS_OIIO_PLUGIN=/nonexistent/plugin.so"),
@@ -150,7 +151,8 @@ TEST(CliPhong3ds, SwatchOfACorpusFileOnePerMaterialAndSheet) {
   for (const auto& e : fs::directory_iterator(t.dir))
     if (e.path().filename().string().rfind("s_", 0) == 0) ++n;
   EXPECT_GE(n, 2);  // test1.3ds has several materials: one file each, s_<material>.png
-  EXPECT_EQ(run("swatch " + f.string() + " --size 32 --spp 1 --sheet -o " + (t.dir / "sheet.png").string()), 0);
+  EXPECT_EQ(run("swatch " + f.string() + " --size 32 --spp 1 --sheet -o " + (t.dir / "sheet.png").string()),
+            0);
   ImageF sheet = readPng(t.dir / "sheet.png");
   EXPECT_GE(sheet.width, 64);
   EXPECT_EQ(run("render " + f.string() + " --size 48 --spp 1 -o " + (t.dir / "r.png").string()), 0);

@@ -27,8 +27,8 @@ TEST(DosName83, TruncatesAndUpperCases) {
   EXPECT_EQ(dosName83("UVTransformTestImg.png"), "UVTRANSF.PNG");
   EXPECT_EQ(dosName83("wood.jpeg"), "WOOD.JPE");
   EXPECT_EQ(dosName83("short"), "SHORT");
-  EXPECT_EQ(dosName83("my file.tga"), "MYFILE.TGA");      // DOS drops spaces from the base
-  EXPECT_EQ(dosName83("a.b.c.bmp"), "ABC.BMP");           // and the dots before the last one
+  EXPECT_EQ(dosName83("my file.tga"), "MYFILE.TGA");     // DOS drops spaces from the base
+  EXPECT_EQ(dosName83("a.b.c.bmp"), "ABC.BMP");          // and the dots before the last one
   EXPECT_EQ(dosName83("eight888.png"), "EIGHT888.PNG");  // exactly 8: unchanged
 }
 
@@ -78,7 +78,7 @@ TEST(ResolveTexture, WindowsShortNameWithTilde) {
   writeImage(t.root / "beretta_slide.jpg", "c");
   const TextureLookup r = resolveTexture("BERETT~1.JPG", {t.root});
   ASSERT_TRUE(r.path);
-  EXPECT_EQ(*r.path, t.root / "beretta_grip.jpg");  // several candidates: the first in byte order
+  EXPECT_EQ(*r.path, t.root / "beretta_grip.jpg");              // several candidates: the first in byte order
   EXPECT_FALSE(resolveTexture("BERETT~1.PNG", {t.root}).path);  // the extension must match
   EXPECT_FALSE(resolveTexture("BERETT~X.JPG", {t.root}).path);  // '~' must be followed by digits
 }
@@ -101,10 +101,22 @@ TEST(ResolveTexture, RefusesEveryEscapeEvenWhenTheTargetExists) {
   writeImage(model / "ok.png", "OK");
   writeImage(model / "maps" / "wood.png", "WOOD");
   const std::string abs = (t.root / "secret.png").string();
-  const std::vector<std::string> hostile = {
-      "../secret.png", "..\\secret.png", "maps/../../secret.png", "maps\\..\\..\\secret.png", abs,
-      "/etc/passwd", "\\\\server\\share\\secret.png", "\\secret.png", "C:secret.png", "C:\\secret.png",
-      "c:/secret.png", std::string("ok.png\0../secret.png", 20), std::string("\0", 1), "", "..", "./../secret.png"};
+  const std::vector<std::string> hostile = {"../secret.png",
+                                            "..\\secret.png",
+                                            "maps/../../secret.png",
+                                            "maps\\..\\..\\secret.png",
+                                            abs,
+                                            "/etc/passwd",
+                                            "\\\\server\\share\\secret.png",
+                                            "\\secret.png",
+                                            "C:secret.png",
+                                            "C:\\secret.png",
+                                            "c:/secret.png",
+                                            std::string("ok.png\0../secret.png", 20),
+                                            std::string("\0", 1),
+                                            "",
+                                            "..",
+                                            "./../secret.png"};
   for (const auto& name : hostile) {
     const TextureLookup r = resolveTexture(name, {model});
     EXPECT_FALSE(r.path.has_value()) << "'" << name << "' resolved to " << r.path.value_or("");

@@ -103,7 +103,8 @@ ImageF tilePanels(const std::vector<ImageF>& panels) {
   ImageF out(l.width, l.height, glm::vec3(1.0f));
   for (size_t i = 0; i < panels.size(); ++i)
     for (int y = 0; y < panels[i].height; ++y)
-      for (int x = 0; x < panels[i].width; ++x) out.set(l.panels[i].x + x, l.panels[i].y + y, panels[i].at(x, y));
+      for (int x = 0; x < panels[i].width; ++x)
+        out.set(l.panels[i].x + x, l.panels[i].y + y, panels[i].at(x, y));
   return out;
 }
 
@@ -126,7 +127,8 @@ ImageF stripGolden(int number) {
     return {};
   }
   std::vector<ImageF> panels;
-  for (size_t i = 0; i < fig->panels.size(); ++i) panels.push_back(renderCatalogPanel(number, i, 64, 4).total);
+  for (size_t i = 0; i < fig->panels.size(); ++i)
+    panels.push_back(renderCatalogPanel(number, i, 64, 4).total);
   return tilePanels(panels);
 }
 
@@ -138,7 +140,8 @@ std::string fig2Golden(ImageF& out) {
   TempDir dir;
   const CosPowerPlot plot = makeCosPowerPlot();
   if (auto e = writeFileAtomic(dir.path / "fig2.svg", plot.svg); !e.empty()) return e;
-  const RasterizeResult r = rasterizeSvg(dir.path / "fig2.svg", dir.path / "fig2.png", plot.width, plot.height);
+  const RasterizeResult r =
+      rasterizeSvg(dir.path / "fig2.svg", dir.path / "fig2.png", plot.width, plot.height);
   if (!r.error.empty()) return r.error;
   std::vector<uint8_t> bytes;
   std::string err;

@@ -47,7 +47,8 @@ TEST(Pipeline, WritesEveryFigureAndAGalleryThatLinksOnlyExistingFiles) {
   }
   // Scene copies are the files rendered.
   for (const auto& fig : figureCatalog())
-    for (const auto& p : fig.panels) EXPECT_EQ(slurp(o / "scenes" / p.scene), std::string(*embeddedScene(p.scene)));
+    for (const auto& p : fig.panels)
+      EXPECT_EQ(slurp(o / "scenes" / p.scene), std::string(*embeddedScene(p.scene)));
 
   const std::string html = slurp(o / "index.html");
   // Every src="…" and href="…" whose value has no '#' (a scan, not std::regex: GCC 12 warns
@@ -68,11 +69,12 @@ TEST(Pipeline, WritesEveryFigureAndAGalleryThatLinksOnlyExistingFiles) {
   }
   // Strip sizes: index.html's expectation equals the PNG, and the layout of 48-px panels.
   ImageF strip;
-  ASSERT_EQ(decodePng([&] {
-              const std::string s = slurp(o / "fig5.png");
-              return std::vector<uint8_t>(s.begin(), s.end());
-            }(),
-                      strip),
+  ASSERT_EQ(decodePng(
+                [&] {
+                  const std::string s = slurp(o / "fig5.png");
+                  return std::vector<uint8_t>(s.begin(), s.end());
+                }(),
+                strip),
             "");
   const StripLayout l = layoutStrip(std::vector<std::pair<int, int>>(6, {48, 48}));
   EXPECT_EQ(strip.width, l.width);

@@ -3,8 +3,8 @@
 #include "seeds.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -220,7 +220,7 @@ std::vector<Seed> writerFixtures() {
     auto& n = h.kfdata->nodes;
     n[0].header->parent = 2;  // 0 → 2 → 0: a loop
     n[2].header->parent = 0;
-    n[1].header->parent = 1;  // itself
+    n[1].header->parent = 1;    // itself
     n[3].header->parent = 999;  // no such node
     n[1].position->keys[0].value = glm::vec3(std::nanf(""), 0, 0);
     n[1].rotation->keys[1].value.axis = glm::vec3(0);

@@ -61,8 +61,10 @@ inline raw::File cube(uint32_t smoothing) {
   raw::File f = baseFile();
   f.materials.push_back(colorMaterial("grey", {128, 128, 128}));
   raw::Mesh m;
-  m.points = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
-  const uint16_t q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+  m.points = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+              {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  const uint16_t q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                            {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
   for (const auto& s : q) {
     m.faces.push_back({s[0], s[1], s[2], 7});
     m.faces.push_back({s[0], s[2], s[3], 7});
@@ -193,9 +195,9 @@ inline raw::File library() {
 inline std::vector<uint8_t> checkerPng();
 
 inline std::vector<std::pair<std::string, raw::File>> all() {
-  return {{"quad.3ds", quad()},     {"cube_flat.3ds", cube(0)}, {"cube_smooth.3ds", cube(1)},
-          {"axes.3ds", axes()},     {"groups.3ds", groups()},   {"phong.3ds", phong()},
-          {"library.mli", library()},  {"big.3ds", bigStrip()}};
+  return {{"quad.3ds", quad()},       {"cube_flat.3ds", cube(0)}, {"cube_smooth.3ds", cube(1)},
+          {"axes.3ds", axes()},       {"groups.3ds", groups()},   {"phong.3ds", phong()},
+          {"library.mli", library()}, {"big.3ds", bigStrip()}};
 }
 
 namespace detail {

@@ -5,11 +5,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace p3ds::testgltf {
 
@@ -68,7 +67,8 @@ inline Gltf load(const std::filesystem::path& p) {
     }
   } else {
     g.doc = nlohmann::json::parse(b);
-    if (g.doc.contains("buffers")) g.bin = slurp(p.parent_path() / g.doc["buffers"][0]["uri"].get<std::string>());
+    if (g.doc.contains("buffers"))
+      g.bin = slurp(p.parent_path() / g.doc["buffers"][0]["uri"].get<std::string>());
   }
   return g;
 }

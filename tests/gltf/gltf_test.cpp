@@ -11,9 +11,9 @@
 #include <set>
 #include <string>
 
+#include "converters/3ds2gltf/convert.h"
 #include "core/paths.h"
 #include "fixtures.h"
-#include "converters/3ds2gltf/convert.h"
 #include "gltf/gltf_writer.h"
 #include "gltf_read.h"
 #include "import/material.h"
@@ -110,7 +110,8 @@ TEST_F(GltfTest, SmoothCubeHas8VerticesWithDiagonalNormals) {
   // Each corner touches 3 sides whose corner angles sum to 90° each: normal = position / √3.
   for (size_t v = 0; v < 8; ++v)
     for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(n[v * 3 + static_cast<size_t>(k)], pos[v * 3 + static_cast<size_t>(k)] / std::sqrt(3.0), 1e-6);
+      EXPECT_NEAR(n[v * 3 + static_cast<size_t>(k)], pos[v * 3 + static_cast<size_t>(k)] / std::sqrt(3.0),
+                  1e-6);
 }
 
 TEST_F(GltfTest, ZUpBecomesYUpAndVIsFlippedAndMatrixNotApplied) {
@@ -160,7 +161,9 @@ TEST_F(GltfTest, NonContiguousGroupsAndDefaultMaterial) {
   // Face 2 of A is (0, 2, 3): its positions, Y-up, are (0,0,0), (1,0,−1), (0,0,−1).
   std::vector<double> pos = g.accessor(prims[0]["attributes"]["POSITION"].get<int>());
   std::vector<double> ia = g.accessor(prims[0]["indices"].get<int>());
-  auto P = [&](size_t corner, int k) { return pos[static_cast<size_t>(ia[corner]) * 3 + static_cast<size_t>(k)]; };
+  auto P = [&](size_t corner, int k) {
+    return pos[static_cast<size_t>(ia[corner]) * 3 + static_cast<size_t>(k)];
+  };
   EXPECT_EQ(P(4, 0), 1.0);
   EXPECT_EQ(P(4, 2), -1.0);
   EXPECT_EQ(P(5, 0), 0.0);
@@ -217,8 +220,8 @@ TEST_F(GltfTest, PhongMaterialPbrExtensionsAndExtras) {
   }
   // extras.phong: docs/GLTF.md §3 keys, the file's values, and the raw fields.
   const auto& ph = m["extras"]["phong"];
-  for (const char* k : {"version", "shader", "ambient", "diffuse", "specular", "specular_level", "glossiness", "exponent",
-                        "soften", "self_illum", "opacity", "two_sided", "maps", "source_3ds"})
+  for (const char* k : {"version", "shader", "ambient", "diffuse", "specular", "specular_level", "glossiness",
+                        "exponent", "soften", "self_illum", "opacity", "two_sided", "maps", "source_3ds"})
     EXPECT_TRUE(ph.contains(k)) << k;
   EXPECT_NEAR(ph["diffuse"][0].get<double>(), 51.0 / 255.0, 1e-6);
   EXPECT_NEAR(ph["ambient"][2].get<double>(), 30.0 / 255.0, 1e-6);
@@ -259,7 +262,8 @@ TEST_F(GltfTest, MaterialLibraryConvertsMaterialsOnly) {
   ASSERT_EQ(g.doc["materials"].size(), 2u);
   EXPECT_FALSE(g.doc.contains("meshes"));
   EXPECT_FALSE(g.doc.contains("buffers"));
-  EXPECT_NEAR(g.doc["materials"][1]["extensions"]["KHR_materials_specular"]["specularFactor"].get<double>(), 0.4, 1e-6);
+  EXPECT_NEAR(g.doc["materials"][1]["extensions"]["KHR_materials_specular"]["specularFactor"].get<double>(),
+              0.4, 1e-6);
 }
 
 // Converts `in`, reads extras.phong back, compares with the mapping of the raw file.
@@ -405,9 +409,9 @@ TEST(TextureLookup, LinksInsideFollowedOutsideRefusedFilesAreNotFolders) {
   touch(model / "Maps" / "Wood.png");
   touch(model / "plain.png");
   touch(root / "outside.png");
-  fs::create_symlink(model / "plain.png", model / "inner_link.png");  // stays inside
-  fs::create_symlink(root / "outside.png", model / "outer_link.png"); // leaves the folder
-  fs::create_directory_symlink(model / "Maps", model / "maplink");   // folder link inside
+  fs::create_symlink(model / "plain.png", model / "inner_link.png");   // stays inside
+  fs::create_symlink(root / "outside.png", model / "outer_link.png");  // leaves the folder
+  fs::create_directory_symlink(model / "Maps", model / "maplink");     // folder link inside
   const std::vector<fs::path> folders = {model};
 
   TextureLookup a = resolveTexture("plain.png", folders);  // stage 1, no link

@@ -7,8 +7,8 @@
  *   STATUS   the exit code, or 128 + signal number;
  *   RSS_KB   the child's peak resident set (ru_maxrss, KiB);
  *   MINFLT   the child's minor page faults (ru_minflt).
- * Used by bench_convert.sh and tests/bench/bench_scale.sh instead of `date` around the command: each `date` is a fork + exec
- * of its own (~5 ms on a busy VM), which buried small conversions in the harness's own cost.
+ * Used by bench_convert.sh and tests/bench/bench_scale.sh instead of `date` around the command: each `date`
+ * is a fork + exec of its own (~5 ms on a busy VM), which buried small conversions in the harness's own cost.
  * The measurement floor is what an empty program costs (the script prints it: /bin/true). */
 #define _GNU_SOURCE
 #include <fcntl.h>
@@ -22,7 +22,9 @@
 extern char** environ;
 
 static long long ns(struct timespec t) { return (long long)t.tv_sec * 1000000000LL + t.tv_nsec; }
-static long long tv_ns(struct timeval t) { return (long long)t.tv_sec * 1000000000LL + (long long)t.tv_usec * 1000LL; }
+static long long tv_ns(struct timeval t) {
+  return (long long)t.tv_sec * 1000000000LL + (long long)t.tv_usec * 1000LL;
+}
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
   }
   clock_gettime(CLOCK_MONOTONIC, &t1);
   int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  printf("%lld %lld %d %ld %ld\n", ns(t1) - ns(t0), tv_ns(ru.ru_utime) + tv_ns(ru.ru_stime), code, ru.ru_maxrss, ru.ru_minflt);
+  printf("%lld %lld %d %ld %ld\n", ns(t1) - ns(t0), tv_ns(ru.ru_utime) + tv_ns(ru.ru_stime), code,
+         ru.ru_maxrss, ru.ru_minflt);
   return 0;
 }

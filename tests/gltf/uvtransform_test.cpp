@@ -10,8 +10,8 @@
 #include <random>
 
 #include "converters/3ds2gltf/convert.h"
-#include "gltf_read.h"
 #include "gltf/uv_transform.h"
+#include "gltf_read.h"
 #include "import/material.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
@@ -98,13 +98,16 @@ TEST(UvTransform, UVTransformTestFilesMatch3dsMaxLookup) {
     const auto& tex = g.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"];
     ASSERT_TRUE(tex.is_object()) << "texture UVTRANSF.PNG should be found by its 8.3 name";
     const int tc = tex.value("texCoord", 0);
-    const auto& kt = tex.contains("extensions") ? tex["extensions"]["KHR_texture_transform"] : nlohmann::json();
+    const auto& kt =
+        tex.contains("extensions") ? tex["extensions"]["KHR_texture_transform"] : nlohmann::json();
     for (const auto& p : g.doc["meshes"][0]["primitives"]) {
       std::vector<double> uv0 = g.accessor(p["attributes"]["TEXCOORD_0"].get<int>());
-      std::vector<double> uvk = tc ? g.accessor(p["attributes"]["TEXCOORD_" + std::to_string(tc)].get<int>()) : uv0;
+      std::vector<double> uvk =
+          tc ? g.accessor(p["attributes"]["TEXCOORD_" + std::to_string(tc)].get<int>()) : uv0;
       for (size_t v = 0; v * 2 < uv0.size(); ++v) {
         // 3ds Max: t = lookup(uv_3ds), uv_3ds = (u_g, 1 − v_g); glTF samples (t.x, 1 − t.y).
-        glm::vec2 t = applyUvTransform(tm, glm::vec2(static_cast<float>(uv0[v * 2]), 1.0f - static_cast<float>(uv0[v * 2 + 1])));
+        glm::vec2 t = applyUvTransform(
+            tm, glm::vec2(static_cast<float>(uv0[v * 2]), 1.0f - static_cast<float>(uv0[v * 2 + 1])));
         double want_u = t.x, want_v = 1.0 - static_cast<double>(t.y);
         double got_u = uvk[v * 2], got_v = uvk[v * 2 + 1];
         if (tc == 0 && kt.is_object()) {
@@ -130,7 +133,8 @@ TEST(UvTransform, UVTransformTestFilesMatch3dsMaxLookup) {
       // "Rotate<degrees>" in the file name (a scan, not std::regex: GCC 12 warns falsely inside it).
       if (const size_t at = name.find("Rotate"); at != std::string::npos) {
         size_t used = 0;
-        const double deg = static_cast<double>(std::stol(name.substr(at + 6), &used));  // integer degrees: "Rotate45.3DS" is 45
+        const double deg = static_cast<double>(
+            std::stol(name.substr(at + 6), &used));  // integer degrees: "Rotate45.3DS" is 45
         ASSERT_GT(used, 0u);
         ASSERT_TRUE(kt.is_object());
         EXPECT_NEAR(std::abs(kt.value("rotation", 0.0)), std::abs(deg) * std::numbers::pi / 180.0, 1e-5);

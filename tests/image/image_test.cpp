@@ -1,21 +1,21 @@
 // Image I/O: the 8-bit rule of docs/SCENE.md, PNG and EXR round trips with metadata, mip-maps and
 // filtering against hand-computed values, and the lean start-up (PNG never loads OpenImageIO).
+#include "image/image.h"
+
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-
-#include <gtest/gtest.h>
-#include <vector>
-#include <limits>
 #include <cstring>
+#include <filesystem>
+#include <limits>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/file.h"
-#include "image/image.h"
 #include "image/texture.h"
 
 namespace p3ds {
@@ -70,7 +70,8 @@ TEST(ToByte, ArrayConversionMatchesRoundingOfEveryValue) {
 TEST(Png, RoundTripWithTextChunks) {
   ImageF img(5, 3);
   for (int y = 0; y < 3; ++y)
-    for (int x = 0; x < 5; ++x) img.set(x, y, glm::vec3(static_cast<float>(x) / 4.0f, static_cast<float>(y) / 2.0f, 2.0f));
+    for (int x = 0; x < 5; ++x)
+      img.set(x, y, glm::vec3(static_cast<float>(x) / 4.0f, static_cast<float>(y) / 2.0f, 2.0f));
   std::vector<uint8_t> bytes;
   ASSERT_EQ(encodePng(img, {{"phong3ds:spp", "16"}, {"Software", "phong3ds"}}, bytes), "");
   ImageF back;
@@ -231,9 +232,9 @@ TEST(Text, GlyphsSitOnTheBaselineInTheRequestedColour) {
   EXPECT_LE(ink.x0, 4 + 4);
   EXPECT_GT(ink.x1 - ink.x0 + 1, 2 * 18);  // five letters: wider than 2 em …
   EXPECT_LT(ink.x1 - ink.x0 + 1, 5 * 18);  // … and narrower than 1 em each
-  EXPECT_GE(ink.y0, 26 - 18);  // nothing higher than the font size above the baseline
-  EXPECT_LE(ink.y0, 26 - 10);  // the cap of 'P', the ascender of 'h'
-  EXPECT_GT(ink.y1, 26);       // the descender of 'g'
+  EXPECT_GE(ink.y0, 26 - 18);              // nothing higher than the font size above the baseline
+  EXPECT_LE(ink.y0, 26 - 10);              // the cap of 'P', the ascender of 'h'
+  EXPECT_GT(ink.y1, 26);                   // the descender of 'g'
   EXPECT_LE(ink.y1, 26 + 6);
   float peak = 0.0f;
   for (int y = 0; y < img.height; ++y)

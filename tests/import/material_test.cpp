@@ -1,13 +1,14 @@
 // raw → canonical material (import/material.h): the colour-chunk precedence and every field of
 // the MAT_ENTRY table (docs/FORMAT_3DS.md) onto the canonical material. Expected values come
 // from the 3ds Max SDK defaults and ranges (docs/MODEL.md §4) and hand algebra.
-#include <cmath>
-#include <string>
+#include "import/material.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "core/diag.h"
-#include "import/material.h"
 #include "model/shading.h"
 
 namespace p3ds {

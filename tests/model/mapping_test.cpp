@@ -1,15 +1,16 @@
 // The canonical material's defaults, texel combination and the UV convention (model/mapping.h).
 // Expected values come from the 3ds Max SDK defaults (docs/MODEL.md §4), the UVTransformTest
 // file names (which state the transform their author set in 3ds Max), and hand algebra.
+#include "model/mapping.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "core/diag.h"
 #include "import/material.h"
-#include "model/mapping.h"
 #include "model/shading.h"
 #include "reader/reader.h"
 
@@ -116,7 +117,8 @@ struct UvCase {
 };
 
 TEST(UvCorpus, FileNamesStateTheCanonicalValues) {
-  const std::filesystem::path dir = std::filesystem::path(P3DS_CORPUS_DIR) / "assimp/test/models/3DS/UVTransformTest";
+  const std::filesystem::path dir =
+      std::filesystem::path(P3DS_CORPUS_DIR) / "assimp/test/models/3DS/UVTransformTest";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "corpus not found at " << dir;
   // "clampUV" = tiling off, "mirror…" = mirror bit; the angle and offsets as named.
   const UvCase cases[] = {
@@ -168,7 +170,8 @@ TEST(UvCorpus, LookupMatchesTheReferenceRenders) {
   // A surface step along (+1, −1)/√2 from the centre (towards the lower right) moves along +U in
   // the texture: (uv − c) = (d, −d)/√2 → Rot(45°) → (d, 0) → ×2 → (2d, 0).
   const float dd = 0.05f;
-  expectVec(applyUvTransform(rot, {0.5f + dd / std::sqrt(2.0f), 0.5f - dd / std::sqrt(2.0f)}), {0.5f + 2 * dd, 0.5f});
+  expectVec(applyUvTransform(rot, {0.5f + dd / std::sqrt(2.0f), 0.5f - dd / std::sqrt(2.0f)}),
+            {0.5f + 2 * dd, 0.5f});
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
 // The fast path's own maths (model/shading_fast.h) against double precision: the polynomial
 // log2/exp2 behind the packet shader's power, and safePowFast/safePowPoly against safePow.
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
+#include "model/shading_fast.h"
 
 #include <gtest/gtest.h>
 
-#include "model/shading_fast.h"
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace p3ds {
 namespace {
@@ -55,7 +55,8 @@ TEST(FastMaths, PowerAgreesWithSafePow) {
         continue;
       }
       const double bound = 5e-7 + 2e-7 * std::abs(e);
-      const double rp = std::abs(static_cast<double>(poly) - want) / want, rs = std::abs(static_cast<double>(scalar) - want) / want;
+      const double rp = std::abs(static_cast<double>(poly) - want) / want,
+                   rs = std::abs(static_cast<double>(scalar) - want) / want;
       worst = std::max(worst, rp / bound);
       ASSERT_LE(rp, bound) << x << "^" << n << " (poly)";
       ASSERT_LE(rs, bound) << x << "^" << n << " (libm float)";

@@ -1,13 +1,14 @@
 // Hand-worked numbers for the 3ds Max law (docs/MODEL.md §2). Every expected value below is
 // derived in the comment beside it, not copied from the program's output.
-#include <numbers>
-#include <cmath>
-#include <vector>
+#include "model/shading.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <vector>
+
 #include "core/diag.h"
-#include "model/shading.h"
 
 namespace p3ds {
 namespace {
@@ -65,8 +66,8 @@ TEST(Soften, AppliedInsideThePowerBelowThreshold) {
   // Above the threshold (N·L = 0.8 > 0.6): untouched, lobe = 1.
   const glm::vec3 L2 = dirDeg(std::acos(0.8) * 180.0 / std::numbers::pi);
   LightAccum acc;
-  EXPECT_NEAR(accumulateLight(prepare(white(1.0f, 0.0f, 0.6f)), makeShadingPoint(N, glm::vec3(-L2.x, 0, L2.z)), L2,
-                              glm::vec3(1.0f), acc),
+  EXPECT_NEAR(accumulateLight(prepare(white(1.0f, 0.0f, 0.6f)),
+                              makeShadingPoint(N, glm::vec3(-L2.x, 0, L2.z)), L2, glm::vec3(1.0f), acc),
               1.0, 1e-6);
 }
 
@@ -87,7 +88,8 @@ TEST(Phong, LobeAtKnownAngle) {
   // ^8 = 0.60797615).
   const PreparedMaterial pm = prepare(white(1.0f, 0.3f, 0.0f));
   LightAccum acc;
-  const double lobe = accumulateLight(pm, makeShadingPoint({0, 0, 1}, dirDeg(-10)), dirDeg(30), glm::vec3(1.0f), acc);
+  const double lobe =
+      accumulateLight(pm, makeShadingPoint({0, 0, 1}, dirDeg(-10)), dirDeg(30), glm::vec3(1.0f), acc);
   EXPECT_NEAR(lobe, 0.60797615, 2e-7);
   // diffuse accumulator = N·L = cos 30° = 0.8660254
   EXPECT_NEAR(acc.diffuse.x, 0.8660254f, 1e-6f);
@@ -101,7 +103,8 @@ TEST(Blinn, UsesHalfVectorAndFourTimesExponent) {
   Material m = white(1.0f, 0.3f, 0.0f);
   m.shader = Shader::Blinn;
   LightAccum acc;
-  const double lobe = accumulateLight(prepare(m), makeShadingPoint({0, 0, 1}, dirDeg(-10)), dirDeg(30), glm::vec3(1.0f), acc);
+  const double lobe =
+      accumulateLight(prepare(m), makeShadingPoint({0, 0, 1}, dirDeg(-10)), dirDeg(30), glm::vec3(1.0f), acc);
   EXPECT_NEAR(lobe, 0.6126983, 1e-6);
 }
 
@@ -109,8 +112,10 @@ TEST(Skip, LightBehindContributesNothing) {
   // N·L ≤ 0: no diffuse and no specular, even where R·V would be positive.
   const PreparedMaterial pm = prepare(white(5.0f, 0.0f, 0.0f));
   LightAccum acc;
-  EXPECT_EQ(accumulateLight(pm, makeShadingPoint({0, 0, 1}, {0, 0, 1}), {1, 0, -0.01f}, glm::vec3(1.0f), acc), 0.0);
-  EXPECT_EQ(accumulateLight(pm, makeShadingPoint({0, 0, 1}, {0, 0, 1}), {1, 0, 0}, glm::vec3(1.0f), acc), 0.0);
+  EXPECT_EQ(accumulateLight(pm, makeShadingPoint({0, 0, 1}, {0, 0, 1}), {1, 0, -0.01f}, glm::vec3(1.0f), acc),
+            0.0);
+  EXPECT_EQ(accumulateLight(pm, makeShadingPoint({0, 0, 1}, {0, 0, 1}), {1, 0, 0}, glm::vec3(1.0f), acc),
+            0.0);
   EXPECT_EQ(acc.diffuse, glm::vec3(0.0f));
   EXPECT_EQ(acc.specular, glm::vec3(0.0f));
 }
@@ -168,7 +173,9 @@ TEST(Terms, EachAlone) {
   m.glossiness = 0.5f;
   const PreparedMaterial pm = prepare(m);
   const LightSample light{dirDeg(60), glm::vec3(1.0f)};
-  auto total = [&](TermMask t) { return shade(pm, {0, 0, 1}, dirDeg(-60), std::span(&light, 1), glm::vec3(0.2f), t).total.x; };
+  auto total = [&](TermMask t) {
+    return shade(pm, {0, 0, 1}, dirDeg(-60), std::span(&light, 1), glm::vec3(0.2f), t).total.x;
+  };
   EXPECT_NEAR(total({true, false, false}), 0.1f, 1e-6f);
   EXPECT_NEAR(total({false, true, false}), 0.25f, 1e-6f);
   EXPECT_NEAR(total({false, false, true}), 0.4f, 1e-6f);
@@ -279,7 +286,8 @@ TEST(Sanitize, ClampsWithWarnings) {
 TEST(Reference, AgreesOnHandWorkedCase) {
   Material m = white(1.0f, 0.3f, 0.0f);
   const LightSample light{dirDeg(30), glm::vec3(1.0f)};
-  const ReferenceResult ref = shadeReference(m, {0, 0, 1}, dirDeg(-10), std::span(&light, 1), glm::vec3(0.0f), {false, false, true});
+  const ReferenceResult ref =
+      shadeReference(m, {0, 0, 1}, dirDeg(-10), std::span(&light, 1), glm::vec3(0.0f), {false, false, true});
   EXPECT_NEAR(static_cast<double>(ref.total[0]), 0.60797615, 2e-7);
 }
 

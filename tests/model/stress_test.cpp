@@ -7,18 +7,18 @@
 // 8-bit step is 4e-3, a half-float EXR's smallest normal 6e-5) errors are measured against 1e-6,
 // because there the reference value is itself rounding noise (N·L of nearly perpendicular
 // vectors, powers flushed below 2^-100). The worst absolute error is printed too.
-#include <numbers>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <glm/geometric.hpp>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 #include <thread>
-
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "model/shading.h"
 
@@ -90,7 +90,8 @@ struct Gen {
     if (x < 0.5) return 1.0f;
     if (x < 0.7) return static_cast<float>(0.01 + 100 * u());
     if (x < 0.8) return static_cast<float>(pow10(-30 + 60 * u()));  // 1e-30 .. 1e30
-    if (x < 0.87) return static_cast<float>(0x1p-140 * static_cast<double>(1 << static_cast<int>(10 * u())));  // denormal
+    if (x < 0.87)
+      return static_cast<float>(0x1p-140 * static_cast<double>(1 << static_cast<int>(10 * u())));  // denormal
     if (x < 0.94) return 1e37f * static_cast<float>(1 + u());  // huge (|v|² overflows float)
     return 1e-37f;
   }
@@ -150,11 +151,16 @@ void makeGeometry(Gen& g, Sample& s) {
   // L with a controlled N·L: ordinary, → 0 from above, → 0 from below, exactly 0, or grazing.
   double nl;
   const double lc = g.u();
-  if (lc < 0.6) nl = g.u();
-  else if (lc < 0.75) nl = pow10(-12 + 9 * g.u());    // 1e-12 .. 1e-3
-  else if (lc < 0.9) nl = -pow10(-12 + 9 * g.u());   // −1e-12 .. −1e-3
-  else if (lc < 0.95) nl = 0.0;
-  else nl = -g.u();
+  if (lc < 0.6)
+    nl = g.u();
+  else if (lc < 0.75)
+    nl = pow10(-12 + 9 * g.u());  // 1e-12 .. 1e-3
+  else if (lc < 0.9)
+    nl = -pow10(-12 + 9 * g.u());  // −1e-12 .. −1e-3
+  else if (lc < 0.95)
+    nl = 0.0;
+  else
+    nl = -g.u();
   const double phi = 2 * std::numbers::pi * g.u();
   const double st = std::sqrt(std::max(0.0, 1 - nl * nl));
   const glm::dvec3 l = nl * n + st * (std::cos(phi) * t + std::sin(phi) * b);
@@ -162,9 +168,12 @@ void makeGeometry(Gen& g, Sample& s) {
   const glm::dvec3 r = 2 * glm::dot(n, l) * n - l;
   glm::dvec3 v;
   const double vc = g.u();
-  if (vc < 0.5) v = g.unitDir();
-  else if (vc < 0.7) v = r;
-  else v = glm::normalize(r + pow10(-8 + 7 * g.u()) * g.unitDir());
+  if (vc < 0.5)
+    v = g.unitDir();
+  else if (vc < 0.7)
+    v = r;
+  else
+    v = glm::normalize(r + pow10(-8 + 7 * g.u()) * g.unitDir());
   s.N = glm::vec3(n) * g.magnitude();
   s.L = glm::vec3(l) * g.magnitude();
   s.V = glm::vec3(v) * g.magnitude();
@@ -197,12 +206,12 @@ struct Stats {
   void note(long& counter, const std::string& what, const Sample& s) {
     if (counter++ == 0 && first_failure.empty()) {
       char buf[512];
-      std::snprintf(buf, sizeof buf, "%s: g=%a level=%a soften=%a N=(%a,%a,%a) L=(%a,%a,%a) V=(%a,%a,%a)", what.c_str(),
-                    static_cast<double>(s.m.glossiness), static_cast<double>(s.m.specular_level),
-                    static_cast<double>(s.m.soften), static_cast<double>(s.N.x), static_cast<double>(s.N.y),
-                    static_cast<double>(s.N.z), static_cast<double>(s.L.x), static_cast<double>(s.L.y),
-                    static_cast<double>(s.L.z), static_cast<double>(s.V.x), static_cast<double>(s.V.y),
-                    static_cast<double>(s.V.z));
+      std::snprintf(buf, sizeof buf, "%s: g=%a level=%a soften=%a N=(%a,%a,%a) L=(%a,%a,%a) V=(%a,%a,%a)",
+                    what.c_str(), static_cast<double>(s.m.glossiness),
+                    static_cast<double>(s.m.specular_level), static_cast<double>(s.m.soften),
+                    static_cast<double>(s.N.x), static_cast<double>(s.N.y), static_cast<double>(s.N.z),
+                    static_cast<double>(s.L.x), static_cast<double>(s.L.y), static_cast<double>(s.L.z),
+                    static_cast<double>(s.V.x), static_cast<double>(s.V.y), static_cast<double>(s.V.z));
       first_failure = buf;
     }
   }
@@ -245,7 +254,8 @@ void runSamples(uint64_t seed, long count, Stats& st) {
     const ShadeResult r = finish(pm, hc, acc, s.ambient);
     if (i % 64 == 0) {  // the one-call form gives the same numbers
       const ShadeResult r0 = shade(pm, s.N, s.V, lights, s.ambient);
-      if (r0.total != r.total || r0.specular != r.specular) st.note(st.failures_level, "shade() differs from the steps", s);
+      if (r0.total != r.total || r0.specular != r.specular)
+        st.note(st.failures_level, "shade() differs from the steps", s);
     }
 
     // 1. Every value finite.
@@ -257,7 +267,8 @@ void runSamples(uint64_t seed, long count, Stats& st) {
     const float maxspec = std::max({s.m.specular.x, s.m.specular.y, s.m.specular.z});
     const float bound = s.m.specular_level * maxspec;
     for (int c = 0; c < 3; ++c)
-      if (!(r.specular[c] >= 0.0f) || r.specular[c] > bound * (1.0f + 1e-6f)) st.note(st.failures_bound, "specular bound", s);
+      if (!(r.specular[c] >= 0.0f) || r.specular[c] > bound * (1.0f + 1e-6f))
+        st.note(st.failures_bound, "specular bound", s);
 
     // 3. Specular non-decreasing in level (the level is applied in finish(), once per hit).
     {
@@ -302,24 +313,29 @@ void runSamples(uint64_t seed, long count, Stats& st) {
     for (int c = 0; c < 3; ++c) {
       const double errs[] = {relErr(r.total[c], ref.total[c]), relErr(r.specular[c], ref.specular[c]),
                              relErr(r.diffuse[c], ref.diffuse[c]), relErr(r.ambient[c], ref.ambient[c])};
-      const double aerr[] = {std::fabs(static_cast<double>(r.total[c]) - static_cast<double>(ref.total[c])),
-                             std::fabs(static_cast<double>(r.specular[c]) - static_cast<double>(ref.specular[c]))};
+      const double aerr[] = {
+          std::fabs(static_cast<double>(r.total[c]) - static_cast<double>(ref.total[c])),
+          std::fabs(static_cast<double>(r.specular[c]) - static_cast<double>(ref.specular[c]))};
       for (double e : aerr) st.worst_abs = std::max(st.worst_abs, e);
       for (double e : errs) {
         if (e > st.worst_rel) {
           st.worst_rel = e;
           char buf[640];
           std::snprintf(buf, sizeof buf,
-                        "seed %llu sample %ld channel %d: shader %s g=%a level=%a soften=%a k_mode=%d k=%a N=(%a,%a,%a) L=(%a,%a,%a) "
-                        "V=(%a,%a,%a) total=%.9g ref=%.12Lg spec=%.9g ref=%.12Lg diffuse=%.9g ref=%.12Lg ambient=%.9g ref=%.12Lg",
-                        static_cast<unsigned long long>(seed), i, c, s.m.shader == Shader::Blinn ? "blinn" : "phong", static_cast<double>(s.m.glossiness),
-                        static_cast<double>(s.m.specular_level), static_cast<double>(s.m.soften), static_cast<int>(s.m.k_mode),
-                        static_cast<double>(s.m.k), static_cast<double>(s.N.x), static_cast<double>(s.N.y),
-                        static_cast<double>(s.N.z), static_cast<double>(s.L.x), static_cast<double>(s.L.y),
-                        static_cast<double>(s.L.z), static_cast<double>(s.V.x), static_cast<double>(s.V.y),
-                        static_cast<double>(s.V.z), static_cast<double>(r.total[c]), ref.total[c],
-                        static_cast<double>(r.specular[c]), ref.specular[c], static_cast<double>(r.diffuse[c]),
-                        ref.diffuse[c], static_cast<double>(r.ambient[c]), ref.ambient[c]);
+                        "seed %llu sample %ld channel %d: shader %s g=%a level=%a soften=%a k_mode=%d k=%a "
+                        "N=(%a,%a,%a) L=(%a,%a,%a) "
+                        "V=(%a,%a,%a) total=%.9g ref=%.12Lg spec=%.9g ref=%.12Lg diffuse=%.9g ref=%.12Lg "
+                        "ambient=%.9g ref=%.12Lg",
+                        static_cast<unsigned long long>(seed), i, c,
+                        s.m.shader == Shader::Blinn ? "blinn" : "phong", static_cast<double>(s.m.glossiness),
+                        static_cast<double>(s.m.specular_level), static_cast<double>(s.m.soften),
+                        static_cast<int>(s.m.k_mode), static_cast<double>(s.m.k), static_cast<double>(s.N.x),
+                        static_cast<double>(s.N.y), static_cast<double>(s.N.z), static_cast<double>(s.L.x),
+                        static_cast<double>(s.L.y), static_cast<double>(s.L.z), static_cast<double>(s.V.x),
+                        static_cast<double>(s.V.y), static_cast<double>(s.V.z),
+                        static_cast<double>(r.total[c]), ref.total[c], static_cast<double>(r.specular[c]),
+                        ref.specular[c], static_cast<double>(r.diffuse[c]), ref.diffuse[c],
+                        static_cast<double>(r.ambient[c]), ref.ambient[c]);
           st.worst_desc = buf;
         }
         if (e > 1e-5) st.note(st.failures_ref, "relative error above 1e-5", s);
@@ -343,10 +359,12 @@ TEST(Stress, TenMillionSamples) {
   const double worst_rel = st.worst_rel, worst_abs = st.worst_abs;
   const std::string& worst_desc = st.worst_desc;
   const std::string& first_failure = st.first_failure;
-  const long failures_finite = st.failures_finite, failures_bound = st.failures_bound, failures_level = st.failures_level,
-             failures_gloss = st.failures_gloss, failures_soften = st.failures_soften, failures_ref = st.failures_ref;
+  const long failures_finite = st.failures_finite, failures_bound = st.failures_bound,
+             failures_level = st.failures_level, failures_gloss = st.failures_gloss,
+             failures_soften = st.failures_soften, failures_ref = st.failures_ref;
 
-  std::printf("[ stress   ] %ld samples (%ld soften-threshold pairs) in %.2f s\n", compared, soften_checked, seconds);
+  std::printf("[ stress   ] %ld samples (%ld soften-threshold pairs) in %.2f s\n", compared, soften_checked,
+              seconds);
   std::printf("[ stress   ] worst relative error vs long double: %.3g (%s)\n", worst_rel, worst_desc.c_str());
   std::printf("[ stress   ] worst absolute error vs long double: %.3g\n", worst_abs);
   RecordProperty("samples", std::to_string(compared));

@@ -8,15 +8,14 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
 
 #include "model/keyframer.h"
 
 namespace p3ds {
 namespace {
-
 
 VectorKey vkey(int32_t frame, glm::dvec3 v) {
   VectorKey k;
@@ -185,8 +184,8 @@ TEST(Tracks, RelativeRotationKeysAccumulate) {
   expectNear(rotate(c.at(10), {1, 0, 0}), {0, 0, 1}, 1e-12, "second key");
   // Three keys of 90° about Z each reach 270°: +X → −Y → −X → +Y.
   RotationTrack z;
-  z.keys = {rkey(0, 0.0, {0, 0, 1}), rkey(10, std::numbers::pi / 2, {0, 0, 1}), rkey(20, std::numbers::pi / 2, {0, 0, 1}),
-            rkey(30, std::numbers::pi / 2, {0, 0, 1})};
+  z.keys = {rkey(0, 0.0, {0, 0, 1}), rkey(10, std::numbers::pi / 2, {0, 0, 1}),
+            rkey(20, std::numbers::pi / 2, {0, 0, 1}), rkey(30, std::numbers::pi / 2, {0, 0, 1})};
   const RotationCurve cz(z);
   expectNear(rotate(cz.at(30), {1, 0, 0}), {0, 1, 0}, 1e-12, "270 degrees");
   // Equal angles at equal spacing about one axis: the squad is uniform, 45° at frame 5, 135° at 15.

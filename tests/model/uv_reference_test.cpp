@@ -3,6 +3,7 @@
 // textureLookupUv and the test texture; pixels are classified black / light / red / grey-base
 // and compared with corpus/assimp/test/models/ReferenceImages/UVTransform/*.png.
 // libpng is used here only to read the fixtures (the model itself is standard C++ and GLM).
+#include <gtest/gtest.h>
 #include <png.h>
 
 #include <cstdio>
@@ -10,8 +11,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/diag.h"
 #include "import/material.h"
@@ -30,7 +29,9 @@ namespace fs = std::filesystem;
 struct Rgba {
   int w = 0, h = 0;
   std::vector<uint8_t> px;  // RGBA8, rows from the top
-  const uint8_t* at(int x, int y) const { return &px[(static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4]; }
+  const uint8_t* at(int x, int y) const {
+    return &px[(static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4];
+  }
 };
 
 std::optional<Rgba> readPng(const fs::path& p) {
@@ -59,8 +60,8 @@ Cls classify(const uint8_t* p) {
 
 struct Case {
   const char* png;
-  const char* file;      // the .3DS holding the map
-  bool force_wrap;       // the render without mirror has no file of its own: use the mirror file, tiling Wrap
+  const char* file;  // the .3DS holding the map
+  bool force_wrap;   // the render without mirror has no file of its own: use the mirror file, tiling Wrap
 };
 
 double agreement(const Rgba& ref, const Rgba& tex, const TextureMap& map) {
@@ -106,9 +107,12 @@ TEST(UvReference, RendersAgreeWithTheReferenceImages) {
       {"UVTransform_OffsetUV0.5-mirrorUV.png", "UVTransform_OffsetUV0.5-mirrorUV.3DS", false},
       {"UVTransform_ScaleUV2x.png", "UVTransform_ScaleUV2x.3DS", false},
       {"UVTransform_ScaleUV2x_Rotate45.png", "UVTransform_ScaleUV2x_Rotate45.3DS", false},
-      {"UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72.png", "UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.3ds", true},
-      {"UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.png", "UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.3ds", false},
-      {"UVTransform_ScaleUV10-2_OffsetUV10-mirrorUV.png", "UVTransform_ScaleUV10-2_OffsetUV10-mirrorUV.3DS", false},
+      {"UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72.png",
+       "UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.3ds", true},
+      {"UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.png",
+       "UVTransform_ScaleUV1-2_OffsetUV0-0.9_Rotate-72_mirrorU.3ds", false},
+      {"UVTransform_ScaleUV10-2_OffsetUV10-mirrorUV.png", "UVTransform_ScaleUV10-2_OffsetUV10-mirrorUV.3DS",
+       false},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.png);

@@ -47,14 +47,18 @@ const std::vector<uint8_t>& bigFile() {
       me.points.resize(kPoints);
       me.uvs.resize(kPoints);
       for (size_t i = 0; i < kPoints; ++i) {
-        me.points[i] = glm::vec3(static_cast<float>(i % 300), static_cast<float>(i / 300), static_cast<float>(k));
+        me.points[i] =
+            glm::vec3(static_cast<float>(i % 300), static_cast<float>(i / 300), static_cast<float>(k));
         me.uvs[i] = glm::vec2(static_cast<float>(i % 300) / 300.0f, static_cast<float>(i / 300) / 200.0f);
       }
       me.faces.resize(kFaces);
       me.smoothing.resize(kFaces);
-      raw::MaterialGroup a{"MATERIAL " + std::to_string(k % 50), {}}, b{"MATERIAL " + std::to_string((k + 1) % 50), {}};
+      raw::MaterialGroup a{"MATERIAL " + std::to_string(k % 50), {}},
+          b{"MATERIAL " + std::to_string((k + 1) % 50), {}};
       for (size_t i = 0; i < kFaces; ++i) {
-        me.faces[i] = raw::Face{static_cast<uint16_t>(rnd() % kPoints), static_cast<uint16_t>(rnd() % kPoints), static_cast<uint16_t>(rnd() % kPoints), 7};
+        me.faces[i] =
+            raw::Face{static_cast<uint16_t>(rnd() % kPoints), static_cast<uint16_t>(rnd() % kPoints),
+                      static_cast<uint16_t>(rnd() % kPoints), 7};
         me.smoothing[i] = 1u << (i % 32);
         (i % 2 ? a : b).faces.push_back(static_cast<uint16_t>(i));
       }

@@ -7,21 +7,21 @@
 // matched by name (lib3ds sorts them by name; duplicates stay, so a lib3ds entry must agree
 // with one of our same-named materials). Where lib3ds is known to be wrong, kKnownLib3dsWrong
 // lists the case with our value, and the test checks that both readings are what we expect.
-#include <array>
-#include <cstdlib>
-#include <iterator>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "fixtures.h"
 #include "import/material.h"
@@ -38,7 +38,8 @@ std::vector<fs::path> corpusFiles() {
   std::vector<fs::path> v;
   std::error_code ec;
   if (!fs::is_directory(kCorpus / "peers", ec)) return v;
-  for (auto it = fs::recursive_directory_iterator(kCorpus, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(kCorpus, ec); it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
     if (ec) break;
     if (!it->is_regular_file()) continue;
     const fs::path rel = fs::relative(it->path(), kCorpus);
@@ -92,21 +93,24 @@ struct Compare {
   }
 };
 
-void comparePercent(Compare& c, const std::string& file, const raw::Material& m, const json& lm, const char* key,
-                    const std::optional<raw::Percent>& p) {
+void comparePercent(Compare& c, const std::string& file, const raw::Material& m, const json& lm,
+                    const char* key, const std::optional<raw::Percent>& p) {
   if (!p || !lm.contains(key)) return;
   if (p->kind == raw::Percent::Kind::Float) {
-    c.float_percent_cases.push_back(file + "|" + m.name.value_or("") + "|" + key + "|" + std::to_string(p->fraction()));
+    c.float_percent_cases.push_back(file + "|" + m.name.value_or("") + "|" + key + "|" +
+                                    std::to_string(p->fraction()));
     return;
   }
   c.num(file + " " + m.name.value_or("") + " " + key, p->fraction(), lm[key].get<double>(), 1e-5);
 }
 
-void compareColor(Compare& c, const std::string& what, const std::optional<raw::ColorChunk>& col, const json& lc) {
+void compareColor(Compare& c, const std::string& what, const std::optional<raw::ColorChunk>& col,
+                  const json& lc) {
   if (!col || !lc.is_array()) return;
   auto r = resolvedColor(*col);
   if (!r) return;
-  for (size_t i = 0; i < 3; ++i) c.num(what + "[" + std::to_string(i) + "]", (*r)[i], lc[i].get<double>(), 1.0 / 255.0 + 1e-6);
+  for (size_t i = 0; i < 3; ++i)
+    c.num(what + "[" + std::to_string(i) + "]", (*r)[i], lc[i].get<double>(), 1.0 / 255.0 + 1e-6);
 }
 
 void compareFlag(Compare& c, const std::string& what, bool ours, const json& lm, const char* key) {
@@ -114,14 +118,22 @@ void compareFlag(Compare& c, const std::string& what, bool ours, const json& lm,
 }
 
 const std::map<std::string, std::pair<raw::MapSlot, bool>> kLibMaps = {
-    {"texture1", {raw::MapSlot::Texture1, false}},   {"texture2", {raw::MapSlot::Texture2, false}},
-    {"opacity", {raw::MapSlot::Opacity, false}},     {"bump", {raw::MapSlot::Bump, false}},
-    {"specular", {raw::MapSlot::Specular, false}},   {"shininess", {raw::MapSlot::Shininess, false}},
-    {"self_illum", {raw::MapSlot::SelfIllum, false}}, {"reflection", {raw::MapSlot::Reflection, false}},
-    {"texture1_mask", {raw::MapSlot::Texture1, true}}, {"texture2_mask", {raw::MapSlot::Texture2, true}},
-    {"opacity_mask", {raw::MapSlot::Opacity, true}}, {"bump_mask", {raw::MapSlot::Bump, true}},
-    {"specular_mask", {raw::MapSlot::Specular, true}}, {"shininess_mask", {raw::MapSlot::Shininess, true}},
-    {"self_illum_mask", {raw::MapSlot::SelfIllum, true}}, {"reflection_mask", {raw::MapSlot::Reflection, true}},
+    {"texture1", {raw::MapSlot::Texture1, false}},
+    {"texture2", {raw::MapSlot::Texture2, false}},
+    {"opacity", {raw::MapSlot::Opacity, false}},
+    {"bump", {raw::MapSlot::Bump, false}},
+    {"specular", {raw::MapSlot::Specular, false}},
+    {"shininess", {raw::MapSlot::Shininess, false}},
+    {"self_illum", {raw::MapSlot::SelfIllum, false}},
+    {"reflection", {raw::MapSlot::Reflection, false}},
+    {"texture1_mask", {raw::MapSlot::Texture1, true}},
+    {"texture2_mask", {raw::MapSlot::Texture2, true}},
+    {"opacity_mask", {raw::MapSlot::Opacity, true}},
+    {"bump_mask", {raw::MapSlot::Bump, true}},
+    {"specular_mask", {raw::MapSlot::Specular, true}},
+    {"shininess_mask", {raw::MapSlot::Shininess, true}},
+    {"self_illum_mask", {raw::MapSlot::SelfIllum, true}},
+    {"reflection_mask", {raw::MapSlot::Reflection, true}},
 };
 
 void compareMaterial(Compare& c, const std::string& file, const raw::Material& m, const json& lm) {
@@ -158,10 +170,12 @@ void compareMaterial(Compare& c, const std::string& file, const raw::Material& m
     const json& l = lmaps[key];
     const std::string mw = w + " map " + key;
     ++c.checked;
-    if (l["name"] != *ours->file) c.mismatches.push_back(mw + " name: ours " + *ours->file + ", lib3ds " + l["name"].get<std::string>());
+    if (l["name"] != *ours->file)
+      c.mismatches.push_back(mw + " name: ours " + *ours->file + ", lib3ds " + l["name"].get<std::string>());
     if (ours->amount) {
       if (ours->amount->kind == raw::Percent::Kind::Float)
-        c.float_percent_cases.push_back(file + "|" + m.name.value_or("") + "|" + key + ".percent|" + std::to_string(ours->amount->fraction()));
+        c.float_percent_cases.push_back(file + "|" + m.name.value_or("") + "|" + key + ".percent|" +
+                                        std::to_string(ours->amount->fraction()));
       else
         c.num(mw + " percent", ours->amount->fraction(), l["percent"].get<double>(), 1e-5);
     }
@@ -173,9 +187,11 @@ void compareMaterial(Compare& c, const std::string& file, const raw::Material& m
     if (ours->v_offset) c.num(mw + " offset v", *ours->v_offset, l["offset"][1].get<double>(), 1e-6);
     if (ours->rotation_deg) c.num(mw + " rotation", *ours->rotation_deg, l["rotation"].get<double>(), 1e-5);
     if (ours->col1)
-      for (size_t i = 0; i < 3; ++i) c.num(mw + " tint_1", (*ours->col1)[i] / 255.0, l["tint_1"][i].get<double>(), 1.0 / 255.0 + 1e-6);
+      for (size_t i = 0; i < 3; ++i)
+        c.num(mw + " tint_1", (*ours->col1)[i] / 255.0, l["tint_1"][i].get<double>(), 1.0 / 255.0 + 1e-6);
     if (ours->col2)
-      for (size_t i = 0; i < 3; ++i) c.num(mw + " tint_2", (*ours->col2)[i] / 255.0, l["tint_2"][i].get<double>(), 1.0 / 255.0 + 1e-6);
+      for (size_t i = 0; i < 3; ++i)
+        c.num(mw + " tint_2", (*ours->col2)[i] / 255.0, l["tint_2"][i].get<double>(), 1.0 / 255.0 + 1e-6);
   }
 }
 
@@ -209,9 +225,12 @@ TEST(ReaderCorpus, AgreesWithLib3dsWhereLib3dsIsRight) {
     c.num(file + " num_meshes", static_cast<double>(meshes), lj["num_meshes"].get<double>(), 0);
     c.num(file + " num_faces", static_cast<double>(faces), lj["num_faces"].get<double>(), 0);
     c.num(file + " num_vertices", static_cast<double>(verts), lj["num_vertices"].get<double>(), 0);
-    c.num(file + " num_materials", static_cast<double>(r.file.materials.size()), lj["num_materials"].get<double>(), 0);
-    if (r.file.mesh_version) c.num(file + " mesh_version", *r.file.mesh_version, lj["mesh_version"].get<double>(), 0);
-    if (r.file.master_scale) c.num(file + " master_scale", *r.file.master_scale, lj["master_scale"].get<double>(), 1e-6);
+    c.num(file + " num_materials", static_cast<double>(r.file.materials.size()),
+          lj["num_materials"].get<double>(), 0);
+    if (r.file.mesh_version)
+      c.num(file + " mesh_version", *r.file.mesh_version, lj["mesh_version"].get<double>(), 0);
+    if (r.file.master_scale)
+      c.num(file + " master_scale", *r.file.master_scale, lj["master_scale"].get<double>(), 1e-6);
     for (const json& lm : lj["materials"]) {
       const std::string name = lm["name"].get<std::string>();
       // A lib3ds entry must agree with one of our materials of that name.
@@ -227,10 +246,13 @@ TEST(ReaderCorpus, AgreesWithLib3dsWhereLib3dsIsRight) {
         continue;
       }
       ++compared_materials;
-      const auto best = std::min_element(tries.begin(), tries.end(), [](const Compare& a, const Compare& b) { return a.mismatches.size() < b.mismatches.size(); });
+      const auto best = std::min_element(tries.begin(), tries.end(), [](const Compare& a, const Compare& b) {
+        return a.mismatches.size() < b.mismatches.size();
+      });
       c.checked += best->checked;
       c.mismatches.insert(c.mismatches.end(), best->mismatches.begin(), best->mismatches.end());
-      c.float_percent_cases.insert(c.float_percent_cases.end(), best->float_percent_cases.begin(), best->float_percent_cases.end());
+      c.float_percent_cases.insert(c.float_percent_cases.end(), best->float_percent_cases.begin(),
+                                   best->float_percent_cases.end());
     }
   }
   std::string all;
@@ -242,10 +264,12 @@ TEST(ReaderCorpus, AgreesWithLib3dsWhereLib3dsIsRight) {
 
   // Every float percentage we saw is in the known-wrong list with our value, and vice versa.
   std::vector<std::string> listed;
-  for (const auto& k : kKnownLib3dsWrong) listed.push_back(std::string(k.file) + "|" + k.material + "|" + k.field + "|" + std::to_string(k.ours));
+  for (const auto& k : kKnownLib3dsWrong)
+    listed.push_back(std::string(k.file) + "|" + k.material + "|" + k.field + "|" + std::to_string(k.ours));
   std::sort(listed.begin(), listed.end());
   std::sort(c.float_percent_cases.begin(), c.float_percent_cases.end());
-  c.float_percent_cases.erase(std::unique(c.float_percent_cases.begin(), c.float_percent_cases.end()), c.float_percent_cases.end());
+  c.float_percent_cases.erase(std::unique(c.float_percent_cases.begin(), c.float_percent_cases.end()),
+                              c.float_percent_cases.end());
   std::string seen;
   for (const auto& s : c.float_percent_cases) seen += s + "\n";
   EXPECT_EQ(c.float_percent_cases, listed) << "float percentages seen:\n" << seen;
@@ -272,7 +296,8 @@ TEST(ReaderCorpus, MaterialsOnlyReadsTheSameMaterials) {
 // Every prefix of two real files (a 3ds Max export with a keyframer, and a LIN_COLOR_24 writer)
 // ends cleanly.
 TEST(ReaderCorpus, TruncationSweepOfRealFiles) {
-  for (const char* rel : {"assimp/test/models/3DS/cube_with_diffuse_texture.3DS", "online3dviewer/test/testfiles/3ds/cube_with_materials.3ds"}) {
+  for (const char* rel : {"assimp/test/models/3DS/cube_with_diffuse_texture.3DS",
+                          "online3dviewer/test/testfiles/3ds/cube_with_materials.3ds"}) {
     const fs::path p = kCorpus / rel;
     if (!fs::exists(p)) GTEST_SKIP() << "corpus file not found: " << p;
     std::ifstream in(p, std::ios::binary);
@@ -303,14 +328,16 @@ TEST(DumpCorpus, ExitCodesAndOneLineErrors) {
   for (const auto& rel : files) {
     const fs::path in = kCorpus / rel;
     std::string cmd;
-    for (const std::string& part : {std::string("'"), exe.string(), std::string("' dump --json '"), in.string(), std::string("' > '"),
-                                    (tmp / "out").string(), std::string("' 2> '"), (tmp / "err").string(), std::string("'")})
+    for (const std::string& part :
+         {std::string("'"), exe.string(), std::string("' dump --json '"), in.string(), std::string("' > '"),
+          (tmp / "out").string(), std::string("' 2> '"), (tmp / "err").string(), std::string("'")})
       cmd.append(part);
     // CPU time of the child (user + system): wall time is meaningless on a loaded machine.
     auto childCpu = [] {
       rusage ru{};
       getrusage(RUSAGE_CHILDREN, &ru);
-      return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+      return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+             1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
     };
     const double c0 = childCpu();
     const int st = std::system(cmd.c_str());

@@ -1,12 +1,12 @@
 #pragma once
 // Helpers for the reader tests: files built chunk by chunk with writer3ds, so every expected
 // value in a test is the literal the test wrote.
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "reader/reader.h"
 #include "writer3ds/writer3ds.h"
@@ -35,13 +35,16 @@ inline std::vector<uint8_t> oneMaterial(const Body& body) {
   });
 }
 
-inline ReadResult readBytes(const std::vector<uint8_t>& b, const ReadOptions& o = {}) { return read3ds(b, "test.3ds", o); }
+inline ReadResult readBytes(const std::vector<uint8_t>& b, const ReadOptions& o = {}) {
+  return read3ds(b, "test.3ds", o);
+}
 
 // The single material of a oneMaterial() file, asserting a clean read.
 inline raw::Material readOneMaterial(const std::vector<uint8_t>& b) {
   ReadResult r = readBytes(b);
   EXPECT_TRUE(r.ok);
-  EXPECT_TRUE(r.diagnostics.items().empty()) << (r.diagnostics.items().empty() ? "" : r.diagnostics.items()[0].str());
+  EXPECT_TRUE(r.diagnostics.items().empty())
+      << (r.diagnostics.items().empty() ? "" : r.diagnostics.items()[0].str());
   EXPECT_EQ(r.file.materials.size(), 1u);
   return r.file.materials.empty() ? raw::Material{} : r.file.materials[0];
 }
@@ -52,9 +55,12 @@ inline std::string allDiagnostics(const Diagnostics& d) {
   return s;
 }
 
-inline bool hasDiagnostic(const Diagnostics& d, Severity sev, const std::string& where_part, const std::string& msg_part) {
+inline bool hasDiagnostic(const Diagnostics& d, Severity sev, const std::string& where_part,
+                          const std::string& msg_part) {
   for (const auto& x : d.items())
-    if (x.severity == sev && x.where.find(where_part) != std::string::npos && x.message.find(msg_part) != std::string::npos) return true;
+    if (x.severity == sev && x.where.find(where_part) != std::string::npos &&
+        x.message.find(msg_part) != std::string::npos)
+      return true;
   return false;
 }
 

@@ -79,7 +79,8 @@ TEST(ReaderMalformed, ChildOverrunningItsParentIsClamped) {
   EXPECT_EQ(r.file.materials[0].specular->color_24, (raw::Rgb8{1, 2, 3}));
   EXPECT_EQ(r.file.materials[1].shininess->int_value, 42);
   EXPECT_FALSE(r.diagnostics.hasErrors()) << allDiagnostics(r.diagnostics);
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Warning, "M3DMAGIC/MDATA/MAT_ENTRY/MAT_SPECULAR", "exceeds parent end"));
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Warning, "M3DMAGIC/MDATA/MAT_ENTRY/MAT_SPECULAR",
+                            "exceeds parent end"));
 }
 
 TEST(ReaderMalformed, RootOverrunningTheFileIsClamped) {
@@ -172,8 +173,10 @@ TEST(ReaderMalformed, FaceIndicesOutOfRangeAreDropped) {
   EXPECT_EQ(m.smoothing, (std::vector<uint32_t>{10, 30}));
   ASSERT_EQ(m.groups.size(), 1u);
   EXPECT_EQ(m.groups[0].faces, (std::vector<uint16_t>{1, 0}));  // old faces 2, 0 renumbered
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "FACE_ARRAY/MSH_MAT_GROUP", "out of range (3 faces)"));
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "NAMED_OBJECT/N_TRI_OBJECT", "point index out of range"));
+  EXPECT_TRUE(
+      hasDiagnostic(r.diagnostics, Severity::Error, "FACE_ARRAY/MSH_MAT_GROUP", "out of range (3 faces)"));
+  EXPECT_TRUE(
+      hasDiagnostic(r.diagnostics, Severity::Error, "NAMED_OBJECT/N_TRI_OBJECT", "point index out of range"));
 }
 
 TEST(ReaderMalformed, UvCountDifferentFromPointCount) {
@@ -224,7 +227,8 @@ TEST(ReaderMalformed, SmoothingShorterThanFaces) {
   });
   ReadResult r = readBytes(bytes);
   EXPECT_TRUE(r.file.objects.at(0).mesh->smoothing.empty());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "FACE_ARRAY/SMOOTH_GROUP", "smoothing groups for 1 face(s), mesh has 2"));
+  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "FACE_ARRAY/SMOOTH_GROUP",
+                            "smoothing groups for 1 face(s), mesh has 2"));
 }
 
 TEST(ReaderMalformed, ZeroByteFile) {
@@ -293,7 +297,8 @@ TEST(ReaderMalformed, DiagnosticsAreBounded) {
   ReadResult r = readBytes(bytes);
   ASSERT_TRUE(r.ok);
   EXPECT_EQ(r.diagnostics.items().size(), 1001u);
-  EXPECT_NE(r.diagnostics.items().back().message.find("4000 further diagnostic(s) not listed"), std::string::npos)
+  EXPECT_NE(r.diagnostics.items().back().message.find("4000 further diagnostic(s) not listed"),
+            std::string::npos)
       << r.diagnostics.items().back().str();
 }
 
@@ -409,8 +414,11 @@ TEST(ReaderTruncation, EveryPrefixOfAMaterialLibrary) {
 // Names are bytes from the file: a material called "a\nb" must not split a diagnostic line, in
 // the location or in the message, while non-ASCII UTF-8 is shown as it is.
 TEST(ReaderMalformed, DiagnosticLinesEscapeControlCharacters) {
-  const Diagnostic d{Severity::Warning, "in\tput.3ds", 0x10, "MAT_ENTRY[a\nb]", "texture 'x\r\x7F\x01' not found (caf\xC3\xA9)"};
-  EXPECT_EQ(d.str(), "in\\x09put.3ds @0x10 in MAT_ENTRY[a\\x0Ab]: warning: texture 'x\\x0D\\x7F\\x01' not found (caf\xC3\xA9)");
+  const Diagnostic d{Severity::Warning, "in\tput.3ds", 0x10, "MAT_ENTRY[a\nb]",
+                     "texture 'x\r\x7F\x01' not found (caf\xC3\xA9)"};
+  EXPECT_EQ(d.str(),
+            "in\\x09put.3ds @0x10 in MAT_ENTRY[a\\x0Ab]: warning: texture 'x\\x0D\\x7F\\x01' not found "
+            "(caf\xC3\xA9)");
   EXPECT_EQ(escapeControl(std::string_view("\0z", 2)), "\\x00z");
   EXPECT_EQ(escapeControl("plain"), "plain");
 }

@@ -1,8 +1,9 @@
 // Material chunks, field by field, on fixtures built byte by byte (3ds_format.md §1.3–§1.7).
+#include "import/material.h"
+
 #include <cmath>
 
 #include "fixtures.h"
-#include "import/material.h"
 
 namespace p3ds::test {
 namespace {
@@ -100,7 +101,8 @@ TEST(ReaderFlags, EveryFlagChunkOfLength6IsSet) {
     // The flag chunk is the last 6 bytes: id, length 6.
     ASSERT_EQ(bytes[bytes.size() - 4], 6);
     raw::Material m = readOneMaterial(bytes);
-    for (const F& g : flags) EXPECT_EQ(m.*(g.field), g.id == f.id) << chunkName(f.id) << " / " << chunkName(g.id);
+    for (const F& g : flags)
+      EXPECT_EQ(m.*(g.field), g.id == f.id) << chunkName(f.id) << " / " << chunkName(g.id);
   }
 }
 
@@ -157,7 +159,8 @@ TEST(ReaderMaterial, AbsentFieldsStayAbsent) {
   raw::Material m =
       readOneMaterial(oneMaterial([](ChunkWriter& w) { w.stringChunk(chunk::MAT_NAME, "bare"); }));
   EXPECT_EQ(m.name, "bare");
-  EXPECT_FALSE(m.ambient || m.diffuse || m.specular || m.shininess || m.shin2pct || m.shin3pct || m.transparency);
+  EXPECT_FALSE(m.ambient || m.diffuse || m.specular || m.shininess || m.shin2pct || m.shin3pct ||
+               m.transparency);
   EXPECT_FALSE(m.xpfall || m.refblur || m.self_ilpct || m.wire_size || m.shading || m.acubic);
 }
 

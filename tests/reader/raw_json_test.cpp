@@ -1,8 +1,10 @@
 // schema/raw_json: every raw field under its chunk name, and back.
+#include "schema/raw_json.h"
+
 #include <cmath>
 #include <limits>
+
 #include "fixtures.h"
-#include "schema/raw_json.h"
 
 namespace p3ds::test {
 namespace {
@@ -54,10 +56,15 @@ TEST(RawJson, MaterialKeyedByChunkName) {
   EXPECT_EQ(j["MAT_PHONGSOFT"], true);
   EXPECT_FALSE(j.contains("MAT_WIRE"));
   EXPECT_FALSE(j.contains("MAT_AMBIENT"));
-  EXPECT_EQ(j["MAT_ACUBIC"], json::parse(R"({"shade":0,"antialias":1,"flags":9,"map_size":128,"nth_frame":2})"));
-  EXPECT_EQ(j["MAT_TEXMAP"], json::parse(R"({"INT_PERCENTAGE":50,"MAT_MAPNAME":"CHECKER.PNG","MAT_MAP_TILING":2,
+  EXPECT_EQ(j["MAT_ACUBIC"],
+            json::parse(R"({"shade":0,"antialias":1,"flags":9,"map_size":128,"nth_frame":2})"));
+  EXPECT_EQ(j["MAT_TEXMAP"],
+            json::parse(R"({"INT_PERCENTAGE":50,"MAT_MAPNAME":"CHECKER.PNG","MAT_MAP_TILING":2,
       "MAT_MAP_USCALE":2.0,"MAT_MAP_VOFFSET":-0.5,"MAT_MAP_ANG":30.0,"MAT_MAP_COL1":[1,2,3]})"));
-  EXPECT_EQ(j["MAT_BUMPMASK"], json::parse(R"({"FLOAT_PERCENTAGE":0.75,"MAT_BUMP_PERCENT":77,"MAT_MAP_TEXBLUR_OLD":2.0,"MAT_MAP_TILINGOLD":1})"));
+  EXPECT_EQ(
+      j["MAT_BUMPMASK"],
+      json::parse(
+          R"({"FLOAT_PERCENTAGE":0.75,"MAT_BUMP_PERCENT":77,"MAT_MAP_TEXBLUR_OLD":2.0,"MAT_MAP_TILINGOLD":1})"));
   EXPECT_EQ(j.size(), 12u);  // the 12 keys above
 }
 
@@ -156,9 +163,9 @@ namespace {
 // mutation test, tests/fuzz/regressions/dump_json_latin1_material_name.3ds).
 TEST(RawJson, NamesAreMadeValidUtf8) {
   EXPECT_EQ(jsonText("plain"), "plain");
-  EXPECT_EQ(jsonText("Mat\xE9riau"), "Mat\xC3\xA9riau");           // Latin-1 é → U+00E9
-  EXPECT_EQ(jsonText("Mat\xC3\xA9riau"), "Mat\xC3\xA9riau");       // valid UTF-8 kept
-  EXPECT_EQ(jsonText("cut\xC3"), "cut\xC3\x83");                   // lone lead byte → U+00C3
+  EXPECT_EQ(jsonText("Mat\xE9riau"), "Mat\xC3\xA9riau");            // Latin-1 é → U+00E9
+  EXPECT_EQ(jsonText("Mat\xC3\xA9riau"), "Mat\xC3\xA9riau");        // valid UTF-8 kept
+  EXPECT_EQ(jsonText("cut\xC3"), "cut\xC3\x83");                    // lone lead byte → U+00C3
   EXPECT_EQ(jsonText("\xED\xA0\x80"), "\xC3\xAD\xC2\xA0\xC2\x80");  // a surrogate is not UTF-8
   raw::Material m;
   m.name = "Mat\xE9riau";

@@ -51,7 +51,8 @@ TEST(Samples, PhongScene) {
   EXPECT_EQ(byName(f, "LAMP")->self_ilpct->int_value, 80);
   EXPECT_EQ(byName(f, "METAL")->shading, 4);
   size_t meshes = 0, lights = 0, cameras = 0;
-  for (const auto& o : f.objects) meshes += o.mesh.has_value(), lights += o.light.has_value(), cameras += o.camera.has_value();
+  for (const auto& o : f.objects)
+    meshes += o.mesh.has_value(), lights += o.light.has_value(), cameras += o.camera.has_value();
   EXPECT_EQ(meshes, 4u);
   EXPECT_EQ(lights, 2u);
   EXPECT_EQ(cameras, 1u);
@@ -64,7 +65,8 @@ TEST(Samples, PhongScene) {
 
 TEST(Samples, MaterialLibraryAndOldFormat) {
   const fs::path mli = kSamples / "materials.mli", old = kSamples / "old_format.3ds";
-  if (kSamples.empty() || !fs::exists(mli) || !fs::exists(old)) GTEST_SKIP() << "samples not generated in " << kSamples;
+  if (kSamples.empty() || !fs::exists(mli) || !fs::exists(old))
+    GTEST_SKIP() << "samples not generated in " << kSamples;
   ReadResult r = read3dsFile(mli);
   ASSERT_TRUE(r.ok);
   EXPECT_EQ(r.file.root_id, chunk::MLIBMAGIC);

@@ -262,7 +262,8 @@ TEST(ReaderOptions, DepthBound) {
   o.max_depth = 2;  // M3DMAGIC/MDATA allowed, MAT_ENTRY (depth 3) not
   ReadResult r = readBytes(sceneFile(), o);
   EXPECT_TRUE(r.file.materials.empty());
-  EXPECT_TRUE(hasDiagnostic(r.diagnostics, Severity::Error, "M3DMAGIC/MDATA/MAT_ENTRY", "nesting deeper than 2"));
+  EXPECT_TRUE(
+      hasDiagnostic(r.diagnostics, Severity::Error, "M3DMAGIC/MDATA/MAT_ENTRY", "nesting deeper than 2"));
 }
 
 // writer3ds writes every raw field; reading it back gives the same values.
@@ -330,8 +331,8 @@ TEST(Writer3ds, LengthsAreBackPatched) {
   w.close();
   const auto b = w.take();
   ASSERT_EQ(b.size(), 6u + 10u + 6u + 6u);
-  const std::vector<uint8_t> expect = {0x4D, 0x4D, 28, 0, 0, 0, 0x02, 0x00, 10, 0, 0, 0, 3, 0, 0, 0,
-                                       0x81, 0xA0, 6, 0, 0, 0, 0x34, 0x12, 0, 0, 0, 0};
+  const std::vector<uint8_t> expect = {0x4D, 0x4D, 28,   0,    0, 0, 0x02, 0x00, 10,   0,    0, 0, 3, 0,
+                                       0,    0,    0x81, 0xA0, 6, 0, 0,    0,    0x34, 0x12, 0, 0, 0, 0};
   EXPECT_EQ(b, expect);
 }
 

@@ -1,13 +1,12 @@
 // scene/from3ds: raw::File → Scene. Expected values worked out by hand in the comments.
+#include "scene/from3ds.h"
+
 #include <gtest/gtest.h>
 
-#include <numbers>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
-
-#include "scene/from3ds.h"
+#include <limits>
+#include <numbers>
 
 using namespace p3ds;
 
@@ -164,7 +163,7 @@ TEST(From3ds, HostileValuesNeverReachTheScene) {
   // Dropped: the NaN face, the repeated index, and (0,1,4) — height 1/√2 against a 1.4·10³⁰
   // edge: |e1×e2| = 10³⁰ < 10⁻⁶·max|e|² = 2·10⁵⁴, flatter than float precision can tell.
   EXPECT_EQ(r.stats.faces_degenerate, 3u);
-  EXPECT_EQ(r.scene.master_scale, 1.0f);    // invalid → 1, warned
+  EXPECT_EQ(r.scene.master_scale, 1.0f);  // invalid → 1, warned
   ASSERT_EQ(r.scene.meshes.size(), 1u);
   EXPECT_TRUE(r.scene.meshes[0].uvs.empty());
   EXPECT_EQ(r.scene.meshes[0].indices.size(), 3u);

@@ -1,18 +1,16 @@
 // scene/mesh_shapes.h: the benchmark and test meshes have the shape they claim — every vertex
 // on the surface, normals unit and radial (sphere) or the face's (box), every triangle facing
 // out, and the triangle counts and areas of the closed forms.
+#include "scene/mesh_shapes.h"
+
 #include <gtest/gtest.h>
 
-#include <numbers>
 #include <cmath>
-
 #include <glm/geometric.hpp>
-
-#include "scene/mesh_shapes.h"
+#include <numbers>
 
 namespace p3ds {
 namespace {
-
 
 glm::dvec3 dv(glm::vec3 v) { return {v.x, v.y, v.z}; }
 
@@ -20,7 +18,8 @@ glm::dvec3 dv(glm::vec3 v) { return {v.x, v.y, v.z}; }
 void outward(const TriMesh& m, glm::dvec3 inside, double& area, int& out, int& tris) {
   area = 0.0, out = 0, tris = static_cast<int>(m.indices.size() / 3);
   for (size_t t = 0; t < m.indices.size(); t += 3) {
-    const glm::dvec3 a = dv(m.positions[m.indices[t]]), b = dv(m.positions[m.indices[t + 1]]), c = dv(m.positions[m.indices[t + 2]]);
+    const glm::dvec3 a = dv(m.positions[m.indices[t]]), b = dv(m.positions[m.indices[t + 1]]),
+                     c = dv(m.positions[m.indices[t + 2]]);
     const glm::dvec3 n = glm::cross(b - a, c - a);
     area += 0.5 * glm::length(n);
     if (glm::dot(n, (a + b + c) / 3.0 - inside) > 0.0) ++out;

@@ -1,11 +1,11 @@
 // Scene JSON (SPEC §7): the spec's own example reads to the values it states; every kind of
 // bad key is rejected with the key's path.
+#include "scene/scene_json.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
-
-#include "scene/scene_json.h"
 
 namespace p3ds {
 namespace {
@@ -106,31 +106,29 @@ TEST_P(SceneJsonErrors, NameTheKey) {
 
 INSTANTIATE_TEST_SUITE_P(
     All, SceneJsonErrors,
-    ::testing::Values(Bad{R"({"camra": {}})", "camra"}, Bad{R"({"camera": {"eye": [0, 0]}})", "camera.eye"},
-                      Bad{R"({"camera": {"eye": [0, "x", 0]}})", "camera.eye[1]"},
-                      Bad{R"({"camera": {"fov_deg": 0}})", "camera.fov_deg"},
-                      Bad{R"({"camera": {"fov": 30}})", "camera.fov"},
-                      Bad{R"({"image": {"width": 0}})", "image.width"},
-                      Bad{R"({"image": {"width": 20000}})", "image.width"},
-                      Bad{R"({"image": {"width": 16384, "height": 16384}})", "image"},
-                      Bad{R"({"image": {"spp": 5000}})", "image.spp"},
-                      Bad{R"({"image": {"spp": 2.5}})", "image.spp"},
-                      Bad{R"({"image": {"background": [0.2, 0.2, -1]}})", "image.background[2]"},
-                      Bad{R"({"shadows": "yes"})", "shadows"}, Bad{R"({"terms": ["ambient", "glow"]})", "terms[1]"},
-                      Bad{R"({"lights": [{"type": "spot", "position": [0,0,0]}]})", "lights[0].type"},
-                      Bad{R"({"lights": [{"type": "point"}]})", "lights[0].position"},
-                      Bad{R"({"lights": [{"type": "point", "position": [0,0,0], "colour": [1,1,1]}]})",
-                          "lights[0].colour"},
-                      Bad{R"({"lights": [{"type": "directional", "direction": [0,0,0]}]})", "lights[0].direction"},
-                      Bad{R"({"materials": {"m": {"glosiness": 0.3}}})", "materials.m.glosiness"},
-                      Bad{R"({"objects": [{"type": "sphere", "radius": -1}]})", "objects[0].radius"},
-                      Bad{R"({"objects": [{"type": "sphere", "material": "nope"}]})", "objects[0].material"},
-                      Bad{R"({"objects": [{"type": "cone"}]})", "objects[0].type"},
-                      Bad{R"({"objects": [{"type": "box", "size": [1, 0, 1]}]})", "objects[0].size[1]"},
-                      Bad{R"({"objects": [{"type": "box", "radius": 1}]})", "objects[0].radius"},
-                      Bad{R"({"objects": [{"type": "3ds", "file": "../x.3ds"}]})", "objects[0].file"},
-                      Bad{R"({"objects": [{"type": "3ds", "file": "missing.3ds"}]})", "objects[0].file"},
-                      Bad{R"({"objects": {}})", "objects"}));
+    ::testing::Values(
+        Bad{R"({"camra": {}})", "camra"}, Bad{R"({"camera": {"eye": [0, 0]}})", "camera.eye"},
+        Bad{R"({"camera": {"eye": [0, "x", 0]}})", "camera.eye[1]"},
+        Bad{R"({"camera": {"fov_deg": 0}})", "camera.fov_deg"},
+        Bad{R"({"camera": {"fov": 30}})", "camera.fov"}, Bad{R"({"image": {"width": 0}})", "image.width"},
+        Bad{R"({"image": {"width": 20000}})", "image.width"},
+        Bad{R"({"image": {"width": 16384, "height": 16384}})", "image"},
+        Bad{R"({"image": {"spp": 5000}})", "image.spp"}, Bad{R"({"image": {"spp": 2.5}})", "image.spp"},
+        Bad{R"({"image": {"background": [0.2, 0.2, -1]}})", "image.background[2]"},
+        Bad{R"({"shadows": "yes"})", "shadows"}, Bad{R"({"terms": ["ambient", "glow"]})", "terms[1]"},
+        Bad{R"({"lights": [{"type": "spot", "position": [0,0,0]}]})", "lights[0].type"},
+        Bad{R"({"lights": [{"type": "point"}]})", "lights[0].position"},
+        Bad{R"({"lights": [{"type": "point", "position": [0,0,0], "colour": [1,1,1]}]})", "lights[0].colour"},
+        Bad{R"({"lights": [{"type": "directional", "direction": [0,0,0]}]})", "lights[0].direction"},
+        Bad{R"({"materials": {"m": {"glosiness": 0.3}}})", "materials.m.glosiness"},
+        Bad{R"({"objects": [{"type": "sphere", "radius": -1}]})", "objects[0].radius"},
+        Bad{R"({"objects": [{"type": "sphere", "material": "nope"}]})", "objects[0].material"},
+        Bad{R"({"objects": [{"type": "cone"}]})", "objects[0].type"},
+        Bad{R"({"objects": [{"type": "box", "size": [1, 0, 1]}]})", "objects[0].size[1]"},
+        Bad{R"({"objects": [{"type": "box", "radius": 1}]})", "objects[0].radius"},
+        Bad{R"({"objects": [{"type": "3ds", "file": "../x.3ds"}]})", "objects[0].file"},
+        Bad{R"({"objects": [{"type": "3ds", "file": "missing.3ds"}]})", "objects[0].file"},
+        Bad{R"({"objects": {}})", "objects"}));
 
 TEST(SceneJson, InvalidJsonSaysWhere) {
   Scene s;
@@ -155,12 +153,15 @@ namespace {
 
 TEST(SceneJson, A3dsObjectIsMergedAndTurnedYUp) {
   const std::filesystem::path dir = std::filesystem::path(P3DS_CORPUS_DIR) / "assimp/test/models/3DS";
-  if (!std::filesystem::exists(dir / "RotatingCube.3DS")) GTEST_SKIP() << "corpus not available at " << P3DS_CORPUS_DIR;
+  if (!std::filesystem::exists(dir / "RotatingCube.3DS"))
+    GTEST_SKIP() << "corpus not available at " << P3DS_CORPUS_DIR;
   Scene z, y;
   Diagnostics dz, dy;
-  ASSERT_TRUE(sceneFromJsonText(R"({"objects": [{"type": "3ds", "file": "RotatingCube.3DS", "up": "y"}]})", dir, z, dz));
+  ASSERT_TRUE(sceneFromJsonText(R"({"objects": [{"type": "3ds", "file": "RotatingCube.3DS", "up": "y"}]})",
+                                dir, z, dz));
   ASSERT_TRUE(sceneFromJsonText(
-      R"({"objects": [{"type": "3ds", "file": "RotatingCube.3DS", "offset": [10, 0, 0], "scale": 2}]})", dir, y, dy));
+      R"({"objects": [{"type": "3ds", "file": "RotatingCube.3DS", "offset": [10, 0, 0], "scale": 2}]})", dir,
+      y, dy));
   ASSERT_EQ(z.meshes.size(), 1u);
   ASSERT_EQ(y.meshes.size(), 1u);
   ASSERT_EQ(z.objects.size(), 1u);

@@ -5,10 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <set>
 #include <tuple>
-
-#include <glm/geometric.hpp>
 
 namespace p3ds {
 namespace {

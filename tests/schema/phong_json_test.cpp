@@ -1,11 +1,12 @@
 // extras.phong round trip and the scene-material reader's rules (docs/GLTF.md §3, docs/SCENE.md).
-#include <random>
+#include "schema/phong_json.h"
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "core/diag.h"
 #include "model/shading.h"
-#include "schema/phong_json.h"
 #include "support/material_checks.h"
 
 namespace p3ds {
@@ -23,8 +24,8 @@ TEST(PhongJson, WritesSpecKeys) {
   t.amount = 0.5f;
   m.map(MapChannel::Diffuse) = t;
   const json j = materialToJson(m);
-  for (const char* k : {"version", "shader", "ambient", "diffuse", "specular", "specular_level", "glossiness", "exponent",
-                        "soften", "self_illum", "opacity", "two_sided", "maps"})
+  for (const char* k : {"version", "shader", "ambient", "diffuse", "specular", "specular_level", "glossiness",
+                        "exponent", "soften", "self_illum", "opacity", "two_sided", "maps"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["version"], 1);
   EXPECT_EQ(j["shader"], "phong");
@@ -144,7 +145,8 @@ TEST(PhongJson, UnknownAndIllTypedKeysAreErrorsNamingThePath) {
       {R"({"two_sided": 1})", "materials.green.two_sided"},
       {R"({"version": 2})", "materials.green.version"},
       {R"({"maps": {"diffuse": {"file": "a.png", "tile": "wrap"}}})", "materials.green.maps.diffuse.tile"},
-      {R"({"maps": {"diffuse": {"file": "a.png", "tiling": "repeat"}}})", "materials.green.maps.diffuse.tiling"},
+      {R"({"maps": {"diffuse": {"file": "a.png", "tiling": "repeat"}}})",
+       "materials.green.maps.diffuse.tiling"},
       {R"({"maps": {"ambient": {"file": "a.png"}}})", "materials.green.maps.ambient"},
       {R"({"maps": {"diffuse": {"amount": 1}}})", "materials.green.maps.diffuse.file"},
       {R"({"self_illum": true})", "materials.green.self_illum"},
@@ -165,14 +167,18 @@ TEST(PhongJson, UnknownAndIllTypedKeysAreErrorsNamingThePath) {
 
 TEST(PhongJson, Source3dsIsAcceptedAndIgnored) {
   Diagnostics d;
-  const Material m = materialFromJson(json::parse(R"({"glossiness": 0.5, "source_3ds": {"MAT_SHININESS": 50}})"), d, "m");
+  const Material m =
+      materialFromJson(json::parse(R"({"glossiness": 0.5, "source_3ds": {"MAT_SHININESS": 50}})"), d, "m");
   EXPECT_FALSE(d.hasErrors());
   EXPECT_EQ(m.glossiness, 0.5f);
 }
 
 TEST(PhongJson, OutOfRangeIsClampedWithAWarning) {
   Diagnostics d;
-  const Material m = materialFromJson(json::parse(R"({"glossiness": 1.5, "opacity": -1, "maps": {"opacity": {"file": "o.png", "amount": 2}}})"), d, "mat");
+  const Material m = materialFromJson(
+      json::parse(
+          R"({"glossiness": 1.5, "opacity": -1, "maps": {"opacity": {"file": "o.png", "amount": 2}}})"),
+      d, "mat");
   EXPECT_FALSE(d.hasErrors());
   EXPECT_EQ(m.glossiness, 1.0f);
   EXPECT_EQ(m.opacity, 0.0f);

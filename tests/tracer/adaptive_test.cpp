@@ -38,12 +38,14 @@ BatchRenderer analyticBatches(int W, int H, Fn f) {
         if (m * m == n) {
           for (int j = 0; j < m; ++j)
             for (int i = 0; i < m; ++i)
-              sum += static_cast<double>(f(static_cast<float>(x) + (static_cast<float>(i) + rnd()) / static_cast<float>(m),
-                                           static_cast<float>(y) + (static_cast<float>(j) + rnd()) / static_cast<float>(m)));
+              sum += static_cast<double>(
+                  f(static_cast<float>(x) + (static_cast<float>(i) + rnd()) / static_cast<float>(m),
+                    static_cast<float>(y) + (static_cast<float>(j) + rnd()) / static_cast<float>(m)));
         } else {
           for (int i = 0; i < n; ++i)
             sum += static_cast<double>(
-                f(static_cast<float>(x) + (static_cast<float>(i) + rnd()) / static_cast<float>(n), static_cast<float>(y) + rnd()));
+                f(static_cast<float>(x) + (static_cast<float>(i) + rnd()) / static_cast<float>(n),
+                  static_cast<float>(y) + rnd()));
         }
         const float v = static_cast<float>(sum / n);
         out.set(x, y, glm::vec3(v));
@@ -88,7 +90,9 @@ double rmse(const ImageF& img, const std::vector<double>& exact) {
 constexpr double kA = 0.6, kB = 0.8, kC = 0.6 * 31.3 + 0.8 * 29.1;
 constexpr int kW = 64, kH = 64;
 
-float edgeFn(float x, float y) { return kA * static_cast<double>(x) + kB * static_cast<double>(y) < kC ? 1.0f : 0.0f; }
+float edgeFn(float x, float y) {
+  return kA * static_cast<double>(x) + kB * static_cast<double>(y) < kC ? 1.0f : 0.0f;
+}
 
 std::vector<double> exactEdge() {
   std::vector<double> e(static_cast<size_t>(kW * kH));
@@ -98,11 +102,11 @@ std::vector<double> exactEdge() {
 }
 
 TEST(CoveredArea, HandChecked) {
-  EXPECT_NEAR(coveredArea(0, 0, 1, 0, 0.25), 0.25, 1e-12);    // x < 0.25
-  EXPECT_NEAR(coveredArea(0, 0, 1, 1, 1.0), 0.5, 1e-12);      // below the diagonal
-  EXPECT_NEAR(coveredArea(3, 5, 1, 0, 10.0), 1.0, 1e-12);     // fully inside
-  EXPECT_NEAR(coveredArea(3, 5, 1, 0, -10.0), 0.0, 1e-12);    // fully outside
-  EXPECT_NEAR(coveredArea(0, 0, 1, 1, 0.5), 0.125, 1e-12);    // corner triangle ½·½·½
+  EXPECT_NEAR(coveredArea(0, 0, 1, 0, 0.25), 0.25, 1e-12);  // x < 0.25
+  EXPECT_NEAR(coveredArea(0, 0, 1, 1, 1.0), 0.5, 1e-12);    // below the diagonal
+  EXPECT_NEAR(coveredArea(3, 5, 1, 0, 10.0), 1.0, 1e-12);   // fully inside
+  EXPECT_NEAR(coveredArea(3, 5, 1, 0, -10.0), 0.0, 1e-12);  // fully outside
+  EXPECT_NEAR(coveredArea(0, 0, 1, 1, 0.5), 0.125, 1e-12);  // corner triangle ½·½·½
 }
 
 TEST(Adaptive, RejectsBadOptions) {
@@ -137,7 +141,9 @@ TEST(Adaptive, ConstantImageStopsAtTheMinimum) {
   ImageF out;
   AdaptiveStats st;
   std::string e;
-  ASSERT_TRUE(adaptiveSample(16, 8, o, analyticBatches(16, 8, [](float, float) { return 0.375f; }), 7, out, st, e)) << e;
+  ASSERT_TRUE(
+      adaptiveSample(16, 8, o, analyticBatches(16, 8, [](float, float) { return 0.375f; }), 7, out, st, e))
+      << e;
   EXPECT_EQ(st.passes, o.min_batches);
   EXPECT_EQ(st.samples, static_cast<uint64_t>(16 * 8 * o.batch_spp * o.min_batches));
   EXPECT_DOUBLE_EQ(st.active_fraction_after_min, 0.0);
@@ -165,14 +171,15 @@ TEST(Adaptive, EdgeGetsTheSamplesAndBeatsUniformAtEqualSamples) {
         ++crossed;
         crossed_refined += st.spp[i] > floor_spp;
       } else if (dist > 3.0) {
-        EXPECT_EQ(st.spp[i], floor_spp) << "far from the edge at " << x << "," << y;  // exactly constant there
+        EXPECT_EQ(st.spp[i], floor_spp)
+            << "far from the edge at " << x << "," << y;  // exactly constant there
         EXPECT_EQ(out.rgb[i * 3], static_cast<float>(a));
       }
       EXPECT_LE(st.spp[i], o.max_spp);
     }
   EXPECT_GT(crossed, 60);
   EXPECT_EQ(crossed_refined, crossed);  // every pixel the edge crosses got more samples
-  EXPECT_LT(st.mean_spp, 32.0);         // ≈ 2 % of the pixels (and their neighbours) carry the extra samples
+  EXPECT_LT(st.mean_spp, 32.0);  // ≈ 2 % of the pixels (and their neighbours) carry the extra samples
 
   // Uniform stratified (an m×m jittered grid) at the next square at or above the adaptive mean.
   int m = 1;
@@ -182,14 +189,16 @@ TEST(Adaptive, EdgeGetsTheSamplesAndBeatsUniformAtEqualSamples) {
   std::vector<uint16_t> counts(static_cast<size_t>(kW * kH), static_cast<uint16_t>(u_spp));
   ASSERT_TRUE(analyticBatches(kW, kH, edgeFn)(counts, 99, uni));
   const double ra = rmse(out, exact), ru = rmse(uni, exact);
-  EXPECT_LT(ra, 0.5 * ru) << "adaptive " << ra << " at " << st.mean_spp << " spp, uniform " << ru << " at " << u_spp;
+  EXPECT_LT(ra, 0.5 * ru) << "adaptive " << ra << " at " << st.mean_spp << " spp, uniform " << ru << " at "
+                          << u_spp;
   double max_err = 0;
   size_t worst = 0;
   for (size_t i = 0; i < exact.size(); ++i) {
     const double d = std::abs(static_cast<double>(out.rgb[i * 3]) - exact[i]);
     if (d > max_err) max_err = d, worst = i;
   }
-  EXPECT_LT(max_err, 0.08) << "pixel " << worst << ": " << st.spp[worst] << " spp, exact " << exact[worst] << ", got " << out.rgb[worst * 3];
+  EXPECT_LT(max_err, 0.08) << "pixel " << worst << ": " << st.spp[worst] << " spp, exact " << exact[worst]
+                           << ", got " << out.rgb[worst * 3];
 }
 
 TEST(Adaptive, DeterministicPerSeedAndCapped) {
@@ -401,7 +410,8 @@ TEST(AdaptiveTracer, SwatchRefinesTheSilhouetteOnly) {
   ASSERT_TRUE(render(ref, ro, rr, d));
   double max_err = 0;
   for (size_t i = 0; i < rr.image.rgb.size(); ++i)
-    max_err = std::max(max_err, static_cast<double>(std::abs(std::clamp(r.image.rgb[i], 0.0f, 1.0f) - std::clamp(rr.image.rgb[i], 0.0f, 1.0f))));
+    max_err = std::max(max_err, static_cast<double>(std::abs(std::clamp(r.image.rgb[i], 0.0f, 1.0f) -
+                                                             std::clamp(rr.image.rgb[i], 0.0f, 1.0f))));
   EXPECT_LT(max_err, 0.08);
 }
 

@@ -105,7 +105,8 @@ TEST(Analytic, SphereHeadOnCentreAndRingMatchClosedForm) {
     law.eval(glm::normalize(P), -d, dvec3(0, 0, 1), dvec3(1), A, D, S);
     const dvec3 total = A + D + S;
     const glm::vec3 got = r.image.at(i, j);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], total[c], 2e-5 * std::max(1.0, total[c])) << "pixel " << i << "," << j;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(got[c], total[c], 2e-5 * std::max(1.0, total[c])) << "pixel " << i << "," << j;
     const glm::vec3 gs = r.specular.at(i, j);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(gs[c], S[c], 2e-5) << "specular " << i << "," << j;
     ++checked;
@@ -117,7 +118,8 @@ TEST(Analytic, SphereHeadOnCentreAndRingMatchClosedForm) {
   EXPECT_NEAR(c.y, 0.15 * 0.3 + 0.55 + 0.9, 1e-5);
   for (int k = 0; k < 16; ++k) {  // a ring of radius 20 px (the sphere's silhouette is ~27 px)
     const double a = 2 * std::numbers::pi * k / 16;
-    check(32 + static_cast<int>(std::lround(20 * std::cos(a))), 32 + static_cast<int>(std::lround(20 * std::sin(a))));
+    check(32 + static_cast<int>(std::lround(20 * std::cos(a))),
+          32 + static_cast<int>(std::lround(20 * std::sin(a))));
   }
   EXPECT_EQ(checked, 17);
 }
@@ -404,7 +406,9 @@ TEST(Analytic, MeshSphereMatchesTheAnalyticSphere) {
   int n = 0;
   for (int j = 0; j < 96; ++j)
     for (int i = 0; i < 96; ++i) {
-      if (ra.coverage[static_cast<size_t>(j * 96 + i)] < 1.0f || rm.coverage[static_cast<size_t>(j * 96 + i)] < 1.0f) continue;
+      if (ra.coverage[static_cast<size_t>(j * 96 + i)] < 1.0f ||
+          rm.coverage[static_cast<size_t>(j * 96 + i)] < 1.0f)
+        continue;
       sum += std::abs(static_cast<double>(ra.image.at(i, j).y) - static_cast<double>(rm.image.at(i, j).y));
       ++n;
     }

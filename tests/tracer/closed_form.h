@@ -2,10 +2,9 @@
 // Closed forms the tracer tests compare against, in double, from the definitions
 // (docs/SCENE.md: the pinhole camera, the sphere), independently of the tracer's code.
 #include <cmath>
-#include <numbers>
-
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <numbers>
 
 #include "scene/scene.h"
 

@@ -67,30 +67,34 @@ TEST(FastShading, MatchesTheExactLawPixelByPixel) {
   // Shadows on: the per-hit fast path (shadeHit); off: the packet path (shadePacket), which
   // also takes the power from model/shading_fast.h's polynomials.
   for (const bool shadows : {true, false})
-  for (const Variant& v : variants) {
-    Scene s = twoObjectScene(v);
-    s.shadows = shadows;
-    RenderOptions fast, exact;
-    fast.terms = exact.terms = true;
-    exact.exact_shading = true;
-    RenderResult a, b;
-    Diagnostics da, db;
-    fast.terms = exact.terms = shadows;  // term images are made on the per-hit path only
-    ASSERT_TRUE(render(s, fast, a, da)) << v.name;
-    ASSERT_TRUE(render(s, exact, b, db)) << v.name;
-    const double n = std::exp2(10.0 * static_cast<double>(v.glossiness)) * (v.shader == Shader::Blinn ? 4.0 : 1.0);
-    const double bound = 2e-6 + 5e-7 * static_cast<double>(std::max(1.0f, v.level)) * n;
-    double worst = 0.0;
-    for (int j = 0; j < s.image.height; ++j)
-      for (int i = 0; i < s.image.width; ++i)
-        for (int c = 0; c < 3; ++c) {
-          worst = std::max(worst, static_cast<double>(std::abs(a.image.at(i, j)[c] - b.image.at(i, j)[c])));
-          if (!shadows) continue;
-          worst = std::max(worst, static_cast<double>(std::abs(a.specular.at(i, j)[c] - b.specular.at(i, j)[c])));
-          worst = std::max(worst, static_cast<double>(std::abs(a.diffuse.at(i, j)[c] - b.diffuse.at(i, j)[c])));
-        }
-    EXPECT_LE(worst, bound) << v.name << (shadows ? " with shadows" : " without shadows") << " (n = " << n << ")";
-  }
+    for (const Variant& v : variants) {
+      Scene s = twoObjectScene(v);
+      s.shadows = shadows;
+      RenderOptions fast, exact;
+      fast.terms = exact.terms = true;
+      exact.exact_shading = true;
+      RenderResult a, b;
+      Diagnostics da, db;
+      fast.terms = exact.terms = shadows;  // term images are made on the per-hit path only
+      ASSERT_TRUE(render(s, fast, a, da)) << v.name;
+      ASSERT_TRUE(render(s, exact, b, db)) << v.name;
+      const double n =
+          std::exp2(10.0 * static_cast<double>(v.glossiness)) * (v.shader == Shader::Blinn ? 4.0 : 1.0);
+      const double bound = 2e-6 + 5e-7 * static_cast<double>(std::max(1.0f, v.level)) * n;
+      double worst = 0.0;
+      for (int j = 0; j < s.image.height; ++j)
+        for (int i = 0; i < s.image.width; ++i)
+          for (int c = 0; c < 3; ++c) {
+            worst = std::max(worst, static_cast<double>(std::abs(a.image.at(i, j)[c] - b.image.at(i, j)[c])));
+            if (!shadows) continue;
+            worst = std::max(worst,
+                             static_cast<double>(std::abs(a.specular.at(i, j)[c] - b.specular.at(i, j)[c])));
+            worst =
+                std::max(worst, static_cast<double>(std::abs(a.diffuse.at(i, j)[c] - b.diffuse.at(i, j)[c])));
+          }
+      EXPECT_LE(worst, bound) << v.name << (shadows ? " with shadows" : " without shadows") << " (n = " << n
+                              << ")";
+    }
 }
 
 }  // namespace

@@ -1,10 +1,9 @@
 // Texture maps on a mesh quad that exactly fills the image: expected texels by hand.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 
 #include "image/image.h"
 #include "tracer/render.h"
@@ -75,14 +74,16 @@ TEST(Texture, DiffuseMapTexelsAtTexelCentres) {
   ASSERT_TRUE(render(s, opt, r, diag));
   // One info line naming the file found (the lookup's report, as 3ds2gltf's -v prints it).
   for (const auto& d : diag.items())
-    if (d.severity != Severity::Info || d.message.find("found as 'Tex.png' (matched case-insensitively)") == std::string::npos)
+    if (d.severity != Severity::Info ||
+        d.message.find("found as 'Tex.png' (matched case-insensitively)") == std::string::npos)
       ADD_FAILURE() << d.str();
   EXPECT_EQ(r.stats.textures_loaded, 1u);
   // W = 12: pixel 3k+1 is at the centre of texel column k (u = (3k+1.5)/12 = (k+0.5)/4).
   for (int rr = 0; rr < 4; ++rr)
     for (int k = 0; k < 4; ++k) {
       const glm::vec3 got = r.image.at(3 * k + 1, 3 * rr + 1);
-      const glm::vec3 want = glm::vec3(toByte(texel4(k, rr).x), toByte(texel4(k, rr).y), toByte(0.2f)) / 255.0f;
+      const glm::vec3 want =
+          glm::vec3(toByte(texel4(k, rr).x), toByte(texel4(k, rr).y), toByte(0.2f)) / 255.0f;
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-5f) << k << "," << rr;
     }
   // Tiling 2 with Wrap: t = 2(uv − ½) + ½; pixel 1 (u = 0.125) → t = −0.25 → 0.75, the edge
