@@ -20,7 +20,7 @@ namespace {
 TEST(Defaults, NewStandardMaterial) {
   // 3ds Max SDK Reset(): ambient = diffuse = 0.588 (150/255), specular 0.9 (229/255), level 0,
   // glossiness 10 → 0.1, soften 0.1, self-illum 0, opacity 1, nothing two-sided; shader Phong
-  // (our choice for the canonical default, SPEC §2 / phong_semantics §6.1).
+  // (our choice for the canonical default, docs/MODEL.md §2 and §4).
   const Material m;
   EXPECT_EQ(m.shader, Shader::Phong);
   EXPECT_NEAR(m.ambient.x, 0.588f, 0.001f);

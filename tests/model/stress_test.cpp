@@ -1,4 +1,4 @@
-// The numerical stress test of the shading law (issue 3, SPEC §6): ≥ 10 million random
+// The numerical stress test of the shading law (docs/MODEL.md §7): ≥ 10 million random
 // (material, N, L, V) samples including the extremes, checked for the properties the law must
 // have, and compared with the independent long-double evaluation (shadeReference).
 //

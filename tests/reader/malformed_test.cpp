@@ -1,4 +1,4 @@
-// Malformed input, one case per test (SPEC §3, 3ds_format.md §4.2–§4.3), and a truncation sweep
+// Malformed input, one case per test (docs/FORMAT_3DS.md §2), and a truncation sweep
 // over every prefix of several valid files. Each must end cleanly: no crash, no hang, no
 // out-of-bounds read (run under ASan/UBSan too), and a diagnostic naming offset and chunk path.
 #include <cstring>

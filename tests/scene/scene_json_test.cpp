@@ -1,4 +1,4 @@
-// Scene JSON (SPEC §7): the spec's own example reads to the values it states; every kind of
+// Scene JSON (docs/SCENE.md): the format's own example reads to the values it states; every kind of
 // bad key is rejected with the key's path.
 #include "scene/scene_json.h"
 
