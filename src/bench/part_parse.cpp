@@ -3,7 +3,7 @@
 //
 // The big file is built in memory by the project's own chunk writer (writer3ds): 48 meshes of
 // 60,000 vertices and 65,000 faces with UVs, smoothing groups, a material group and a matrix,
-// and 200 materials with texture maps — the shape of performance_floors.md's 100 MB file. A
+// and 200 materials with texture maps — the shape of docs/PERFORMANCE.md's 100 MB file. A
 // materials-only read walks the mesh chunks by their lengths without decoding them, so its
 // cost is the chunk walk of the top levels plus the materials; the "touch every byte" row is
 // the memory-bandwidth floor for any reader that looks at all the data.

@@ -96,7 +96,7 @@ double safePow(double x, double n) {
   if (x >= 1.0) return 1.0;
   const double e = n * std::log2(x);  // ≤ 0
   // Below 2^-100 the value is invisible in any output (8-bit or float) and would only breed
-  // denormals in the colour products that follow (performance_floors.md): flush it to 0.
+  // denormals in the colour products that follow (docs/PERFORMANCE.md): flush it to 0.
   return e < -100.0 ? 0.0 : std::exp2(e);
 }
 

@@ -1,7 +1,7 @@
 // Differential test over ../shared/corpus against lib3ds 1.3's readings (corpus/peers/*.lib3ds.json),
 // and phong3ds dump on every corpus file. Skipped (with a message) when the corpus is absent.
 //
-// lib3ds is a witness, not the truth (3ds_format.md §2.1, §4.3). We require agreement on every
+// lib3ds is a witness, not the truth (docs/FORMAT_3DS.md). We require agreement on every
 // field it reads correctly: colours (to 1/255: it stores floats made from the same bytes),
 // integer percentages, flags, shading, wire size, map names and map parameters. Materials are
 // matched by name (lib3ds sorts them by name; duplicates stay, so a lib3ds entry must agree

@@ -1,4 +1,4 @@
-// Material chunks, field by field, on fixtures built byte by byte (3ds_format.md §1.3–§1.7).
+// Material chunks, field by field, on fixtures built byte by byte (docs/FORMAT_3DS.md §4).
 #include "import/material.h"
 
 #include <cmath>
@@ -55,7 +55,7 @@ TEST(ReaderColor, FloatKindsAndPrecedence) {
   EXPECT_EQ(resolvedColor(*m.specular), (raw::RgbF{0.5f, 0.25f, 0.125f}));
 }
 
-// lib3ds ignores FLOAT_PERCENTAGE (3ds_format.md §1.4): ours reads it as a fraction.
+// lib3ds ignores FLOAT_PERCENTAGE (docs/FORMAT_3DS.md §4): ours reads it as a fraction.
 TEST(ReaderPercent, FloatPercentageIsAFraction) {
   raw::Material m = readOneMaterial(oneMaterial([](ChunkWriter& w) {
     w.floatPercent(chunk::MAT_TRANSPARENCY, 0.25f);
