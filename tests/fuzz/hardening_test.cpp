@@ -254,8 +254,9 @@ TEST(HostileOutputs, InterruptedConversionLeavesTheOldOutputOrTheWholeNewOne) {
     EXPECT_TRUE(now == "OLD" || now == complete)
         << "after SIGTERM at " << at << " s: " << now.size() << " bytes, neither old nor whole";
     if (r.signal == SIGTERM) {
-      ++interrupted;
-      EXPECT_EQ(now, "OLD") << "a run ended by SIGTERM replaced the old output";
+      // A signal that lands after the commit (the rename) but before the exit leaves the whole new
+      // output, which is allowed; only a run stopped before its commit counts as interrupted.
+      if (now == "OLD") ++interrupted;
     } else {
       EXPECT_EQ(r.exit_code, 0) << r.describe();
       EXPECT_EQ(now, complete);
