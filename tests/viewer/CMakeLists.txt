@@ -7,6 +7,6 @@ foreach(part corpus pixels law gloss gallery offline serve)
                    --phong3ds $<TARGET_FILE:phong3ds> --gltf $<TARGET_FILE:3ds2gltf> --corpus ${P3DS_CORPUS_DIR}
                    --figures ${PROJECT_SOURCE_DIR}/samples/figures --out ${CMAKE_CURRENT_BINARY_DIR}/${part}
                    --part ${part})
-  set_tests_properties(viewer_browser_${part} PROPERTIES TIMEOUT 900 LABELS browser)
+  set_tests_properties(viewer_browser_${part} PROPERTIES TIMEOUT 900 LABELS "browser;no_sanitize")
   p3ds_skip_return_code(viewer_browser_${part})
 endforeach()
