@@ -60,7 +60,6 @@ void installCleanupHandlers() {
 
 int registerTemporary(const std::string& path) {
   if (path.size() >= PATH_MAX) return -1;
-  installCleanupHandlers();
   for (int i = 0; i < kSlots; ++i) {
     int expected = 0;
     if (g_slots[i].state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
@@ -95,20 +94,33 @@ AtomicFile::AtomicFile(fs::path destination, const std::vector<fs::path>& inputs
   }
   fs::path dir = dest_.parent_path();
   if (dir.empty()) dir = ".";
-  std::string name = ".";
-  name += dest_.filename().string();
-  name += ".tmp-XXXXXX";
-  std::string tmpl = (dir / name).string();
-  std::vector<char> buf(tmpl.begin(), tmpl.end());
-  buf.push_back('\0');
-  fd_ = ::mkstemp(buf.data());
-  if (fd_ < 0) {
-    error_ = "cannot create a file in " + dir.string() + ": " + std::strerror(errno);
-    return;
+  // The handler must know the temporary before it exists: a signal between creating the file
+  // and registering its name would leave it behind. So the name is chosen here (the process id
+  // and a per-process counter make it unique among live processes), registered, and only then
+  // created with O_EXCL. A signal in between unlinks a name that does not exist yet: harmless.
+  // An existing file of that name can only be a leftover of a dead process with the same id;
+  // the next counter value is tried.
+  installCleanupHandlers();
+  static std::atomic<unsigned> counter{0};
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = ".";
+    name += dest_.filename().string();
+    name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+    temp_ = dir / name;
+    slot_ = registerTemporary(temp_.string());
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd_ >= 0) return;
+    const int err = errno;
+    releaseTemporary(slot_);
+    slot_ = -1;
+    if (err != EEXIST) {
+      temp_.clear();
+      error_ = "cannot create a file in " + dir.string() + ": " + std::strerror(err);
+      return;
+    }
   }
-  temp_ = buf.data();
-  slot_ = registerTemporary(temp_.string());
-  ::fchmod(fd_, 0644);
+  temp_.clear();
+  error_ = "cannot create a file in " + dir.string() + ": every temporary name is taken";
 }
 
 AtomicFile::~AtomicFile() {

@@ -6,7 +6,7 @@
 // run leaves the old file (or none). It refuses a destination that is the same file as one of
 // the inputs it was told about (an output never overwrites an input). SIGINT, SIGTERM and SIGHUP
 // (unless the process ignores or handles them itself) remove every temporary still open before
-// the process dies, so an interrupted run leaves no ".name.tmp-XXXXXX" behind either.
+// the process dies, so an interrupted run leaves no ".name.tmp-PID-N" behind either.
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -17,7 +17,7 @@ namespace p3ds {
 
 class AtomicFile {
  public:
-  // Opens "<dir>/.<name>.tmp-XXXXXX". On failure ok() is false and error() says why.
+  // Creates "<dir>/.<name>.tmp-<pid>-<n>" (mode 0644 less the umask). On failure ok() is false and error() says why.
   explicit AtomicFile(std::filesystem::path destination,
                       const std::vector<std::filesystem::path>& inputs = {});
   ~AtomicFile();
