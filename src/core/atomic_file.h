@@ -17,7 +17,8 @@ namespace p3ds {
 
 class AtomicFile {
  public:
-  // Creates "<dir>/.<name>.tmp-<pid>-<n>" (mode 0644 less the umask). On failure ok() is false and error() says why.
+  // Creates "<dir>/.<name>.tmp-<pid>-<n>" (mode 0644 less the umask). On failure ok() is false and error()
+  // says why.
   explicit AtomicFile(std::filesystem::path destination,
                       const std::vector<std::filesystem::path>& inputs = {});
   ~AtomicFile();
