@@ -29,6 +29,7 @@ bool g_huge_heap = false;  // keepHeapMapped() advised huge pages on the heap
 
 #if defined(__GLIBC__) && !defined(P3DS_FOREIGN_MALLOC)
 constexpr uintptr_t kHuge = uintptr_t{2} << 20;  // x86-64's transparent huge page
+uintptr_t g_advised_end = 0;                     // end of the heap's part advised for huge pages so far
 // The part of the heap below its first 2 MB boundary: allocated once and never touched, so that
 // every later allocation comes from the huge-page part. Reachable from here, so leak checkers
 // do not count it.
@@ -58,6 +59,7 @@ void keepHeapMapped() {
   const bool advised =
       top >= lo + kProbe && e > a && madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE) == 0;
   g_huge_heap = advised;
+  if (advised) g_advised_end = e;
   std::free(probe);  // back into the top chunk, which starts at the probe again
   // Fill the heap below the first boundary with one block that is never touched (so it costs
   // no memory): the program's allocations then start on huge pages. glibc's chunk header is
@@ -68,9 +70,25 @@ void keepHeapMapped() {
 
 void prefaultHeap(size_t bytes) {
   bytes = std::min(bytes, size_t{1} << 30);
-  // On huge pages a first touch costs one fault per 2 MB, and populating part of a 2 MB extent
-  // would map it with small pages instead (measured: 1.7–2.6 ms against 0.15 ms for 1 MB).
-  if (bytes == 0 || g_huge_heap) return;
+  if (bytes == 0) return;
+#if defined(__GLIBC__) && !defined(P3DS_FOREIGN_MALLOC)
+  if (g_huge_heap) {
+    // On huge pages a first touch costs one fault per 2 MB, and populating part of a 2 MB extent
+    // would map it with small pages instead (measured: 1.7–2.6 ms against 0.15 ms for 1 MB). So
+    // only extend the advice: the heap grows by the block (address space) and its whole 2 MB
+    // extents past the part advised so far are advised before anything is written there.
+    void* p = std::malloc(bytes);
+    if (!p) return;
+    const uintptr_t lo = reinterpret_cast<uintptr_t>(p);
+    const uintptr_t a = std::max((lo + kHuge - 1) & ~(kHuge - 1), g_advised_end);
+    const uintptr_t e = (lo + bytes) & ~(kHuge - 1);
+    if (e > a && reinterpret_cast<uintptr_t>(sbrk(0)) >= lo + bytes &&
+        madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE) == 0)
+      g_advised_end = e;
+    std::free(p);
+    return;
+  }
+#endif
   void* p = std::malloc(bytes);
   if (!p) return;
   const uintptr_t a = (reinterpret_cast<uintptr_t>(p) + kPage - 1) & ~(kPage - 1);

@@ -20,10 +20,12 @@ namespace p3ds {
 // other C libraries or under sanitizers (which replace malloc).
 void keepHeapMapped();
 
-// Takes the pages of the next `bytes` of heap in one system call (MADV_POPULATE_WRITE, Linux
-// ≥ 5.14; else by touching each page) and gives them back to malloc, which hands them to the
-// program's buffers. Does nothing when keepHeapMapped() set up huge pages (populating part of a
-// 2 MB extent would map it with small pages). At most 1 GiB; 0 does nothing.
+// Makes the next `bytes` of heap cheap to touch, for a program about to fill that much. After
+// keepHeapMapped() set up huge pages: extends the huge-page advice to cover them (the heap grows
+// by that much address space, advised before anything is written there). Otherwise: takes their
+// pages in one system call (MADV_POPULATE_WRITE, Linux ≥ 5.14; else by touching each page). Then
+// gives them back to malloc, which hands them to the program's buffers. At most 1 GiB; 0 does
+// nothing.
 void prefaultHeap(size_t bytes);
 
 }  // namespace p3ds

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/diag.h"
+#include "reader/byte_source.h"
 #include "reader/raw3ds.h"
 
 namespace p3ds::read3ds_detail {
@@ -39,10 +40,12 @@ struct Chunk {
   uint64_t payload() const { return start + kHeader; }
 };
 
-// Bounded little-endian reads over [pos, end). Every read checks the bytes left first.
+// Bounded little-endian reads over [pos, end). Every read checks the bytes left first; the bytes
+// come from the ByteSource (memory, or the file on demand), which checks them again against the
+// input's size.
 class Cursor {
  public:
-  Cursor(std::span<const uint8_t> bytes, uint64_t pos, uint64_t end) : b_(bytes), pos_(pos), end_(end) {}
+  Cursor(ByteSource& src, uint64_t pos, uint64_t end) : src_(&src), pos_(pos), end_(end) {}
   uint64_t pos() const { return pos_; }
   uint64_t end() const { return end_; }
   uint64_t left() const { return end_ > pos_ ? end_ - pos_ : 0; }
@@ -50,8 +53,9 @@ class Cursor {
   template <class T>
   bool get(T& out) {
     if (left() < sizeof(T)) return false;
-    std::memcpy(&out, b_.data() + pos_,
-                sizeof(T));  // files are little-endian, as is every target we build for
+    const uint8_t* p = src_->at(pos_, sizeof(T));
+    if (!p) return false;
+    std::memcpy(&out, p, sizeof(T));  // files are little-endian, as is every target we build for
     pos_ += sizeof(T);
     return true;
   }
@@ -65,17 +69,23 @@ class Cursor {
   bool rgb8(raw::Rgb8& c) { return u8(c[0]) && u8(c[1]) && u8(c[2]); }
   bool rgbf(raw::RgbF& c) { return f32(c[0]) && f32(c[1]) && f32(c[2]); }
   // Up to NUL or the end; the NUL is consumed. Returns false only when no byte was left at all.
+  // Scanned a window at a time, so a name at the start of a large chunk reads only its bytes.
   bool str(std::string& s) {
-    if (pos_ >= end_) {
-      s.clear();
-      return false;
+    s.clear();
+    if (pos_ >= end_) return false;
+    while (pos_ < end_) {
+      const size_t n = static_cast<size_t>(std::min<uint64_t>(end_ - pos_, ByteSource::kWindow));
+      const uint8_t* p = src_->at(pos_, n);
+      if (!p) {
+        pos_ = end_;
+        break;
+      }
+      const void* nul = std::memchr(p, 0, n);
+      const size_t len = nul ? static_cast<size_t>(static_cast<const uint8_t*>(nul) - p) : n;
+      s.append(reinterpret_cast<const char*>(p), len);
+      pos_ += len + (nul ? 1 : 0);
+      if (nul) break;
     }
-    const uint8_t* p = b_.data() + pos_;
-    const size_t n = static_cast<size_t>(end_ - pos_);
-    const void* nul = std::memchr(p, 0, n);
-    const size_t len = nul ? static_cast<size_t>(static_cast<const uint8_t*>(nul) - p) : n;
-    s.assign(reinterpret_cast<const char*>(p), len);
-    pos_ += len + (nul ? 1 : 0);
     return true;
   }
   void skip(uint64_t n) { pos_ = std::min(end_, pos_ + n); }
@@ -85,12 +95,12 @@ class Cursor {
     static_assert(std::is_trivially_copyable_v<T>);
     out.resize(n);
     if (n == 0) return;
-    std::memcpy(out.data(), b_.data() + pos_, n * sizeof(T));
+    if (!src_->copy(pos_, n * sizeof(T), out.data())) out.clear();  // only an I/O error (the source then failed)
     pos_ += n * sizeof(T);
   }
 
  private:
-  std::span<const uint8_t> b_;
+  ByteSource* src_;
   uint64_t pos_, end_;
 };
 
@@ -102,10 +112,9 @@ size_t checkedCount(Cursor& cur, size_t entry, uint16_t& declared, bool& ok);
 // depth bound) and the diagnostics themselves, bounded in number.
 class Walker {
  public:
-  Walker(std::span<const uint8_t> bytes, Diagnostics& diag, unsigned max_depth)
-      : b_(bytes), diag_(diag), max_depth_(max_depth) {}
+  Walker(ByteSource& bytes, Diagnostics& diag, unsigned max_depth) : b_(bytes), diag_(diag), max_depth_(max_depth) {}
 
-  std::span<const uint8_t> bytes() const { return b_; }
+  ByteSource& bytes() const { return b_; }
   Diagnostics& diagnostics() { return diag_; }
 
   // Diagnostics at an offset, with the current chunk path.
@@ -191,7 +200,7 @@ class Walker {
   }
 
  private:
-  std::span<const uint8_t> b_;
+  ByteSource& b_;
   Diagnostics& diag_;
   unsigned max_depth_;
   std::vector<uint16_t> path_;  // ids of the chunks being decoded, root first

@@ -7,7 +7,14 @@
 // fail a whole file, payload-less flag chunks dropped).
 #include "reader/reader.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include "core/file.h"
+#include "core/heap.h"
 #include "reader/chunk_ids.h"
 #include "reader/read_parts.h"
 
@@ -41,14 +48,14 @@ using read3ds_detail::Walker;
 
 class FileReader {
  public:
-  FileReader(std::span<const uint8_t> bytes, ReadResult& out, const ReadOptions& opt)
+  FileReader(ByteSource& bytes, ReadResult& out, const ReadOptions& opt)
       : b_(bytes), out_(out), opt_(opt), w_(bytes, out.diagnostics, opt.max_depth) {}
 
   void run();
   void finish() { w_.finish(); }
 
  private:
-  std::span<const uint8_t> b_;
+  ByteSource& b_;
   ReadResult& out_;
   const ReadOptions& opt_;
   Walker w_;
@@ -61,7 +68,7 @@ void FileReader::run() {
   raw::File& f = out_.file;
   Diagnostics& diag = out_.diagnostics;
   f.size = b_.size();
-  if (b_.empty()) {
+  if (b_.size() == 0) {
     diag.error("", "empty file (0 bytes), not a 3DS file");
     return;
   }
@@ -151,37 +158,58 @@ void FileReader::mdataChild(const Chunk& c) {
 ReadResult read3ds(std::span<const uint8_t> bytes, const std::string& filename, const ReadOptions& options) {
   ReadResult r;
   r.diagnostics = Diagnostics(filename);
-  FileReader reader(bytes, r, options);
+  ByteSource src(bytes);
+  FileReader reader(src, r, options);
   reader.run();
   reader.finish();
   return r;
 }
 
-ReadResult read3dsFile(const std::filesystem::path& path, const ReadOptions& options) {
-  const std::string name = path.string();
-  std::vector<uint8_t> bytes;
-  const FileStatus s = readWholeFile(path, bytes);
-  if (s.ok()) return read3ds(bytes, name, options);
+namespace {
+
+ReadResult readFailure(const std::string& name, const char* why) {
   ReadResult r;
   r.diagnostics = Diagnostics(name);
-  std::error_code ec;
-  switch (s.kind) {
-    case FileStatus::Kind::IsDirectory:
-      r.diagnostics.error("", "is a directory, not a 3DS file");
-      break;
-    case FileStatus::Kind::NoSuchFile:
-    case FileStatus::Kind::CannotOpen:
-      // A path through a regular file (ENOTDIR) or a dangling link is as absent as ENOENT.
-      r.diagnostics.error("", s.kind == FileStatus::Kind::CannotOpen && std::filesystem::exists(path, ec)
-                                  ? "cannot open the file for reading"
-                                  : "no such file");
-      break;
-    case FileStatus::Kind::Ok:
-    case FileStatus::Kind::TooLarge:
-    case FileStatus::Kind::ReadFailed:
-      r.diagnostics.error("", "read error");
-      break;
+  r.diagnostics.error("", why);
+  return r;
+}
+
+}  // namespace
+
+ReadResult read3dsFile(const std::filesystem::path& path, const ReadOptions& options) {
+  const std::string name = path.string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    if (e == EISDIR) return readFailure(name, "is a directory, not a 3DS file");
+    // A path through a regular file (ENOTDIR) or a dangling link is as absent as ENOENT.
+    std::error_code ec;
+    return readFailure(name, e != ENOENT && std::filesystem::exists(path, ec) ? "cannot open the file for reading" : "no such file");
   }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+    const bool dir = S_ISDIR(st.st_mode);
+    ::close(fd);
+    return readFailure(name, dir ? "is a directory, not a 3DS file" : "read error");
+  }
+  if (!S_ISREG(st.st_mode)) {  // a pipe or a device: its bytes exist only as they are read (core/file.h)
+    ::close(fd);
+    std::vector<uint8_t> bytes;
+    if (!readWholeFile(path, bytes).ok()) return readFailure(name, "read error");
+    return read3ds(bytes, name, options);
+  }
+  // A regular file is read on demand (reader/byte_source.h): the chunk headers the walk visits,
+  // the chunks it decodes, and arrays straight into their vectors. A read that decodes the meshes
+  // of a large file fills about its size of fresh heap: make those pages cheap first (core/heap.h).
+  if (options.meshes && st.st_size >= (off_t{8} << 20)) prefaultHeap(static_cast<size_t>(st.st_size));
+  ReadResult r;
+  r.diagnostics = Diagnostics(name);
+  ByteSource src(fd, static_cast<uint64_t>(st.st_size));
+  FileReader reader(src, r, options);
+  reader.run();
+  reader.finish();
+  ::close(fd);
+  if (src.failed()) return readFailure(name, "read error");
   return r;
 }
 
