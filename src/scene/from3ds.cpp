@@ -9,13 +9,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
-#include <string>
-#include <unordered_map>
 #include <cstdint>
-
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <type_traits>
+#include <unordered_map>
 
 #include "core/paths.h"
 #include "model/mapping.h"
@@ -305,6 +305,12 @@ void buildMesh(const raw::Object& obj, const raw::Mesh& m, const MaterialIndex& 
   out.stats.triangles += tris;
   out.stats.vertices += tm.positions.size();
   ++out.stats.meshes;
+  // The vertex arrays were reserved for the worst case (3 per triangle, ~3× a typical mesh's
+  // count): give the rest back now, so the next mesh reuses it instead of the scene keeping it
+  // (on huge pages the reserved tail is resident as soon as its first byte is written).
+  tm.positions.shrink_to_fit();
+  tm.normals.shrink_to_fit();
+  tm.uvs.shrink_to_fit();
   scene.meshes.push_back(std::move(tm));
   ObjectDesc od;
   od.type = ObjectDesc::Type::Mesh;
@@ -336,7 +342,12 @@ glm::vec3 colorOf(const std::optional<raw::ColorChunk>& c, glm::vec3 fallback) {
 
 }  // namespace
 
-From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag) {
+namespace {
+
+// File is raw::File or const raw::File; from a non-const one each object's mesh is released as
+// soon as its TriMesh is built.
+template <class File>
+From3dsResult build(File& file, Diagnostics& diag) {
   From3dsResult out;
   Scene& scene = out.scene;
   scene.up_axis = UpAxis::Z;
@@ -367,9 +378,10 @@ From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag) {
 
   int default_material = -1;
   bool camera_done = false;
-  for (const raw::Object& obj : file.objects) {
+  for (auto& obj : file.objects) {
     ++out.stats.objects;
     if (obj.mesh) buildMesh(obj, *obj.mesh, midx, out, default_material, diag);
+    if constexpr (!std::is_const_v<File>) obj.mesh.reset();
     if (obj.light && !obj.light->off) {
       const raw::Light& L = *obj.light;
       if (!finite3(L.position)) {
@@ -413,6 +425,15 @@ From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag) {
   }
   nodesFrom3ds(file, scene, diag);
   return out;
+}
+
+}  // namespace
+
+From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag) { return build(file, diag); }
+
+From3dsResult sceneFrom3ds(raw::File&& file, Diagnostics& diag) {
+  raw::File f = std::move(file);
+  return build(f, diag);
 }
 
 }  // namespace p3ds

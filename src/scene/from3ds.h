@@ -69,6 +69,10 @@ struct From3dsResult {
 
 // Never fails: bad data is dropped with diagnostics (which name object and problem).
 From3dsResult sceneFrom3ds(const raw::File& file, Diagnostics& diag);
+// The same from a file that is not needed afterwards: each mesh's raw arrays are freed as soon
+// as its TriMesh is built, so a large file's raw and canonical meshes are not held both at once
+// (3ds2gltf's peak memory). Everything else of the file is kept until the call returns.
+From3dsResult sceneFrom3ds(raw::File&& file, Diagnostics& diag);
 
 // The keyframer's nodes into scene.nodes (called by sceneFrom3ds after the meshes; docs/MODEL.md
 // §13.5): nodes in parent-first order; a node's id is its NODE_ID or its index in the file; a
