@@ -8,7 +8,7 @@ target_link_libraries(p3ds_convert PUBLIC p3ds::gltf p3ds::scene p3ds::schema p3
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(p3ds_convert PRIVATE -ffunction-sections -fdata-sections)
 endif()
-add_executable(3ds2gltf main.cpp)
+add_executable(3ds2gltf main.cpp tree.cpp)
 target_link_libraries(3ds2gltf PRIVATE p3ds::convert p3ds::core Threads::Threads p3ds::warnings)
 # A smaller program maps and faults in fewer pages at start-up (its text is touched here and
 # there, 64 KB of fault-around at a time): drop the sections nothing calls (measured: text 3.33 MB

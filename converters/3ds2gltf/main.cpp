@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "converters/3ds2gltf/tree.h"
 #include "core/atomic_file.h"
 #include "core/diag.h"
 #include "core/heap.h"
@@ -30,18 +31,23 @@ void printHelp() {
   std::printf(
       "3ds2gltf %s — convert 3D Studio .3ds / .mli files to glTF 2.0\n\n"
       "usage: 3ds2gltf IN.3ds -o OUT.gltf|OUT.glb [options]\n"
-      "       3ds2gltf DIR -o OUTDIR [--glb] [options]     (every .3ds/.mli below DIR, in parallel)\n\n"
+      "       3ds2gltf DIR -o OUTDIR [--glb] [--shard K/N] [--list] [options]\n"
+      "                                          (every .3ds/.mli below DIR, in parallel)\n\n"
       "  -o PATH             output file (.gltf + .bin + copied images, or a self-contained .glb)\n"
       "                      or output folder (tree mode; the tree's layout is kept)\n"
       "  --texture-path DIR  also look for textures in DIR (repeatable; after the model's folder)\n"
       "  --glb               tree mode: write .glb files instead of .gltf\n"
       "  -j N                tree mode: N files at a time (default: all cores)\n"
+      "  --shard K/N         tree mode: only the K-th (0 <= K < N) of N disjoint parts of the tree,\n"
+      "                      by a hash of each file's relative path (docs/SCALE.md)\n"
+      "  --list              tree mode: print the input files that would be converted, convert none\n"
       "  -v                  statistics per file, and info messages\n"
       "  -q                  quiet: errors only\n"
       "  --help, --version\n\n"
       "Materials: PBR approximation + KHR_materials_specular + KHR_texture_transform, the exact\n"
       "3ds Max Phong material in material.extras.phong (docs/GLTF.md).\n"
-      "exit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 output not written\n",
+      "exit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 output not "
+      "written\n",
       P3DS_VERSION);
 }
 
@@ -53,8 +59,9 @@ int usage(const std::string& msg) {
 struct Args {
   fs::path in, out;
   ConvertOptions conv;
-  bool glb = false, verbose = false, quiet = false;
+  bool glb = false, verbose = false, quiet = false, list = false, sharded = false;
   unsigned jobs = 0;
+  uint64_t shard = 0, shards = 1;
 };
 
 // A damaged file can hold a problem every few bytes: without -v at most kMaxShown lines are
@@ -118,92 +125,6 @@ void prefaultForInput(const fs::path& in, uintmax_t input_bytes) {
   prefaultHeap(static_cast<size_t>(std::min(input_bytes * 8, kMax)));
 }
 
-bool convertible(const fs::path& p) {
-  std::string e = p.extension().string();
-  return equalsNoCase(e, ".3ds") || equalsNoCase(e, ".mli");
-}
-
-int runTree(const Args& a) {
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec) {
-    std::fprintf(stderr, "error: %s: cannot create output folder: %s\n", a.out.string().c_str(), ec.message().c_str());
-    return kExitWriteFailed;
-  }
-  const fs::path out_canon = fs::weakly_canonical(a.out, ec);
-  struct Job {
-    fs::path in, out;
-  };
-  std::vector<Job> jobs;
-  std::set<std::string> taken;
-  fs::recursive_directory_iterator it(a.in, fs::directory_options::skip_permission_denied, ec), end;
-  std::vector<fs::path> inputs;
-  for (; !ec && it != end; it.increment(ec)) {
-    if (it->is_directory() && fs::weakly_canonical(it->path()) == out_canon) {
-      it.disable_recursion_pending();  // never descend into our own output
-      continue;
-    }
-    if (it->is_regular_file() && convertible(it->path())) inputs.push_back(it->path());
-  }
-  std::sort(inputs.begin(), inputs.end());
-  const std::string ext = a.glb ? ".glb" : ".gltf";
-  for (const fs::path& p : inputs) {
-    fs::path rel = fs::relative(p, a.in);
-    fs::path o = a.out / rel.parent_path() / (rel.stem().string() + ext);
-    std::string key = o.string();
-    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (!taken.insert(key).second) {  // "a.3ds" and "a.mli": keep the full name
-      o = a.out / rel.parent_path() / (rel.filename().string() + ext);
-      taken.insert(o.string());
-    }
-    jobs.push_back({p, o});
-  }
-  if (jobs.empty()) {
-    std::fprintf(stderr, "error: %s: no .3ds or .mli files found\n", a.in.string().c_str());
-    return kExitBadInput;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  Progress progress("3ds2gltf", jobs.size(), a.quiet);
-  std::atomic<size_t> next{0}, failed{0}, warnings{0};
-  std::mutex print_mu;
-  std::vector<std::string> failures;
-  auto worker = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
-      const Job& j = jobs[i];
-      std::error_code e2;
-      fs::create_directories(j.out.parent_path(), e2);
-      ConvertResult r = convertFile(j.in, j.out, a.conv);
-      warnings += r.diagnostics.count(Severity::Warning);
-      {
-        std::lock_guard<std::mutex> lock(print_mu);
-        if (r.code != kExitOk) {
-          ++failed;
-          // The reader's errors already name the input; a write error names the output only.
-          failures.push_back(r.error.rfind(j.in.string(), 0) == 0 ? r.error : j.in.string() + ": " + r.error);
-        }
-        if (a.verbose) {
-          printDiagnostics(r.diagnostics, true, false);
-          if (r.code == kExitOk) printStats(j.in, j.out, r);
-        }
-      }
-      progress.advance();
-    }
-  };
-  unsigned n = a.jobs ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
-  n = static_cast<unsigned>(std::min<size_t>(n, jobs.size()));
-  std::vector<std::thread> pool;
-  for (unsigned k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  progress.finish();
-  std::sort(failures.begin(), failures.end());
-  for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
-  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!a.quiet || failed > 0)
-    std::fprintf(stderr, "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %.2f s (%u threads)\n",
-                 jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), secs, n);
-  return failed > 0 ? kExitBadInput : kExitOk;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -238,6 +159,12 @@ int main(int argc, char** argv) {
       const char* v = value("-j");
       if (!v || std::atoi(v) <= 0) return usage("-j needs a positive number");
       a.jobs = static_cast<unsigned>(std::atoi(v));
+    } else if (s == "--shard") {
+      const char* v = value("--shard");
+      if (!v || !parseShard(v, a.shard, a.shards)) return usage("--shard needs K/N with 0 <= K < N");
+      a.sharded = true;
+    } else if (s == "--list") {
+      a.list = true;
     } else if (s == "--glb") {
       a.glb = true;
     } else if (s == "-v") {
@@ -256,8 +183,26 @@ int main(int argc, char** argv) {
   std::error_code ec;
   if (fs::is_directory(a.in, ec)) {
     if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec)) return usage("-o must be a folder when the input is a folder");
-    return runTree(a);
+    TreeOptions t;
+    t.in = a.in;
+    t.out = a.out;
+    t.conv = a.conv;
+    t.glb = a.glb;
+    t.list = a.list;
+    t.verbose = a.verbose;
+    t.quiet = a.quiet;
+    t.jobs = a.jobs;
+    t.shard = a.shard;
+    t.shards = a.shards;
+    TreeFileReport report;
+    if (a.verbose)
+      report = [](const fs::path& in, const fs::path& out, const ConvertResult& r) {
+        printDiagnostics(r.diagnostics, true, false);
+        if (r.code == kExitOk) printStats(in, out, r);
+      };
+    return convertTree(t, report);
   }
+  if (a.sharded || a.list) return usage("--shard and --list need a folder as input");
   if (!fs::exists(a.in, ec)) {
     std::fprintf(stderr, "error: %s: no such file\n", a.in.string().c_str());
     return kExitBadInput;
