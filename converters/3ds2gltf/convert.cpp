@@ -1,7 +1,6 @@
 #include "converters/3ds2gltf/convert.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdint>
 
@@ -14,46 +13,12 @@ namespace fs = std::filesystem;
 
 namespace p3ds {
 
-namespace {
-
-// The input's bytes (core/file.h), or the reason in the reader's words (read3dsFile's messages).
-bool readInput(const fs::path& in, std::vector<uint8_t>& bytes, std::string& why) {
-  const FileStatus st = readWholeFile(in, bytes);
-  switch (st.kind) {
-    case FileStatus::Kind::Ok:
-      return true;
-    case FileStatus::Kind::NoSuchFile:
-      why = "no such file";
-      break;
-    case FileStatus::Kind::IsDirectory:
-      why = "is a directory, not a 3DS file";
-      break;
-    case FileStatus::Kind::CannotOpen:
-      why = "cannot open the file for reading";
-      break;
-    case FileStatus::Kind::TooLarge:
-    case FileStatus::Kind::ReadFailed:
-      why = "read error";
-      break;
-  }
-  return false;
-}
-
-}  // namespace
-
 ConvertResult convertFile(const fs::path& in, const fs::path& out, const ConvertOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   ConvertResult r;
   r.diagnostics.setFile(in.string());
-  std::vector<uint8_t> bytes;
-  std::string why;
-  ReadResult rr;
-  if (readInput(in, bytes, why)) {
-    rr = read3ds(bytes, in.string());
-  } else {
-    rr.diagnostics = Diagnostics(in.string());
-    rr.diagnostics.error("", why);
-  }
+  // Read on demand (reader/byte_source.h): the input is never held whole in memory.
+  ReadResult rr = read3dsFile(in);
   r.diagnostics.append(rr.diagnostics);
   if (!rr.ok) {
     r.code = kExitBadInput;
@@ -62,15 +27,17 @@ ConvertResult convertFile(const fs::path& in, const fs::path& out, const Convert
     return r;
   }
   Diagnostics d(in.string());
-  From3dsResult fr = sceneFrom3ds(rr.file, d);
+  // The scene takes the file: each raw mesh (together about the input's size) is freed once its
+  // TriMesh is built, so a large file's peak memory is not raw + scene (docs/PERFORMANCE.md).
+  const std::vector<raw::Material> raw_materials = rr.file.materials;
+  From3dsResult fr = sceneFrom3ds(std::move(rr.file), d);
   fr.scene.source_dir = in.parent_path().string();
   r.scene_stats = fr.stats;
 
   std::vector<nlohmann::json> source;
   source.reserve(fr.material_source.size());
   for (int i : fr.material_source)
-    source.push_back(i >= 0 ? rawMaterialToJson(rr.file.materials[static_cast<size_t>(i)])
-                            : nlohmann::json());
+    source.push_back(i >= 0 ? rawMaterialToJson(raw_materials[static_cast<size_t>(i)]) : nlohmann::json());
 
   GltfOptions go;
   std::string ext = out.extension().string();

@@ -6,6 +6,7 @@
 #include <climits>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -13,7 +14,7 @@
 #include <vector>
 
 #include "cli/args.h"
-#include "converters/3ds2gltf/convert.h"
+#include "converters/3ds2gltf/tree.h"
 #include "core/atomic_file.h"
 #include "core/diag.h"
 #include "core/heap.h"
@@ -31,12 +32,16 @@ void printHelp() {
   std::printf(
       "3ds2gltf %s — convert 3D Studio .3ds / .mli files to glTF 2.0\n\n"
       "usage: 3ds2gltf IN.3ds -o OUT.gltf|OUT.glb [options]\n"
-      "       3ds2gltf DIR -o OUTDIR [--glb] [options]     (every .3ds/.mli below DIR, in parallel)\n\n"
+      "       3ds2gltf DIR -o OUTDIR [--glb] [--shard K/N] [--list] [options]\n"
+      "                                          (every .3ds/.mli below DIR, in parallel)\n\n"
       "  -o PATH             output file (.gltf + .bin + copied images, or a self-contained .glb)\n"
       "                      or output folder (tree mode; the tree's layout is kept)\n"
       "  --texture-path DIR  also look for textures in DIR (repeatable; after the model's folder)\n"
       "  --glb               tree mode: write .glb files instead of .gltf\n"
       "  -j N                tree mode: N files at a time (default: all cores)\n"
+      "  --shard K/N         tree mode: only the K-th (0 <= K < N) of N disjoint parts of the tree,\n"
+      "                      by a hash of each file's relative path (docs/SCALE.md)\n"
+      "  --list              tree mode: print the input files that would be converted, convert none\n"
       "  -v                  statistics per file, and info messages\n"
       "  -q                  quiet: errors only\n"
       "  --help, --version\n\n"
@@ -52,8 +57,9 @@ int usage(const std::string& msg) { return cli::usageError("3ds2gltf", msg); }
 struct Args {
   fs::path in, out;
   ConvertOptions conv;
-  bool glb = false, verbose = false, quiet = false;
+  bool glb = false, verbose = false, quiet = false, list = false, sharded = false;
   int jobs = 0;  // -j; 0: every core
+  uint64_t shard = 0, shards = 1;
 };
 
 // A damaged file can hold a problem every few bytes: without -v at most kMaxShown lines are
@@ -104,98 +110,6 @@ void prefaultForInput(const fs::path& in, uintmax_t input_bytes) {
   prefaultHeap(static_cast<size_t>(std::min(input_bytes * 8, kMax)));
 }
 
-bool convertible(const fs::path& p) {
-  std::string e = p.extension().string();
-  return equalsNoCase(e, ".3ds") || equalsNoCase(e, ".mli");
-}
-
-int runTree(const Args& a) {
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec) {
-    std::fprintf(stderr, "error: %s: cannot create output folder: %s\n", a.out.string().c_str(),
-                 ec.message().c_str());
-    return kExitWriteFailed;
-  }
-  const fs::path out_canon = fs::weakly_canonical(a.out, ec);
-  struct Job {
-    fs::path in, out;
-  };
-  std::vector<Job> jobs;
-  std::set<std::string> taken;
-  fs::recursive_directory_iterator it(a.in, fs::directory_options::skip_permission_denied, ec), end;
-  std::vector<fs::path> inputs;
-  for (; !ec && it != end; it.increment(ec)) {
-    if (it->is_directory() && fs::weakly_canonical(it->path()) == out_canon) {
-      it.disable_recursion_pending();  // never descend into our own output
-      continue;
-    }
-    if (it->is_regular_file() && convertible(it->path())) inputs.push_back(it->path());
-  }
-  std::sort(inputs.begin(), inputs.end());
-  const std::string ext = a.glb ? ".glb" : ".gltf";
-  for (const fs::path& p : inputs) {
-    fs::path rel = fs::relative(p, a.in);
-    fs::path o = a.out / rel.parent_path() / (rel.stem().string() + ext);
-    std::string key = o.string();
-    std::transform(key.begin(), key.end(), key.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (!taken.insert(key).second) {  // "a.3ds" and "a.mli": keep the full name
-      o = a.out / rel.parent_path() / (rel.filename().string() + ext);
-      taken.insert(o.string());
-    }
-    jobs.push_back({p, o});
-  }
-  if (jobs.empty()) {
-    std::fprintf(stderr, "error: %s: no .3ds or .mli files found\n", a.in.string().c_str());
-    return kExitBadInput;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  Progress progress("3ds2gltf", jobs.size(), a.quiet);
-  std::atomic<size_t> failed{0}, warnings{0}, textures_missing{0};
-  ConvertOptions conv = a.conv;
-  conv.texture_tree = a.in;  // step (d) of the texture lookup (core/paths.h)
-  std::mutex print_mu;
-  std::vector<std::string> failures;
-  const int n = static_cast<int>(std::min<size_t>(static_cast<size_t>(resolveThreads(a.jobs)), jobs.size()));
-  WorkerPool pool(n);
-  pool.parallelFor(jobs.size(), 1, [&](size_t first, size_t last) {
-    for (size_t i = first; i < last; ++i) {
-      const Job& j = jobs[i];
-      std::error_code e2;
-      fs::create_directories(j.out.parent_path(), e2);
-      ConvertResult r = convertFile(j.in, j.out, conv);
-      warnings += r.diagnostics.count(Severity::Warning);
-      textures_missing += r.gltf_stats.missing_names.size();
-      {
-        std::lock_guard<std::mutex> lock(print_mu);
-        if (r.code != kExitOk) {
-          ++failed;
-          // The reader's errors already name the input; a write error names the output only.
-          failures.push_back(r.error.rfind(j.in.string(), 0) == 0 ? r.error : j.in.string() + ": " + r.error);
-        }
-        if (a.verbose) {
-          printDiagnostics(r.diagnostics, true, false);
-          if (r.code == kExitOk) printStats(j.in, j.out, r);
-        }
-      }
-      progress.advance();
-    }
-  });
-  progress.finish();
-  std::sort(failures.begin(), failures.end());
-  for (const std::string& f : failures) std::fprintf(stderr, "failed: %s\n", f.c_str());
-  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!a.quiet || failed > 0)
-    std::fprintf(
-        stderr,
-        "3ds2gltf: %zu of %zu files converted, %zu failed, %zu warnings, %zu textures missing, %.2f s "
-        "(%d threads)\n",
-        jobs.size() - failed.load(), jobs.size(), failed.load(), warnings.load(), textures_missing.load(),
-        secs, n);
-  return failed > 0 ? kExitBadInput : kExitOk;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -224,6 +138,12 @@ int main(int argc, char** argv) {
     } else if (s == "-j") {
       if (!cli::nextArg(args, i, v) || !cli::parseInt(v, 1, INT_MAX, a.jobs))
         return usage("-j needs a positive number");
+    } else if (s == "--shard") {
+      if (!cli::nextArg(args, i, v) || !parseShard(v, a.shard, a.shards))
+        return usage("--shard needs K/N with 0 <= K < N");
+      a.sharded = true;
+    } else if (s == "--list") {
+      a.list = true;
     } else if (s == "--glb") {
       a.glb = true;
     } else if (s == "-v") {
@@ -243,8 +163,26 @@ int main(int argc, char** argv) {
   if (fs::is_directory(a.in, ec)) {
     if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
       return usage("-o must be a folder when the input is a folder");
-    return runTree(a);
+    TreeOptions t;
+    t.in = a.in;
+    t.out = a.out;
+    t.conv = a.conv;
+    t.glb = a.glb;
+    t.list = a.list;
+    t.verbose = a.verbose;
+    t.quiet = a.quiet;
+    t.jobs = a.jobs;
+    t.shard = a.shard;
+    t.shards = a.shards;
+    TreeFileReport report;
+    if (a.verbose)
+      report = [](const fs::path& in, const fs::path& out, const ConvertResult& r) {
+        printDiagnostics(r.diagnostics, true, false);
+        if (r.code == kExitOk) printStats(in, out, r);
+      };
+    return convertTree(t, report);
   }
+  if (a.sharded || a.list) return usage("--shard and --list need a folder as input");
   if (!fs::exists(a.in, ec)) {
     std::fprintf(stderr, "error: %s: no such file\n", a.in.string().c_str());
     return kExitBadInput;

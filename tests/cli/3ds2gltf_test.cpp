@@ -81,13 +81,21 @@ TEST_F(Cli3ds2gltf, JobsIsARangeCheckedNumber) {
 TEST_F(Cli3ds2gltf, HelpAndUsageTextsAreWordForWord) {
   CliRun h = run("--help");
   EXPECT_NE(
-      h.out.find(
-          "\nusage: 3ds2gltf IN.3ds -o OUT.gltf|OUT.glb [options]\n"
-          "       3ds2gltf DIR -o OUTDIR [--glb] [options]     (every .3ds/.mli below DIR, in parallel)\n"),
+      h.out.find("\nusage: 3ds2gltf IN.3ds -o OUT.gltf|OUT.glb [options]\n"
+                 "       3ds2gltf DIR -o OUTDIR [--glb] [--shard K/N] [--list] [options]\n"
+                 "                                          (every .3ds/.mli below DIR, in parallel)\n"),
       std::string::npos)
       << h.out;
   EXPECT_NE(h.out.find("\n  -j N                tree mode: N files at a time (default: all cores)\n"),
             std::string::npos);
+  EXPECT_NE(
+      h.out.find("\n  --shard K/N         tree mode: only the K-th (0 <= K < N) of N disjoint parts of the "
+                 "tree,\n"),
+      std::string::npos);
+  EXPECT_NE(
+      h.out.find("\n  --list              tree mode: print the input files that would be converted, convert "
+                 "none\n"),
+      std::string::npos);
   EXPECT_NE(
       h.out.find("\nexit codes: 0 ok, 1 usage, 2 unreadable or invalid input (tree: any file failed), 4 "
                  "output not written\n"),
