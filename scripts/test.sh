@@ -50,9 +50,7 @@ if [ "${P3DS_SKIP_SANITIZE:-0}" != 1 ]; then
   echo "== [2/3] AddressSanitizer + UBSan build and tests, asserts on"
   bash scripts/build.sh "$here/build-asan" -DP3DS_SANITIZE=ON -DP3DS_ASSERTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DP3DS_BENCH=OFF "${strict[@]}"
-  # use_tls=0 and the suppressions: tests/sanitizers/lsan.supp says why.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    LSAN_OPTIONS="use_tls=0:suppressions=$here/tests/sanitizers/lsan.supp" \
     ctest --test-dir "$here/build-asan" --output-on-failure -j"$jobs" --timeout 900 -LE no_sanitize
   stage_done "[2/3] sanitizer build and tests"
 fi
