@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
@@ -80,6 +81,18 @@ std::optional<glm::dmat4> invertMeshMatrix(const glm::dmat4& mesh_matrix) {
 glm::dmat4 instancePlacement(const glm::dmat4& node_world, const glm::dvec3& pivot,
                              const glm::dmat4& mesh_inverse) {
   return node_world * glm::translate(glm::dmat4(1.0), -pivot) * mesh_inverse;
+}
+
+bool rotationScale(const glm::dmat3& l, glm::dquat& r, glm::dvec3& s) {
+  for (int c = 0; c < 3; ++c) s[c] = glm::length(l[c]);
+  if (!(s.x > 0.0 && s.y > 0.0 && s.z > 0.0)) return false;
+  if (glm::determinant(l) < 0.0) s.x = -s.x;
+  glm::dmat3 rot(l[0] / s.x, l[1] / s.y, l[2] / s.z);
+  rot[0] = glm::normalize(rot[0]);
+  rot[1] = glm::normalize(rot[1] - glm::dot(rot[1], rot[0]) * rot[0]);
+  rot[2] = glm::cross(rot[0], rot[1]);
+  r = glm::quat_cast(rot);
+  return true;
 }
 
 }  // namespace p3ds

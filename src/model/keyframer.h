@@ -61,6 +61,11 @@ glm::dmat4 meshMatrixFrom3ds(const std::array<float, 12>& m);
 // the cube of its largest axis, so the test does not depend on the model's units).
 std::optional<glm::dmat4> invertMeshMatrix(const glm::dmat4& mesh_matrix);
 
+// Split of a 3×3 matrix with orthogonal columns into R · S (S = the column lengths, the first one
+// negative when the matrix mirrors; R orthonormalised by Gram–Schmidt, so a slightly skewed
+// matrix still gives a rotation). Returns false when a column is 0.
+bool rotationScale(const glm::dmat3& m, glm::dquat& r, glm::dvec3& s);
+
 // P = node_world · T(−pivot) · mesh_inverse.
 glm::dmat4 instancePlacement(const glm::dmat4& node_world, const glm::dvec3& pivot,
                              const glm::dmat4& mesh_inverse);

@@ -16,6 +16,7 @@
 
 #include "core/paths.h"
 #include "import/material.h"
+#include "scene/instances.h"
 #include "scene/smoothing_normals.h"
 
 namespace p3ds {
@@ -256,14 +257,9 @@ bool setCamera(const raw::Object& obj, const raw::Camera& C, Scene& scene, Diagn
   scene.has_camera = true;
   scene.camera.eye = C.position;
   scene.camera.target = C.target;
-  dvec3 dir = glm::normalize(dvec3(C.target) - dvec3(C.position));
-  dvec3 up(0, 0, 1);
-  if (std::abs(glm::dot(dir, up)) > 0.999) up = dvec3(0, 1, 0);  // looking straight up/down
-  dvec3 right = glm::normalize(glm::cross(dir, up));
-  up = glm::cross(right, dir);
-  double roll = std::isfinite(C.roll_deg) ? static_cast<double>(C.roll_deg) * std::numbers::pi / 180.0 : 0.0;
-  dvec3 up_rolled = std::cos(roll) * up + std::sin(roll) * right;
-  scene.camera.up = glm::vec3(up_rolled);
+  scene.camera.name = obj.name;
+  scene.camera.roll_deg = std::isfinite(C.roll_deg) ? C.roll_deg : 0.0f;
+  scene.camera.up = glm::vec3(cameraUp(dvec3(C.target) - dvec3(C.position), scene.camera.roll_deg));
   if (std::isfinite(C.lens_mm) && C.lens_mm > 0.0f) {
     scene.camera.fov_deg =
         static_cast<float>(2.0 * std::atan(18.0 / static_cast<double>(C.lens_mm)) * 180.0 / std::numbers::pi);

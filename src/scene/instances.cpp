@@ -1,8 +1,10 @@
 #include "scene/instances.h"
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
+#include <numbers>
 
 namespace p3ds {
 
@@ -34,6 +36,44 @@ glm::dmat4 instancePlacementOf(const Scene& scene, size_t node, const std::vecto
   return instancePlacement(world[node], n.pivot, meshInverse(scene.meshes[static_cast<size_t>(n.mesh)]));
 }
 
+glm::dvec3 cameraUp(const glm::dvec3& dir_in, double roll_deg) {
+  const glm::dvec3 dir = glm::normalize(dir_in);
+  glm::dvec3 up(0, 0, 1);
+  if (std::abs(glm::dot(dir, up)) > 0.999) up = glm::dvec3(0, 1, 0);  // looking straight up/down
+  const glm::dvec3 right = glm::normalize(glm::cross(dir, up));
+  up = glm::cross(right, dir);
+  const double roll = std::isfinite(roll_deg) ? roll_deg * std::numbers::pi / 180.0 : 0.0;
+  return std::cos(roll) * up + std::sin(roll) * right;
+}
+
+CameraDesc cameraAtFrame(const Scene& scene, const std::vector<glm::dmat4>& world, double frame) {
+  CameraDesc cam = scene.camera;
+  if (!scene.has_camera || cam.name.empty()) return cam;
+  int eye_node = -1, target_node = -1;
+  for (size_t i = 0; i < scene.nodes.size(); ++i) {
+    const SceneNode& n = scene.nodes[i];
+    if (n.kind == SceneNode::Kind::Camera && n.name == cam.name && eye_node < 0)
+      eye_node = static_cast<int>(i);
+    if (n.kind == SceneNode::Kind::CameraTarget && n.name == cam.name + ".target" && target_node < 0)
+      target_node = static_cast<int>(i);
+  }
+  const glm::dvec3 eye =
+      eye_node >= 0 ? glm::dvec3(world[static_cast<size_t>(eye_node)][3]) : glm::dvec3(cam.eye);
+  const glm::dvec3 target =
+      target_node >= 0 ? glm::dvec3(world[static_cast<size_t>(target_node)][3]) : glm::dvec3(cam.target);
+  const glm::dvec3 dir = target - eye;
+  const double len = glm::length(dir);
+  if (!(len > 0.0) || !std::isfinite(len)) return cam;
+  if (eye_node >= 0) {
+    const SceneNode& n = scene.nodes[static_cast<size_t>(eye_node)];
+    if (!n.roll.keys.empty()) cam.roll_deg = static_cast<float>(ScalarCurve(n.roll).at(frame, cam.roll_deg));
+  }
+  cam.eye = glm::vec3(eye);
+  cam.target = glm::vec3(target);
+  cam.up = glm::vec3(cameraUp(dir, cam.roll_deg));
+  return cam;
+}
+
 Scene sceneAtFrame(const Scene& scene, double frame) {
   if (scene.nodes.empty()) return scene;
   Scene out = scene;
@@ -43,6 +83,7 @@ Scene sceneAtFrame(const Scene& scene, double frame) {
     if (o.type != ObjectDesc::Type::Mesh) out.objects.push_back(o);
   }
   const std::vector<glm::dmat4> world = nodeWorldMatrices(scene, frame);
+  out.camera = cameraAtFrame(scene, world, frame);
   for (size_t i = 0; i < scene.nodes.size(); ++i) {
     const SceneNode& n = scene.nodes[i];
     if (n.kind != SceneNode::Kind::Mesh) continue;

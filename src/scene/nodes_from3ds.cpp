@@ -68,6 +68,17 @@ VectorTrack vectorTrack(const raw::Track<glm::vec3>& t, const std::string& where
   return out;
 }
 
+ScalarTrack scalarTrack(const raw::Track<float>& t, const std::string& where, Diagnostics& diag) {
+  ScalarTrack out;
+  copyKeys(
+      t, out,
+      [](const raw::TrackKey<float>& k) {
+        return ScalarKey{splineOf(k.header), double(k.value)};
+      },
+      where, diag);
+  return out;
+}
+
 RotationTrack rotationTrack(const raw::Track<raw::RotationValue>& t, const std::string& where,
                             Diagnostics& diag) {
   RotationTrack out;
@@ -105,21 +116,6 @@ std::string tagName(uint16_t tag) {
     default:
       return "SPOTLIGHT_NODE_TAG";
   }
-}
-
-// Polar split of a 3×3 matrix with orthogonal columns into R · S (S = the column lengths, the
-// first one negative when the matrix mirrors). Returns false when a column is 0.
-bool rotationScale(const glm::dmat3& l, glm::dquat& r, glm::dvec3& s) {
-  for (int c = 0; c < 3; ++c) s[c] = glm::length(l[c]);
-  if (!(s.x > 0.0 && s.y > 0.0 && s.z > 0.0)) return false;
-  if (glm::determinant(l) < 0.0) s.x = -s.x;
-  glm::dmat3 rot(l[0] / s.x, l[1] / s.y, l[2] / s.z);
-  // Orthonormalise (Gram–Schmidt) so that a slightly skewed matrix still gives a rotation.
-  rot[0] = glm::normalize(rot[0]);
-  rot[1] = glm::normalize(rot[1] - glm::dot(rot[1], rot[0]) * rot[0]);
-  rot[2] = glm::cross(rot[0], rot[1]);
-  r = glm::quat_cast(rot);
-  return true;
 }
 
 // A rotation key (3DS sign: angleAxis(−angle, axis)) for an absolute rotation q.
@@ -273,6 +269,13 @@ void nodesFrom3ds(const raw::File& file, Scene& scene, Diagnostics& diag) {
     const bool moves = sn.kind == SceneNode::Kind::Mesh || sn.kind == SceneNode::Kind::Group;
     if (moves && n.rotation) sn.tracks.rotation = rotationTrack(*n.rotation, where + "/ROT_TRACK_TAG", diag);
     if (moves && n.scale) sn.tracks.scale = vectorTrack(*n.scale, where + "/SCL_TRACK_TAG", diag);
+    if (sn.kind == SceneNode::Kind::Camera) {
+      if (n.roll) sn.roll = scalarTrack(*n.roll, where + "/ROLL_TRACK_TAG", diag);
+      // The field of view stays the camera's lens (the track's degrees follow 3ds Max's aperture,
+      // not the lens conversion of from3ds.h): a track that changes it is reported.
+      if (n.fov && n.fov->keys.size() > 1)
+        diag.info(where, "FOV_TRACK_TAG is not evaluated (the camera's lens is used)");
+    }
     if (n.morph && !n.morph->keys.empty()) diag.info(where, "MORPH_TRACK_TAG is not evaluated (kept raw)");
     if (n.hide && !n.hide->keys.empty()) diag.info(where, "HIDE_TRACK_TAG is not evaluated (kept raw)");
     scene.nodes.push_back(std::move(sn));

@@ -26,6 +26,10 @@ struct CameraDesc {
   glm::vec3 target{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fov_deg = 35.0f;  // vertical field of view
+  // From a .3ds: the camera object's name (its keyframer nodes are `name` and `name.target`,
+  // which move it when the file is animated) and its roll about the view direction.
+  std::string name;
+  float roll_deg = 0.0f;
 };
 
 struct ImageDesc {
@@ -85,6 +89,8 @@ struct SceneNode {
   // Position, rotation, scale. Camera, light and target nodes use the position only: their
   // matrix is W_parent · T(pos) (model/keyframer.h).
   NodeTracks tracks;
+  // Camera nodes: the roll about the view direction, degrees (empty: the camera's own roll).
+  ScalarTrack roll;
 };
 
 struct Scene {
