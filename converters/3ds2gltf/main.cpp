@@ -42,6 +42,7 @@ void printHelp() {
       "  --shard K/N         tree mode: only the K-th (0 <= K < N) of N disjoint parts of the tree,\n"
       "                      by a hash of each file's relative path (docs/SCALE.md)\n"
       "  --list              tree mode: print the input files that would be converted, convert none\n"
+      "  --fps N             frames per second of the keyframer's animation (default 30)\n"
       "  -v                  statistics per file, and info messages\n"
       "  -q                  quiet: errors only\n"
       "  --help, --version\n\n"
@@ -144,6 +145,11 @@ int main(int argc, char** argv) {
       a.sharded = true;
     } else if (s == "--list") {
       a.list = true;
+    } else if (s == "--fps") {
+      int fps = 0;
+      if (!cli::nextArg(args, i, v) || !cli::parseInt(v, 1, 1000, fps))
+        return usage("--fps needs a number of frames per second from 1 to 1000");
+      a.conv.fps = fps;
     } else if (s == "--glb") {
       a.glb = true;
     } else if (s == "-v") {

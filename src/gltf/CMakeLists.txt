@@ -2,8 +2,8 @@
 # (builder.h lists them); tinygltf is included by this module only (tinygltf.h), its
 # implementation compiled in write.cpp without stb (images are copied or embedded as bytes, never
 # decoded), so Debian's libtinygltf.so is not linked.
-add_library(p3ds_gltf write.cpp material.cpp image.cpp mesh.cpp node.cpp stream.cpp json.cpp read.cpp
-                      uv_transform.cpp)
+add_library(p3ds_gltf write.cpp material.cpp image.cpp mesh.cpp node.cpp poses.cpp animation.cpp stream.cpp
+                      json.cpp read.cpp uv_transform.cpp)
 # Compiled as one translation unit (write.cpp first: it defines TINYGLTF_IMPLEMENTATION), so the
 # program's code is laid out as compactly as from a single file: measured on a 12-face cube,
 # 3ds2gltf's text 2.62 MB and 62 page faults as separate units, 2.52 MB and 56 faults as one.

@@ -4,17 +4,20 @@
 //   material.cpp  PBR approximation, extras.phong, the lossy steps' warnings
 //   image.cpp     texture files → images (copied or embedded), samplers, texture transforms
 //   mesh.cpp      TriMesh → mesh, primitives, attributes (axis swap, V flip, baked UV sets)
-//   node.cpp      the camera node
+//   node.cpp      the nodes: per mesh and the camera, or the keyframer's hierarchy (poses.h)
+//   animation.cpp the keyframer's motion sampled into one animation
 //   stream.cpp    buffer views (streamed to the .bin, or staged for the .glb), accessor bounds
 //   json.cpp      the JSON values tinygltf would write, UTF-8 and URI text
 //   write.cpp     the model assembled, serialised (.gltf, or the GLB container), committed
 //   read.cpp      extras.phong read back
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -27,6 +30,8 @@
 #include "model/mapping.h"
 
 namespace p3ds::gltf {
+
+class ScenePoses;
 
 // json.cpp. Names in a .3ds are arbitrary bytes; glTF JSON must be UTF-8 (and nlohmann's dump
 // throws on anything else): every string goes through utf8 (schema/json_text.h jsonText: valid
@@ -83,8 +88,16 @@ class __attribute__((visibility("hidden"))) Builder {
   int addTexture(const TextureMap& map, const std::string& where, const std::string& channel,
                  tinygltf::TextureInfo& info);
   void addMaterial(size_t i);  // material.cpp
-  void addMesh(size_t i);      // mesh.cpp
-  void addCamera();            // node.cpp
+  // mesh.cpp: the glTF mesh of TriMesh i, its points through `object` first (none: as stored);
+  // −1 when it has no triangles. addMesh: that mesh on a root node of its own.
+  int addMeshData(size_t i, const std::optional<glm::dmat4>& object);
+  void addMesh(size_t i);
+  // node.cpp: a perspective camera of the scene's field of view, zfar = 2 · far.
+  int addCameraObject(double far);
+  void addCamera();  // the scene's camera on a root node
+  void addNodes();   // the keyframer's nodes (and camera), then their animation
+  // animation.cpp: the motion sampled at `frames` (ScenePoses::sampleFrames).
+  void addAnimation(const ScenePoses& poses, const std::vector<int32_t>& frames, int base, int lens);
   bool fail(ExitCode code, std::string msg) {
     result_.ok = false;
     result_.code = code;
@@ -124,6 +137,8 @@ class __attribute__((visibility("hidden"))) Builder {
   std::map<size_t, std::vector<UvAffine>> bakes_;  // material → affines of TEXCOORD_1, _2, ...
   size_t current_material_ = 0;
   std::map<std::string, int> baked_accessor_;
+  std::vector<int> root_nodes_;               // the scene's nodes
+  std::deque<std::vector<float>> anim_data_;  // animation times and values, alive until the views are written
   GltfWriteResult result_;
 };
 

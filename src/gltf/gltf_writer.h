@@ -7,8 +7,13 @@
 //    temporary next to its destination, and only when all are written are they renamed into
 //    place, the .gltf/.glb last. An output that is the same file as an input is refused.
 //  - Geometry: Z-up scenes (Scene::up_axis) become Y-up by (x, y, z) → (x, z, −y) (a rotation,
-//    handedness kept); V is flipped (v' = 1 − v). Positions stay in file units. Each TriMesh is
-//    one node + one mesh, one primitive per TriMesh::Primitive. Accessors carry min/max; every
+//    handedness kept; gltf/axes.h); V is flipped (v' = 1 − v). Positions stay in file units.
+//    Without keyframer nodes each TriMesh is one root node + one mesh with its points as stored;
+//    with them, one glTF node per Scene::nodes entry in its hierarchy, posed at the first frame,
+//    each mesh node drawing its TriMesh in object space (T(−pivot) · MESH_MATRIX⁻¹ applied; one
+//    glTF mesh per TriMesh and pivot, shared by instances), the camera on a lens node under its
+//    keyframer node, and one animation "keyframer" (gltf/animation.cpp; docs/GLTF.md §7). One
+//    primitive per TriMesh::Primitive. Accessors carry min/max; every
 //    normal is unit length; nothing non-finite is written (a non-finite value is an assertion
 //    failure upstream: from3ds never produces one).
 //  - Materials: every Scene::materials entry, in order, used or not; PBR approximation +
@@ -45,6 +50,7 @@ struct GltfOptions {
   std::filesystem::path texture_tree;                  // tree mode: the input tree (core/paths.h step d)
   std::vector<std::filesystem::path> inputs;           // never overwritten
   bool pretty = true;                                  // indent the .gltf JSON
+  double fps = 30.0;                                   // frames per second of the keyframer's animation
 };
 
 struct GltfStats {
@@ -54,6 +60,7 @@ struct GltfStats {
   std::map<std::string, size_t> converted;  // source format ("TGA") → images converted to PNG
   std::vector<std::string> missing_names;   // distinct names left out, in order of first use
   uint64_t bytes = 0;                       // total bytes written
+  size_t animation_channels = 0;            // channels of the keyframer's animation (0: none)
 };
 
 struct GltfWriteResult {

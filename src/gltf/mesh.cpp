@@ -1,28 +1,69 @@
-// TriMesh → glTF mesh: one node and one mesh per TriMesh, one primitive per
-// TriMesh::Primitive; positions and normals Z-up → Y-up when the scene is Z-up, TEXCOORD_0 with
-// V flipped, and the baked UV sets of transforms without a KHR_texture_transform form.
+// TriMesh → glTF mesh: one primitive per TriMesh::Primitive; positions and normals Z-up → Y-up
+// when the scene is Z-up (gltf/axes.h), optionally through an object transform first (the
+// keyframer's T(−pivot) · MESH_MATRIX⁻¹: the points in the space of the node that draws them),
+// TEXCOORD_0 with V flipped, and the baked UV sets of transforms without a KHR_texture_transform
+// form. Without a keyframer each mesh gets a root node of its own (addMesh).
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
+#include "gltf/axes.h"
 #include "gltf/builder.h"
 #include "gltf/uv_transform.h"
 
 namespace p3ds::gltf {
 
 void Builder::addMesh(size_t mi) {
+  const int mesh = addMeshData(mi, std::nullopt);
+  if (mesh < 0) return;
+  tinygltf::Node node;
+  node.name = utf8(scene_.meshes[mi].name);
+  node.mesh = mesh;
+  model_.nodes.push_back(node);
+  root_nodes_.push_back(static_cast<int>(model_.nodes.size() - 1));
+}
+
+int Builder::addMeshData(size_t mi, const std::optional<glm::dmat4>& object) {
   const TriMesh& tm = scene_.meshes[mi];
   const size_t nv = tm.positions.size();
-  if (nv == 0 || tm.indices.empty()) return;
+  if (nv == 0 || tm.indices.empty()) return -1;
   const bool zup = scene_.up_axis == UpAxis::Z;
+  // The object transform: points by it, normals by its inverse transpose, and the triangles'
+  // order reversed when it mirrors (so that their front stays in front).
+  const bool transform = object.has_value();
+  const glm::dmat4 om = object.value_or(glm::dmat4(1.0));
+  const glm::dmat3 nm = glm::transpose(glm::inverse(glm::dmat3(om)));
+  const bool mirror = transform && glm::determinant(glm::dmat3(om)) < 0.0;
+  const Axes axes{zup};
   // Attributes are converted from the scene into the staging block as each view is written
   // (addView): the scene's arrays outlive the Builder, so the fills may run again for .glb.
-  auto emit3 = [&](const std::vector<glm::vec3>& src) -> int {
+  auto emit3 = [&](const std::vector<glm::vec3>& src, bool normals) -> int {
     const glm::vec3* s = src.data();
     const uint8_t* bytes = nullptr;
     size_t view = addView(
         nv * 12, TINYGLTF_TARGET_ARRAY_BUFFER, nullptr,
-        [s, nv, zup](uint8_t* out) {
+        [s, nv, zup, transform, om, nm, normals, axes](uint8_t* out) {
           float* dst = reinterpret_cast<float*>(out);
+          if (transform) {
+            for (size_t v = 0; v < nv; ++v) {
+              glm::dvec3 a(s[v]);
+              if (normals) {
+                const glm::dvec3 t = nm * a;
+                const double l = glm::length(t);
+                a = l > 0.0 && std::isfinite(l) ? t / l : a;
+              } else {
+                a = glm::dvec3(om * glm::dvec4(a, 1.0));
+              }
+              glm::vec3 f(axes.point(a));
+              if (normals) f /= std::sqrt(f.x * f.x + f.y * f.y + f.z * f.z);  // unit in float
+              dst[v * 3] = f.x + 0.0f;
+              dst[v * 3 + 1] = f.y + 0.0f;
+              dst[v * 3 + 2] = f.z + 0.0f;
+            }
+            return;
+          }
           if (!zup) {
             static_assert(sizeof(glm::vec3) == 12, "glm::vec3 is three packed floats");
             std::memcpy(dst, s, nv * 12);
@@ -66,8 +107,8 @@ void Builder::addMesh(size_t mi) {
 
   tinygltf::Mesh mesh;
   mesh.name = utf8(tm.name);
-  const int pa = emit3(tm.positions);
-  const int na = emit3(tm.normals);
+  const int pa = emit3(tm.positions, false);
+  const int na = emit3(tm.normals, true);
   int ua = -1;
   if (need_uv) {
     const uint8_t* bytes = nullptr;
@@ -79,9 +120,19 @@ void Builder::addMesh(size_t mi) {
   if (small) {
     const uint32_t* s = tm.indices.data();
     const size_t ni = tm.indices.size();
-    iview = addView(ni * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, nullptr, [s, ni](uint8_t* out) {
+    iview = addView(ni * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, nullptr, [s, ni, mirror](uint8_t* out) {
       uint16_t* dst = reinterpret_cast<uint16_t*>(out);
       for (size_t k = 0; k < ni; ++k) dst[k] = static_cast<uint16_t>(s[k]);
+      if (mirror)
+        for (size_t k = 0; k + 2 < ni; k += 3) std::swap(dst[k + 1], dst[k + 2]);
+    });
+  } else if (mirror) {
+    const uint32_t* s = tm.indices.data();
+    const size_t ni = tm.indices.size();
+    iview = addView(ni * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, nullptr, [s, ni](uint8_t* out) {
+      uint32_t* dst = reinterpret_cast<uint32_t*>(out);
+      std::memcpy(dst, s, ni * 4);
+      for (size_t k = 0; k + 2 < ni; k += 3) std::swap(dst[k + 1], dst[k + 2]);
     });
   } else {
     iview = addView(tm.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
@@ -138,14 +189,11 @@ void Builder::addMesh(size_t mi) {
     ++result_.stats.primitives;
     result_.stats.triangles += pr.index_count / 3;
   }
-  if (mesh.primitives.empty()) return;
+  if (mesh.primitives.empty()) return -1;
   result_.stats.vertices += nv;
   ++result_.stats.meshes;
   model_.meshes.push_back(std::move(mesh));
-  tinygltf::Node node;
-  node.name = utf8(tm.name);
-  node.mesh = static_cast<int>(model_.meshes.size() - 1);
-  model_.nodes.push_back(node);
+  return static_cast<int>(model_.meshes.size() - 1);
 }
 
 }  // namespace p3ds::gltf

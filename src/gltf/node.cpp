@@ -1,12 +1,36 @@
-// The camera: a perspective camera on its own node (glTF cameras look down −Z with +Y up).
+// The nodes: without a keyframer, the camera on its own root node (glTF cameras look down −Z
+// with +Y up; the meshes' root nodes come from mesh.cpp); with one, a glTF node per keyframer
+// node in its hierarchy, posed at the first frame (gltf/poses.h), each mesh node drawing the
+// glTF mesh of its mesh in object space (shared by the instances with the same pivot), and the
+// camera on the lens node under its keyframer node.
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <map>
 #include <numbers>
+#include <tuple>
 
 #include "gltf/builder.h"
+#include "gltf/poses.h"
+#include "scene/instances.h"
 
 namespace p3ds::gltf {
+
+int Builder::addCameraObject(double far) {
+  tinygltf::Camera cam;
+  cam.type = "perspective";
+  double fov = static_cast<double>(scene_.camera.fov_deg);
+  if (!(fov > 0.0 && fov < 180.0)) fov = 35.0;
+  cam.perspective.yfov = fov * std::numbers::pi / 180.0;
+  // tinygltf 2.7 always writes zfar (0 = "infinite" is out of range for the validator): twice
+  // `far`, the distance from the eye to the farthest vertex; znear = zfar / 10⁴.
+  cam.perspective.zfar = far > 0.0 && std::isfinite(far) ? 2.0 * far : 1000.0;
+  cam.perspective.znear = cam.perspective.zfar * 1e-4;
+  cam.perspective.aspectRatio = static_cast<double>(scene_.image.width) / std::max(1, scene_.image.height);
+  model_.cameras.push_back(cam);
+  return static_cast<int>(model_.cameras.size() - 1);
+}
 
 void Builder::addCamera() {
   if (!scene_.has_camera) return;
@@ -39,27 +63,105 @@ void Builder::addCamera() {
     qw = (m10 - m01) / s, qx = (m02 + m20) / s, qy = (m12 + m21) / s, qz = 0.25 * s;
   }
   double ql = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
-  tinygltf::Camera cam;
-  cam.type = "perspective";
-  double fov = static_cast<double>(scene_.camera.fov_deg);
-  if (!(fov > 0.0 && fov < 180.0)) fov = 35.0;
-  cam.perspective.yfov = fov * std::numbers::pi / 180.0;
-  // tinygltf 2.7 always writes zfar (0 = "infinite" is out of range for the validator): use
-  // twice the distance from the eye to the farthest vertex, znear = zfar / 10⁴.
+  tinygltf::Node node;
+  node.name = "camera";
   double far = 0.0;
   for (const TriMesh& tm : scene_.meshes)
     for (const glm::vec3& p : tm.positions)
       far = std::max(far, glm::length(glm::dvec3(p) - glm::dvec3(scene_.camera.eye)));
-  cam.perspective.zfar = far > 0.0 && std::isfinite(far) ? 2.0 * far : 1000.0;
-  cam.perspective.znear = cam.perspective.zfar * 1e-4;
-  cam.perspective.aspectRatio = static_cast<double>(scene_.image.width) / std::max(1, scene_.image.height);
-  model_.cameras.push_back(cam);
-  tinygltf::Node node;
-  node.name = "camera";
-  node.camera = static_cast<int>(model_.cameras.size() - 1);
+  node.camera = addCameraObject(far);
   node.translation = {eye.x, eye.y, eye.z};
   node.rotation = {qx / ql, qy / ql, qz / ql, qw / ql};
   model_.nodes.push_back(node);
+  root_nodes_.push_back(static_cast<int>(model_.nodes.size() - 1));
+}
+
+namespace {
+
+// At most this many node poses are sampled for the animation (80 bytes each).
+constexpr size_t kMaxAnimationPoses = size_t{1} << 20;
+
+// A pose's non-default parts on a glTF node (glTF's defaults: no translation, the identity
+// rotation, unit scale).
+void setPose(tinygltf::Node& node, const Pose& p) {
+  node.translation.clear();
+  node.rotation.clear();
+  node.scale.clear();
+  if (p.t != glm::dvec3(0.0)) node.translation = {p.t.x + 0.0, p.t.y + 0.0, p.t.z + 0.0};
+  const glm::dquat q = glm::normalize(p.r);
+  if (!(q.x == 0.0 && q.y == 0.0 && q.z == 0.0)) node.rotation = {q.x + 0.0, q.y + 0.0, q.z + 0.0, q.w + 0.0};
+  if (p.s != glm::dvec3(1.0)) node.scale = {p.s.x + 0.0, p.s.y + 0.0, p.s.z + 0.0};
+}
+
+}  // namespace
+
+void Builder::addNodes() {
+  const ScenePoses poses(scene_);
+  bool thinned = false;
+  const std::vector<int32_t> frames = poses.sampleFrames(kMaxAnimationPoses, &thinned);
+  if (thinned)
+    diag_.warn("KFDATA", "the animation has more frames than " + std::to_string(kMaxAnimationPoses) +
+                             " node poses allow: sampled every few frames");
+  std::vector<Pose> first;
+  glm::dvec3 eye(0.0);
+  poses.at(scene_.first_frame, first, &eye);
+  const int base = static_cast<int>(model_.nodes.size());
+  // One glTF mesh per (mesh, pivot): T(−pivot) · MESH_MATRIX⁻¹ is the object transform of its
+  // points, so instances of a mesh with the same pivot share one.
+  std::map<std::tuple<int, double, double, double>, int> mesh_of;
+  for (size_t i = 0; i < scene_.nodes.size(); ++i) {
+    const SceneNode& sn = scene_.nodes[i];
+    tinygltf::Node node;
+    node.name = utf8(sn.name);
+    setPose(node, first[i]);
+    if (sn.kind == SceneNode::Kind::Mesh && sn.mesh >= 0) {
+      const auto key = std::make_tuple(sn.mesh, sn.pivot.x, sn.pivot.y, sn.pivot.z);
+      auto it = mesh_of.find(key);
+      if (it == mesh_of.end()) {
+        const TriMesh& tm = scene_.meshes[static_cast<size_t>(sn.mesh)];
+        const glm::dmat4 object = glm::translate(glm::dmat4(1.0), -sn.pivot) * meshInverse(tm);
+        it = mesh_of
+                 .emplace(key, addMeshData(static_cast<size_t>(sn.mesh),
+                                           object == glm::dmat4(1.0) ? std::nullopt : std::optional(object)))
+                 .first;
+      }
+      if (it->second >= 0) node.mesh = it->second;
+    }
+    model_.nodes.push_back(std::move(node));
+    const int index = base + static_cast<int>(i);
+    if (sn.parent < 0)
+      root_nodes_.push_back(index);
+    else
+      model_.nodes[static_cast<size_t>(base + sn.parent)].children.push_back(index);
+  }
+  int lens = -1;
+  if (poses.cameraNode() >= 0) {
+    tinygltf::Node node;
+    node.name = utf8(scene_.camera.name) + ".camera";
+    setPose(node, first.back());
+    // The far plane: beyond the farthest corner of the stored points' box from every position
+    // the camera takes.
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const TriMesh& tm : scene_.meshes)
+      for (const glm::vec3& p : tm.positions)
+        lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+    double far = 0.0;
+    std::vector<Pose> at;
+    for (int32_t f : frames) {
+      poses.at(f, at, &eye);
+      for (int c = 0; c < 8 && lo.x <= hi.x; ++c) {
+        const glm::dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+        far = std::max(far, glm::length(corner - eye));
+      }
+    }
+    node.camera = addCameraObject(far);
+    model_.nodes.push_back(std::move(node));
+    lens = static_cast<int>(model_.nodes.size() - 1);
+    model_.nodes[static_cast<size_t>(base + poses.cameraNode())].children.push_back(lens);
+  } else {
+    addCamera();  // the camera of a file whose keyframer does not move it
+  }
+  addAnimation(poses, frames, base, lens);
 }
 
 }  // namespace p3ds::gltf

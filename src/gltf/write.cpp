@@ -25,14 +25,18 @@ GltfWriteResult Builder::run() {
   prepareTextures();
   for (size_t i = 0; i < scene_.materials.size(); ++i) addMaterial(i);
   result_.stats.textures_found = found_names_.size();
-  for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
-  addCamera();
+  if (scene_.nodes.empty()) {
+    for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
+    addCamera();
+  } else {
+    addNodes();
+  }
   if (!scene_.lights.empty())
     diag_.info("",
                std::to_string(scene_.lights.size()) + " light(s) not written (the glTF carries no lights)");
-  if (!model_.nodes.empty()) {
+  if (!root_nodes_.empty()) {
     tinygltf::Scene sc;
-    for (size_t i = 0; i < model_.nodes.size(); ++i) sc.nodes.push_back(static_cast<int>(i));
+    sc.nodes = root_nodes_;
     model_.scenes.push_back(sc);
     model_.defaultScene = 0;
   }

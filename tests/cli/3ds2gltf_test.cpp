@@ -104,6 +104,13 @@ TEST_F(Cli3ds2gltf, HelpAndUsageTextsAreWordForWord) {
   EXPECT_EQ(run("").out, "3ds2gltf: no input given (see '3ds2gltf --help')\n");
   EXPECT_EQ(run("a.3ds b.3ds").out, "3ds2gltf: exactly one input expected (see '3ds2gltf --help')\n");
   EXPECT_EQ(run("a.3ds -o").out, "3ds2gltf: -o needs a path (see '3ds2gltf --help')\n");
+  EXPECT_NE(
+      h.out.find("\n  --fps N             frames per second of the keyframer's animation (default 30)\n"),
+      std::string::npos);
+  for (const char* bad : {"0", "1001", "x", "30.5"})
+    EXPECT_EQ(run(std::string("a.3ds -o b.gltf --fps ") + bad).out,
+              "3ds2gltf: --fps needs a number of frames per second from 1 to 1000 (see '3ds2gltf --help')\n")
+        << bad;
 }
 
 TEST_F(Cli3ds2gltf, MissingOrInvalidInputExit2) {
@@ -192,7 +199,12 @@ TEST_F(Cli3ds2gltf, TreeModeCarriesOnPastBadFilesAndExits2) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("failed: "), std::string::npos);
   EXPECT_NE(r.out.find("broken.3ds"), std::string::npos);
-  EXPECT_NE(r.out.find("9 of 10 files converted, 1 failed"), std::string::npos) << r.out;
+  // Every fixture, the copied quad and the broken file; all but the broken one convert.
+  const size_t files = p3ds::fixtures::all().size() + 2;
+  EXPECT_NE(
+      r.out.find(std::to_string(files - 1) + " of " + std::to_string(files) + " files converted, 1 failed"),
+      std::string::npos)
+      << r.out;
   EXPECT_TRUE(fs::exists(dir_ / "out" / "quad.gltf"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "library.gltf"));
   EXPECT_TRUE(fs::exists(dir_ / "out" / "sub" / "QUAD2.gltf"));

@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <string>
 
-#include "gltf/gltf_read.h"
 #include "gltf/texture_fixtures.h"
 #include "image/image.h"
+#include "support/gltf_read.h"
 
 namespace fs = std::filesystem;
 using namespace p3ds;

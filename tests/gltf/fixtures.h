@@ -192,12 +192,76 @@ inline raw::File library() {
 }
 
 // A 2×2 RGB PNG (checkerboard), stored uncompressed in zlib — a valid PNG the validator reads.
+// A keyframer scene, segment 0..10: the cube mesh "box" drawn three times and a mirrored mesh
+// "arm" once.
+//  - "rig" (a dummy, node 0): position (0,0,0) at frame 0 → (10,0,0) at frame 10 (two keys, TCB
+//    0: a straight line);
+//  - "box.a" (node 1, child of rig): pivot (1,0,0), position (0,0,2), no motion of its own;
+//  - "box.b" (node 2, child of rig): pivot (1,0,0), position (0,5,0), rotation 90° about Z at
+//    frame 0, then 90° more at frame 10 (3DS keys are relative);
+//  - "box.c" (node 3, root): pivot 0, position (0,0,−3): a second pivot, so a second glTF mesh;
+//  - "arm" (node 4, root): MESH_MATRIX mirrors X (its points are stored mirrored about x = 4),
+//    position (4,0,0).
+inline raw::KeyframerNode kfNode(uint16_t id, const std::string& name, uint16_t parent,
+                                 const std::string& instance, glm::vec3 pivot, glm::vec3 pos) {
+  raw::KeyframerNode n;
+  n.tag = 0xB002;
+  n.node_id = id;
+  n.header = raw::NodeHeader{name, 0, 0, parent};
+  if (!instance.empty()) n.instance_name = instance;
+  n.pivot = pivot;
+  raw::Track<glm::vec3> p;
+  p.key_count = 1;
+  p.keys.push_back({raw::KeyHeader{}, pos});
+  n.position = p;
+  raw::Track<raw::RotationValue> r;
+  r.key_count = 1;
+  r.keys.push_back({raw::KeyHeader{}, raw::RotationValue{0.0f, {0, 0, 1}}});
+  n.rotation = r;
+  raw::Track<glm::vec3> sc;
+  sc.key_count = 1;
+  sc.keys.push_back({raw::KeyHeader{}, glm::vec3(1.0f)});
+  n.scale = sc;
+  return n;
+}
+
+inline raw::File rig() {
+  raw::File f = cube(0);
+  f.objects[0].name = "box";
+  f.objects[0].mesh->matrix = std::array<float, 12>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  raw::Mesh arm = *f.objects[0].mesh;
+  for (glm::vec3& p : arm.points)
+    p = {8.0f - (p.x + 2.0f), p.y, p.z};  // object (x+2, y, z), mirrored about x = 4
+  arm.matrix = std::array<float, 12>{-1, 0, 0, 0, 1, 0, 0, 0, 1, 8, 0, 0};
+  f.objects.push_back(meshObject("arm", arm));
+  raw::Keyframer kf;
+  kf.segment = std::array<int32_t, 2>{0, 10};
+  raw::KeyframerNode dummy = kfNode(0, "$$$DUMMY", 0xFFFF, "rig", {0, 0, 0}, {0, 0, 0});
+  raw::KeyHeader at10;
+  at10.frame = 10;
+  dummy.position->keys.push_back({at10, glm::vec3(10, 0, 0)});
+  dummy.position->key_count = 2;
+  kf.nodes.push_back(dummy);
+  kf.nodes.push_back(kfNode(1, "box", 0, "a", {1, 0, 0}, {0, 0, 2}));
+  raw::KeyframerNode b = kfNode(2, "box", 0, "b", {1, 0, 0}, {0, 5, 0});
+  const float quarter = 1.5707963267948966f;
+  b.rotation->keys[0].value = raw::RotationValue{quarter, {0, 0, 1}};
+  b.rotation->keys.push_back({at10, raw::RotationValue{quarter, {0, 0, 1}}});
+  b.rotation->key_count = 2;
+  kf.nodes.push_back(b);
+  kf.nodes.push_back(kfNode(3, "box", 0xFFFF, "c", {0, 0, 0}, {0, 0, -3}));
+  kf.nodes.push_back(kfNode(4, "arm", 0xFFFF, "", {0, 0, 0}, {4, 0, 0}));
+  f.keyframer = raw::KeyframerHeader{5, "MAXSCENE", 10};
+  f.kfdata = kf;
+  return f;
+}
+
 inline std::vector<uint8_t> checkerPng();
 
 inline std::vector<std::pair<std::string, raw::File>> all() {
   return {{"quad.3ds", quad()},       {"cube_flat.3ds", cube(0)}, {"cube_smooth.3ds", cube(1)},
           {"axes.3ds", axes()},       {"groups.3ds", groups()},   {"phong.3ds", phong()},
-          {"library.mli", library()}, {"big.3ds", bigStrip()}};
+          {"library.mli", library()}, {"big.3ds", bigStrip()},    {"rig.3ds", rig()}};
 }
 
 namespace detail {

@@ -15,11 +15,11 @@
 #include "core/paths.h"
 #include "fixtures.h"
 #include "gltf/gltf_writer.h"
-#include "gltf_read.h"
 #include "import/material.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
 #include "scene/from3ds.h"
+#include "support/gltf_read.h"
 #include "support/material_checks.h"
 
 namespace fs = std::filesystem;

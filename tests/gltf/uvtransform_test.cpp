@@ -11,10 +11,10 @@
 
 #include "converters/3ds2gltf/convert.h"
 #include "gltf/uv_transform.h"
-#include "gltf_read.h"
 #include "import/material.h"
 #include "model/mapping.h"
 #include "reader/reader.h"
+#include "support/gltf_read.h"
 
 namespace fs = std::filesystem;
 using namespace p3ds;

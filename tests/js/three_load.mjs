@@ -48,6 +48,7 @@ const fixtures = {
   quad: { red: [1, 0, 0, 1] },
   cube_flat: { grey: [b8(128), b8(128), b8(128), 1] },
   cube_smooth: { grey: [b8(128), b8(128), b8(128), 1] },
+  rig: { grey: [b8(128), b8(128), b8(128), 1] },
   axes: { white: [1, 1, 1, 1] },
   groups: { A: [1, 0, 0, 1], B: [0, 1, 0, 1], C: [0, 0, 1, 1], [DEFAULT]: [grey150, grey150, grey150, 1] },
   phong: { shiny: [1, 1, 1, 0.75] },  // textured (checkerboard.png found): factor white; 25 % transparent
