@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "figures/tables.h"
+#include "core/html_text.h"
 #include "viewer/viewer.h"
 
 namespace p3ds::figures {

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "figures/tables.h"  // htmlEscape
+#include "core/html_text.h"
 
 namespace p3ds::figures {
 

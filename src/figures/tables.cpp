@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/html_text.h"
 #include "model/shading.h"
 
 namespace p3ds::figures {
@@ -51,32 +52,6 @@ std::string mdEscape(const std::string& s) {
 }
 
 }  // namespace
-
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::vector<std::string> tableHeader() {
   return {"Material",          "Shader",         "Ambient",    "Diffuse",    "Diffuse map",

@@ -29,6 +29,4 @@ std::string materialTableHtml(const std::vector<MaterialRow>& rows, const std::s
 // Just the <table> element (for index.html).
 std::string materialTableHtmlFragment(const std::vector<MaterialRow>& rows);
 
-std::string htmlEscape(const std::string& s);
-
 }  // namespace p3ds::figures

@@ -3,6 +3,7 @@
 #include <array>
 #include <sstream>
 
+#include "core/html_text.h"
 #include "viewer/viewer.h"
 
 namespace p3ds::viewer {
@@ -29,29 +30,6 @@ std::string_view need(std::string_view name) {
   // build error, not a run-time condition.
   const auto a = asset(name);
   return a ? *a : std::string_view{};
-}
-
-std::string htmlEscape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace
