@@ -15,6 +15,7 @@ target_link_libraries(gltf_make_fixtures PRIVATE p3ds::writer3ds p3ds::reader p3
 # The asset tree of texture_fixtures.h (images in BMP, TGA, TIFF, GIF, PNG, converted by 3ds2gltf).
 add_executable(gltf_make_texture_fixtures make_texture_fixtures.cpp)
 target_link_libraries(gltf_make_texture_fixtures PRIVATE p3ds::writer3ds p3ds::reader p3ds::image p3ds::warnings)
+target_include_directories(gltf_make_texture_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/
 
 add_test(NAME gltf_validator_and_three
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.sh $<TARGET_FILE:3ds2gltf>

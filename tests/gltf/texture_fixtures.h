@@ -15,7 +15,6 @@
 //   game/Maps/deck.tif                DECK.TIF      TIFF 16-bit RGBA
 //   (nowhere)                         HORSE.JPG     missing
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,6 +23,7 @@
 
 #include "fixtures.h"
 #include "image/image.h"
+#include "support/pixel_pattern.h"
 
 namespace p3ds::fixtures {
 
@@ -33,34 +33,6 @@ struct ShipTexture {
   std::string rel;       // the image carried, relative to the tree ("" if none)
   std::vector<StoredImage> frames;
 };
-
-// Pixels from a fixed integer hash; `levels` > 0 limits each channel to that many values (a
-// GIF holds at most 256 colours).
-inline StoredImage hashedPixels(int w, int h, int channels, int bits, int levels, uint32_t seed) {
-  StoredImage im;
-  im.width = w;
-  im.height = h;
-  im.channels = channels;
-  im.bits = bits;
-  im.data.resize(im.sampleCount() * static_cast<size_t>(bits / 8));
-  uint32_t s = seed * 2654435761u + 1;
-  for (size_t i = 0; i < im.sampleCount(); ++i) {
-    s ^= s << 13;
-    s ^= s >> 17;
-    s ^= s << 5;
-    uint32_t v = s;
-    if (levels > 0)
-      v = (v % static_cast<uint32_t>(levels)) * (bits == 16 ? 65535u : 255u) /
-          static_cast<uint32_t>(levels - 1);
-    if (bits == 16) {
-      const uint16_t x = static_cast<uint16_t>(v);
-      std::memcpy(&im.data[i * 2], &x, 2);
-    } else {
-      im.data[i] = static_cast<uint8_t>(v);
-    }
-  }
-  return im;
-}
 
 inline std::vector<ShipTexture> shipTextures() {
   return {

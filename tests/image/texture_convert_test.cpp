@@ -7,7 +7,6 @@
 
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,45 +14,19 @@
 
 #include "image/image.h"
 #include "image/texconv.h"
+#include "support/pixel_pattern.h"
 
 namespace p3ds {
 namespace {
 
 namespace fs = std::filesystem;
+using fixtures::hashedPixels;
 
 fs::path tempDir(const std::string& tag) {
   auto d = fs::temp_directory_path() / ("p3ds_texconv_test_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-// Pixels from a fixed integer hash (every value differs from its neighbours); with `levels`, at
-// most that many distinct values per channel (a GIF's palette holds 256 colours).
-StoredImage pattern(int w, int h, int channels, int bits, int levels = 0, uint32_t seed = 1) {
-  StoredImage im;
-  im.width = w;
-  im.height = h;
-  im.channels = channels;
-  im.bits = bits;
-  im.data.resize(im.sampleCount() * static_cast<size_t>(bits / 8));
-  uint32_t s = seed * 2654435761u;
-  for (size_t i = 0; i < im.sampleCount(); ++i) {
-    s ^= s << 13;
-    s ^= s >> 17;
-    s ^= s << 5;
-    uint32_t v = s;
-    if (levels > 0)
-      v = (v % static_cast<uint32_t>(levels)) * (bits == 16 ? 65535u : 255u) /
-          static_cast<uint32_t>(levels - 1);
-    if (bits == 16) {
-      const uint16_t x = static_cast<uint16_t>(v);
-      std::memcpy(&im.data[i * 2], &x, 2);
-    } else {
-      im.data[i] = static_cast<uint8_t>(v);
-    }
-  }
-  return im;
 }
 
 void expectSamePixels(const StoredImage& a, const StoredImage& b, const std::string& what) {
@@ -81,7 +54,7 @@ TEST(TextureConvert, EveryFormatGivesThePngOfExactlyItsPixels) {
       {"grey.tif", 1, 8, 0, "TIFF"}, {"palette.gif", 3, 8, 4, "GIF"},
   };
   for (const Case& c : cases) {
-    const StoredImage src = pattern(13, 7, c.channels, c.bits, c.levels);
+    const StoredImage src = hashedPixels(13, 7, c.channels, c.bits, c.levels);
     const fs::path file = dir / c.file;
     ASSERT_EQ(writeStoredImage(file, {src}), "") << c.file;
     StoredImage decoded;
@@ -101,8 +74,8 @@ TEST(TextureConvert, EveryFormatGivesThePngOfExactlyItsPixels) {
 
 TEST(TextureConvert, AGifOfSeveralFramesGivesItsFirstFrameAndAWarning) {
   const fs::path dir = tempDir("gif");
-  const StoredImage f0 = pattern(9, 5, 3, 8, 4, 1), f1 = pattern(9, 5, 3, 8, 4, 2),
-                    f2 = pattern(9, 5, 3, 8, 4, 3);
+  const StoredImage f0 = hashedPixels(9, 5, 3, 8, 4, 1), f1 = hashedPixels(9, 5, 3, 8, 4, 2),
+                    f2 = hashedPixels(9, 5, 3, 8, 4, 3);
   ASSERT_NE(f0.data, f1.data);
   const fs::path file = dir / "anim.gif";
   ASSERT_EQ(writeStoredImage(file, {f0, f1, f2}), "");
@@ -129,9 +102,11 @@ TEST(TextureConvert, UnreadableFilesAreErrorsNotImages) {
 // errors for the files it cannot read, all in one spawn.
 TEST(TextureConvert, TheHelperAnswersEveryFileOfABatchInOrder) {
   const fs::path dir = tempDir("helper");
-  ASSERT_EQ(writeStoredImage(dir / "a.tga", {pattern(6, 4, 4, 8)}), "");
-  ASSERT_EQ(writeStoredImage(dir / "b.tif", {pattern(5, 3, 3, 16)}), "");
-  ASSERT_EQ(writeStoredImage(dir / "anim.gif", {pattern(4, 4, 3, 8, 4, 1), pattern(4, 4, 3, 8, 4, 2)}), "");
+  ASSERT_EQ(writeStoredImage(dir / "a.tga", {hashedPixels(6, 4, 4, 8)}), "");
+  ASSERT_EQ(writeStoredImage(dir / "b.tif", {hashedPixels(5, 3, 3, 16)}), "");
+  ASSERT_EQ(
+      writeStoredImage(dir / "anim.gif", {hashedPixels(4, 4, 3, 8, 4, 1), hashedPixels(4, 4, 3, 8, 4, 2)}),
+      "");
   std::ofstream(dir / "text.bmp") << "BM but not really";
   const std::vector<fs::path> files = {dir / "a.tga", dir / "text.bmp", dir / "b.tif", dir / "missing.tga",
                                        dir / "anim.gif"};
@@ -157,7 +132,7 @@ TEST(TextureConvert, TheHelperAnswersEveryFileOfABatchInOrder) {
 
 TEST(TextureConvert, AMissingHelperIsAnErrorThatSaysWhereItWasLookedFor) {
   const fs::path dir = tempDir("nohelper");
-  ASSERT_EQ(writeStoredImage(dir / "a.tga", {pattern(2, 2, 3, 8)}), "");
+  ASSERT_EQ(writeStoredImage(dir / "a.tga", {hashedPixels(2, 2, 3, 8)}), "");
   const char* old = std::getenv("P3DS_TEXCONV");
   const std::string saved = old ? old : "";
   ::setenv("P3DS_TEXCONV", (dir / "no-such-helper").c_str(), 1);
