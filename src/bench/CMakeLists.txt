@@ -4,10 +4,15 @@
 if(NOT P3DS_BENCH)
   return()
 endif()
+# The generated .3ds inputs (big_file.h): writer3ds only, shared with tests/bench/make_scale_inputs.
+add_library(p3ds_bench_inputs big_file.cpp)
+add_library(p3ds::bench_inputs ALIAS p3ds_bench_inputs)
+target_link_libraries(p3ds_bench_inputs PUBLIC p3ds::writer3ds p3ds::reader glm::glm PRIVATE p3ds::warnings)
+
 add_library(p3ds_bench bench.cpp metrics.cpp svg_plot.cpp scenes.cpp part_render.cpp part_parse.cpp
             part_convert.cpp part_rays.cpp part_skips.cpp ray_baselines.cpp)
 add_library(p3ds::bench ALIAS p3ds_bench)
-target_link_libraries(p3ds_bench PUBLIC p3ds::core p3ds::image p3ds::tracer p3ds::scene p3ds::reader p3ds::writer3ds p3ds::model glm::glm
+target_link_libraries(p3ds_bench PUBLIC p3ds::bench_inputs p3ds::core p3ds::image p3ds::tracer p3ds::scene p3ds::reader p3ds::writer3ds p3ds::model glm::glm
                       PRIVATE Threads::Threads p3ds::warnings)
 # Figure scenes, the checker texture and the SVG rasteriser come from the figures module.
 target_link_libraries(p3ds_bench PRIVATE p3ds::figures)

@@ -1,107 +1,29 @@
 // Part "parse": materials-only against full parse (reader/reader.h ReadOptions), in MB/s
 // (10^6 bytes per second).
 //
-// The big file is built in memory by the project's own chunk writer (writer3ds): 48 meshes of
-// 60,000 vertices and 65,000 faces with UVs, smoothing groups, a material group and a matrix,
-// and 200 materials with texture maps — the shape of docs/PERFORMANCE.md's 100 MB file. A
+// The big file is built in memory by bench/big_file.h (the project's own chunk writer): 200
+// materials with texture maps, then 48 meshes of 60,000 vertices and 65,000 faces with UVs,
+// smoothing groups, a material group and a matrix — the shape of docs/PERFORMANCE.md's 100 MB file. A
 // materials-only read walks the mesh chunks by their lengths without decoding them, so its
 // cost is the chunk walk of the top levels plus the materials; the "touch every byte" row is
 // the memory-bandwidth floor for any reader that looks at all the data.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <numeric>
 
+#include "bench/big_file.h"
 #include "bench/parts.h"
 #include "core/file.h"
 #include "reader/reader.h"
-#include "writer3ds/writer3ds.h"
 
 namespace p3ds::bench {
-
-namespace {
-
-raw::Material benchMaterial(int i) {
-  raw::Material m;
-  m.name = "material_" + std::to_string(i);
-  raw::ColorChunk c;
-  c.color_24 = raw::Rgb8{static_cast<uint8_t>(i), 140, 25};
-  m.ambient = c;
-  m.diffuse = c;
-  raw::ColorChunk sc;
-  sc.color_24 = raw::Rgb8{229, 229, 229};
-  m.specular = sc;
-  raw::Percent p;
-  p.int_value = static_cast<int16_t>(i % 100);
-  m.shininess = p;
-  m.shin2pct = p;
-  m.shading = 3;
-  raw::MapBlock map;
-  map.chunk_id = 0xA200;
-  map.file = "TEX" + std::to_string(i % 100) + ".PNG";
-  raw::Percent amount;
-  amount.int_value = 100;
-  map.amount = amount;
-  m.maps[static_cast<size_t>(raw::MapSlot::Texture1)] = map;
-  return m;
-}
-
-raw::Object benchMesh() {
-  raw::Object o;
-  raw::Mesh m;
-  const int nv = 60000, nf = 65000;
-  m.points.resize(nv);
-  m.uvs.resize(nv);
-  for (int i = 0; i < nv; ++i) {
-    const float a = static_cast<float>(i) * 0.001f;
-    m.points[static_cast<size_t>(i)] = glm::vec3(std::cos(a), std::sin(a), static_cast<float>(i) * 1e-4f);
-    m.uvs[static_cast<size_t>(i)] = glm::vec2(a, 1.0f - a);
-  }
-  m.faces.resize(nf);
-  for (int f = 0; f < nf; ++f) {
-    const auto a = static_cast<uint16_t>(f % (nv - 2));
-    m.faces[static_cast<size_t>(f)] =
-        raw::Face{a, static_cast<uint16_t>(a + 1), static_cast<uint16_t>(a + 2), 7};
-  }
-  m.smoothing.assign(nf, 1u);
-  raw::MaterialGroup g;
-  g.material = "material_0";
-  g.faces.resize(nf);
-  std::iota(g.faces.begin(), g.faces.end(), uint16_t{0});
-  m.groups.push_back(std::move(g));
-  m.matrix = std::array<float, 12>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
-  o.mesh = std::move(m);
-  return o;
-}
-
-}  // namespace
-
-// The ≥ 100 MB benchmark file (or `meshes` meshes in quick mode), built with writer3ds.
-std::vector<uint8_t> makeBigFile(int meshes, int materials) {
-  w3ds::ChunkWriter w;
-  w.open(0x4D4D);
-  w.u32Chunk(0x0002, 3);
-  w.open(0x3D3D);
-  w.u32Chunk(0x3D3E, 3);
-  w.floatChunk(0x0100, 1.0f);
-  for (int i = 0; i < materials; ++i) w3ds::writeMaterial(w, benchMaterial(i));
-  raw::Object o = benchMesh();
-  for (int i = 0; i < meshes; ++i) {
-    o.name = "mesh_" + std::to_string(i);
-    w3ds::writeObject(w, o);
-  }
-  w.close();
-  w.close();
-  return w.take();
-}
 
 bool partParse(Context& c, PartOutput& po) {
   const bool quick = c.opt.quick;
   const int meshes = quick ? 10 : 48, materials = 200;
   c.say("parse: building the " + std::string(quick ? "≈ 21" : "≥ 100") + " MB file with writer3ds");
   const auto tg = std::chrono::steady_clock::now();
-  const std::vector<uint8_t> big = makeBigFile(meshes, materials);
+  const std::vector<uint8_t> big = makeBigFile(meshes, materials, MaterialsAt::Start);
   const double gen = secondsSince(tg);
   const double mb = static_cast<double>(big.size()) / 1e6;
   bool ok = true;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/big_file.h"
 #include "bench/parts.h"
 #include "bench/scenes.h"
 #include "image/image.h"
@@ -15,8 +16,6 @@
 #include "tracer/render.h"
 
 namespace p3ds::bench {
-
-std::vector<uint8_t> makeBigFile(int meshes, int materials);  // part_parse.cpp
 
 namespace {
 
@@ -200,7 +199,7 @@ bool partSkips(Context& c, PartOutput& po) {
   }
   // 7. Mesh chunks skipped by a materials-only read.
   {
-    const std::vector<uint8_t> big = makeBigFile(quick ? 4 : 10, 200);
+    const std::vector<uint8_t> big = makeBigFile(quick ? 4 : 10, 200, MaterialsAt::Start);
     Measured ma, mb;
     ma.ok = mb.ok = true;
     ma.seconds = timeMedian(

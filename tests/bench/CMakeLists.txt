@@ -7,7 +7,7 @@ endif()
 # make_scale_inputs: the inputs of bench_scale.sh (the 100 MB file and the 10,000-file tree),
 # written by writer3ds.
 add_executable(make_scale_inputs make_scale_inputs.cpp)
-target_link_libraries(make_scale_inputs PRIVATE p3ds::writer3ds p3ds::warnings)
+target_link_libraries(make_scale_inputs PRIVATE p3ds::bench_inputs p3ds::writer3ds p3ds::warnings)
 file(GLOB P3DS_BENCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(bench_tests ${P3DS_BENCH_TESTS})
 target_link_libraries(bench_tests PRIVATE p3ds::bench p3ds::tracer p3ds::image p3ds::test_main p3ds::warnings)
