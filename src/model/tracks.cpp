@@ -95,6 +95,40 @@ Segment findSegment(const std::vector<Prepared>& keys, const TrackMode& mode, do
   return s;
 }
 
+// The neighbours of key i for its tangents: p before and nx after it, with the spans (in
+// frames) of the segments into and out of it. A smooth track's first key takes the
+// second-to-last key as its predecessor and the last segment's span; its last key the second
+// key and the first segment's span (lib3ds' track setup). An end key of a track that is not
+// smooth has no neighbour on that side (null, span 0). keys.size() >= 2.
+template <typename Prepared>
+struct Neighbours {
+  const Prepared* p = nullptr;
+  const Prepared* nx = nullptr;
+  double prev_span = 0.0, next_span = 0.0;
+  bool wrapped_p = false;  // p is the smooth track's second-to-last key
+};
+
+template <typename Prepared>
+Neighbours<Prepared> neighbours(const std::vector<Prepared>& keys, size_t i, bool smooth) {
+  const size_t n = keys.size();
+  const Prepared& c = keys[i];
+  Neighbours<Prepared> nb;
+  nb.p = i > 0 ? &keys[i - 1] : nullptr;
+  nb.nx = i + 1 < n ? &keys[i + 1] : nullptr;
+  nb.prev_span = nb.p ? double(c.spline.frame) - nb.p->spline.frame : 0.0;
+  nb.next_span = nb.nx ? double(nb.nx->spline.frame) - c.spline.frame : 0.0;
+  if (smooth && !nb.p) {
+    nb.p = &keys[n - 2];
+    nb.prev_span = double(keys[n - 1].spline.frame) - keys[n - 2].spline.frame;
+    nb.wrapped_p = true;
+  }
+  if (smooth && !nb.nx) {
+    nb.nx = &keys[1];
+    nb.next_span = double(keys[1].spline.frame) - keys[0].spline.frame;
+  }
+  return nb;
+}
+
 glm::dvec3 hermite(const glm::dvec3& a, const glm::dvec3& a_out, const glm::dvec3& b_in, const glm::dvec3& b,
                    double t) {
   const double t2 = t * t, t3 = t2 * t;
@@ -168,21 +202,7 @@ VectorCurve::VectorCurve(const VectorTrack& track) : mode_(track.mode) {
   if (n < 2) return;
   for (size_t i = 0; i < n; ++i) {
     Prepared& c = keys_[i];
-    // The neighbours: p before, nx after. A smooth track's first key takes the second-to-last
-    // key as its predecessor and the last segment's span; its last key the second key and the
-    // first segment's span (lib3ds' track setup).
-    const Prepared* p = i > 0 ? &keys_[i - 1] : nullptr;
-    const Prepared* nx = i + 1 < n ? &keys_[i + 1] : nullptr;
-    double prev_span = p ? double(c.spline.frame) - p->spline.frame : 0.0;
-    double next_span = nx ? double(nx->spline.frame) - c.spline.frame : 0.0;
-    if (mode_.smooth && !p) {
-      p = &keys_[n - 2];
-      prev_span = double(keys_[n - 1].spline.frame) - keys_[n - 2].spline.frame;
-    }
-    if (mode_.smooth && !nx) {
-      nx = &keys_[1];
-      next_span = double(keys_[1].spline.frame) - keys_[0].spline.frame;
-    }
+    const auto [p, nx, prev_span, next_span, wrapped_p] = neighbours(keys_, i, mode_.smooth);
     if (p && nx) {
       const TcbWeights w = tcbWeights(c.spline, prev_span, next_span);
       const glm::dvec3 np = c.value - p->value, nn = nx->value - c.value;
@@ -239,21 +259,10 @@ RotationCurve::RotationCurve(const RotationTrack& track) : mode_(track.mode) {
   if (n < 2) return;
   for (size_t i = 0; i < n; ++i) {
     Prepared& c = keys_[i];
-    const Prepared* p = i > 0 ? &keys_[i - 1] : nullptr;
-    const Prepared* nx = i + 1 < n ? &keys_[i + 1] : nullptr;
-    double prev_span = p ? double(c.spline.frame) - p->spline.frame : 0.0;
-    double next_span = nx ? double(nx->spline.frame) - c.spline.frame : 0.0;
-    // The angle of the segment into c (c's own relative angle) and out of c (the next key's).
-    double angle_in = c.angle;
-    if (mode_.smooth && !p) {
-      p = &keys_[n - 2];
-      prev_span = double(keys_[n - 1].spline.frame) - keys_[n - 2].spline.frame;
-      angle_in = keys_[n - 1].angle;
-    }
-    if (mode_.smooth && !nx) {
-      nx = &keys_[1];
-      next_span = double(keys_[1].spline.frame) - keys_[0].spline.frame;
-    }
+    const auto [p, nx, prev_span, next_span, wrapped_p] = neighbours(keys_, i, mode_.smooth);
+    // The angle of the segment into c (c's own relative angle; for the smooth wrap, the last
+    // key's, whose segment ends where c stands) and out of c (the next key's).
+    const double angle_in = wrapped_p ? keys_[n - 1].angle : c.angle;
     if (!p || !nx) continue;  // an end key: its tangent quaternions are the key itself
     // Log-differences to the neighbours, each taken on c's side of the double cover. A segment
     // turning a full turn or more has no quaternion difference: its contribution is 0.
