@@ -8,8 +8,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
+
+#include "core/companion.h"
 
 extern char** environ;
 
@@ -18,13 +19,9 @@ namespace fs = std::filesystem;
 namespace p3ds {
 namespace {
 
+// P3DS_TEXCONV_REL_DIR (the helper relative to the installed executables) and
+// P3DS_TEXCONV_BUILD_DIR (where the build puts it) come from src/image/CMakeLists.txt.
 constexpr const char* kHelperFile = "p3ds-texconv";
-
-fs::path exeDir() {
-  std::error_code ec;
-  auto exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path() : exe.parent_path();
-}
 
 bool executable(const fs::path& p) {
   std::error_code ec;
@@ -34,23 +31,8 @@ bool executable(const fs::path& p) {
 }  // namespace
 
 fs::path texconvHelper(std::string* why) {
-  std::vector<fs::path> candidates;
-  const char* env = std::getenv("P3DS_TEXCONV");
-  if (env && *env) {
-    candidates.emplace_back(env);
-  } else {
-    const fs::path dir = exeDir();
-    if (!dir.empty()) {
-#ifdef P3DS_TEXCONV_REL_DIR
-      candidates.push_back(dir / P3DS_TEXCONV_REL_DIR / kHelperFile);
-#endif
-      candidates.push_back(dir / "../lib/phong3ds" / kHelperFile);
-      candidates.push_back(dir / kHelperFile);
-    }
-#ifdef P3DS_TEXCONV_BUILD_DIR
-    candidates.push_back(fs::path(P3DS_TEXCONV_BUILD_DIR) / kHelperFile);
-#endif
-  }
+  const std::vector<fs::path> candidates =
+      companionCandidates("P3DS_TEXCONV", kHelperFile, P3DS_TEXCONV_REL_DIR, P3DS_TEXCONV_BUILD_DIR);
   std::string tried;
   for (const fs::path& c : candidates) {
     if (executable(c)) return c;
