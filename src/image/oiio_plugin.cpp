@@ -1,5 +1,5 @@
 // The OpenImageIO plugin: the only file of the project that includes OpenImageIO. Built as a
-// separate shared MODULE (libp3ds_oiio_plugin.so) and dlopen()ed by image.cpp only when an EXR
+// separate shared MODULE (libp3ds_oiio_plugin.so) and dlopen()ed by plugin.cpp only when an EXR
 // is written or read, a texture is read, or text is drawn — linking OpenImageIO into phong3ds
 // would cost ~200 ms at every start (docs/PERFORMANCE.md, "Floors").
 #include <OpenImageIO/imagebuf.h>
