@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "core/file.h"
-#include "core/paths.h"
+#include "core/name_match.h"
 #include "reader/reader.h"
 #include "schema/raw_json.h"
 

@@ -18,8 +18,8 @@
 #include "core/atomic_file.h"
 #include "core/diag.h"
 #include "core/heap.h"
+#include "core/name_match.h"
 #include "core/parallel.h"
-#include "core/paths.h"
 #include "core/progress.h"
 #include "p3ds/version.h"
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/diag.h"
+#include "core/name_match.h"
 #include "core/parallel.h"
-#include "core/paths.h"
 #include "core/progress.h"
 
 namespace fs = std::filesystem;

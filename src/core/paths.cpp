@@ -1,40 +1,19 @@
-// Texture lookup (see paths.h). Why each rule: real .3ds files store upper-case 8.3 names next
-// to mixed-case files and names cut to 12 characters, and asset trees keep their images in a
-// folder beside the models (docs/FORMAT_3DS.md, docs/GLTF.md §2); the refusals keep a hostile
-// file from reading outside the folders the user allowed.
+// Texture lookup (see paths.h): the refusals, the folders of each step, the choice between
+// candidates. The name rules are name_match.h's, the image test image_sniff.h's. Why the steps:
+// asset trees keep their images in a folder beside the models (docs/GLTF.md §2); the refusals
+// keep a hostile file from reading outside the folders the user allowed.
 #include "core/paths.h"
 
 #include <dirent.h>
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstring>
 #include <system_error>
 
 namespace fs = std::filesystem;
 
 namespace p3ds {
 namespace {
-
-char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
-
-// Splits on '/' and '\'; drops empty and "." components.
-std::vector<std::string> splitComponents(std::string_view name) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : name) {
-    if (c == '/' || c == '\\') {
-      if (!cur.empty() && cur != ".") out.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(c);
-    }
-  }
-  if (!cur.empty() && cur != ".") out.push_back(cur);
-  return out;
-}
 
 bool isRegularFile(const fs::path& p) {
   std::error_code ec;
@@ -88,41 +67,6 @@ class DirCache {
   std::vector<std::pair<std::string, std::vector<Entry>>> dirs_;
 };
 
-bool match83(std::string_view wanted, std::string_view on_disk) {
-  if (equalsNoCase(dosName83(on_disk), wanted)) return true;
-  // Windows short name "BERETT~1.JPG": base prefix before '~' digits, extension as 8.3.
-  size_t dot = wanted.rfind('.');
-  std::string_view wbase = wanted.substr(0, dot);
-  std::string_view wext = dot == std::string_view::npos ? std::string_view{} : wanted.substr(dot + 1);
-  size_t tilde = wbase.find('~');
-  if (tilde == std::string_view::npos || tilde == 0 || tilde + 1 >= wbase.size()) return false;
-  for (size_t i = tilde + 1; i < wbase.size(); ++i)
-    if (wbase[i] < '0' || wbase[i] > '9') return false;
-  std::string disk83 = dosName83(on_disk);
-  size_t ddot = disk83.rfind('.');
-  std::string dext = ddot == std::string::npos ? std::string{} : disk83.substr(ddot + 1);
-  if (!equalsNoCase(dext, wext)) return false;
-  size_t ddot_full = on_disk.rfind('.');
-  std::string_view dbase = on_disk.substr(0, ddot_full);
-  std::string_view prefix = wbase.substr(0, tilde);
-  return dbase.size() >= prefix.size() && equalsNoCase(dbase.substr(0, prefix.size()), prefix);
-}
-
-size_t extensionLength(std::string_view n) {
-  const size_t dot = n.rfind('.');
-  return dot == std::string_view::npos ? 0 : n.size() - dot - 1;
-}
-
-// Rule 4 of paths.h: `stored` was cut from `on_disk`.
-bool matchCut(std::string_view stored, std::string_view on_disk) {
-  if (on_disk.size() <= stored.size()) return false;
-  // A name cut inside its extension keeps the dot ("crate-base.p", "STONE.TI").
-  const bool shorter_ext =
-      stored.find('.') != std::string_view::npos && extensionLength(stored) < extensionLength(on_disk);
-  if (stored.size() != 12 && !shorter_ext) return false;
-  return equalsNoCase(on_disk.substr(0, stored.size()), stored);
-}
-
 bool inside(const fs::path& file, const fs::path& folder) {
   std::error_code ec1, ec2;
   fs::path f = fs::weakly_canonical(file, ec1);
@@ -157,60 +101,6 @@ Found lookThrough(const fs::path& root, const std::vector<std::string>& names) {
     if (S_ISLNK(st.st_mode)) return Found::Symlink;
   }
   return S_ISREG(st.st_mode) ? Found::Regular : Found::NotRegular;
-}
-
-uint16_t le16(const unsigned char* b) { return static_cast<uint16_t>(b[0] | (b[1] << 8)); }
-uint32_t le32(const unsigned char* b) {
-  return static_cast<uint32_t>(b[0]) | (static_cast<uint32_t>(b[1]) << 8) |
-         (static_cast<uint32_t>(b[2]) << 16) | (static_cast<uint32_t>(b[3]) << 24);
-}
-
-// Truevision TGA 2.0 specification, "Header": no magic number, so every field is checked.
-bool plausibleTga(const unsigned char* b, size_t n, uint64_t file_size) {
-  if (n < 18) return false;
-  const unsigned id_len = b[0], cmap_type = b[1], type = b[2];
-  if (cmap_type > 1) return false;
-  if (type != 1 && type != 2 && type != 3 && type != 9 && type != 10 && type != 11) return false;
-  if ((type == 1 || type == 9) != (cmap_type == 1)) return false;
-  const unsigned cmap_len = le16(b + 5), cmap_bits = b[7];
-  if (cmap_type == 1 &&
-      (cmap_len == 0 || (cmap_bits != 15 && cmap_bits != 16 && cmap_bits != 24 && cmap_bits != 32)))
-    return false;
-  const uint64_t w = le16(b + 12), h = le16(b + 14);
-  const unsigned bpp = b[16], desc = b[17];
-  if (w == 0 || h == 0) return false;
-  if (bpp != 8 && bpp != 15 && bpp != 16 && bpp != 24 && bpp != 32) return false;
-  if ((desc & 0xC0) != 0 || (desc & 0x0F) > 8) return false;
-  const uint64_t cmap_bytes = cmap_type == 1 ? cmap_len * ((cmap_bits + 7) / 8) : 0;
-  const uint64_t pixels = type < 9 ? w * h * ((bpp + 7) / 8) : 1;  // RLE: at least one packet
-  return file_size >= 18 + id_len + cmap_bytes + pixels;
-}
-
-std::string sniffBytes(const unsigned char* b, size_t n, uint64_t file_size) {
-  auto starts = [&](const char* magic, size_t len) { return n >= len && std::memcmp(b, magic, len) == 0; };
-  if (starts("\x89PNG\r\n\x1a\n", 8)) return "PNG";
-  if (starts("\xFF\xD8\xFF", 3)) return "JPEG";
-  if (starts("GIF87a", 6) || starts("GIF89a", 6)) return "GIF";
-  if (starts("BM", 2) && n >= 18) {
-    const uint32_t dib = le32(b + 14);
-    if (dib == 12 || dib == 16 || dib == 40 || dib == 52 || dib == 56 || dib == 64 || dib == 108 ||
-        dib == 124)
-      return "BMP";
-  }
-  if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return "TIFF";
-  if (starts("DDS ", 4) && n >= 8 && le32(b + 4) == 124) return "DDS";
-  if (starts("8BPS", 4) && n >= 6 && b[4] == 0 && (b[5] == 1 || b[5] == 2)) return "PSD";
-  if (starts("\x76\x2F\x31\x01", 4)) return "EXR";
-  if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return "HDR";
-  if (n >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' &&
-      (b[2] == ' ' || b[2] == '\n' || b[2] == '\r' || b[2] == '\t'))
-    return "PNM";
-  if (n >= 3 && b[0] == 0x01 && b[1] == 0xDA && b[2] <= 1) return "SGI";
-  if (starts("\0\0\1\0", 4) && n >= 6 && le16(b + 4) > 0) return "ICO";
-  if (starts("RIFF", 4) && n >= 12 && std::memcmp(b + 8, "WEBP", 4) == 0) return "WEBP";
-  if (starts("\0\0\0\x0CjP  \r\n\x87\n", 12) || starts("\xFF\x4F\xFF\x51", 4)) return "JPEG 2000";
-  if (plausibleTga(b, n, file_size)) return "TGA";
-  return {};
 }
 
 // One folder a step searches: `root / rel...`, `distance` steps from the model's folder.
@@ -366,52 +256,6 @@ std::string describe(std::string_view name, const Candidate& c, size_t candidate
 }
 
 }  // namespace
-
-bool equalsNoCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (upper(a[i]) != upper(b[i])) return false;
-  return true;
-}
-
-std::string dosName83(std::string_view filename) {
-  size_t dot = filename.rfind('.');
-  std::string_view base = filename.substr(0, dot);
-  std::string_view ext = dot == std::string_view::npos ? std::string_view{} : filename.substr(dot + 1);
-  std::string out;
-  for (char c : base) {
-    if (c == ' ' || c == '.') continue;  // DOS drops these from the base
-    if (out.size() == 8) break;
-    out.push_back(upper(c));
-  }
-  if (!ext.empty()) {
-    out.push_back('.');
-    size_t n = 0;
-    for (char c : ext) {
-      if (c == ' ') continue;
-      if (n++ == 3) break;
-      out.push_back(upper(c));
-    }
-  }
-  return out;
-}
-
-std::string sniffImage(const fs::path& file) {
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return {};
-  unsigned char b[32];
-  size_t n = 0;
-  while (n < sizeof b) {
-    const ssize_t r = ::read(fd, b + n, sizeof b - n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    n += static_cast<size_t>(r);
-  }
-  struct stat st {};
-  const uint64_t size = ::fstat(fd, &st) == 0 ? static_cast<uint64_t>(st.st_size) : 0;
-  ::close(fd);
-  return sniffBytes(b, n, size);
-}
 
 TextureLookup findTexture(std::string_view name, const TextureSearch& search) {
   TextureLookup r;

@@ -46,6 +46,10 @@
 #include <string_view>
 #include <vector>
 
+// The name rules (2–4 below) and the image test the lookup applies.
+#include "core/image_sniff.h"
+#include "core/name_match.h"
+
 namespace p3ds {
 
 struct TextureLookup {
@@ -67,17 +71,5 @@ struct TextureSearch {
 TextureLookup findTexture(std::string_view name, const TextureSearch& search);
 // findTexture with folders[0] as the model's folder and the others as extra folders (no tree).
 TextureLookup resolveTexture(std::string_view name, const std::vector<std::filesystem::path>& folders);
-
-// The image format a file's first bytes announce, or "" when they are not an image header:
-// "PNG", "JPEG", "BMP", "GIF", "TIFF", "TGA" (no magic number: an 18-byte header with a known
-// image type, pixel depth and non-zero size, and a file long enough for it), "DDS", "PSD",
-// "EXR", "HDR", "PNM", "SGI", "ICO", "WEBP", "JPEG 2000". Reads at most 32 bytes.
-std::string sniffImage(const std::filesystem::path& file);
-
-// "UVTransformTestImg.png" → "UVTRANSF.PNG" (upper-cased 8.3 form of a file name).
-std::string dosName83(std::string_view filename);
-
-// ASCII case-insensitive equality.
-bool equalsNoCase(std::string_view a, std::string_view b);
 
 }  // namespace p3ds

@@ -14,7 +14,7 @@
 #include <type_traits>
 #include <unordered_map>
 
-#include "core/paths.h"
+#include "core/name_match.h"
 #include "import/material.h"
 #include "scene/smoothing_normals.h"
 

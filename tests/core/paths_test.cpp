@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_match.h"
 #include "temp_dir.h"
 
 namespace p3ds {

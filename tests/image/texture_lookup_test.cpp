@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/image_sniff.h"
 #include "core/paths.h"
 #include "image/image.h"
 
