@@ -129,6 +129,18 @@ Neighbours<Prepared> neighbours(const std::vector<Prepared>& keys, size_t i, boo
   return nb;
 }
 
+// A curve's value at `frame`: `fallback` without keys, the one key's value, the held key's
+// outside the keyed range, else interpolate(a, b, u) on the segment from key a to key b.
+template <typename Prepared, typename Value, typename Interpolate>
+Value evaluate(const std::vector<Prepared>& keys, const TrackMode& mode, double frame, const Value& fallback,
+               Value Prepared::*value, Interpolate interpolate) {
+  if (keys.empty()) return fallback;
+  if (keys.size() == 1) return keys[0].*value;
+  const Segment s = findSegment(keys, mode, frame);
+  if (!s.inside) return keys[s.hold].*value;
+  return interpolate(keys[s.k], keys[s.k + 1], s.u);
+}
+
 glm::dvec3 hermite(const glm::dvec3& a, const glm::dvec3& a_out, const glm::dvec3& b_in, const glm::dvec3& b,
                    double t) {
   const double t2 = t * t, t3 = t2 * t;
@@ -216,12 +228,10 @@ VectorCurve::VectorCurve(const VectorTrack& track) : mode_(track.mode) {
 }
 
 glm::dvec3 VectorCurve::at(double frame, glm::dvec3 fallback) const {
-  if (keys_.empty()) return fallback;
-  if (keys_.size() == 1) return keys_[0].value;
-  const Segment s = findSegment(keys_, mode_, frame);
-  if (!s.inside) return keys_[s.hold].value;
-  const Prepared &a = keys_[s.k], &b = keys_[s.k + 1];
-  return hermite(a.value, a.out_tangent, b.in_tangent, b.value, s.u);
+  return evaluate(keys_, mode_, frame, fallback, &Prepared::value,
+                  [](const Prepared& a, const Prepared& b, double u) {
+                    return hermite(a.value, a.out_tangent, b.in_tangent, b.value, u);
+                  });
 }
 
 int32_t VectorCurve::firstFrame() const { return keys_.empty() ? 0 : keys_.front().spline.frame; }
@@ -286,12 +296,11 @@ RotationCurve::RotationCurve(const RotationTrack& track) : mode_(track.mode) {
 }
 
 glm::dquat RotationCurve::at(double frame) const {
-  if (keys_.empty()) return glm::dquat(1.0, 0.0, 0.0, 0.0);
-  if (keys_.size() == 1) return keys_[0].q;
-  const Segment s = findSegment(keys_, mode_, frame);
-  if (!s.inside) return keys_[s.hold].q;
-  const Prepared &a = keys_[s.k], &b = keys_[s.k + 1];
-  return squad(a.q, a.out_tangent, b.in_tangent, b.q, s.u);
+  const glm::dquat identity(1.0, 0.0, 0.0, 0.0);
+  return evaluate(keys_, mode_, frame, identity, &Prepared::q,
+                  [](const Prepared& a, const Prepared& b, double u) {
+                    return squad(a.q, a.out_tangent, b.in_tangent, b.q, u);
+                  });
 }
 
 int32_t RotationCurve::firstFrame() const { return keys_.empty() ? 0 : keys_.front().spline.frame; }
