@@ -29,6 +29,16 @@ int fail(char* err, size_t err_len, const std::string& msg) {
   return 1;
 }
 
+// Why an image is not read ("" when it is): no pixels, or more than P3DS_MAX_READ_PIXELS
+// (refused before its pixels are allocated).
+std::string refusal(const OIIO::ImageSpec& spec) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return "image has no pixels";
+  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
+    return "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+           " pixels is larger than the limit of 2^26 pixels";
+  return {};
+}
+
 char* dupString(const std::string& s) {
   char* p = static_cast<char*>(std::malloc(s.size() + 1));
   if (p) std::memcpy(p, s.c_str(), s.size() + 1);
@@ -67,12 +77,7 @@ __attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int*
   auto in = OIIO::ImageInput::open(path);
   if (!in) return fail(err, err_len, OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    return fail(err, err_len, "image has no pixels");
-  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
-    return fail(err, err_len,
-                "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                    " pixels is larger than the limit of 2^26 pixels");
+  if (std::string why = refusal(spec); !why.empty()) return fail(err, err_len, why);
   const int nch = spec.nchannels;
   std::vector<float> all(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
                          static_cast<size_t>(nch));
@@ -119,12 +124,7 @@ __attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* pat
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) return fail(err, err_len, OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    return fail(err, err_len, "image has no pixels");
-  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
-    return fail(err, err_len,
-                "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                    " pixels is larger than the limit of 2^26 pixels");
+  if (std::string why = refusal(spec); !why.empty()) return fail(err, err_len, why);
   // More than 4 channels: RGB, and the alpha channel when it is the fourth.
   const int nch = spec.nchannels <= 4 ? spec.nchannels : (spec.alpha_channel == 3 ? 4 : 3);
   const bool wide = spec.format.size() > 1;
