@@ -15,5 +15,5 @@ gtest_discover_tests(reader_tests DISCOVERY_TIMEOUT 60)
 
 if(P3DS_BENCH)
   add_executable(bench_reader bench_reader.cpp)
-  target_link_libraries(bench_reader PRIVATE p3ds::reader p3ds::writer3ds benchmark::benchmark p3ds::warnings)
+  target_link_libraries(bench_reader PRIVATE p3ds::bench_inputs p3ds::reader benchmark::benchmark p3ds::warnings)
 endif()
