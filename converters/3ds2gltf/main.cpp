@@ -89,12 +89,12 @@ void printStats(const fs::path& in, const fs::path& out, const ConvertResult& r)
     std::fprintf(stderr, "%s: %s\n", in.string().c_str(), t.c_str());
 }
 
-// Page faults were a quarter of a large conversion's time (perf on the corpus's 1.4 MB
-// apollo.3ds: ~2400 faults of 4 KB, each a trip through the VM's fault path). The heap that
+// Without this, page faults are a quarter of a large conversion's time (perf on the corpus's
+// 1.4 MB apollo.3ds: ~2400 faults of 4 KB, each a trip through the VM's fault path). The heap that
 // conversion needs grows with the input (peak RSS measured at ~7× the file size, plus ~1.5 MB of
 // program), so for a large input grow the heap once to that size, ask for transparent huge
 // pages on it (one fault per 2 MB; no effect where THP is off) and populate it in one call
-// (Linux ≥ 5.14; older kernels just fault as before), then give it back to malloc: with the
+// (Linux ≥ 5.14; older kernels fault its pages in one by one), then give it back to malloc: with the
 // thresholds set in main it stays mapped and is reused by the conversion's vectors (core/heap.h).
 // Only for a file that starts like a 3DS or MLI file (first chunk id, little-endian 0x4D4D or
 // 0x3DAA), so a large file of anything else costs no memory; at most 256 MB.

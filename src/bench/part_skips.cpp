@@ -151,7 +151,7 @@ bool partSkips(Context& c, PartOutput& po) {
     Scene a = sized(sw, size, spp);
     a.shadows = true;  // one convex object: the tracer traces no shadow ray
     Scene b = a;
-    ObjectDesc far;  // a second sphere behind the camera: it can never occlude, but now the
+    ObjectDesc far;  // a second sphere behind the camera: it can never occlude, but then the
     far.type = ObjectDesc::Type::Sphere;  // scene has two objects and shadow rays are traced
     far.center = glm::vec3(0.0f, 0.0f, 50.0f);
     far.radius = 0.01f;

@@ -14,7 +14,7 @@ namespace p3ds {
 //   (MADV_HUGEPAGE; THP in "madvise" or "always" mode), and the program's allocations start at
 //   its first 2 MB boundary (the part below it is set aside untouched), so the memory they
 //   touch comes in huge pages where the kernel has them.
-// Address space is not memory: only touched pages count, now 2 MB at a time. Where THP is
+// Address space is not memory: only touched pages count, here 2 MB at a time. Where THP is
 // off ("never"), the advice does nothing and pages come 4 KB at a time (the setting is not read:
 // opening the sysfs file costs ~0.15 ms here, more than the check would save). No effect with
 // other C libraries or under sanitizers (which replace malloc).

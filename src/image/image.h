@@ -44,7 +44,7 @@ using ImageMetadata = std::vector<std::pair<std::string, std::string>>;
 // NaN gives 0 (no NaN reaches a file, docs/MODEL.md §7).
 uint8_t toByte(float v);
 // toByte() of each of n values, written as selects so that the loop vectorises (a call per
-// channel was ~6 % of a 1-spp swatch).
+// channel costs ~6 % of a 1-spp swatch).
 void toBytes(const float* in, uint8_t* out, size_t n);
 
 enum class ImageFormat { Png, Exr, Unknown };

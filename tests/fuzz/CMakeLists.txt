@@ -26,7 +26,7 @@ target_link_libraries(fuzz_alloc_tests PRIVATE p3ds::reader p3ds::image p3ds::te
 gtest_discover_tests(fuzz_alloc_tests DISCOVERY_TIMEOUT 60)
 
 # Mutants through the real executables. 600 runs cost ~10 s in a release build; the in-process
-# half (fuzz_tests, 12 000 mutants) makes up the 10 000+ of the issue.
+# half (fuzz_tests, 12 000 mutants) brings the total above 10 000 mutants per CI run.
 set(P3DS_MUTATION_EXEC_COUNT 600 CACHE STRING "Mutants run through phong3ds dump / 3ds2gltf by fuzz.mutation_exec")
 add_executable(fuzz_mutation_exec mutation_exec.cpp)
 target_link_libraries(fuzz_mutation_exec PRIVATE p3ds_fuzz_support nlohmann_json::nlohmann_json p3ds::warnings)

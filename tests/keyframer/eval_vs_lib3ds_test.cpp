@@ -252,7 +252,7 @@ TEST(KeyframerVsLib3ds, CorpusInstanceBoxes) {
   EXPECT_GE(animated, 2);
 }
 
-// The witness itself: the instance counts the issue names (4 and 8 cubes).
+// The witness itself: the instance counts of the corpus's instancing files (4 and 8 cubes).
 TEST(KeyframerVsLib3ds, WitnessCountsInstances) {
   const std::string dir = P3DS_CORPUS_DIR;
   const std::string base = dir + "/online3dviewer/test/testfiles/3ds/";
