@@ -1,5 +1,6 @@
 # Shared by every module's tests.
-#  - p3ds::test_support: checks used by several binaries (header-only): #include "support/<name>.h".
+#  - p3ds::test_support: checks and fixtures used by several binaries (header-only):
+#    #include "support/<name>.h".
 #  - p3ds::test_main: the main() every GoogleTest binary links instead of p3ds::test_main; with
 #    P3DS_REQUIRE_CORPUS=ON a skipped test fails (test_main.cpp).
 add_library(p3ds_test_support INTERFACE)
