@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,7 @@ namespace {
 raw::Object sphere(int rings, int segs, double radius, int materials) {
   raw::Object o;
   raw::Mesh m;
-  const double pi = 3.14159265358979323846;
+  constexpr double pi = std::numbers::pi;
   for (int r = 0; r <= rings; ++r)
     for (int s = 0; s <= segs; ++s) {
       const double th = pi * r / rings, ph = 2 * pi * s / segs;

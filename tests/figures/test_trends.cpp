@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "figures/catalog.h"
 #include "support.h"
@@ -123,7 +124,7 @@ TEST(Fig7Trend, SoftenFadesTheTerminatorNotTheCentre) {
     const glm::vec3 L = -glm::normalize(scene.lights[0].direction);
     // The light is about 110° from the camera (docs/MODEL.md §14).
     const glm::vec3 V0 = glm::normalize(scene.camera.eye - scene.camera.target);
-    EXPECT_NEAR(std::acos(double{glm::dot(L, V0)}) * 180.0 / 3.14159265358979, 110.0, 2.0);
+    EXPECT_NEAR(std::acos(double{glm::dot(L, V0)}) * 180.0 / std::numbers::pi, 110.0, 2.0);
     band[i] = 0;
     float best = -1;
     for (int y = 0; y < kSize; ++y)
