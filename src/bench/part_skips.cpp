@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/big_file.h"
 #include "bench/parts.h"
 #include "bench/scenes.h"
 #include "image/image.h"
@@ -15,8 +16,6 @@
 #include "tracer/render.h"
 
 namespace p3ds::bench {
-
-std::vector<uint8_t> makeBigFile(int meshes, int materials);  // part_parse.cpp
 
 namespace {
 
@@ -152,7 +151,7 @@ bool partSkips(Context& c, PartOutput& po) {
     Scene a = sized(sw, size, spp);
     a.shadows = true;  // one convex object: the tracer traces no shadow ray
     Scene b = a;
-    ObjectDesc far;  // a second sphere behind the camera: it can never occlude, but now the
+    ObjectDesc far;  // a second sphere behind the camera: it can never occlude, but then the
     far.type = ObjectDesc::Type::Sphere;  // scene has two objects and shadow rays are traced
     far.center = glm::vec3(0.0f, 0.0f, 50.0f);
     far.radius = 0.01f;
@@ -200,7 +199,7 @@ bool partSkips(Context& c, PartOutput& po) {
   }
   // 7. Mesh chunks skipped by a materials-only read.
   {
-    const std::vector<uint8_t> big = makeBigFile(quick ? 4 : 10, 200);
+    const std::vector<uint8_t> big = makeBigFile(quick ? 4 : 10, 200, MaterialsAt::Start);
     Measured ma, mb;
     ma.ok = mb.ok = true;
     ma.seconds = timeMedian(

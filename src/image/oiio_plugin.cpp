@@ -1,5 +1,5 @@
 // The OpenImageIO plugin: the only file of the project that includes OpenImageIO. Built as a
-// separate shared MODULE (libp3ds_oiio_plugin.so) and dlopen()ed by image.cpp only when an EXR
+// separate shared MODULE (libp3ds_oiio_plugin.so) and dlopen()ed by plugin.cpp only when an EXR
 // is written or read, a texture is read, or text is drawn — linking OpenImageIO into phong3ds
 // would cost ~200 ms at every start (docs/PERFORMANCE.md, "Floors").
 #include <OpenImageIO/imagebuf.h>
@@ -27,6 +27,16 @@ int fail(char* err, size_t err_len, const std::string& msg) {
     err[err_len - 1] = '\0';
   }
   return 1;
+}
+
+// Why an image is not read ("" when it is): no pixels, or more than P3DS_MAX_READ_PIXELS
+// (refused before its pixels are allocated).
+std::string refusal(const OIIO::ImageSpec& spec) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return "image has no pixels";
+  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
+    return "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+           " pixels is larger than the limit of 2^26 pixels";
+  return {};
 }
 
 char* dupString(const std::string& s) {
@@ -67,12 +77,7 @@ __attribute__((visibility("default"))) int p3ds_oiio_read(const char* path, int*
   auto in = OIIO::ImageInput::open(path);
   if (!in) return fail(err, err_len, OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    return fail(err, err_len, "image has no pixels");
-  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
-    return fail(err, err_len,
-                "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                    " pixels is larger than the limit of 2^26 pixels");
+  if (std::string why = refusal(spec); !why.empty()) return fail(err, err_len, why);
   const int nch = spec.nchannels;
   std::vector<float> all(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
                          static_cast<size_t>(nch));
@@ -119,12 +124,7 @@ __attribute__((visibility("default"))) int p3ds_oiio_read_stored(const char* pat
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) return fail(err, err_len, OIIO::geterror());
   const OIIO::ImageSpec spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    return fail(err, err_len, "image has no pixels");
-  if (static_cast<long long>(spec.width) * spec.height > P3DS_MAX_READ_PIXELS)
-    return fail(err, err_len,
-                "image of " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                    " pixels is larger than the limit of 2^26 pixels");
+  if (std::string why = refusal(spec); !why.empty()) return fail(err, err_len, why);
   // More than 4 channels: RGB, and the alpha channel when it is the fourth.
   const int nch = spec.nchannels <= 4 ? spec.nchannels : (spec.alpha_channel == 3 ? 4 : 3);
   const bool wide = spec.format.size() > 1;
