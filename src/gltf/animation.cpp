@@ -1,7 +1,7 @@
 // The keyframer's motion as one glTF animation: each node's translation, rotation and scale
 // sampled from the curves at every frame where something moves (gltf/poses.h sampleFrames),
-// LINEAR, at time (frame − the segment's first frame) / fps. A path that does not change gives no channel (the node's own
-// pose holds it); within a channel a sample is dropped where the curve between the kept
+// LINEAR, at time (frame − the segment's first frame) / fps. A path that does not change gives no channel
+// (the node's own pose holds it); within a channel a sample is dropped where the curve between the kept
 // neighbours is linear (translation, scale: lerp; rotation: slerp, glTF's LINEAR for
 // quaternions) to within a tolerance: 1e-6 of the scene's size for translations, 1e-6 of the
 // largest scale, 1e-6 in quaternion components (about 2e-6 rad). Consecutive quaternions are

@@ -149,7 +149,9 @@ TEST_F(RigTest, TrianglesFaceWhereTheirNormalsPointThroughAMirroringMeshMatrix) 
       const std::vector<double> p = g.accessor(prim["attributes"]["POSITION"].get<int>());
       const std::vector<double> nn = g.accessor(prim["attributes"]["NORMAL"].get<int>());
       const std::vector<double> idx = g.accessor(prim["indices"].get<int>());
-      auto pos = [&](size_t v) { return glm::dvec3(world[i] * glm::dvec4(p[v * 3], p[v * 3 + 1], p[v * 3 + 2], 1.0)); };
+      auto pos = [&](size_t v) {
+        return glm::dvec3(world[i] * glm::dvec4(p[v * 3], p[v * 3 + 1], p[v * 3 + 2], 1.0));
+      };
       for (size_t t = 0; t + 2 < idx.size(); t += 3) {
         const size_t a = size_t(idx[t]), b = size_t(idx[t + 1]), c = size_t(idx[t + 2]);
         const glm::dvec3 face = glm::cross(pos(b) - pos(a), pos(c) - pos(a));

@@ -8,13 +8,13 @@
 // are also played by three.js (tests/js/anim_boxes.mjs: GLTFLoader and an AnimationMixer in Node)
 // at the same times, and its boxes must be lib3ds' too.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "converters/3ds2gltf/convert.h"
 #include "lib3ds_witness.h"
@@ -135,8 +135,10 @@ TEST(GltfVsLib3ds, EveryMeshInstanceOfTheWrittenFileIsWhereLib3dsPutsIt) {
         }
         if (auto t3 = three.find(o.node); has_animation && t3 != three.end() && fi < t3->second.size()) {
           for (int k = 0; k < 3; ++k) {
-            EXPECT_NEAR(t3->second[fi].lo[k], b.box.lo[k], tol) << rel << " three.js, frame " << frame << " " << key;
-            EXPECT_NEAR(t3->second[fi].hi[k], b.box.hi[k], tol) << rel << " three.js, frame " << frame << " " << key;
+            EXPECT_NEAR(t3->second[fi].lo[k], b.box.lo[k], tol)
+                << rel << " three.js, frame " << frame << " " << key;
+            EXPECT_NEAR(t3->second[fi].hi[k], b.box.hi[k], tol)
+                << rel << " three.js, frame " << frame << " " << key;
           }
           ++three_compared;
         }
