@@ -52,6 +52,23 @@ struct TextureMap {
   bool alpha_source = false;  // TEX_ALPHA_SOURCE
 };
 
+// A glTF 2.0 metallic-roughness material with KHR_materials_specular and KHR_materials_ior, as a
+// glTF file stores it (linear RGB factors; docs/MODEL.md §15). A Material that carries one is
+// shaded with the glTF BRDF (model/gltf_brdf.h) by the tracer; its Phong fields then only name
+// and place it (two_sided, the base colour texture in maps[Diffuse]).
+struct GltfPbr {
+  glm::vec3 base_color{1.0f};      // baseColorFactor RGB, linear
+  float alpha = 1.0f;              // baseColorFactor A
+  bool blend = false;              // alphaMode BLEND: alpha is the opacity (OPAQUE and MASK: opaque)
+  float metallic = 1.0f;           // metallicFactor [0,1]
+  float roughness = 1.0f;          // roughnessFactor [0,1]; the distribution's alpha is roughness²
+  float ior = 1.5f;                // KHR_materials_ior (≥ 1, or 0: F0 = 1)
+  float specular = 1.0f;           // KHR_materials_specular specularFactor [0,1]
+  glm::vec3 specular_color{1.0f};  // KHR_materials_specular specularColorFactor, linear, ≥ 0
+  glm::vec3 emissive{0.0f};        // emissiveFactor, linear
+  // maps[Diffuse] of the Material holds baseColorTexture (an sRGB texel times base_color).
+};
+
 struct Material {
   std::string name;                        // MAT_NAME
   Shader shader = Shader::Phong;           // see MAT_SHADING in import/material.cpp
@@ -71,6 +88,7 @@ struct Material {
   bool faceted = false;                       // MAT_SHADING flat: face normals
   bool wire = false;                          // MAT_WIRE (kept; rendered solid)
   std::array<std::optional<TextureMap>, kMapChannelCount> maps;
+  std::optional<GltfPbr> gltf;  // set: the tracer shades this material with the glTF BRDF
 
   const std::optional<TextureMap>& map(MapChannel c) const { return maps[static_cast<size_t>(c)]; }
   std::optional<TextureMap>& map(MapChannel c) { return maps[static_cast<size_t>(c)]; }
