@@ -1,8 +1,9 @@
-// phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr   (docs/SCENE.md, docs/CLI.md)
+// phong3ds render SCENE.json|IN.3ds|IN.gltf|IN.glb -o OUT.png|OUT.exr   (docs/SCENE.md, docs/CLI.md)
 //
-// A scene JSON file (scene/scene_json.h) or a .3ds/.mli file (scene/from3ds.h: its meshes,
-// lights and camera; without a camera a three-quarter view fitted to its bounds, without
-// lights a key light — scene/default_view.h) rendered by the tracer (tracer/render.h).
+// A scene JSON file (scene/scene_json.h), a .3ds/.mli file (scene/from3ds.h: its meshes,
+// lights and camera) or a glTF 2.0 file (gltf/gltf_reader.h: meshes, PBR or extras.phong
+// materials, camera, directional lights); without a camera a three-quarter view fitted to its
+// bounds, without lights a key light (scene/default_view.h); rendered by the tracer (tracer/render.h).
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "cli/render_output.h"
 #include "core/diag.h"
 #include "core/progress.h"
+#include "gltf/gltf_reader.h"
 #include "reader/reader.h"
 #include "scene/default_view.h"
 #include "scene/from3ds.h"
@@ -25,12 +27,14 @@ namespace p3ds::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: phong3ds render SCENE.json|IN.3ds -o OUT.png|OUT.exr [options]\n"
+    "usage: phong3ds render SCENE.json|IN.3ds|IN.gltf|IN.glb -o OUT.png|OUT.exr [options]\n"
     "\n"
     "Ray-traces a scene with the exact 3ds Max Phong law: a scene JSON file (docs/SCENE.md: camera,\n"
     "image, ambient, shadows, terms, lights, materials, objects), or a .3ds/.mli file with its\n"
     "own camera and lights (without a camera: a three-quarter view fitted to its bounds; without\n"
-    "lights: a key light). PNG is 8-bit (clamped), EXR 32-bit float (unclamped).\n"
+    "lights: a key light), or a glTF 2.0 file with its PBR materials (the glTF 2.0 BRDF, linear\n"
+    "shading, sRGB output) or their extras.phong, its camera and directional lights (the same\n"
+    "defaults). PNG is 8-bit (clamped), EXR 32-bit float (unclamped).\n"
     "\n"
     "  -o FILE            output image, .png or .exr (written whole or not at all)\n"
     "  --threads N        worker threads (default: every core)\n"
@@ -39,6 +43,8 @@ constexpr const char* kHelp =
     "  --seed N           sample jitter seed (default 981)\n"
     "  --frame N          .3ds: the keyframer frame to render, every mesh instance placed by its\n"
     "                     node (default: the first frame of the file's segment)\n"
+    "  --brdf phong|gltf  glTF input: the law of a material that carries both extras.phong and PBR\n"
+    "                     (default phong; a material without extras.phong always takes gltf)\n"
     "  --no-shadows       no shadow rays\n"
     "  --force-two-sided  draw both sides of every surface (3ds Max's \"Force 2-Sided\"); by\n"
     "                     default a surface whose material is not 2-sided is seen from its\n"
@@ -60,6 +66,7 @@ int run(const std::vector<std::string>& args) {
   long long seed = static_cast<long long>(kDefaultSeed);
   bool verbose = false, quiet = false, no_shadows = false, force_two_sided = false;
   std::vector<std::filesystem::path> texture_dirs;
+  std::optional<GltfLaw> law;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string& out) { return nextArg(args, i, out); };
@@ -92,6 +99,10 @@ int run(const std::vector<std::string>& args) {
       if (!value(v) || !parseInt(v, -2147483647, 2147483647, f))
         return usageError("render", "--frame needs an integer");
       frame = f;
+    } else if (a == "--brdf") {
+      if (!value(v) || (v != "phong" && v != "gltf"))
+        return usageError("phong3ds render", "--brdf needs phong or gltf");
+      law = v == "gltf" ? GltfLaw::Gltf : GltfLaw::Phong;
     } else if (a == "--no-shadows") {
       no_shadows = true;
     } else if (a == "--force-two-sided") {
@@ -126,7 +137,17 @@ int run(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> inputs{input};
   if (ext == ".json" && frame)
     return usageError("render", "--frame needs a .3ds input (a scene JSON file has no keyframer)");
-  if (ext == ".json") {
+  const bool is_gltf = ext == ".gltf" || ext == ".glb";
+  if (law && !is_gltf) return usageError("phong3ds render", "--brdf needs a .gltf or .glb input");
+  if (is_gltf && frame) return usageError("phong3ds render", "--frame needs a .3ds input");
+  if (is_gltf) {
+    if (!readGltfScene(input, law.value_or(GltfLaw::Phong), scene, diag)) {
+      printDiagnostics("render", diag, false);
+      return kExitBadInput;
+    }
+    fitDefaultView(scene);
+    if (scene.meshes.empty()) diag.warn("", "no meshes: the image shows only the background");
+  } else if (ext == ".json") {
     if (!readSceneJson(input, scene, diag)) {
       printDiagnostics("render", diag, quiet);
       return kExitBadInput;

@@ -1,8 +1,8 @@
-# gltf: canonical Scene → glTF 2.0, and extras.phong back. One file per step of the pipeline
+# gltf: canonical Scene → glTF 2.0, extras.phong back, and any glTF 2.0 file → Scene (read_scene.cpp). One file per step of the pipeline
 # (builder.h lists them); tinygltf is included by this module only (tinygltf.h), its
 # implementation compiled in write.cpp without stb (images are copied or embedded as bytes, never
 # decoded), so Debian's libtinygltf.so is not linked.
-add_library(p3ds_gltf write.cpp material.cpp image.cpp mesh.cpp node.cpp stream.cpp json.cpp read.cpp
+add_library(p3ds_gltf write.cpp material.cpp image.cpp mesh.cpp node.cpp stream.cpp json.cpp read.cpp read_scene.cpp
                       uv_transform.cpp)
 # Compiled as one translation unit (write.cpp first: it defines TINYGLTF_IMPLEMENTATION), so the
 # program's code is laid out as compactly as from a single file: measured on a 12-face cube,

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "model/gltf_brdf.h"
 #include "model/shading.h"
 #include "model/shading_fast.h"
 #include "tracer/prepared_scene.h"
@@ -31,6 +32,87 @@ SampleOut traceSample(const PreparedScene& P, Ray ray, float px, float py, int d
   return shadeHit(P, ray, h, px, py, depth, ts);
 }
 
+namespace {
+
+// True when the light is not blocked between surface point s and the light (no shadow ray when
+// shadows are off). L: the point → light vector; dist: the distance for a point light.
+bool lightVisible(const PreparedScene& P, const Hit& h, const Surface& s, const PreparedScene::Light& light,
+                  glm::vec3 L, ThreadStats& ts) {
+  if (!P.shadows) return true;
+  const bool convex = h.kind != Kind::Mesh;
+  const float mag = std::max({std::abs(s.P.x), std::abs(s.P.y), std::abs(s.P.z)});
+  const float eps = 1e-4f + mag * (1.0f / 131072.0f);
+  float dist = std::numeric_limits<float>::max();
+  const float gl = glm::dot(L, s.Ng);
+  Ray sr;
+  sr.o = s.P + (gl >= 0.0f ? eps : -eps) * s.Ng;
+  if (light.point) {
+    const glm::vec3 to = light.p - sr.o;
+    dist = glm::length(to);
+    if (!(dist > 0.0f)) return false;
+    sr.d = to / dist;
+  } else {
+    sr.d = glm::normalize(L);
+  }
+  ++ts.shadow_rays;
+  const bool self_skip = convex && gl > 0.0f;
+  return !occluded(P, sr, dist, h.kind, self_skip ? h.index : -1);
+}
+
+// A hit on a glTF-BRDF material (docs/MODEL.md §15): linear radiance π·f·C·(N·L) over the lights
+// + ambient·(1 − metallic)·base + emissive, encoded to display values with the sRGB curve; the
+// base colour's alpha (BLEND) composites it over what lies behind, as a viewer blends.
+SampleOut shadeGltf(const PreparedScene& P, const Ray& ray, const Hit& h, const Surface& s,
+                    const MaterialRuntime& mr, float px, float py, int depth, ThreadStats& ts) {
+  SampleOut out;
+  out.hit = true;
+  const glm::vec3 V = -ray.d;
+  const glm::vec3 N = glm::normalize(s.N);
+  glm::vec3 diffuse(0.0f), specular(0.0f);
+  if (P.light_loop) {
+    for (const auto& light : P.lights) {
+      const glm::vec3 L = light.point ? light.p - s.P : light.p;
+      if (glm::dot(L, s.N) <= 0.0f) continue;
+      if (!lightVisible(P, h, s, light, L, ts)) continue;
+      if (P.fast) {
+        const glm::vec3 l = glm::normalize(L);
+        const GltfFastValue f = gltfBrdfFast(mr.gf, N, l, V);
+        const glm::vec3 w = static_cast<float>(kPi) * glm::dot(N, l) * light.C;
+        diffuse += f.diffuse * w;
+        specular += f.specular * w;
+      } else {
+        const glm::dvec3 n(s.N), l(L), v(V);
+        const GltfBrdfValue f = gltfBrdf(mr.gp, n, l, v);
+        const double nl = glm::dot(glm::normalize(n), glm::normalize(l));
+        const glm::dvec3 w = kPi * nl * glm::dvec3(light.C);
+        diffuse += glm::vec3(f.diffuse * w);
+        specular += glm::vec3(f.specular * w);
+      }
+    }
+  }
+  if (!P.terms.diffuse) diffuse = glm::vec3(0.0f);
+  if (!P.terms.specular) specular = glm::vec3(0.0f);
+  const glm::vec3 ambient =
+      P.terms.ambient ? P.ambient * glm::vec3((1.0 - mr.gp.metallic) * mr.gp.base) : glm::vec3(0.0f);
+  const glm::vec3 emissive = P.terms.diffuse ? mr.emissive : glm::vec3(0.0f);
+  const float op = std::clamp(mr.pm.opacity, 0.0f, 1.0f);
+  out.total = op * srgbEncode(ambient + diffuse + specular + emissive);
+  out.ambient = op * srgbEncode(ambient);
+  out.diffuse = op * srgbEncode(diffuse + emissive);
+  out.specular = op * srgbEncode(specular);
+  if (op < 1.0f && depth < 4) {
+    Ray next;
+    next.d = ray.d;
+    const float mag = std::max({std::abs(s.P.x), std::abs(s.P.y), std::abs(s.P.z)});
+    next.o = s.P - (1e-4f + mag * (1.0f / 131072.0f)) * s.Ng;
+    const SampleOut behind = traceSample(P, next, px, py, depth + 1, ts);
+    out.total += (1.0f - op) * behind.total;
+  }
+  return out;
+}
+
+}  // namespace
+
 SampleOut shadeHit(const PreparedScene& P, const Ray& ray, const Hit& h, float px, float py, int depth,
                    ThreadStats& ts) {
   SampleOut out;
@@ -41,6 +123,7 @@ SampleOut shadeHit(const PreparedScene& P, const Ray& ray, const Hit& h, float p
                                   ? P.mats[static_cast<size_t>(s.material)]
                                   : P.default_mat;
   const glm::vec3 V = -ray.d;
+  if (mr.gltf) return shadeGltf(P, ray, h, s, mr, px, py, depth, ts);
   // The fast path wants unit vectors: the normal is renormalised (a sphere's local/radius is
   // unit only to a few ulps), V is a camera or transparency ray's unit direction.
   const glm::vec3 N = P.fast ? glm::normalize(s.N) : s.N;

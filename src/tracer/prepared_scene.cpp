@@ -50,6 +50,13 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, PreparedScen
     mr.maps = resolveSurfaceMaps(m, dirs, P.textures, diag, where, mr.pm.path != SpecularPath::None);
     mr.shader = m.shader;
     mr.glossiness = m.glossiness;
+    if (m.gltf) {
+      mr.gltf = true;
+      mr.gp = gltfBrdfParams(*m.gltf);
+      mr.gf = makeGltfFast(mr.gp);
+      mr.emissive = glm::max(m.gltf->emissive, glm::vec3(0.0f));
+      if (!std::isfinite(mr.emissive.x + mr.emissive.y + mr.emissive.z)) mr.emissive = glm::vec3(0.0f);
+    }
     return mr;
   };
   for (size_t i = 0; i < scene.materials.size(); ++i)
@@ -126,7 +133,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, PreparedScen
   P.shadows = scene.shadows && P.light_loop && anythingCanOcclude(scene);
   P.packet = P.fast && !P.any_maps && !P.shadows && !options.terms;
   for (const auto& m : P.mats)
-    if (m.pm.opacity < 1.0f) P.packet = false;
+    if (m.pm.opacity < 1.0f || m.gltf) P.packet = false;  // the packet path shades the Phong law only
   if (P.default_mat.pm.opacity < 1.0f) P.packet = false;
   // One-sided spheres and boxes. The packet intersection takes whatever a camera ray meets
   // first, so a camera inside one of them traces its rays one by one (nearest()).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/diag.h"
+#include "model/gltf_brdf.h"
 #include "model/shading.h"
 #include "model/shading_fast.h"
 #include "scene/scene.h"
@@ -25,6 +26,11 @@ struct MaterialRuntime {
   SurfaceMaps maps;       // texture maps resolved to loaded textures
   Shader shader = Shader::Phong;  // with a glossiness map: n = specularExponent(shader, g at the hit)
   float glossiness = 0.0f;
+  // A material with Material::gltf: shaded with the glTF BRDF (model/gltf_brdf.h) instead.
+  bool gltf = false;
+  GltfBrdfParams gp;
+  GltfFast gf;
+  glm::vec3 emissive{0.0f};
 };
 
 struct PreparedScene {

@@ -4,7 +4,7 @@
 # P3DS_REQUIRE_CORPUS). The 3ds2gltf command line is tested in tests/cli.
 file(GLOB GLTF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(gltf_tests ${GLTF_TEST_SOURCES})
-target_link_libraries(gltf_tests PRIVATE p3ds::gltf p3ds::convert p3ds::writer3ds p3ds::reader p3ds::test_support p3ds::test_main p3ds::warnings)
+target_link_libraries(gltf_tests PRIVATE p3ds::gltf p3ds::tracer p3ds::convert p3ds::writer3ds p3ds::reader p3ds::test_support p3ds::test_main p3ds::warnings)
 target_compile_definitions(gltf_tests PRIVATE P3DS_CORPUS_DIR="${P3DS_CORPUS_DIR}")
 gtest_discover_tests(gltf_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,0 +1,477 @@
+// glTF 2.0 → canonical Scene for the previewer (gltf/gltf_reader.h).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "core/file.h"
+#include "gltf/builder.h"
+#include "gltf/gltf_reader.h"
+#include "model/gltf_brdf.h"
+#include "schema/phong_json.h"
+
+namespace fs = std::filesystem;
+
+namespace p3ds {
+namespace {
+
+bool noImagesForScene(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
+                      int, void*) {
+  return true;
+}
+
+// One accessor's elements as doubles (normalized integers mapped to [0,1] / [−1,1] as the
+// specification says), bounds-checked against its buffer view and buffer; sparse values applied.
+class AccessorReader {
+ public:
+  AccessorReader(const tinygltf::Model& m, std::string& error) : m_(m), error_(error) {}
+
+  // Reads accessor `index` with `want` components per element (its type must have that many).
+  bool read(int index, int want, std::vector<double>& out, const std::string& what) {
+    if (index < 0 || static_cast<size_t>(index) >= m_.accessors.size())
+      return fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    const tinygltf::Accessor& a = m_.accessors[static_cast<size_t>(index)];
+    const int nc = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+    const int cs = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
+    const std::string where = what + " (accessor " + std::to_string(index) + ")";
+    if (nc != want)
+      return fail(where + ": has " + std::to_string(nc) + " components, expected " + std::to_string(want));
+    if (cs <= 0) return fail(where + ": invalid componentType " + std::to_string(a.componentType));
+    const size_t count = a.count;
+    if (count > (size_t{1} << 31)) return fail(where + ": count " + std::to_string(count) + " too large");
+    out.assign(count * static_cast<size_t>(nc), 0.0);
+    if (a.bufferView >= 0) {
+      if (!readView(a.bufferView, a.byteOffset, a.componentType, a.normalized, nc, count, out.data(), where))
+        return false;
+    }
+    if (a.sparse.isSparse) {
+      const auto& sp = a.sparse;
+      const size_t n = static_cast<size_t>(std::max(sp.count, 0));
+      std::vector<double> idx(n), val(n * static_cast<size_t>(nc));
+      if (!readView(sp.indices.bufferView, static_cast<size_t>(sp.indices.byteOffset),
+                    sp.indices.componentType, false, 1, n, idx.data(), where + " sparse indices") ||
+          !readView(sp.values.bufferView, static_cast<size_t>(sp.values.byteOffset), a.componentType,
+                    a.normalized, nc, n, val.data(), where + " sparse values"))
+        return false;
+      for (size_t i = 0; i < n; ++i) {
+        if (!(idx[i] >= 0.0 && idx[i] < static_cast<double>(count)))
+          return fail(where + ": sparse index " + std::to_string(idx[i]) + " out of range");
+        const size_t e = static_cast<size_t>(idx[i]);
+        for (int c = 0; c < nc; ++c) out[e * nc + c] = val[i * nc + c];
+      }
+    }
+    for (double v : out)
+      if (!std::isfinite(v)) return fail(where + ": non-finite value");
+    return true;
+  }
+
+ private:
+  bool fail(const std::string& e) {
+    error_ = e;
+    return false;
+  }
+
+  bool readView(int view, size_t offset, int type, bool normalized, int nc, size_t count, double* out,
+                const std::string& where) {
+    if (view < 0 || static_cast<size_t>(view) >= m_.bufferViews.size())
+      return fail(where + ": bufferView " + std::to_string(view) + " does not exist");
+    const tinygltf::BufferView& bv = m_.bufferViews[static_cast<size_t>(view)];
+    if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= m_.buffers.size())
+      return fail(where + ": buffer " + std::to_string(bv.buffer) + " does not exist");
+    const std::vector<unsigned char>& buf = m_.buffers[static_cast<size_t>(bv.buffer)].data;
+    const int cs = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
+    if (cs <= 0) return fail(where + ": invalid componentType " + std::to_string(type));
+    const size_t elem = static_cast<size_t>(cs) * static_cast<size_t>(nc);
+    const size_t stride = bv.byteStride ? bv.byteStride : elem;
+    if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset)
+      return fail(where + ": bufferView " + std::to_string(view) + " extends past its buffer");
+    if (count > 0 && (offset > bv.byteLength || (count - 1) > (bv.byteLength - offset) / stride ||
+                      (count - 1) * stride + elem > bv.byteLength - offset))
+      return fail(where + ": " + std::to_string(count) + " elements extend past bufferView " +
+                  std::to_string(view));
+    const unsigned char* base = buf.data() + bv.byteOffset + offset;
+    for (size_t i = 0; i < count; ++i)
+      for (int c = 0; c < nc; ++c) {
+        const unsigned char* p = base + i * stride + static_cast<size_t>(c * cs);
+        double v = 0.0;
+        switch (type) {
+          case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            int8_t x;
+            std::memcpy(&x, p, 1);
+            v = normalized ? std::max(x / 127.0, -1.0) : x;
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            v = normalized ? p[0] / 255.0 : p[0];
+            break;
+          case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            int16_t x;
+            std::memcpy(&x, p, 2);
+            v = normalized ? std::max(x / 32767.0, -1.0) : x;
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t x;
+            std::memcpy(&x, p, 2);
+            v = normalized ? x / 65535.0 : x;
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            uint32_t x;
+            std::memcpy(&x, p, 4);
+            v = x;
+            break;
+          }
+          case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float x;
+            std::memcpy(&x, p, 4);
+            v = x;
+            break;
+          }
+          default:
+            return fail(where + ": componentType " + std::to_string(type) + " is not valid here");
+        }
+        out[i * static_cast<size_t>(nc) + static_cast<size_t>(c)] = v;
+      }
+    return true;
+  }
+
+  const tinygltf::Model& m_;
+  std::string& error_;
+};
+
+double extNumber(const tinygltf::Value& obj, const char* key, double fallback) {
+  if (!obj.IsObject() || !obj.Has(key)) return fallback;
+  const tinygltf::Value& v = obj.Get(key);
+  return v.IsNumber() ? v.GetNumberAsDouble() : fallback;
+}
+
+glm::vec3 extVec3(const tinygltf::Value& obj, const char* key, glm::vec3 fallback) {
+  if (!obj.IsObject() || !obj.Has(key)) return fallback;
+  const tinygltf::Value& v = obj.Get(key);
+  if (!v.IsArray() || v.ArrayLen() != 3) return fallback;
+  glm::vec3 r;
+  for (int i = 0; i < 3; ++i) {
+    if (!v.Get(i).IsNumber()) return fallback;
+    r[i] = static_cast<float>(v.Get(i).GetNumberAsDouble());
+  }
+  return r;
+}
+
+GltfPbr pbrOfMaterial(const tinygltf::Material& m) {
+  GltfPbr g;
+  const auto& pm = m.pbrMetallicRoughness;
+  if (pm.baseColorFactor.size() == 4) {
+    g.base_color = glm::vec3(pm.baseColorFactor[0], pm.baseColorFactor[1], pm.baseColorFactor[2]);
+    g.alpha = static_cast<float>(pm.baseColorFactor[3]);
+  }
+  g.metallic = static_cast<float>(pm.metallicFactor);
+  g.roughness = static_cast<float>(pm.roughnessFactor);
+  g.blend = m.alphaMode == "BLEND";
+  if (m.emissiveFactor.size() == 3)
+    g.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
+  if (auto it = m.extensions.find("KHR_materials_specular"); it != m.extensions.end()) {
+    g.specular = static_cast<float>(extNumber(it->second, "specularFactor", 1.0));
+    g.specular_color = extVec3(it->second, "specularColorFactor", glm::vec3(1.0f));
+  }
+  if (auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end())
+    g.ior = static_cast<float>(extNumber(it->second, "ior", 1.5));
+  if (auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end())
+    g.emissive *= static_cast<float>(extNumber(it->second, "emissiveStrength", 1.0));
+  return g;
+}
+
+glm::dmat4 nodeLocalMatrix(const tinygltf::Node& n) {
+  if (n.matrix.size() == 16) {
+    glm::dmat4 M;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) M[c][r] = n.matrix[static_cast<size_t>(c * 4 + r)];
+    return M;
+  }
+  glm::dmat4 T(1.0), R(1.0), S(1.0);
+  if (n.translation.size() == 3) T[3] = glm::dvec4(n.translation[0], n.translation[1], n.translation[2], 1.0);
+  if (n.rotation.size() == 4) {
+    const glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);  // (w, x, y, z)
+    R = glm::dmat4(glm::mat3_cast(glm::normalize(q)));
+  }
+  if (n.scale.size() == 3)
+    S = glm::dmat4(
+        glm::dmat3(glm::dvec3(n.scale[0], 0, 0), glm::dvec3(0, n.scale[1], 0), glm::dvec3(0, 0, n.scale[2])));
+  return T * R * S;
+}
+
+struct SceneReader {
+  SceneReader(const tinygltf::Model& m, Scene& s, Diagnostics& d) : model(m), scene(s), diag(d) {}
+  const tinygltf::Model& model;
+  Scene& scene;
+  Diagnostics& diag;
+  std::string error;
+  AccessorReader acc{model, error};
+  int default_material = -1;  // index in scene.materials of glTF's default material, when needed
+  std::vector<int> material_slot;
+  bool warned_points = false, warned_point_light = false;
+  std::vector<int> on_path;  // node recursion guard (a cycle is an invalid file)
+
+  int materialFor(int gltf_index) {
+    if (gltf_index >= 0 && static_cast<size_t>(gltf_index) < material_slot.size())
+      return material_slot[static_cast<size_t>(gltf_index)];
+    if (default_material < 0) {
+      Material m;
+      m.name = "glTF default";
+      m.gltf = GltfPbr{};  // baseColor 1, metallic 1, roughness 1
+      scene.materials.push_back(m);
+      default_material = static_cast<int>(scene.materials.size() - 1);
+    }
+    return default_material;
+  }
+
+  bool mesh(const tinygltf::Mesh& gm, const glm::dmat4& W, const std::string& node_name) {
+    TriMesh tm;
+    tm.name = node_name.empty() ? gm.name : node_name;
+    const glm::dmat3 W3(W);
+    const glm::dmat3 Nm = glm::transpose(glm::inverse(W3));
+    const bool mirror = glm::determinant(W3) < 0.0;
+    for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
+      const tinygltf::Primitive& p = gm.primitives[pi];
+      const std::string what = "mesh '" + gm.name + "' primitive " + std::to_string(pi);
+      const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+          mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        if (!warned_points) diag.warn(what, "points and lines are not rendered");
+        warned_points = true;
+        continue;
+      }
+      auto pos_it = p.attributes.find("POSITION");
+      if (pos_it == p.attributes.end()) {
+        diag.warn(what, "no POSITION: skipped");
+        continue;
+      }
+      std::vector<double> P, N, I;
+      if (!acc.read(pos_it->second, 3, P, what + " POSITION")) return false;
+      const size_t nv = P.size() / 3;
+      auto n_it = p.attributes.find("NORMAL");
+      if (n_it != p.attributes.end() && !acc.read(n_it->second, 3, N, what + " NORMAL")) return false;
+      if (!N.empty() && N.size() != P.size()) {
+        error = what + ": NORMAL and POSITION counts differ";
+        return false;
+      }
+      std::vector<uint32_t> seq;  // the primitive's vertex sequence
+      if (p.indices >= 0) {
+        if (!acc.read(p.indices, 1, I, what + " indices")) return false;
+        seq.reserve(I.size());
+        for (double v : I) {
+          if (!(v >= 0.0 && v < static_cast<double>(nv))) {
+            error = what + ": index " + std::to_string(static_cast<long long>(v)) + " past its " +
+                    std::to_string(nv) + " vertices";
+            return false;
+          }
+          seq.push_back(static_cast<uint32_t>(v));
+        }
+      } else {
+        seq.resize(nv);
+        for (size_t i = 0; i < nv; ++i) seq[i] = static_cast<uint32_t>(i);
+      }
+      std::vector<std::array<uint32_t, 3>> tris;
+      if (mode == TINYGLTF_MODE_TRIANGLES) {
+        for (size_t i = 0; i + 2 < seq.size(); i += 3) tris.push_back({seq[i], seq[i + 1], seq[i + 2]});
+      } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        for (size_t i = 0; i + 2 < seq.size(); ++i)
+          tris.push_back(i % 2 == 0 ? std::array<uint32_t, 3>{seq[i], seq[i + 1], seq[i + 2]}
+                                    : std::array<uint32_t, 3>{seq[i + 1], seq[i], seq[i + 2]});
+      } else {
+        for (size_t i = 1; i + 1 < seq.size(); ++i) tris.push_back({seq[0], seq[i], seq[i + 1]});
+      }
+      auto worldP = [&](uint32_t v) {
+        return glm::vec3(W * glm::dvec4(P[3 * v], P[3 * v + 1], P[3 * v + 2], 1.0));
+      };
+      TriMesh::Primitive prim;
+      prim.material = materialFor(p.material);
+      prim.first_index = static_cast<uint32_t>(tm.indices.size());
+      if (!N.empty()) {
+        const uint32_t base = static_cast<uint32_t>(tm.positions.size());
+        for (uint32_t v = 0; v < nv; ++v) {
+          tm.positions.push_back(worldP(v));
+          glm::dvec3 n = Nm * glm::dvec3(N[3 * v], N[3 * v + 1], N[3 * v + 2]);
+          const double l = glm::length(n);
+          tm.normals.push_back(l > 0.0 && std::isfinite(l) ? glm::vec3(n / l) : glm::vec3(0, 0, 1));
+        }
+        for (const auto& t : tris) {
+          tm.indices.push_back(base + t[0]);
+          tm.indices.push_back(base + (mirror ? t[2] : t[1]));
+          tm.indices.push_back(base + (mirror ? t[1] : t[2]));
+        }
+      } else {
+        // Flat normals: three vertices of its own per triangle.
+        for (const auto& t : tris) {
+          const glm::vec3 a = worldP(t[0]), b = worldP(mirror ? t[2] : t[1]),
+                          c = worldP(mirror ? t[1] : t[2]);
+          glm::vec3 n = glm::cross(b - a, c - a);
+          const float l = glm::length(n);
+          n = l > 0.0f && std::isfinite(l) ? n / l : glm::vec3(0, 0, 1);
+          for (const glm::vec3& q : {a, b, c}) {
+            tm.indices.push_back(static_cast<uint32_t>(tm.positions.size()));
+            tm.positions.push_back(q);
+            tm.normals.push_back(n);
+          }
+        }
+      }
+      prim.index_count = static_cast<uint32_t>(tm.indices.size()) - prim.first_index;
+      if (prim.index_count > 0) tm.primitives.push_back(prim);
+    }
+    if (tm.primitives.empty()) return true;
+    scene.meshes.push_back(std::move(tm));
+    ObjectDesc od;
+    od.type = ObjectDesc::Type::Mesh;
+    od.mesh = static_cast<int>(scene.meshes.size() - 1);
+    scene.objects.push_back(od);
+    return true;
+  }
+
+  bool node(int index, const glm::dmat4& parent) {
+    if (index < 0 || static_cast<size_t>(index) >= model.nodes.size()) {
+      error = "node " + std::to_string(index) + " does not exist";
+      return false;
+    }
+    if (std::find(on_path.begin(), on_path.end(), index) != on_path.end()) {
+      error = "node " + std::to_string(index) + " is its own ancestor";
+      return false;
+    }
+    const tinygltf::Node& n = model.nodes[static_cast<size_t>(index)];
+    const glm::dmat4 W = parent * nodeLocalMatrix(n);
+    if (n.mesh >= 0) {
+      if (static_cast<size_t>(n.mesh) >= model.meshes.size()) {
+        error = "node " + std::to_string(index) + ": mesh " + std::to_string(n.mesh) + " does not exist";
+        return false;
+      }
+      if (!mesh(model.meshes[static_cast<size_t>(n.mesh)], W, n.name)) return false;
+    }
+    const glm::dvec3 origin(W[3]);
+    const glm::dvec3 minusZ = glm::normalize(glm::dvec3(W * glm::dvec4(0, 0, -1, 0)));
+    if (n.camera >= 0 && !scene.has_camera && static_cast<size_t>(n.camera) < model.cameras.size()) {
+      const tinygltf::Camera& c = model.cameras[static_cast<size_t>(n.camera)];
+      if (c.type == "perspective") {
+        scene.has_camera = true;
+        scene.camera.eye = glm::vec3(origin);
+        scene.camera.target = glm::vec3(origin + minusZ);
+        scene.camera.up = glm::normalize(glm::vec3(W * glm::dvec4(0, 1, 0, 0)));
+        scene.camera.fov_deg = static_cast<float>(c.perspective.yfov * 180.0 / kPi);
+        if (c.perspective.aspectRatio > 0.0) {
+          scene.image.height = 512;
+          scene.image.width =
+              std::clamp(static_cast<int>(std::lround(512.0 * c.perspective.aspectRatio)), 1, 8192);
+        }
+      } else {
+        diag.warn("cameras/" + c.name, "orthographic camera not supported: the default view is used");
+      }
+    }
+    if (auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end()) {
+      const int li = static_cast<int>(extNumber(it->second, "light", -1.0));
+      if (li >= 0 && static_cast<size_t>(li) < model.lights.size()) {
+        const tinygltf::Light& gl = model.lights[static_cast<size_t>(li)];
+        glm::vec3 color(1.0f);
+        if (gl.color.size() == 3) color = glm::vec3(gl.color[0], gl.color[1], gl.color[2]);
+        if (gl.type == "directional") {
+          LightDesc ld;
+          ld.type = LightDesc::Type::Directional;
+          ld.direction = glm::vec3(minusZ);
+          ld.color = color * static_cast<float>(gl.intensity / kPi);
+          scene.lights.push_back(ld);
+        } else if (!warned_point_light) {
+          warned_point_light = true;
+          diag.warn("lights/" + gl.name,
+                    gl.type + " lights are not rendered (no distance falloff in the tracer)");
+        }
+      }
+    }
+    on_path.push_back(index);
+    for (int child : n.children)
+      if (!node(child, W)) return false;
+    on_path.pop_back();
+    return true;
+  }
+};
+
+}  // namespace
+
+bool readGltfScene(const fs::path& file, GltfLaw law, Scene& out, Diagnostics& diag) {
+  tinygltf::TinyGLTF tg;
+  tg.SetImageLoader(noImagesForScene, nullptr);
+  tinygltf::Model model;
+  std::string err, warn, error;
+  std::vector<uint8_t> bytes;
+  if (!readFile(file, bytes, error)) {
+    diag.error("", error);
+    return false;
+  }
+  const std::string base = file.parent_path().empty() ? "." : file.parent_path().string();
+  bool ok;
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0)
+    ok =
+        tg.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
+  else
+    ok = tg.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                static_cast<unsigned>(bytes.size()), base);
+  if (!ok) {
+    std::string e = err.empty() ? "not a glTF 2.0 file" : err;
+    e.erase(std::remove(e.begin(), e.end(), '\r'), e.end());
+    std::replace(e.begin(), e.end(), '\n', ' ');
+    while (!e.empty() && e.back() == ' ') e.pop_back();
+    diag.error("", "invalid glTF: " + e);
+    return false;
+  }
+  Scene scene;
+  scene.has_camera = false;
+  scene.up_axis = UpAxis::Y;
+  scene.image.width = scene.image.height = 512;
+  scene.image.spp = 16;
+  SceneReader r(model, scene, diag);
+  for (size_t i = 0; i < model.materials.size(); ++i) {
+    const tinygltf::Material& gm = model.materials[i];
+    Material m;
+    const std::string where = "materials[" + std::to_string(i) + "]";
+    bool phong = false;
+    if (law == GltfLaw::Phong && gm.extras.Has("phong")) {
+      Diagnostics d(file.string());
+      m = materialFromJson(gltf::fromValue(gm.extras.Get("phong")), d, where + ".extras.phong");
+      diag.append(d);
+      if (d.hasErrors()) return false;
+      phong = true;
+    }
+    m.name = gm.name.empty() ? where : gm.name;
+    if (!phong) {
+      m.gltf = pbrOfMaterial(gm);
+      m.two_sided = gm.doubleSided;
+      m.opacity = m.gltf->blend ? std::clamp(m.gltf->alpha, 0.0f, 1.0f) : 1.0f;
+    }
+    scene.materials.push_back(m);
+    r.material_slot.push_back(static_cast<int>(scene.materials.size() - 1));
+  }
+  std::vector<int> roots;
+  if (!model.scenes.empty()) {
+    const size_t s = model.defaultScene >= 0 && static_cast<size_t>(model.defaultScene) < model.scenes.size()
+                         ? static_cast<size_t>(model.defaultScene)
+                         : 0;
+    roots = model.scenes[s].nodes;
+  } else {
+    std::vector<bool> child(model.nodes.size(), false);
+    for (const auto& n : model.nodes)
+      for (int c : n.children)
+        if (c >= 0 && static_cast<size_t>(c) < child.size()) child[static_cast<size_t>(c)] = true;
+    for (size_t i = 0; i < model.nodes.size(); ++i)
+      if (!child[i]) roots.push_back(static_cast<int>(i));
+  }
+  for (int root : roots)
+    if (!r.node(root, glm::dmat4(1.0))) {
+      diag.error("", "invalid glTF: " + r.error);
+      return false;
+    }
+  const fs::path dir = file.parent_path();
+  scene.source_dir = dir.empty() ? "." : dir.string();
+  out = std::move(scene);
+  return true;
+}
+
+}  // namespace p3ds
