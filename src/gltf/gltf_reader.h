@@ -12,7 +12,8 @@
 //  - Materials: pbrMetallicRoughness factors, KHR_materials_specular, KHR_materials_ior,
 //    emissiveFactor, alphaMode BLEND (base colour alpha as opacity), doubleSided → GltfPbr; a
 //    material with extras.phong (docs/GLTF.md §3) also carries its exact Phong material, and
-//    `law` chooses which one the tracer shades. Textures are not read (the factors alone).
+//    `law` chooses which one the tracer shades. The base colour texture (an image file, not an
+//    embedded one) goes to maps[Diffuse], its KHR_texture_transform baked into the UVs.
 //  - Camera: the first node with a perspective camera (eye at its origin, looking down its −Z,
 //    +Y up, yfov); otherwise has_camera is false and the caller fits the default view.
 //  - Lights: KHR_lights_punctual directional lights (colour × intensity / π, the tracer's light

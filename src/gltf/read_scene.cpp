@@ -1,5 +1,7 @@
 // glTF 2.0 → canonical Scene for the previewer (gltf/gltf_reader.h).
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
@@ -184,6 +186,77 @@ GltfPbr pbrOfMaterial(const tinygltf::Material& m) {
   return g;
 }
 
+// A material's baseColorTexture as the reader uses it: the UV set and the KHR_texture_transform
+// (glTF UV space, applied to the mesh's UVs at read time).
+struct BaseTexture {
+  bool present = false;
+  int tex_coord = 0;
+  glm::dvec2 offset{0.0}, scale{1.0};
+  double rotation = 0.0;
+};
+
+std::string percentDecoded(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    auto hex = [](char c) {
+      return std::isxdigit(static_cast<unsigned char>(c)) ? std::stoi(std::string(1, c), nullptr, 16) : -1;
+    };
+    if (s[i] == '%' && i + 2 < s.size() && hex(s[i + 1]) >= 0 && hex(s[i + 2]) >= 0) {
+      out.push_back(static_cast<char>(hex(s[i + 1]) * 16 + hex(s[i + 2])));
+      i += 2;
+    } else {
+      out.push_back(s[i]);
+    }
+  }
+  return out;
+}
+
+// The base colour texture of `gm` into m.maps[Diffuse] (an image file beside the model; amount 1 and
+// a white Phong diffuse, so the hit's diffuse colour is the texel) and `bt`. Embedded images
+// (data URIs, buffer views) are not previewed: a warning, and the factor alone.
+void baseTextureOf(const tinygltf::Model& model, const tinygltf::Material& gm, Material& m, BaseTexture& bt,
+                   Diagnostics& diag, const std::string& where) {
+  const tinygltf::TextureInfo& ti = gm.pbrMetallicRoughness.baseColorTexture;
+  if (ti.index < 0) return;
+  if (static_cast<size_t>(ti.index) >= model.textures.size()) {
+    diag.warn(where, "baseColorTexture " + std::to_string(ti.index) + " does not exist: ignored");
+    return;
+  }
+  const tinygltf::Texture& tx = model.textures[static_cast<size_t>(ti.index)];
+  if (tx.source < 0 || static_cast<size_t>(tx.source) >= model.images.size()) {
+    diag.warn(where, "baseColorTexture has no image: ignored");
+    return;
+  }
+  const tinygltf::Image& img = model.images[static_cast<size_t>(tx.source)];
+  if (img.uri.empty() || img.uri.rfind("data:", 0) == 0) {
+    diag.warn(where, "embedded base colour image not previewed: the base colour factor alone is shaded");
+    return;
+  }
+  TextureMap map;
+  map.file = percentDecoded(img.uri);
+  map.amount = 1.0f;
+  if (tx.sampler >= 0 && static_cast<size_t>(tx.sampler) < model.samplers.size()) {
+    const int wrap = model.samplers[static_cast<size_t>(tx.sampler)].wrapS;
+    map.tiling = wrap == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? Tiling::Mirror
+                 : wrap == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE ? Tiling::Clamp
+                                                               : Tiling::Wrap;
+  }
+  m.map(MapChannel::Diffuse) = map;
+  m.diffuse = glm::vec3(1.0f);
+  bt.present = true;
+  bt.tex_coord = std::max(ti.texCoord, 0);
+  if (auto it = ti.extensions.find("KHR_texture_transform"); it != ti.extensions.end()) {
+    const tinygltf::Value& t = it->second;
+    if (t.Has("offset") && t.Get("offset").IsArray() && t.Get("offset").ArrayLen() == 2)
+      bt.offset = {t.Get("offset").Get(0).GetNumberAsDouble(), t.Get("offset").Get(1).GetNumberAsDouble()};
+    if (t.Has("scale") && t.Get("scale").IsArray() && t.Get("scale").ArrayLen() == 2)
+      bt.scale = {t.Get("scale").Get(0).GetNumberAsDouble(), t.Get("scale").Get(1).GetNumberAsDouble()};
+    bt.rotation = extNumber(t, "rotation", 0.0);
+    const double tc = extNumber(t, "texCoord", -1.0);
+    if (tc >= 0.0) bt.tex_coord = static_cast<int>(tc);
+  }
+}
+
 glm::dmat4 nodeLocalMatrix(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) {
     glm::dmat4 M;
@@ -212,6 +285,7 @@ struct SceneReader {
   AccessorReader acc{model, error};
   int default_material = -1;  // index in scene.materials of glTF's default material, when needed
   std::vector<int> material_slot;
+  std::vector<BaseTexture> base_texture;  // per glTF material
   bool warned_points = false, warned_point_light = false;
   std::vector<int> on_path;  // node recursion guard (a cycle is an invalid file)
 
@@ -234,6 +308,7 @@ struct SceneReader {
     const glm::dmat3 W3(W);
     const glm::dmat3 Nm = glm::transpose(glm::inverse(W3));
     const bool mirror = glm::determinant(W3) < 0.0;
+    bool any_uv = false;
     for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
       const tinygltf::Primitive& p = gm.primitives[pi];
       const std::string what = "mesh '" + gm.name + "' primitive " + std::to_string(pi);
@@ -258,6 +333,32 @@ struct SceneReader {
         error = what + ": NORMAL and POSITION counts differ";
         return false;
       }
+      // UVs (TEXCOORD of the material's base colour texture, else TEXCOORD_0), through the
+      // texture's KHR_texture_transform, then into the 3ds convention (v = 1 − v_glTF).
+      const BaseTexture* bt = p.material >= 0 && static_cast<size_t>(p.material) < base_texture.size() &&
+                                      base_texture[static_cast<size_t>(p.material)].present
+                                  ? &base_texture[static_cast<size_t>(p.material)]
+                                  : nullptr;
+      std::vector<double> T;
+      auto t_it = p.attributes.find("TEXCOORD_" + std::to_string(bt ? bt->tex_coord : 0));
+      if (t_it != p.attributes.end()) {
+        if (!acc.read(t_it->second, 2, T, what + " " + t_it->first)) return false;
+        if (T.size() / 2 != nv) {
+          error = what + ": " + t_it->first + " and POSITION counts differ";
+          return false;
+        }
+      }
+      auto uvOf = [&](uint32_t v) {
+        if (T.empty()) return glm::vec2(0.0f);
+        glm::dvec2 uv(T[2 * v], T[2 * v + 1]);
+        if (bt) {  // glTF: uv' = T(offset) · R(rotation) · S(scale) · uv
+          const double c = std::cos(bt->rotation), sn = std::sin(bt->rotation);
+          const glm::dvec2 q = uv * bt->scale;
+          uv = glm::dvec2(c * q.x + sn * q.y, -sn * q.x + c * q.y) + bt->offset;
+        }
+        return glm::vec2(static_cast<float>(uv.x), static_cast<float>(1.0 - uv.y));
+      };
+      any_uv = any_uv || !T.empty();
       std::vector<uint32_t> seq;  // the primitive's vertex sequence
       if (p.indices >= 0) {
         if (!acc.read(p.indices, 1, I, what + " indices")) return false;
@@ -297,6 +398,7 @@ struct SceneReader {
           glm::dvec3 n = Nm * glm::dvec3(N[3 * v], N[3 * v + 1], N[3 * v + 2]);
           const double l = glm::length(n);
           tm.normals.push_back(l > 0.0 && std::isfinite(l) ? glm::vec3(n / l) : glm::vec3(0, 0, 1));
+          tm.uvs.push_back(uvOf(v));
         }
         for (const auto& t : tris) {
           tm.indices.push_back(base + t[0]);
@@ -306,15 +408,16 @@ struct SceneReader {
       } else {
         // Flat normals: three vertices of its own per triangle.
         for (const auto& t : tris) {
-          const glm::vec3 a = worldP(t[0]), b = worldP(mirror ? t[2] : t[1]),
-                          c = worldP(mirror ? t[1] : t[2]);
-          glm::vec3 n = glm::cross(b - a, c - a);
+          const std::array<uint32_t, 3> k = {t[0], mirror ? t[2] : t[1], mirror ? t[1] : t[2]};
+          const glm::vec3 q[3] = {worldP(k[0]), worldP(k[1]), worldP(k[2])};
+          glm::vec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
           const float l = glm::length(n);
           n = l > 0.0f && std::isfinite(l) ? n / l : glm::vec3(0, 0, 1);
-          for (const glm::vec3& q : {a, b, c}) {
+          for (int j = 0; j < 3; ++j) {
             tm.indices.push_back(static_cast<uint32_t>(tm.positions.size()));
-            tm.positions.push_back(q);
+            tm.positions.push_back(q[j]);
             tm.normals.push_back(n);
+            tm.uvs.push_back(uvOf(k[static_cast<size_t>(j)]));
           }
         }
       }
@@ -322,6 +425,7 @@ struct SceneReader {
       if (prim.index_count > 0) tm.primitives.push_back(prim);
     }
     if (tm.primitives.empty()) return true;
+    if (!any_uv) tm.uvs.clear();
     scene.meshes.push_back(std::move(tm));
     ObjectDesc od;
     od.type = ObjectDesc::Type::Mesh;
@@ -441,7 +545,9 @@ bool readGltfScene(const fs::path& file, GltfLaw law, Scene& out, Diagnostics& d
       phong = true;
     }
     m.name = gm.name.empty() ? where : gm.name;
+    r.base_texture.emplace_back();
     if (!phong) {
+      baseTextureOf(model, gm, m, r.base_texture.back(), diag, where);
       m.gltf = pbrOfMaterial(gm);
       m.two_sided = gm.doubleSided;
       m.opacity = m.gltf->blend ? std::clamp(m.gltf->alpha, 0.0f, 1.0f) : 1.0f;

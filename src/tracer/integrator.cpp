@@ -68,6 +68,22 @@ SampleOut shadeGltf(const PreparedScene& P, const Ray& ray, const Hit& h, const 
   out.hit = true;
   const glm::vec3 V = -ray.d;
   const glm::vec3 N = glm::normalize(s.N);
+  // A base colour texture: base = factor × the texel decoded from sRGB (the texel is the hit's
+  // diffuse colour: amount 1 over a white Phong diffuse, gltf/gltf_reader.h).
+  const GltfBrdfParams* gp = &mr.gp;
+  const GltfFast* gf = &mr.gf;
+  GltfBrdfParams gp_hit;
+  GltfFast gf_hit;
+  if (!mr.maps.empty()) {
+    HitColors hc = baseColors(mr.pm);
+    const float footprint = P.footprint_per_t * h.t / std::max(std::abs(glm::dot(N, V)), 0.2f);
+    ts.lookups += applySurfaceMaps(mr.maps, s.uv, footprint * s.uv_per_world, hc);
+    const glm::vec3 texel(srgbDecode(hc.diffuse.x), srgbDecode(hc.diffuse.y), srgbDecode(hc.diffuse.z));
+    gp_hit = gltfBrdfParams(mr.pbr, mr.pbr.base_color * texel);
+    gf_hit = makeGltfFast(gp_hit);
+    gp = &gp_hit;
+    gf = &gf_hit;
+  }
   glm::vec3 diffuse(0.0f), specular(0.0f);
   if (P.light_loop) {
     for (const auto& light : P.lights) {
@@ -76,13 +92,13 @@ SampleOut shadeGltf(const PreparedScene& P, const Ray& ray, const Hit& h, const 
       if (!lightVisible(P, h, s, light, L, ts)) continue;
       if (P.fast) {
         const glm::vec3 l = glm::normalize(L);
-        const GltfFastValue f = gltfBrdfFast(mr.gf, N, l, V);
+        const GltfFastValue f = gltfBrdfFast(*gf, N, l, V);
         const glm::vec3 w = static_cast<float>(kPi) * glm::dot(N, l) * light.C;
         diffuse += f.diffuse * w;
         specular += f.specular * w;
       } else {
         const glm::dvec3 n(s.N), l(L), v(V);
-        const GltfBrdfValue f = gltfBrdf(mr.gp, n, l, v);
+        const GltfBrdfValue f = gltfBrdf(*gp, n, l, v);
         const double nl = glm::dot(glm::normalize(n), glm::normalize(l));
         const glm::dvec3 w = kPi * nl * glm::dvec3(light.C);
         diffuse += glm::vec3(f.diffuse * w);
@@ -93,7 +109,7 @@ SampleOut shadeGltf(const PreparedScene& P, const Ray& ray, const Hit& h, const 
   if (!P.terms.diffuse) diffuse = glm::vec3(0.0f);
   if (!P.terms.specular) specular = glm::vec3(0.0f);
   const glm::vec3 ambient =
-      P.terms.ambient ? P.ambient * glm::vec3((1.0 - mr.gp.metallic) * mr.gp.base) : glm::vec3(0.0f);
+      P.terms.ambient ? P.ambient * glm::vec3((1.0 - gp->metallic) * gp->base) : glm::vec3(0.0f);
   const glm::vec3 emissive = P.terms.diffuse ? mr.emissive : glm::vec3(0.0f);
   const float op = std::clamp(mr.pm.opacity, 0.0f, 1.0f);
   out.total = op * srgbEncode(ambient + diffuse + specular + emissive);

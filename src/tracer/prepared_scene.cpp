@@ -52,6 +52,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, PreparedScen
     mr.glossiness = m.glossiness;
     if (m.gltf) {
       mr.gltf = true;
+      mr.pbr = *m.gltf;
       mr.gp = gltfBrdfParams(*m.gltf);
       mr.gf = makeGltfFast(mr.gp);
       mr.emissive = glm::max(m.gltf->emissive, glm::vec3(0.0f));

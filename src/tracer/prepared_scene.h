@@ -28,6 +28,7 @@ struct MaterialRuntime {
   float glossiness = 0.0f;
   // A material with Material::gltf: shaded with the glTF BRDF (model/gltf_brdf.h) instead.
   bool gltf = false;
+  GltfPbr pbr;  // with a base colour texture (maps.diffuse), the parameters are made per hit
   GltfBrdfParams gp;
   GltfFast gf;
   glm::vec3 emissive{0.0f};

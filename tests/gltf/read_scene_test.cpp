@@ -261,6 +261,80 @@ TEST(GltfReadScene, AssimpWrittenFileRenders) {
   fs::remove_all(dir);
 }
 
+// A quad facing the camera, textured with the 2×2 checker (white top-left), Lambert only
+// (specularFactor 0, metallic 0), lit head-on by a directional light of intensity π (colour 1 in the
+// tracer's unit): each pixel shows encode(factor × lin(texel)). KHR_texture_transform offset
+// (0.5, 0) with REPEAT moves the checker by one texel.
+void writeQuadGltf(const fs::path& file, const std::string& uri, bool offset) {
+  const float P[] = {-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0};
+  const float N[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  const float T[] = {0, 0, 0, 1, 1, 1, 1, 0};
+  const uint16_t I[] = {0, 1, 2, 0, 2, 3};
+  std::vector<char> bin;
+  auto put = [&](const void* p, size_t n) {
+    bin.insert(bin.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n);
+  };
+  put(P, sizeof P);
+  put(N, sizeof N);
+  put(T, sizeof T);
+  put(I, sizeof I);
+  std::ofstream(file.parent_path() / "quad.bin", std::ios::binary)
+      .write(bin.data(), static_cast<std::streamsize>(bin.size()));
+  const std::string tt = offset ? R"(,"extensions":{"KHR_texture_transform":{"offset":[0.5,0]}})" : "";
+  std::ofstream(file)
+      << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_specular","KHR_lights_punctual","KHR_texture_transform"],
+"extensions":{"KHR_lights_punctual":{"lights":[{"type":"directional","intensity":3.14159265358979}]}},
+"scenes":[{"nodes":[0,1,2]}],"nodes":[{"mesh":0},{"camera":0,"translation":[0,0,3]},{"extensions":{"KHR_lights_punctual":{"light":0}}}],
+"cameras":[{"type":"perspective","perspective":{"yfov":0.76101275,"znear":0.1}}],
+"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[0.8,0.5,0.2,1],"metallicFactor":0,"baseColorTexture":{"index":0)" +
+             tt + R"(}},
+"extensions":{"KHR_materials_specular":{"specularFactor":0}}}],
+"textures":[{"source":0,"sampler":0}],"samplers":[{"magFilter":9729,"wrapS":10497,"wrapT":10497}],"images":[{"uri":")" +
+             uri + R"("}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3,"material":0}]}],
+"buffers":[{"uri":"quad.bin","byteLength":140}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":48},
+{"buffer":0,"byteOffset":96,"byteLength":32},{"buffer":0,"byteOffset":128,"byteLength":12}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
+{"bufferView":1,"componentType":5126,"count":4,"type":"VEC3"},{"bufferView":2,"componentType":5126,"count":4,"type":"VEC2"},
+{"bufferView":3,"componentType":5123,"count":6,"type":"SCALAR"}]})";
+}
+
+TEST(GltfReadScene, BaseColorTextureWithTransform) {
+  const fs::path dir = tempDir("texture");
+  fixtures::writeBytes(dir / "checker board.png", fixtures::checkerPng());
+  for (bool offset : {false, true}) {
+    const fs::path f = dir / "quad.gltf";
+    writeQuadGltf(f, "checker%20board.png", offset);
+    Scene scene;
+    Diagnostics diag(f.string());
+    ASSERT_TRUE(readGltfScene(f, GltfLaw::Phong, scene, diag));
+    ASSERT_TRUE(scene.materials.at(0).map(MapChannel::Diffuse).has_value());
+    EXPECT_EQ(scene.materials[0].map(MapChannel::Diffuse)->file, "checker board.png");
+    scene.image.width = scene.image.height = 64;
+    scene.image.spp = 1;
+    scene.shadows = false;
+    RenderOptions opt;
+    opt.threads = 1;
+    RenderResult rr;
+    ASSERT_TRUE(render(scene, opt, rr, diag));
+    EXPECT_EQ(rr.stats.textures_loaded, 1u);
+    // Quadrant centres: pixel 18 / 45 is world ±0.5 (1.2 · (2 · 18.5/64 − 1) = −0.506).
+    const glm::vec3 white = srgbEncode(glm::vec3(0.8f, 0.5f, 0.2f));
+    const struct {
+      int x, y;
+      bool white;
+    } at[] = {{18, 18, true}, {45, 18, false}, {18, 45, false}, {45, 45, true}};
+    for (const auto& q : at) {
+      const glm::vec3 want = (q.white != offset) ? white : glm::vec3(0.0f);
+      const glm::vec3 got = rr.image.at(q.x, q.y);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(got[c], want[c], 0.02f) << "pixel " << q.x << "," << q.y << " offset " << offset;
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST(GltfReadScene, BadFilesAreOneLineErrors) {
   const fs::path dir = tempDir("bad");
   const std::pair<const char*, const char*> cases[] = {
