@@ -218,8 +218,8 @@ int run(const std::vector<std::string>& args) {
   return kExitOk;
 }
 
-const Registrar kRender{
-    Command{"render", "ray-trace a scene JSON or a .3ds file to PNG/EXR (exact 3ds Max Phong)", run}};
+const Registrar kRender{Command{
+    "render", "ray-trace a scene JSON, .3ds or glTF file to PNG/EXR (3ds Max Phong or the glTF BRDF)", run}};
 
 }  // namespace
 }  // namespace p3ds::cli

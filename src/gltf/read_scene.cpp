@@ -43,7 +43,13 @@ class AccessorReader {
       return fail(where + ": has " + std::to_string(nc) + " components, expected " + std::to_string(want));
     if (cs <= 0) return fail(where + ": invalid componentType " + std::to_string(a.componentType));
     const size_t count = a.count;
-    if (count > (size_t{1} << 31)) return fail(where + ": count " + std::to_string(count) + " too large");
+    // Memory follows the file: an accessor with a buffer view is bounded by its bytes (checked
+    // in readView, before anything is allocated for it); one without (zeros, or sparse only) by
+    // 2^24 elements.
+    if (a.bufferView < 0 && count > (size_t{1} << 24))
+      return fail(where + ": " + std::to_string(count) + " elements without a bufferView");
+    if (a.bufferView >= 0 && !fits(a.bufferView, a.byteOffset, a.componentType, nc, count, where))
+      return false;
     out.assign(count * static_cast<size_t>(nc), 0.0);
     if (a.bufferView >= 0) {
       if (!readView(a.bufferView, a.byteOffset, a.componentType, a.normalized, nc, count, out.data(), where))
@@ -52,6 +58,7 @@ class AccessorReader {
     if (a.sparse.isSparse) {
       const auto& sp = a.sparse;
       const size_t n = static_cast<size_t>(std::max(sp.count, 0));
+      if (n > count) return fail(where + ": more sparse values than elements");
       std::vector<double> idx(n), val(n * static_cast<size_t>(nc));
       if (!readView(sp.indices.bufferView, static_cast<size_t>(sp.indices.byteOffset),
                     sp.indices.componentType, false, 1, n, idx.data(), where + " sparse indices") ||
@@ -76,24 +83,35 @@ class AccessorReader {
     return false;
   }
 
-  bool readView(int view, size_t offset, int type, bool normalized, int nc, size_t count, double* out,
-                const std::string& where) {
+  // True when `count` elements of nc components of `type` from byte `offset` lie inside buffer view
+  // `view` and its buffer.
+  bool fits(int view, size_t offset, int type, int nc, size_t count, const std::string& where) {
     if (view < 0 || static_cast<size_t>(view) >= m_.bufferViews.size())
       return fail(where + ": bufferView " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = m_.bufferViews[static_cast<size_t>(view)];
     if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= m_.buffers.size())
       return fail(where + ": buffer " + std::to_string(bv.buffer) + " does not exist");
-    const std::vector<unsigned char>& buf = m_.buffers[static_cast<size_t>(bv.buffer)].data;
+    const size_t size = m_.buffers[static_cast<size_t>(bv.buffer)].data.size();
     const int cs = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
     if (cs <= 0) return fail(where + ": invalid componentType " + std::to_string(type));
     const size_t elem = static_cast<size_t>(cs) * static_cast<size_t>(nc);
     const size_t stride = bv.byteStride ? bv.byteStride : elem;
-    if (bv.byteOffset > buf.size() || bv.byteLength > buf.size() - bv.byteOffset)
+    if (bv.byteOffset > size || bv.byteLength > size - bv.byteOffset)
       return fail(where + ": bufferView " + std::to_string(view) + " extends past its buffer");
     if (count > 0 && (offset > bv.byteLength || (count - 1) > (bv.byteLength - offset) / stride ||
                       (count - 1) * stride + elem > bv.byteLength - offset))
       return fail(where + ": " + std::to_string(count) + " elements extend past bufferView " +
                   std::to_string(view));
+    return true;
+  }
+
+  bool readView(int view, size_t offset, int type, bool normalized, int nc, size_t count, double* out,
+                const std::string& where) {
+    if (!fits(view, offset, type, nc, count, where)) return false;
+    const tinygltf::BufferView& bv = m_.bufferViews[static_cast<size_t>(view)];
+    const std::vector<unsigned char>& buf = m_.buffers[static_cast<size_t>(bv.buffer)].data;
+    const int cs = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
+    const size_t stride = bv.byteStride ? bv.byteStride : static_cast<size_t>(cs) * static_cast<size_t>(nc);
     const unsigned char* base = buf.data() + bv.byteOffset + offset;
     for (size_t i = 0; i < count; ++i)
       for (int c = 0; c < nc; ++c) {
@@ -287,7 +305,8 @@ struct SceneReader {
   std::vector<int> material_slot;
   std::vector<BaseTexture> base_texture;  // per glTF material
   bool warned_points = false, warned_point_light = false;
-  std::vector<int> on_path;  // node recursion guard (a cycle is an invalid file)
+  std::vector<uint8_t> visited;  // per node: a node reached twice has two parents or is in a cycle
+  int depth = 0;
 
   int materialFor(int gltf_index) {
     if (gltf_index >= 0 && static_cast<size_t>(gltf_index) < material_slot.size())
@@ -439,8 +458,14 @@ struct SceneReader {
       error = "node " + std::to_string(index) + " does not exist";
       return false;
     }
-    if (std::find(on_path.begin(), on_path.end(), index) != on_path.end()) {
-      error = "node " + std::to_string(index) + " is its own ancestor";
+    if (visited.empty()) visited.assign(model.nodes.size(), 0);
+    if (visited[static_cast<size_t>(index)]) {
+      error = "node " + std::to_string(index) + " has more than one parent or is its own ancestor";
+      return false;
+    }
+    visited[static_cast<size_t>(index)] = 1;
+    if (depth >= 1024) {
+      error = "node hierarchy deeper than 1024 levels";
       return false;
     }
     const tinygltf::Node& n = model.nodes[static_cast<size_t>(index)];
@@ -490,10 +515,10 @@ struct SceneReader {
         }
       }
     }
-    on_path.push_back(index);
+    ++depth;
     for (int child : n.children)
       if (!node(child, W)) return false;
-    on_path.pop_back();
+    --depth;
     return true;
   }
 };

@@ -340,13 +340,19 @@ TEST(GltfReadScene, BadFilesAreOneLineErrors) {
   const std::pair<const char*, const char*> cases[] = {
       {"syntax.gltf", R"({"asset":)"},
       {"index.gltf",
-       R"({"asset":{"version":"2.0"},"buffers":[{"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA==","byteLength":36}],
-"bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
-{"bufferView":0,"componentType":5125,"count":3,"type":"SCALAR"}],
+       R"({"asset":{"version":"2.0"},"buffers":[{"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAEAAAAHAAAA","byteLength":48}],
+"bufferViews":[{"buffer":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":12}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+{"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})"},
       {"past.gltf",
        R"({"asset":{"version":"2.0"},"buffers":[{"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAA","byteLength":12}],
 "bufferViews":[{"buffer":0,"byteLength":12}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})"},
+      {"cycle.gltf",
+       R"({"asset":{"version":"2.0"},"nodes":[{"children":[1]},{"children":[0]}],"scenes":[{"nodes":[0]}]})"},
+      {"huge.gltf",
+       R"({"asset":{"version":"2.0"},"accessors":[{"componentType":5126,"count":1000000000,"type":"VEC3"}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})"}};
   for (const auto& [name, text] : cases) {
     const fs::path f = dir / name;
@@ -356,6 +362,12 @@ TEST(GltfReadScene, BadFilesAreOneLineErrors) {
     EXPECT_FALSE(readGltfScene(f, GltfLaw::Phong, s, diag)) << name;
     ASSERT_TRUE(diag.hasErrors()) << name;
     const std::string line = diag.items().front().str();
+    const std::string why = std::string(name) == "syntax.gltf"  ? "parse error"
+                            : std::string(name) == "index.gltf" ? "index 7 past its 3 vertices"
+                            : std::string(name) == "past.gltf"  ? "elements extend past bufferView 0"
+                            : std::string(name) == "cycle.gltf" ? "more than one parent"
+                                                                : "without a bufferView";
+    EXPECT_NE(line.find(why), std::string::npos) << line;
     EXPECT_NE(line.find(f.string()), std::string::npos) << line;
     EXPECT_EQ(line.find('\n'), std::string::npos) << line;
   }
