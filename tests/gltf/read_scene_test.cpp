@@ -21,6 +21,7 @@
 #include "reader/reader.h"
 #include "scene/default_view.h"
 #include "scene/from3ds.h"
+#include "scene/instances.h"
 #include "scene/mesh_shapes.h"
 #include "tracer/render.h"
 
@@ -74,7 +75,9 @@ TEST(GltfReadScene, OurWriterRoundTripsTheTriangles) {
       Scene g;
       ASSERT_TRUE(readGltfScene(out, GltfLaw::Phong, g, dg)) << name << ext;
       EXPECT_FALSE(dg.hasErrors());
-      const std::vector<Tri> a = triangles(fr.scene, fr.scene.up_axis == UpAxis::Z), b = triangles(g, false);
+      // The .3ds as drawn at its first frame (its keyframer's instances placed; as stored without one).
+      const Scene drawn = sceneAtFrame(fr.scene, fr.scene.first_frame);
+      const std::vector<Tri> a = triangles(drawn, drawn.up_axis == UpAxis::Z), b = triangles(g, false);
       if (a.empty()) continue;  // a material library: no geometry to compare
       EXPECT_EQ(a, b) << name << ext;
       // extras.phong came back as the Phong material (the default law), in order.
