@@ -163,12 +163,23 @@ int run(const std::vector<std::string>& args) {
     }
     diag.append(rr.diagnostics);
     From3dsResult fr = sceneFrom3ds(rr.file, diag);
-    scene = sceneAtFrame(fr.scene, frame.value_or(fr.scene.first_frame));
     std::filesystem::path dir = std::filesystem::path(input).parent_path();
-    scene.source_dir = dir.empty() ? "." : dir.string();
-    scene.image.width = scene.image.height = 512;
-    scene.image.spp = 16;
-    fitDefaultView(scene);
+    // The fitted view and key light come from the first frame, so that every frame of an
+    // animation is seen from the same place (the file's own camera moves with its nodes).
+    Scene first = sceneAtFrame(fr.scene, fr.scene.first_frame);
+    first.source_dir = dir.empty() ? "." : dir.string();
+    first.image.width = first.image.height = 512;
+    first.image.spp = 16;
+    fitDefaultView(first);
+    if (!frame || *frame == fr.scene.first_frame) {
+      scene = std::move(first);
+    } else {
+      scene = sceneAtFrame(fr.scene, *frame);
+      scene.source_dir = first.source_dir;
+      scene.image = first.image;
+      if (!fr.scene.has_camera) scene.camera = first.camera, scene.has_camera = first.has_camera;
+      if (fr.scene.lights.empty()) scene.lights = first.lights, scene.ambient = first.ambient;
+    }
     if (scene.meshes.empty()) diag.warn("", "no meshes: the image shows only the background");
   }
   if (spp > 0) scene.image.spp = spp;

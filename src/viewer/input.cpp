@@ -16,6 +16,7 @@
 #include "scene/default_view.h"
 #include "scene/from3ds.h"
 #include "scene/mesh_shapes.h"
+#include "scene/instances.h"
 #include "scene/scene_json.h"
 #include "schema/phong_json.h"
 #include "schema/raw_json.h"
@@ -126,15 +127,24 @@ ExitCode load3ds(const fs::path& in, const LoadOptions& options, ViewerModel& ou
   Scene& scene = fr.scene;
   scene.source_dir = in.parent_path().empty() ? "." : in.parent_path().string();
   const bool fitted_camera = !scene.has_camera, fitted_lights = scene.lights.empty();
-  // The tracer's defaults for a .3ds (cmd_render.cpp): 512², and the fitted view and key light.
+  // The tracer's defaults for a .3ds (cmd_render.cpp): 512², and the view and key light fitted
+  // to the scene as drawn at its first frame (every keyframer instance placed); the glTF keeps
+  // the nodes and their animation.
   scene.image.width = scene.image.height = 512;
-  fitDefaultView(scene);
+  Scene first = sceneAtFrame(scene, scene.first_frame);
+  fitDefaultView(first);
+  scene.camera = first.camera;
+  scene.has_camera = first.has_camera;
+  scene.lights = first.lights;
+  scene.ambient = first.ambient;
   std::vector<json> source;
   for (int i : fr.material_source)
     source.push_back(i >= 0 ? rawMaterialToJson(rr.file.materials[static_cast<size_t>(i)]) : json());
   if (!toGlb(scene, source, in, options, out.gltf, diag)) return kExitBadInput;
   out.binary = true;
   out.view = viewOf(scene, fitted_camera, fitted_lights, json::array());
+  if (scene.last_frame > scene.first_frame && !scene.nodes.empty())
+    out.view["frames"] = {{"first", scene.first_frame}, {"last", scene.last_frame}, {"fps", GltfOptions{}.fps}};
   return kExitOk;
 }
 

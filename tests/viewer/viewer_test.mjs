@@ -17,6 +17,9 @@
 //            strip value reproduces that strip panel (spp 1)
 //   offline  the page opens with the network off and asks for nothing but file:/data:/blob:
 //   serve    --serve answers GET / and the model on 127.0.0.1, 405 for POST, and the page opens
+//   frames   an animated file (RotatingCube) has a frame slider over its segment; at its first,
+//            middle and last frame the "3ds Max" view matches `phong3ds render --frame F` (the
+//            pixels criterion), and the middle frame differs from the first
 // Exit: 0 pass, 1 fail, 77 skipped (no chromium, no puppeteer-core, or no corpus for a part that reads it).
 import {execFileSync, spawn} from 'node:child_process';
 import fs from 'node:fs';
@@ -35,7 +38,7 @@ if (!fs.existsSync(chromium) || !fs.existsSync(ppPath)) {
 const {default: puppeteer} = await import(pathToFileURL(ppPath).href);
 const out = path.resolve(args.out || 'viewer_test_out');
 fs.mkdirSync(out, {recursive: true});
-const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve'];
+const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve', 'frames'];
 let failures = 0, skipped = 0;
 const fail = (msg) => { failures++; console.log('FAIL ' + msg); };
 const pass = (msg) => console.log('ok   ' + msg);
@@ -207,6 +210,48 @@ if (parts.includes('pixels')) {
     const p = path.join(args.corpus || '', f);
     if (!fs.existsSync(p)) { console.log(`pixels ${f}: SKIP — not in the corpus`); skipped++; continue; }
     await pixelCase(p, 'corpus ' + f);
+  }
+}
+
+if (parts.includes('frames')) {
+  const f = path.join(args.corpus || '', 'assimp/test/models/3DS/RotatingCube.3DS');
+  if (!fs.existsSync(f)) { console.log('frames: SKIP — RotatingCube.3DS not in the corpus'); skipped++; }
+  else {
+    const html = path.join(out, 'frames.html');
+    if (view(f, html) !== 0) fail('frames: phong3ds view failed');
+    else {
+      const meta = JSON.parse(fs.readFileSync(html, 'utf8').match(/id="p3ds-view">(.*?)<\/script>/s)[1]);
+      const {page, errors} = await open(pathToFileURL(html).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`);
+      const frames = await page.evaluate(() => window.p3ds.frames);
+      const slider = await page.evaluate(() => {
+        const i = document.querySelector('.frame input');
+        return i ? [Number(i.min), Number(i.max)] : null;
+      });
+      if (errors.length) fail(`frames: ${errors.join(' | ')}`);
+      else if (!frames || !slider) fail('frames: no frame slider on an animated file');
+      else if (slider[0] !== frames.first || slider[1] !== frames.last) fail(`frames: slider ${slider} for segment ${frames.first}..${frames.last}`);
+      else {
+        pass(`frames: slider over frames ${frames.first}..${frames.last}`);
+        const mid = Math.round((frames.first + frames.last) / 2);
+        const shots = [];
+        for (const k of [frames.first, mid, frames.last]) {
+          const shown = await page.evaluate((k) => window.p3ds.setFrame(k), k);
+          if (shown !== k) { fail(`frames: setFrame(${k}) showed ${shown}`); continue; }
+          const ref = path.join(out, `frames_${k}_tracer.png`);
+          if (run(args.phong3ds, ['render', f, '--frame', String(k), '-o', ref, '--spp', '1', '--no-shadows', '-q']) !== 0) {
+            fail(`frames: render --frame ${k} failed`);
+            continue;
+          }
+          await compare(page, ref, `frames: frame ${k}`);
+          shots.push((await viewerPixels(page)).rgba);
+        }
+        let changed = 0;
+        if (shots.length === 3) for (let i = 0; i < shots[0].length; i += 4) changed += Math.abs(shots[0][i] - shots[1][i]) > 8 ? 1 : 0;
+        if (changed > 100) pass(`frames: ${changed} pixels differ between frames ${frames.first} and ${mid}`);
+        else fail(`frames: the middle frame looks like the first (${changed} pixels differ)`);
+      }
+      await page.close();
+    }
   }
 }
 

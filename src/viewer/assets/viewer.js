@@ -188,6 +188,30 @@ async function main() {
   }
   const bg = view.background || [0.2, 0.2, 0.2];
 
+  // The keyframer's animation: one mixer per tree, the clip played once and held at its end as
+  // glTF holds the last key (frame f is at time (f − first) / fps, as the converter wrote it).
+  const frames = gltf.animations.length && view.frames ? view.frames : null;
+  const mixers = frames ? [root, pbrRoot].map((r) => {
+    const mixer = new THREE.AnimationMixer(r);
+    const action = mixer.clipAction(gltf.animations[0]);
+    action.setLoop(THREE.LoopOnce, 1);
+    action.clampWhenFinished = true;
+    action.play();
+    return {mixer, action};
+  }) : [];
+  let frame = frames ? frames.first : 0;
+  const setFrame = (f) => {
+    if (!frames) return;
+    frame = Math.min(frames.last, Math.max(frames.first, Math.round(f)));
+    for (const {mixer, action} of mixers) {
+      action.reset();  // a held action is paused: start again, then go to the time
+      mixer.setTime((frame - frames.first) / frames.fps);
+    }
+    root.updateMatrixWorld(true);
+    pbrRoot.updateMatrixWorld(true);
+  };
+  setFrame(frame);
+
   // Layout.
   app.textContent = '';
   const size = query.get('size') && /^(\d+)x(\d+)$/.exec(query.get('size'));
@@ -196,7 +220,9 @@ async function main() {
     '<label><input type="radio" name="law" value="max"> 3ds Max</label>' +
     '<label><input type="radio" name="law" value="pbr"> glTF PBR</label>' +
     '<label><input type="radio" name="law" value="both"> side by side</label></span>' +
-    ' <button type="button" class="reset">Reset view</button> <span class="hint">drag: orbit · right-drag: pan · wheel: zoom · click: pick a material</span>';
+    ' <button type="button" class="reset">Reset view</button>' +
+    (frames ? ' <label class="frame">frame <input type="range" step="1"> <output></output></label>' : '') +
+    ' <span class="hint">drag: orbit · right-drag: pan · wheel: zoom · click: pick a material</span>';
   bar.querySelector('strong').textContent = app.dataset.title || '';
   const views = document.createElement('div');
   views.className = 'views';
@@ -277,6 +303,15 @@ async function main() {
   window.addEventListener('resize', render);
   bar.querySelectorAll('input[name=law]').forEach((i) => i.addEventListener('change', () => { law = i.value; layout(); render(); }));
   bar.querySelector('.reset').addEventListener('click', () => { home(); render(); });
+  const slider = bar.querySelector('.frame input');
+  if (slider) {
+    slider.min = String(frames.first);
+    slider.max = String(frames.last);
+    slider.value = String(frame);
+    const shown = bar.querySelector('.frame output');
+    shown.textContent = String(frame);
+    slider.addEventListener('input', () => { setFrame(Number(slider.value)); shown.textContent = String(frame); render(); });
+  }
 
   let panel = null;
   if (query.get('panel') !== '0') {
@@ -309,6 +344,14 @@ async function main() {
   Object.assign(window.p3ds, {
     view, materials, camera, render,
     setLaw(l) { law = l; layout(); render(); },
+    frames,
+    // Shows keyframer frame f (clamped to the segment) and returns the frame shown.
+    setFrame(f) {
+      setFrame(f);
+      if (slider) { slider.value = String(frame); bar.querySelector('.frame output').textContent = String(frame); }
+      render();
+      return frame;
+    },
     // RGBA bytes of a view's canvas, rows from the top, as base64.
     // clear: another background colour for this read (a pixel that changes with it is not
     // covered by an opaque surface).
