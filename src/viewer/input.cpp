@@ -15,8 +15,8 @@
 #include "reader/reader.h"
 #include "scene/default_view.h"
 #include "scene/from3ds.h"
-#include "scene/mesh_shapes.h"
 #include "scene/instances.h"
+#include "scene/mesh_shapes.h"
 #include "scene/scene_json.h"
 #include "schema/phong_json.h"
 #include "schema/raw_json.h"
@@ -144,7 +144,8 @@ ExitCode load3ds(const fs::path& in, const LoadOptions& options, ViewerModel& ou
   out.binary = true;
   out.view = viewOf(scene, fitted_camera, fitted_lights, json::array());
   if (scene.last_frame > scene.first_frame && !scene.nodes.empty())
-    out.view["frames"] = {{"first", scene.first_frame}, {"last", scene.last_frame}, {"fps", GltfOptions{}.fps}};
+    out.view["frames"] = {
+        {"first", scene.first_frame}, {"last", scene.last_frame}, {"fps", GltfOptions{}.fps}};
   return kExitOk;
 }
 
