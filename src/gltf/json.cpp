@@ -27,7 +27,9 @@ bool isAscii(const std::string& s) {
 // of the JSON time of a 5-material file). Same result, rule by rule: strings and keys through
 // utf8(); integers in int32 range stay integers, others become doubles; nulls (and anything
 // else tinygltf cannot hold) are dropped — returns false — but still take their key (a map
-// emplace: the first key wins after utf8()); an array or object left empty becomes null.
+// emplace: the first key wins after utf8()). One rule differs: an array or object left empty
+// stays empty ([] or {}; tinygltf would write null), because the readers of extras.phong need
+// `maps` to be an object even when the material has none.
 // Done in place (no copy of a level): utf8() leaves valid UTF-8 as it is, so an ASCII string or
 // key needs no work, and an object whose keys are all unchanged keeps its order and cannot have
 // two keys made equal; only an object with a key utf8() changes is rebuilt.
@@ -59,7 +61,6 @@ bool asTinygltfWritesIt(json& j) {
           ++kept;
         }
       a.erase(a.begin() + static_cast<std::ptrdiff_t>(kept), a.end());
-      if (a.empty()) j = nullptr;  // null until something is kept, as in tinygltf
       return true;
     }
     case json::value_t::object: {
@@ -74,10 +75,9 @@ bool asTinygltfWritesIt(json& j) {
           else
             it = o.erase(it);
         }
-        if (o.empty()) j = nullptr;
         return true;
       }
-      json out;
+      json out = json::object();
       std::set<std::string> taken;
       for (auto it = j.begin(); it != j.end(); ++it) {
         std::string key = utf8(it.key());

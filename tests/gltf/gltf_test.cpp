@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 
@@ -19,6 +20,7 @@
 #include "model/mapping.h"
 #include "reader/reader.h"
 #include "scene/from3ds.h"
+#include "scene/scene_json.h"
 #include "support/gltf_read.h"
 #include "support/material_checks.h"
 
@@ -287,6 +289,30 @@ void roundTrip(const fs::path& in, const fs::path& out) {
     def.name = kDefaultMaterialName;
     checks::expectSameMaterial(def, back.back());
   }
+}
+
+// extras.phong goes back through every reader of the project: a material without maps is written
+// with "maps": {} (not null), which a scene file takes as its material as it is.
+TEST_F(GltfTest, ExtrasPhongOfAMaterialWithoutMapsIsASceneFileMaterial) {
+  const testgltf::Gltf g = convertLoad("quad.3ds");
+  const nlohmann::json& phong = g.doc["materials"][0]["extras"]["phong"];
+  ASSERT_TRUE(phong.contains("maps"));
+  EXPECT_TRUE(phong["maps"].is_object()) << phong["maps"].dump();
+  EXPECT_TRUE(phong["maps"].empty());
+  nlohmann::json scene = {
+      {"materials", {{"red", phong}}},
+      {"objects", {{{"type", "sphere"}, {"center", {0, 0, 0}}, {"radius", 1}, {"material", "red"}}}}};
+  const fs::path file = dir_ / "out" / "quad_material_scene.json";
+  {
+    std::ofstream f(file);
+    f << scene.dump();
+  }
+  Scene sc;
+  Diagnostics d(file.string());
+  ASSERT_TRUE(readSceneJson(file, sc, d)) << (d.items().empty() ? "" : d.items().front().str());
+  ASSERT_EQ(sc.materials.size(), 1u);
+  EXPECT_FLOAT_EQ(sc.materials[0].diffuse.r, 1.0f);
+  EXPECT_FLOAT_EQ(sc.materials[0].diffuse.g, 0.0f);
 }
 
 TEST_F(GltfTest, RoundTripFixtures) {
