@@ -9,7 +9,7 @@
 //   stream.cpp    buffer views (streamed to the .bin, or staged for the .glb), accessor bounds
 //   json.cpp      the JSON values tinygltf would write, UTF-8 and URI text
 //   write.cpp     the model assembled, serialised (.gltf, or the GLB container), committed
-//   read.cpp      extras.phong read back
+//   read.cpp      the module's glTF loader (loadModel), extras.phong read back
 #include <cstdint>
 #include <deque>
 #include <filesystem>
@@ -32,6 +32,10 @@
 namespace p3ds::gltf {
 
 class ScenePoses;
+
+// read.cpp: `file` (.gltf or .glb) through tinygltf's loader, images neither kept nor decoded;
+// false with a one-line reason ("cannot open: …", "invalid glTF: …") in `error`.
+bool loadModel(const std::filesystem::path& file, tinygltf::Model& model, std::string& error);
 
 // json.cpp. Names in a .3ds are arbitrary bytes; glTF JSON must be UTF-8 (and nlohmann's dump
 // throws on anything else): every string goes through utf8 (schema/json_text.h jsonText: valid

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -35,7 +36,8 @@ int Builder::addCameraObject(double far) {
 void Builder::addCamera() {
   if (!scene_.has_camera) return;
   const bool zup = scene_.up_axis == UpAxis::Z;
-  auto conv = [&](glm::vec3 p) { return zup ? glm::dvec3(p.x, p.z, -p.y) : glm::dvec3(p); };
+  const Axes axes{zup};
+  auto conv = [&](glm::vec3 p) { return axes.point(glm::dvec3(p)); };
   glm::dvec3 eye = conv(scene_.camera.eye), target = conv(scene_.camera.target), up = conv(scene_.camera.up);
   glm::dvec3 f = target - eye;
   if (!(glm::length(f) > 0.0)) return;
@@ -44,25 +46,8 @@ void Builder::addCamera() {
   if (!(glm::length(r) > 1e-9)) return;
   r = glm::normalize(r);
   glm::dvec3 u = glm::cross(r, f);
-  // Camera looks down −Z with +Y up: columns (r, u, −f). Rotation matrix → quaternion.
-  const double m00 = r.x, m01 = u.x, m02 = -f.x, m10 = r.y, m11 = u.y, m12 = -f.y, m20 = r.z, m21 = u.z,
-               m22 = -f.z;
-  double qw, qx, qy, qz;
-  double tr = m00 + m11 + m22;
-  if (tr > 0) {
-    double s = std::sqrt(tr + 1.0) * 2;
-    qw = 0.25 * s, qx = (m21 - m12) / s, qy = (m02 - m20) / s, qz = (m10 - m01) / s;
-  } else if (m00 > m11 && m00 > m22) {
-    double s = std::sqrt(1.0 + m00 - m11 - m22) * 2;
-    qw = (m21 - m12) / s, qx = 0.25 * s, qy = (m01 + m10) / s, qz = (m02 + m20) / s;
-  } else if (m11 > m22) {
-    double s = std::sqrt(1.0 + m11 - m00 - m22) * 2;
-    qw = (m02 - m20) / s, qx = (m01 + m10) / s, qy = 0.25 * s, qz = (m12 + m21) / s;
-  } else {
-    double s = std::sqrt(1.0 + m22 - m00 - m11) * 2;
-    qw = (m10 - m01) / s, qx = (m02 + m20) / s, qy = (m12 + m21) / s, qz = 0.25 * s;
-  }
-  double ql = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+  // Camera looks down −Z with +Y up: columns (r, u, −f).
+  const glm::dquat q = glm::normalize(glm::quat_cast(glm::dmat3(r, u, -f)));
   tinygltf::Node node;
   node.name = "camera";
   double far = 0.0;
@@ -71,7 +56,7 @@ void Builder::addCamera() {
       far = std::max(far, glm::length(glm::dvec3(p) - glm::dvec3(scene_.camera.eye)));
   node.camera = addCameraObject(far);
   node.translation = {eye.x, eye.y, eye.z};
-  node.rotation = {qx / ql, qy / ql, qz / ql, qw / ql};
+  node.rotation = {q.x, q.y, q.z, q.w};
   model_.nodes.push_back(node);
   root_nodes_.push_back(static_cast<int>(model_.nodes.size() - 1));
 }

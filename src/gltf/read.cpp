@@ -1,5 +1,6 @@
-// extras.phong read back from a written .gltf / .glb (tinygltf's loader; images neither kept nor
-// decoded).
+// Reading glTF files: the module's one loader (tinygltf's, images neither kept nor decoded), and
+// extras.phong read back from a written .gltf / .glb.
+#include <algorithm>
 #include <cstring>
 
 #include "core/file.h"
@@ -21,15 +22,16 @@ bool noImageLoad(tinygltf::Image*, const int, std::string*, std::string*, int, i
 
 }  // namespace
 
-bool readGltfPhongMaterials(const fs::path& file, std::vector<Material>& out, std::string& error) {
+namespace gltf {
+
+bool loadModel(const fs::path& file, tinygltf::Model& model, std::string& error) {
   tinygltf::TinyGLTF tg;
   tg.SetImageLoader(noImageLoad, nullptr);
-  tinygltf::Model model;
   std::string err, warn;
   std::vector<uint8_t> bytes;
   if (!readFile(file, bytes, error)) return false;
+  const std::string base = file.parent_path().empty() ? "." : file.parent_path().string();
   bool ok;
-  const std::string base = file.parent_path().string();
   if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0)
     ok =
         tg.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
@@ -37,7 +39,22 @@ bool readGltfPhongMaterials(const fs::path& file, std::vector<Material>& out, st
     ok = tg.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                 static_cast<unsigned>(bytes.size()), base);
   if (!ok) {
-    error = file.string() + ": " + err;
+    std::string e = err.empty() ? "not a glTF 2.0 file" : err;
+    e.erase(std::remove(e.begin(), e.end(), '\r'), e.end());
+    std::replace(e.begin(), e.end(), '\n', ' ');
+    while (!e.empty() && e.back() == ' ') e.pop_back();
+    error = "invalid glTF: " + e;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace gltf
+
+bool readGltfPhongMaterials(const fs::path& file, std::vector<Material>& out, std::string& error) {
+  tinygltf::Model model;
+  if (!gltf::loadModel(file, model, error)) {
+    error = file.string() + ": " + error;
     return false;
   }
   out.clear();

@@ -20,11 +20,6 @@ namespace fs = std::filesystem;
 namespace p3ds {
 namespace {
 
-bool noImagesForScene(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
-                      int, void*) {
-  return true;
-}
-
 // One accessor's elements as doubles (normalized integers mapped to [0,1] / [−1,1] as the
 // specification says), bounds-checked against its buffer view and buffer; sparse values applied.
 class AccessorReader {
@@ -526,29 +521,10 @@ struct SceneReader {
 }  // namespace
 
 bool readGltfScene(const fs::path& file, GltfLaw law, Scene& out, Diagnostics& diag) {
-  tinygltf::TinyGLTF tg;
-  tg.SetImageLoader(noImagesForScene, nullptr);
   tinygltf::Model model;
-  std::string err, warn, error;
-  std::vector<uint8_t> bytes;
-  if (!readFile(file, bytes, error)) {
+  std::string error;
+  if (!gltf::loadModel(file, model, error)) {
     diag.error("", error);
-    return false;
-  }
-  const std::string base = file.parent_path().empty() ? "." : file.parent_path().string();
-  bool ok;
-  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0)
-    ok =
-        tg.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), base);
-  else
-    ok = tg.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                static_cast<unsigned>(bytes.size()), base);
-  if (!ok) {
-    std::string e = err.empty() ? "not a glTF 2.0 file" : err;
-    e.erase(std::remove(e.begin(), e.end(), '\r'), e.end());
-    std::replace(e.begin(), e.end(), '\n', ' ');
-    while (!e.empty() && e.back() == ' ') e.pop_back();
-    diag.error("", "invalid glTF: " + e);
     return false;
   }
   Scene scene;

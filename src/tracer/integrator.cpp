@@ -55,6 +55,7 @@ bool lightVisible(const PreparedScene& P, const Hit& h, const Surface& s, const 
     sr.d = glm::normalize(L);
   }
   ++ts.shadow_rays;
+  // A convex primitive cannot shadow itself where the light is on the outer side.
   const bool self_skip = convex && gl > 0.0f;
   return !occluded(P, sr, dist, h.kind, self_skip ? h.index : -1);
 }
@@ -177,36 +178,11 @@ SampleOut shadeHit(const PreparedScene& P, const Ray& ray, const Hit& h, float p
   }
   LightAccum acc;
   if (P.light_loop) {
-    const bool convex = h.kind != Kind::Mesh;
-    const float mag = std::max({std::abs(s.P.x), std::abs(s.P.y), std::abs(s.P.z)});
-    const float eps = 1e-4f + mag * (1.0f / 131072.0f);
     for (const auto& light : P.lights) {
-      glm::vec3 L;
-      float dist = std::numeric_limits<float>::max();
-      if (light.point) {
-        L = light.p - s.P;
-      } else {
-        L = light.p;
-      }
+      const glm::vec3 L = light.point ? light.p - s.P : light.p;
       // Lights behind the shading normal contribute nothing (docs/MODEL.md §2, step 1): no shadow ray.
       if (glm::dot(L, s.N) <= 0.0f) continue;
-      if (P.shadows) {
-        const float gl = glm::dot(L, s.Ng);
-        Ray sr;
-        sr.o = s.P + (gl >= 0.0f ? eps : -eps) * s.Ng;
-        if (light.point) {
-          const glm::vec3 to = light.p - sr.o;
-          dist = glm::length(to);
-          if (!(dist > 0.0f)) continue;
-          sr.d = to / dist;
-        } else {
-          sr.d = glm::normalize(L);
-        }
-        ++ts.shadow_rays;
-        // A convex primitive cannot shadow itself where the light is on the outer side.
-        const bool self_skip = convex && gl > 0.0f;
-        if (occluded(P, sr, dist, h.kind, self_skip ? h.index : -1)) continue;
-      }
+      if (!lightVisible(P, h, s, light, L, ts)) continue;
       if (!P.fast || !accumulateLightFast(*fm, N, V, NV, L, light.C, acc))
         accumulateLight(*pm, exactPoint(), L, light.C, acc);
     }
