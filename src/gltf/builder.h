@@ -10,6 +10,8 @@
 //   json.cpp      the JSON values tinygltf would write, UTF-8 and URI text
 //   write.cpp     the model assembled, serialised (.gltf, or the GLB container), committed
 //   read.cpp      the module's glTF loader (loadModel), extras.phong read back
+//   read_scene.cpp any glTF → Scene for the previewer (gltf_reader.h), its accessors through
+//                 accessor_reader.h
 #include <cstdint>
 #include <deque>
 #include <filesystem>
