@@ -25,9 +25,9 @@ namespace p3ds {
 namespace {
 
 constexpr uintptr_t kPage = 4096;
-bool g_huge_heap = false;  // keepHeapMapped() advised huge pages on the heap
 
 #if defined(__GLIBC__) && !defined(P3DS_FOREIGN_MALLOC)
+bool g_huge_heap = false;                        // keepHeapMapped() advised huge pages on the heap
 constexpr uintptr_t kHuge = uintptr_t{2} << 20;  // x86-64's transparent huge page
 uintptr_t g_advised_end = 0;                     // end of the heap's part advised for huge pages so far
 // The part of the heap below its first 2 MB boundary: allocated once and never touched, so that
