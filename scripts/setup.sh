@@ -12,6 +12,9 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   lib3ds-dev libassimp-dev assimp-utils
   chromium fonts-dejavu-core librsvg2-bin linux-perf
+  # The viewer's Firefox test: headless firefox-esr finds WebGL only when its GL probe reaches an
+  # X server (Xvfb), and then renders with Mesa's software rasteriser (llvmpipe, libgl1-mesa-dri).
+  firefox-esr xvfb libgl1 libgl1-mesa-dri
 )
 missing=()
 for p in "${pkgs[@]}"; do
@@ -36,7 +39,7 @@ fi
 # npm packages, installed into tests/js/node_modules (not committed): the glTF checks
 # (gltf-validator, three), the viewer's three.js (compiled into phong3ds at build time:
 # src/viewer/CMakeLists.txt) and puppeteer-core for the viewer's browser tests (it drives
-# Debian's chromium; it downloads no browser).
+# Debian's chromium and firefox-esr; it downloads no browser).
 if [ ! -d "$here/tests/js/node_modules/gltf-validator" ] || [ ! -d "$here/tests/js/node_modules/three" ] ||
    [ ! -d "$here/tests/js/node_modules/puppeteer-core" ]; then
   echo "setup: installing npm packages for tests/js"

@@ -1,5 +1,6 @@
-// Browser tests of `phong3ds view` in headless Chromium (Debian's /usr/bin/chromium, driven by
-// puppeteer-core from tests/js/node_modules; no browser is downloaded). SwiftShader WebGL.
+// Browser tests of `phong3ds view` in headless Chromium (Debian's /usr/bin/chromium, SwiftShader
+// WebGL) and headless Firefox (Debian's /usr/bin/firefox-esr over WebDriver BiDi, Mesa llvmpipe
+// WebGL), driven by puppeteer-core from tests/js/node_modules; no browser is downloaded.
 //
 //   node viewer_test.mjs --phong3ds BIN --gltf 3DS2GLTF --corpus DIR --figures DIR --out DIR [--part NAME]
 //
@@ -20,7 +21,12 @@
 //   frames   an animated file (RotatingCube) has a frame slider over its segment; at its first,
 //            middle and last frame the "3ds Max" view matches `phong3ds render --frame F` (the
 //            pixels criterion), and the middle frame differs from the first
-// Exit: 0 pass, 1 fail, 77 skipped (no chromium, no puppeteer-core, or no corpus for a part that reads it).
+//   firefox  headless Firefox opens a corpus page and a figure page from file:// with no console
+//            error, and their "3ds Max" pixels match the tracer by the pixels criterion. Firefox
+//            finds no GL driver without an X server (its GL probe, glxtest, needs one), so the part
+//            starts its own Xvfb for the probe and Mesa's software GL; the browser stays headless.
+// Exit: 0 pass, 1 fail, 77 skipped (no chromium, no puppeteer-core, or no corpus for a part that
+// reads it; for the firefox part, no firefox-esr or Xvfb).
 import {execFileSync, spawn} from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -30,15 +36,18 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const args = {};
 for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
 const chromium = process.env.CHROMIUM || '/usr/bin/chromium';
+const firefox = process.env.FIREFOX || '/usr/bin/firefox-esr';
+const xvfb = process.env.XVFB || '/usr/bin/Xvfb';
 const ppPath = path.join(here, '../js/node_modules/puppeteer-core/lib/puppeteer/puppeteer-core.js');
-if (!fs.existsSync(chromium) || !fs.existsSync(ppPath)) {
+const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve', 'frames', 'firefox'];
+const chromiumParts = parts.filter((p) => p !== 'firefox');
+if (!fs.existsSync(ppPath) || (chromiumParts.length && !fs.existsSync(chromium))) {
   console.log(`viewer_test: SKIP — needs ${chromium} and puppeteer-core (scripts/setup.sh)`);
   process.exit(77);
 }
 const {default: puppeteer} = await import(pathToFileURL(ppPath).href);
 const out = path.resolve(args.out || 'viewer_test_out');
 fs.mkdirSync(out, {recursive: true});
-const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve', 'frames'];
 let failures = 0, skipped = 0;
 const fail = (msg) => { failures++; console.log('FAIL ' + msg); };
 const pass = (msg) => console.log('ok   ' + msg);
@@ -55,15 +64,15 @@ function view(input, html, extra = []) {
   return run(args.phong3ds, ['view', input, '-o', html, '--force', '-q', ...extra]);
 }
 
-const browser = await puppeteer.launch({
+const browser = chromiumParts.length && await puppeteer.launch({
   executablePath: chromium, headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
          '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
 
 // Opens url; returns {page, errors, requests} once the viewer says it is ready (or failed).
-async function open(url, {offline = false, viewport = {width: 1200, height: 800}} = {}) {
-  const page = await browser.newPage();
+async function open(url, {offline = false, viewport = {width: 1200, height: 800}, via = browser} = {}) {
+  const page = await via.newPage();
   await page.setViewport(viewport);
   const errors = [], requests = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
@@ -156,18 +165,18 @@ async function compare(page, refPng, label, maskPage = page) {
   return {a, frac};
 }
 
-async function pixelCase(input, label, maskInput = null) {
+async function pixelCase(input, label, maskInput = null, via = browser) {
   const html = path.join(out, slug(label) + '.html');
   const ref = path.join(out, slug(label) + '_tracer.png');
   if (view(input, html) !== 0) return fail(`${label}: phong3ds view failed`);
   if (run(args.phong3ds, ['render', input, '-o', ref, '--spp', '1', '--no-shadows', '-q']) !== 0) return fail(`${label}: render failed`);
   const meta = JSON.parse(fs.readFileSync(html, 'utf8').match(/id="p3ds-view">(.*?)<\/script>/s)[1]);
-  const {page, errors} = await open(pathToFileURL(html).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`);
+  const {page, errors} = await open(pathToFileURL(html).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`, {via});
   let maskPage = page;
   if (maskInput) {
     const maskHtml = path.join(out, slug(label) + '_mask.html');
     if (view(maskInput, maskHtml) !== 0) return fail(`${label}: phong3ds view of the mask scene failed`);
-    maskPage = (await open(pathToFileURL(maskHtml).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`)).page;
+    maskPage = (await open(pathToFileURL(maskHtml).href + `?law=max&panel=0&size=${meta.image.width}x${meta.image.height}`, {via})).page;
   }
   if (errors.length) fail(`${label}: ${errors.join(' | ')}`);
   else await compare(page, ref, label, maskPage);
@@ -400,6 +409,48 @@ if (parts.includes('serve')) {
   if (code === 0) pass('serve: SIGTERM ends it with exit 0'); else fail('serve: exit ' + code + ' after SIGTERM');
 }
 
-await browser.close();
+if (parts.includes('firefox')) {
+  const cube = path.join(args.corpus || '', 'online3dviewer/test/testfiles/3ds/cube_with_materials.3ds');
+  if (!fs.existsSync(firefox) || !fs.existsSync(xvfb)) { console.log(`firefox: SKIP — needs ${firefox} and ${xvfb} (scripts/setup.sh)`); skipped++; }
+  else if (!fs.existsSync(cube)) { console.log('firefox: SKIP — cube_with_materials.3ds not in the corpus'); skipped++; }
+  else {
+    // Xvfb picks a free display and writes its number to fd 3.
+    const x = spawn(xvfb, ['-displayfd', '3', '-screen', '0', '1280x1024x24', '-nolisten', 'tcp'], {stdio: ['ignore', 'ignore', 'ignore', 'pipe']});
+    process.on('exit', () => x.kill('SIGTERM'));  // also when the test dies on an exception
+    const display = await new Promise((resolve) => {
+      let buf = '';
+      x.stdio[3].on('data', (d) => { buf += d; if (buf.includes('\n')) resolve(':' + buf.trim()); });
+      x.on('exit', () => resolve(null));
+      setTimeout(() => resolve(null), 30000);
+    });
+    try {
+      if (!display) throw new Error('Xvfb gave no display');
+      const t0 = Date.now();
+      const ff = await puppeteer.launch({browser: 'firefox', executablePath: firefox, headless: true,
+                                         env: {...process.env, DISPLAY: display}, extraPrefsFirefox: {'webgl.force-enabled': true}});
+      const probe = await ff.newPage();
+      const gl = await probe.evaluate(() => {
+        const g = document.createElement('canvas').getContext('webgl2');
+        return g ? g.getParameter(g.VERSION) + ', ' + g.getParameter(g.RENDERER) : null;
+      });
+      await probe.close();
+      if (!gl) fail(`firefox: ${await ff.version()} has no WebGL 2`);
+      else {
+        pass(`firefox: ${await ff.version()}, ${gl}`);
+        await pixelCase(cube, 'firefox corpus online3dviewer/test/testfiles/3ds/cube_with_materials.3ds', null, ff);
+        await pixelCase(path.join(args.figures, 'fig6/gloss_050.json'), 'firefox figure fig6/gloss_050.json', null, ff);
+        await pixelCase(path.join(args.figures, 'fig1/all.json'), 'firefox figure fig1/all.json', null, ff);
+      }
+      await ff.close();
+      console.log(`firefox: ${((Date.now() - t0) / 1000).toFixed(1)} s with the browser`);
+    } catch (e) {
+      fail('firefox: ' + String(e.message || e));
+    } finally {
+      x.kill('SIGTERM');
+    }
+  }
+}
+
+if (browser) await browser.close();
 console.log(failures ? `viewer_test: FAIL (${failures})` : skipped ? `viewer_test: SKIP (${skipped} parts without their input)` : 'viewer_test: PASS');
 process.exit(failures ? 1 : skipped ? 77 : 0);
