@@ -89,10 +89,17 @@ std::string EmbreeScene::build(const std::vector<TriMesh>& meshes,
   const EmbreeApi& E = embreeApi();
   if (!E.error.empty()) return "Embree: " + E.error;
   if (!m.device) {
+    // Below ~100k triangles a one-thread build is faster than starting Embree's thread pool.
+    // Sanitizer builds always build on one thread: LeakSanitizer's check at exit stops every
+    // thread, and crashed ("Tracer caught signal 11") on TBB workers being torn down meanwhile.
+#ifdef P3DS_SANITIZED
+    const bool one_thread = true;
+#else
     size_t triangles = 0;
     for (const auto& mesh : meshes) triangles += mesh.indices.size() / 3;
-    // Below ~100k triangles a one-thread build is faster than starting Embree's thread pool.
-    m.device = E.rtcNewDevice(triangles < 100000 ? "threads=1" : nullptr);
+    const bool one_thread = triangles < 100000;
+#endif
+    m.device = E.rtcNewDevice(one_thread ? "threads=1" : nullptr);
     if (!m.device)
       return "Embree: cannot create a device (error " +
              std::to_string(static_cast<int>(E.rtcGetDeviceError(nullptr))) + ")";
