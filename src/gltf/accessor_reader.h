@@ -136,7 +136,7 @@ class AccessorReader {
           case TINYGLTF_COMPONENT_TYPE_FLOAT: {
             float x;
             std::memcpy(&x, p, 4);
-            v = x;
+            v = static_cast<double>(x);
             break;
           }
           default:

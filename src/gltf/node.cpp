@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -126,7 +127,7 @@ void Builder::addNodes() {
     setPose(node, first.back());
     // The far plane: beyond the farthest corner of the stored points' box from every position
     // the camera takes.
-    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (const TriMesh& tm : scene_.meshes)
       for (const glm::vec3& p : tm.positions)
         lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));

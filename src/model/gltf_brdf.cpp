@@ -34,15 +34,15 @@ double iorF0(double ior) {
 
 GltfBrdfParams gltfBrdfParams(const GltfPbr& m, glm::vec3 base_color) {
   GltfBrdfParams p;
-  for (int i = 0; i < 3; ++i) p.base[i] = clean(base_color[i], 0.0, 1.0, 1.0);
-  p.metallic = clean(m.metallic, 0.0, 1.0, 1.0);
-  const double r = clean(m.roughness, 0.0, 1.0, 1.0);
+  for (int i = 0; i < 3; ++i) p.base[i] = clean(static_cast<double>(base_color[i]), 0.0, 1.0, 1.0);
+  p.metallic = clean(static_cast<double>(m.metallic), 0.0, 1.0, 1.0);
+  const double r = clean(static_cast<double>(m.roughness), 0.0, 1.0, 1.0);
   p.alpha2 = r * r * r * r;
   const double ior = std::isnan(m.ior) ? 1.5 : std::max(static_cast<double>(m.ior), 0.0);
   const double f0 = iorF0(ior);
-  const double spec = clean(m.specular, 0.0, 1.0, 1.0);
+  const double spec = clean(static_cast<double>(m.specular), 0.0, 1.0, 1.0);
   for (int i = 0; i < 3; ++i) {
-    const double sc = clean(m.specular_color[i], 0.0, HUGE_VAL, 1.0);
+    const double sc = clean(static_cast<double>(m.specular_color[i]), 0.0, HUGE_VAL, 1.0);
     p.f0_dielectric[i] = std::min(f0 * sc, 1.0) * spec;
   }
   p.f90_dielectric = spec;

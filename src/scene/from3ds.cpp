@@ -259,7 +259,8 @@ bool setCamera(const raw::Object& obj, const raw::Camera& C, Scene& scene, Diagn
   scene.camera.target = C.target;
   scene.camera.name = obj.name;
   scene.camera.roll_deg = std::isfinite(C.roll_deg) ? C.roll_deg : 0.0f;
-  scene.camera.up = glm::vec3(cameraUp(dvec3(C.target) - dvec3(C.position), scene.camera.roll_deg));
+  scene.camera.up =
+      glm::vec3(cameraUp(dvec3(C.target) - dvec3(C.position), static_cast<double>(scene.camera.roll_deg)));
   if (std::isfinite(C.lens_mm) && C.lens_mm > 0.0f) {
     scene.camera.fov_deg =
         static_cast<float>(2.0 * std::atan(18.0 / static_cast<double>(C.lens_mm)) * 180.0 / std::numbers::pi);

@@ -66,11 +66,12 @@ CameraDesc cameraAtFrame(const Scene& scene, const std::vector<glm::dmat4>& worl
   if (!(len > 0.0) || !std::isfinite(len)) return cam;
   if (eye_node >= 0) {
     const SceneNode& n = scene.nodes[static_cast<size_t>(eye_node)];
-    if (!n.roll.keys.empty()) cam.roll_deg = static_cast<float>(ScalarCurve(n.roll).at(frame, cam.roll_deg));
+    if (!n.roll.keys.empty())
+      cam.roll_deg = static_cast<float>(ScalarCurve(n.roll).at(frame, static_cast<double>(cam.roll_deg)));
   }
   cam.eye = glm::vec3(eye);
   cam.target = glm::vec3(target);
-  cam.up = glm::vec3(cameraUp(dir, cam.roll_deg));
+  cam.up = glm::vec3(cameraUp(dir, static_cast<double>(cam.roll_deg)));
   return cam;
 }
 
