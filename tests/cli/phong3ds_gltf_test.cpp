@@ -15,20 +15,15 @@
 #include "core/file.h"
 #include "gltf/fixtures.h"
 #include "image/image.h"
+#include "support/test_dir.h"
 
 namespace p3ds {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Tmp {
-  fs::path dir;
-  Tmp() {
-    dir = fs::temp_directory_path() / ("p3ds_cli_gltf_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
-  ~Tmp() { fs::remove_all(dir); }
+struct Tmp : test::TestDir {
+  Tmp() : TestDir("p3ds_cli_gltf_") {}
 };
 
 int runIn(const std::string& exe, const std::string& args, const fs::path& err = "/dev/null") {

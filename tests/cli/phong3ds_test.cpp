@@ -13,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/file.h"
 #include "image/image.h"
+#include "support/test_dir.h"
 
 #ifndef P3DS_PHONG3DS_EXE
 #error "P3DS_PHONG3DS_EXE must name the phong3ds executable"
@@ -23,14 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Tmp {
-  fs::path dir;
-  Tmp() {
-    dir = fs::temp_directory_path() / ("p3ds_cli_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
-  ~Tmp() { fs::remove_all(dir); }
+struct Tmp : test::TestDir {
+  Tmp() : TestDir("p3ds_cli_") {}
 };
 
 // Runs phong3ds with args (shell-quoted by the caller); returns the exit code.
