@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <map>
 
 #include "gltf/builder.h"
@@ -17,33 +18,97 @@
 namespace p3ds::gltf {
 namespace {
 
-// A kept sample reaches at most this many samples ahead (so that dropping keys costs
-// O(samples · kMaxReach) however long a linear stretch is).
+// A kept sample reaches at most this many samples ahead.
 constexpr size_t kMaxReach = 256;
 
-// Indices of the samples to keep: the first and the last, and every sample the interpolation
-// between the kept ones would miss by more than the tolerance (off(a, b, k): sample k is off the
-// interpolation between a and b). Greedy: each kept sample reaches as far as every sample in
-// between stays within tolerance.
-template <class Off>
-std::vector<size_t> keptSamples(size_t n, Off off) {
+// Indices of the samples to keep: the first and the last, and in between a chain where the
+// interpolation between each kept sample and the next misses none of the samples between them
+// by more than the tolerance (fits(a, b): the stretch from sample a to sample b does not).
+// From each kept sample a, the next is found by doubling the step while the stretch fits, then
+// bisecting between the last stretch that fitted and the first that did not. Checking a
+// stretch costs its length, so one kept sample costs O(kMaxReach · log kMaxReach) at worst and
+// a sample where every frame is kept costs one check: about 8 checks per sample on a linear
+// track, where a one-step-at-a-time search would cost kMaxReach / 2.
+template <class Fits>
+std::vector<size_t> keptSamples(size_t n, Fits fits) {
   std::vector<size_t> kept{0};
   size_t a = 0;
   while (a + 1 < n) {
-    size_t b = a + 1;
-    while (b + 1 < n && b + 1 - a <= kMaxReach) {
-      bool ok = true;
-      for (size_t k = a + 1; k <= b && ok; ++k) ok = !off(a, b + 1, k);
-      if (!ok) break;
-      ++b;
+    const size_t last = std::min(n - 1, a + kMaxReach);
+    size_t good = a + 1;  // a stretch of one step always fits
+    size_t bad = last + 1;
+    for (size_t step = 2; good < last; step *= 2) {
+      const size_t b = std::min(a + step, last);
+      if (!fits(a, b)) {
+        bad = b;
+        break;
+      }
+      good = b;
     }
-    kept.push_back(b);
-    a = b;
+    while (bad - good > 1 && bad <= last) {
+      const size_t mid = good + (bad - good) / 2;
+      (fits(a, mid) ? good : bad) = mid;
+    }
+    kept.push_back(good);
+    a = good;
   }
   return kept;
 }
 
+// The two interpolations glTF's LINEAR means, set up once per stretch and evaluated at many u:
+// lerp for translations and scales, slerp for rotations (the short way, glm::slerp's formula,
+// which falls back to lerp when the two are within machine epsilon of each other).
+struct Lerp {
+  glm::dvec3 a, b;
+  Lerp(const glm::dvec3& a_, const glm::dvec3& b_) : a(a_), b(b_) {}
+  glm::dvec3 operator()(double u) const { return glm::mix(a, b, u); }
+};
+struct Slerp {
+  glm::dquat a, b;
+  double angle = 0.0, inv_sin = 0.0;
+  bool linear = false;
+  Slerp(const glm::dquat& a_, const glm::dquat& b_) : a(a_), b(b_) {
+    double c = glm::dot(a, b);
+    if (c < 0.0) b = -b, c = -c;
+    linear = c > 1.0 - std::numeric_limits<double>::epsilon();
+    if (!linear) angle = std::acos(c), inv_sin = 1.0 / std::sin(angle);
+  }
+  glm::dquat operator()(double u) const {
+    if (linear)
+      return {glm::mix(a.w, b.w, u), glm::mix(a.x, b.x, u), glm::mix(a.y, b.y, u), glm::mix(a.z, b.z, u)};
+    return (std::sin((1.0 - u) * angle) * a + std::sin(u * angle) * b) * inv_sin;
+  }
+};
+
+// Every component a float can hold (false for NaN).
+template <class V>
+bool inFloatRange(const V& v) {
+  for (int c = 0; c < V::length(); ++c)
+    if (!(std::abs(v[c]) <= static_cast<double>(std::numeric_limits<float>::max()))) return false;
+  return true;
+}
+
 double maxAbs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+double maxAbs(const glm::dquat& q) {
+  return std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+}
+
+// The samples to keep for one path of one node, whose value at sample f is value(f) (a dvec3 or a
+// dquat) and which interpolates as Interp (Lerp or Slerp): none when no sample is off the first
+// by more than tol (the path does not move and needs no channel), else keptSamples' chain.
+// param(a, b, k) is where sample k lies in time between samples a and b.
+template <class Interp, class Value, class Param>
+std::vector<size_t> keptForPath(size_t frames, double tol, Value value, Param param) {
+  bool moves = false;
+  for (size_t f = 1; f < frames && !moves; ++f) moves = maxAbs(value(f) - value(0)) > tol;
+  if (!moves) return {};
+  return keptSamples(frames, [&](size_t a, size_t b) {
+    const Interp between(value(a), value(b));
+    for (size_t k = a + 1; k < b; ++k)
+      if (maxAbs(between(param(a, b, k)) - value(k)) > tol) return false;
+    return true;
+  });
+}
 
 }  // namespace
 
@@ -51,11 +116,18 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
   if (at.size() < 2 || scene_.nodes.empty()) return;
   const double fps = opt_.fps;
   const size_t frames = at.size();
-  // samples[f][i]: node i's local pose at frame at[f].
-  std::vector<std::vector<Pose>> samples(frames);
-  for (size_t f = 0; f < frames; ++f) poses.at(at[f], samples[f]);
-  const size_t nodes = samples[0].size();
-  // Where sample k lies between samples a and b, in time.
+  // samples[f · nodes + i]: node i's local pose at frame at[f] (one block: the frames can number a
+  // million).
+  std::vector<Pose> row;
+  poses.at(at[0], row);
+  const size_t nodes = row.size();
+  std::vector<Pose> samples;
+  samples.reserve(frames * nodes);
+  samples.insert(samples.end(), row.begin(), row.end());
+  for (size_t f = 1; f < frames; ++f) {
+    poses.at(at[f], row);
+    samples.insert(samples.end(), row.begin(), row.end());
+  }
   auto param = [&](size_t a, size_t b, size_t k) {
     return static_cast<double>(at[k] - at[a]) / static_cast<double>(at[b] - at[a]);
   };
@@ -64,8 +136,7 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
   double extent = 0.0;
   for (const TriMesh& tm : scene_.meshes)
     for (const glm::vec3& p : tm.positions) extent = std::max(extent, maxAbs(glm::dvec3(p)));
-  for (const auto& frame : samples)
-    for (const Pose& p : frame) extent = std::max(extent, maxAbs(p.t));
+  for (const Pose& p : samples) extent = std::max(extent, maxAbs(p.t));
   const double tol_t = 1e-6 * std::max(extent, 1e-9);
 
   tinygltf::Animation anim;
@@ -81,9 +152,13 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
     input_of.emplace(kept, acc);
     return acc;
   };
-  auto channel = [&](int node, const char* path, const std::vector<size_t>& kept, std::vector<float>&& values,
-                     int type, int comps) {
-    auto& data = anim_data_.emplace_back(std::move(values));
+  // A channel of the kept samples' values (comps floats each, from get(k, out)).
+  auto channel = [&](int node, const char* path, const std::vector<size_t>& kept, int type, int comps,
+                     auto get) {
+    if (kept.empty()) return;
+    auto& data = anim_data_.emplace_back();
+    data.reserve(kept.size() * static_cast<size_t>(comps));
+    for (size_t k : kept) get(k, data);
     const size_t view = addView(data.size() * 4, 0, reinterpret_cast<const uint8_t*>(data.data()), nullptr);
     tinygltf::AnimationSampler s;
     s.input = input(kept);
@@ -96,82 +171,51 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
     c.target_path = path;
     anim.channels.push_back(c);
   };
+  auto push = [](std::vector<float>& out, std::initializer_list<double> v) {
+    for (double c : v) out.push_back(static_cast<float>(c) + 0.0f);  // + 0: no −0 in the file
+  };
 
   for (size_t i = 0; i < nodes; ++i) {
     const int node = i < scene_.nodes.size() ? base + static_cast<int>(i) : lens;
     if (node < 0) continue;
-    bool finite = true;
-    for (const auto& frame : samples) {
-      const Pose& p = frame[i];
-      finite = finite && std::isfinite(maxAbs(p.t)) && std::isfinite(maxAbs(p.s)) &&
-               std::isfinite(p.r.w + p.r.x + p.r.y + p.r.z);
-    }
-    if (!finite) {
+    auto pose = [&](size_t f) -> Pose& { return samples[f * nodes + i]; };
+    // The channels are floats: a value past the float range (or NaN) cannot be written.
+    bool fits = true;
+    for (size_t f = 0; f < frames && fits; ++f)
+      fits = inFloatRange(pose(f).t) && inFloatRange(pose(f).s) &&
+             inFloatRange(glm::dvec4(pose(f).r.x, pose(f).r.y, pose(f).r.z, pose(f).r.w));
+    if (!fits) {
       diag_.warn(
           "KFDATA node '" + (i < scene_.nodes.size() ? scene_.nodes[i].name : scene_.camera.name) + "'",
-          "its motion is not finite at some frame: not animated");
+          "its motion is not finite in single precision at some frame: not animated");
       continue;
     }
-    // Translation.
-    {
-      auto off = [&](size_t a, size_t b, size_t k) {
-        const double u = param(a, b, k);
-        const glm::dvec3 lerp = glm::mix(samples[a][i].t, samples[b][i].t, u);
-        return maxAbs(lerp - samples[k][i].t) > tol_t;
-      };
-      bool moves = false;
-      for (size_t f = 1; f < frames && !moves; ++f) moves = maxAbs(samples[f][i].t - samples[0][i].t) > tol_t;
-      if (moves) {
-        const std::vector<size_t> kept = keptSamples(frames, off);
-        std::vector<float> v;
-        for (size_t k : kept)
-          for (int c = 0; c < 3; ++c) v.push_back(static_cast<float>(samples[k][i].t[c]) + 0.0f);
-        channel(node, "translation", kept, std::move(v), TINYGLTF_TYPE_VEC3, 3);
-      }
-    }
-    // Rotation: one hemisphere, then slerp between kept samples.
-    {
-      for (size_t f = 1; f < frames; ++f)
-        if (glm::dot(samples[f][i].r, samples[f - 1][i].r) < 0.0) samples[f][i].r = -samples[f][i].r;
-      auto qoff = [](const glm::dquat& a, const glm::dquat& b) {
-        return std::max({std::abs(a.w - b.w), std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
-      };
-      auto off = [&](size_t a, size_t b, size_t k) {
-        const double u = param(a, b, k);
-        return qoff(glm::slerp(samples[a][i].r, samples[b][i].r, u), samples[k][i].r) > 1e-6;
-      };
-      bool turns = false;
-      for (size_t f = 1; f < frames && !turns; ++f) turns = qoff(samples[f][i].r, samples[0][i].r) > 1e-6;
-      if (turns) {
-        const std::vector<size_t> kept = keptSamples(frames, off);
-        std::vector<float> v;
-        for (size_t k : kept) {
-          const glm::dquat q = glm::normalize(samples[k][i].r);
-          for (double c : {q.x, q.y, q.z, q.w}) v.push_back(static_cast<float>(c) + 0.0f);
-        }
-        channel(node, "rotation", kept, std::move(v), TINYGLTF_TYPE_VEC4, 4);
-      }
-    }
-    // Scale.
-    {
-      double smax = 0.0;
-      for (const auto& frame : samples) smax = std::max(smax, maxAbs(frame[i].s));
-      const double tol_s = 1e-6 * std::max(smax, 1e-9);
-      auto off = [&](size_t a, size_t b, size_t k) {
-        const double u = param(a, b, k);
-        return maxAbs(glm::mix(samples[a][i].s, samples[b][i].s, u) - samples[k][i].s) > tol_s;
-      };
-      bool scales = false;
-      for (size_t f = 1; f < frames && !scales; ++f)
-        scales = maxAbs(samples[f][i].s - samples[0][i].s) > tol_s;
-      if (scales) {
-        const std::vector<size_t> kept = keptSamples(frames, off);
-        std::vector<float> v;
-        for (size_t k : kept)
-          for (int c = 0; c < 3; ++c) v.push_back(static_cast<float>(samples[k][i].s[c]) + 0.0f);
-        channel(node, "scale", kept, std::move(v), TINYGLTF_TYPE_VEC3, 3);
-      }
-    }
+    // Consecutive rotations in one hemisphere, so that slerp takes the short way, as the curve does.
+    for (size_t f = 1; f < frames; ++f)
+      if (glm::dot(pose(f).r, pose(f - 1).r) < 0.0) pose(f).r = -pose(f).r;
+    double smax = 0.0;
+    for (size_t f = 0; f < frames; ++f) smax = std::max(smax, maxAbs(pose(f).s));
+    const double tol_s = 1e-6 * std::max(smax, 1e-9);
+
+    channel(node, "translation",
+            keptForPath<Lerp>(
+                frames, tol_t, [&](size_t f) { return pose(f).t; }, param),
+            TINYGLTF_TYPE_VEC3, 3, [&](size_t k, std::vector<float>& out) {
+              push(out, {pose(k).t.x, pose(k).t.y, pose(k).t.z});
+            });
+    channel(node, "rotation",
+            keptForPath<Slerp>(
+                frames, 1e-6, [&](size_t f) { return pose(f).r; }, param),
+            TINYGLTF_TYPE_VEC4, 4, [&](size_t k, std::vector<float>& out) {
+              const glm::dquat q = glm::normalize(pose(k).r);
+              push(out, {q.x, q.y, q.z, q.w});
+            });
+    channel(node, "scale",
+            keptForPath<Lerp>(
+                frames, tol_s, [&](size_t f) { return pose(f).s; }, param),
+            TINYGLTF_TYPE_VEC3, 3, [&](size_t k, std::vector<float>& out) {
+              push(out, {pose(k).s.x, pose(k).s.y, pose(k).s.z});
+            });
   }
   if (!anim.channels.empty()) {
     model_.animations.push_back(std::move(anim));

@@ -64,8 +64,10 @@ void Builder::addCamera() {
 
 namespace {
 
-// At most this many node poses are sampled for the animation (80 bytes each).
-constexpr size_t kMaxAnimationPoses = size_t{1} << 20;
+// At most this many node poses are sampled for the animation (80 bytes each: 20 MB); past it,
+// every k-th frame. A hostile segment then costs little: the 6 KB file with a 150-million-frame
+// segment in tests/fuzz/regressions converts in 0.05 s.
+constexpr size_t kMaxAnimationPoses = size_t{1} << 18;
 
 // A pose's non-default parts on a glTF node (glTF's defaults: no translation, the identity
 // rotation, unit scale).

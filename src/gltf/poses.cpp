@@ -66,18 +66,19 @@ std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, bool* thinned) c
 void ScenePoses::at(double frame, std::vector<Pose>& out, glm::dvec3* eye) const {
   const size_t n = scene_.nodes.size();
   out.assign(n + (camera_node_ >= 0 ? 1 : 0), Pose{});
-  std::vector<glm::dmat4> local(n);
+  // The local matrices are needed only for the lens node's world orientation.
+  const bool lens = camera_node_ >= 0;
+  std::vector<glm::dmat4> local(lens ? n : 0);
   for (size_t i = 0; i < n; ++i) {
     const Trs trs = motion_[i].at(frame);
     const SceneNode::Kind kind = scene_.nodes[i].kind;
     out[i].t = axes_.point(trs.translation);
-    if (kind == SceneNode::Kind::Mesh || kind == SceneNode::Kind::Group) {
+    const bool turns = kind == SceneNode::Kind::Mesh || kind == SceneNode::Kind::Group;
+    if (turns) {
       out[i].r = axes_.rotation(trs.rotation);
       out[i].s = axes_.scale(trs.scale);
-      local[i] = trs.matrix();
-    } else {
-      local[i] = glm::translate(glm::dmat4(1.0), trs.translation);
     }
+    if (lens) local[i] = turns ? trs.matrix() : glm::translate(glm::dmat4(1.0), trs.translation);
   }
   if (camera_node_ < 0) return;
   // The lens node: the camera's world orientation, in the camera node's frame.
