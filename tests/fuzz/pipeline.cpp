@@ -115,6 +115,21 @@ const fs::path& workDir() {
   return dir;
 }
 
+// The JSON pointer of the first null in j ("" when none). The writer never means null: a NaN or
+// an infinity (an accessor's min or max of a value past the float range, say) is what the JSON
+// library writes as null, and glTF wants a number there.
+std::string firstNull(const nlohmann::json& j, const std::string& at) {
+  if (j.is_null()) return at.empty() ? "/" : at;
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (std::string f = firstNull(it.value(), at + "/" + it.key()); !f.empty()) return f;
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i)
+      if (std::string f = firstNull(j[i], at + "/" + std::to_string(i)); !f.empty()) return f;
+  }
+  return "";
+}
+
 // convertFile — the whole of `3ds2gltf IN -o OUT` but the argument parsing — on the bytes, to
 // .gltf and .glb in turn: it must return ok or bad input (never throw), leave the output only on
 // success (parseable JSON for .gltf), and nothing at all on failure.
@@ -142,8 +157,11 @@ void convertChecks(std::span<const uint8_t> bytes, Outcome& o) {
         std::ostringstream ss;
         ss << f.rdbuf();
         const std::string text = ss.str();
-        if (!nlohmann::json::accept(text))
+        const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+        if (doc.is_discarded())
           o.violations.push_back("convertFile wrote a .gltf that is not JSON");
+        else if (const std::string at = firstNull(doc, ""); !at.empty())
+          o.violations.push_back("convertFile wrote null (a NaN or an infinity) at " + at);
         else
           o.output += text.substr(0, 64);
       }

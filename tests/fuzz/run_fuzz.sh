@@ -82,7 +82,7 @@ while read -r target dict kind; do
   if [ "$rc" -ne 0 ]; then
     status=1
     line="$line — FAILED (exit $rc)"
-    echo "$line"; grep -E 'ERROR|SUMMARY|invariant violated|Test unit written' "$log" | head -20 || true
+    echo "$line"; grep -E 'ERROR|SUMMARY|invariant violated|Assertion|terminate called|what\(\)|runtime error|Test unit written| in p3ds::' "$log" | head -24 || true
     ls "$t/artifacts" 2>/dev/null | sed "s|^|  artifact: $t/artifacts/|"
   else
     echo "$line"
