@@ -23,10 +23,11 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # Asserts on (P3DS_ASSERTS: RelWithDebInfo without NDEBUG) and warnings as errors, as in CI's
 # other builds.
+mkdir -p "$build"
 cmake -S "$here" -B "$build" "${gen[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DP3DS_ASSERTS=ON -DP3DS_WERROR=ON \
-  -DP3DS_FUZZ=ON -DP3DS_TESTS=ON -DP3DS_BENCH=OFF >"$build.configure.log" 2>&1 || {
-  cat "$build.configure.log"; exit 1; }
+  -DP3DS_FUZZ=ON -DP3DS_TESTS=ON -DP3DS_BENCH=OFF >"$build/configure.log" 2>&1 || {
+  cat "$build/configure.log"; exit 1; }
 cmake --build "$build" --target fuzz_all -j"$(nproc)"
 
 list="$build/tests/fuzz/fuzz_targets.txt"
