@@ -70,6 +70,13 @@ GltfWriteResult Builder::run() {
   try {
     json doc;
     tinygltf::SerializeGltfModel(&model_, doc);
+    // tinygltf writes an object with no members as null (its default JSON value), and glTF wants
+    // an object: a node with no name, transform, mesh or children (a nameless dummy at the
+    // origin), say. Every top-level array of glTF is one of objects or of strings.
+    for (auto& [key, value] : doc.items())
+      if (value.is_array())
+        for (json& e : value)
+          if (e.is_null()) e = json::object();
     if (json* mats = doc.contains("materials") ? &doc["materials"] : nullptr)
       for (size_t i = 0; i < material_extras_.size() && i < mats->size(); ++i)
         (*mats)[i]["extras"] = std::move(material_extras_[i]);

@@ -219,6 +219,22 @@ TEST_F(RigTest, ASegmentPastThePoseBudgetIsSampledEveryFewFramesWithAWarning) {
   }
 }
 
+// A keyframer node with an empty name that names no object, at the origin and without children,
+// is a glTF node with nothing in it: written as {} (an object, as glTF wants), not as the null
+// tinygltf's serialiser gives an object without members.
+TEST_F(RigTest, ANamelessDummyAtTheOriginIsAnEmptyNodeObject) {
+  raw::File f = fixtures::rig();
+  f.kfdata->nodes.push_back(fixtures::kfNode(5, "", 0xFFFF, "", {0, 0, 0}, {0, 0, 0}));
+  fixtures::writeBytes(in_, w3ds::write3ds(f));
+  const testgltf::Gltf g = convert();
+  size_t empty = 0;
+  for (const auto& n : g.doc["nodes"]) {
+    ASSERT_TRUE(n.is_object()) << n.dump();
+    empty += n.empty() ? 1 : 0;
+  }
+  EXPECT_EQ(empty, 1u);
+}
+
 // A file without a keyframer keeps one root node per mesh and no animation.
 TEST_F(RigTest, AFileWithoutKeyframerHasNoAnimation) {
   raw::File f = fixtures::rig();
