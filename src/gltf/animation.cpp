@@ -112,7 +112,8 @@ std::vector<size_t> keptForPath(size_t frames, double tol, Value value, Param pa
 
 }  // namespace
 
-void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& at, int base, int lens) {
+void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& at, int base,
+                           const std::vector<int>& aimed) {
   if (at.size() < 2 || scene_.nodes.empty()) return;
   const double fps = opt_.fps;
   const size_t frames = at.size();
@@ -176,7 +177,8 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
   };
 
   for (size_t i = 0; i < nodes; ++i) {
-    const int node = i < scene_.nodes.size() ? base + static_cast<int>(i) : lens;
+    const size_t n = scene_.nodes.size();
+    const int node = i < n ? base + static_cast<int>(i) : aimed[i - n];
     if (node < 0) continue;
     auto pose = [&](size_t f) -> Pose& { return samples[f * nodes + i]; };
     // The channels are floats: a value past the float range (or NaN) cannot be written.
@@ -185,9 +187,8 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
       fits = inFloatRange(pose(f).t) && inFloatRange(pose(f).s) &&
              inFloatRange(glm::dvec4(pose(f).r.x, pose(f).r.y, pose(f).r.z, pose(f).r.w));
     if (!fits) {
-      diag_.warn(
-          "KFDATA node '" + (i < scene_.nodes.size() ? scene_.nodes[i].name : scene_.camera.name) + "'",
-          "its motion is not finite in single precision at some frame: not animated");
+      diag_.warn("KFDATA node '" + (i < n ? scene_.nodes[i].name : poses.aims()[i - n].name) + "'",
+                 "its motion is not finite in single precision at some frame: not animated");
       continue;
     }
     // Consecutive rotations in one hemisphere, so that slerp takes the short way, as the curve does.

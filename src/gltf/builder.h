@@ -101,9 +101,16 @@ class __attribute__((visibility("hidden"))) Builder {
   // node.cpp: a perspective camera of the scene's field of view, zfar = 2 · far.
   int addCameraObject(double far);
   void addCamera();  // the scene's camera on a root node
-  void addNodes();   // the keyframer's nodes (and camera), then their animation
-  // animation.cpp: the motion sampled at `frames` (ScenePoses::sampleFrames).
-  void addAnimation(const ScenePoses& poses, const std::vector<int32_t>& frames, int base, int lens);
+  void addNodes();   // the keyframer's nodes (camera, lights), then their animation
+  // light.cpp: scene light i as a KHR_lights_punctual light (its index); a light on a node; the
+  // lights no keyframer node places (all of them when poses is null), each on a root node.
+  int addLightObject(size_t i);
+  void attachLight(tinygltf::Node& node, int light);
+  void addFreeLights(const ScenePoses* poses);
+  // animation.cpp: the motion sampled at `frames` (ScenePoses::sampleFrames); scene node i is
+  // glTF node base + i, aim j (ScenePoses::aims) glTF node aimed[j].
+  void addAnimation(const ScenePoses& poses, const std::vector<int32_t>& frames, int base,
+                    const std::vector<int>& aimed);
   bool fail(ExitCode code, std::string msg) {
     result_.ok = false;
     result_.code = code;

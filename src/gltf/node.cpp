@@ -1,8 +1,9 @@
 // The nodes: without a keyframer, the camera on its own root node (glTF cameras look down −Z
 // with +Y up; the meshes' root nodes come from mesh.cpp); with one, a glTF node per keyframer
 // node in its hierarchy, posed at the first frame (gltf/poses.h), each mesh node drawing the
-// glTF mesh of its mesh in object space (shared by the instances with the same pivot), and the
-// camera on the lens node under its keyframer node.
+// glTF mesh of its mesh in object space (shared by the instances with the same pivot), the
+// camera on the lens node under its keyframer node, point lights on their nodes and spots on
+// aimed nodes under theirs (gltf/light.cpp).
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -40,15 +41,9 @@ void Builder::addCamera() {
   const Axes axes{zup};
   auto conv = [&](glm::vec3 p) { return axes.point(glm::dvec3(p)); };
   glm::dvec3 eye = conv(scene_.camera.eye), target = conv(scene_.camera.target), up = conv(scene_.camera.up);
-  glm::dvec3 f = target - eye;
-  if (!(glm::length(f) > 0.0)) return;
-  f = glm::normalize(f);
-  glm::dvec3 r = glm::cross(f, up);
-  if (!(glm::length(r) > 1e-9)) return;
-  r = glm::normalize(r);
-  glm::dvec3 u = glm::cross(r, f);
-  // Camera looks down −Z with +Y up: columns (r, u, −f).
-  const glm::dquat q = glm::normalize(glm::quat_cast(glm::dmat3(r, u, -f)));
+  glm::dmat3 basis;
+  if (!aimBasis(target - eye, up, basis)) return;
+  const glm::dquat q = glm::normalize(glm::quat_cast(basis));
   tinygltf::Node node;
   node.name = "camera";
   double far = 0.0;
@@ -122,34 +117,44 @@ void Builder::addNodes() {
     else
       model_.nodes[static_cast<size_t>(base + sn.parent)].children.push_back(index);
   }
-  int lens = -1;
-  if (poses.cameraNode() >= 0) {
+  // Point lights on their keyframer nodes; the camera's lens and the spots on aimed children.
+  for (const auto& [n, light] : poses.pointLights())
+    attachLight(model_.nodes[static_cast<size_t>(base + n)], addLightObject(static_cast<size_t>(light)));
+  std::vector<int> aimed;
+  bool camera_aimed = false;
+  for (size_t j = 0; j < poses.aims().size(); ++j) {
+    const Aim& a = poses.aims()[j];
     tinygltf::Node node;
-    node.name = utf8(scene_.camera.name) + ".camera";
-    setPose(node, first.back());
-    // The far plane: beyond the farthest corner of the stored points' box from every position
-    // the camera takes.
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (const TriMesh& tm : scene_.meshes)
-      for (const glm::vec3& p : tm.positions)
-        lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
-    double far = 0.0;
-    std::vector<Pose> at;
-    for (int32_t f : frames) {
-      poses.at(f, at, &eye);
-      for (int c = 0; c < 8 && lo.x <= hi.x; ++c) {
-        const glm::dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
-        far = std::max(far, glm::length(corner - eye));
+    node.name = utf8(a.name);
+    setPose(node, first[scene_.nodes.size() + j]);
+    if (a.light >= 0) {
+      attachLight(node, addLightObject(static_cast<size_t>(a.light)));
+    } else {
+      camera_aimed = true;
+      // The far plane: beyond the farthest corner of the stored points' box from every position
+      // the camera takes.
+      glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+      for (const TriMesh& tm : scene_.meshes)
+        for (const glm::vec3& p : tm.positions)
+          lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+      double far = 0.0;
+      std::vector<Pose> at;
+      for (int32_t f : frames) {
+        poses.at(f, at, &eye);
+        for (int c = 0; c < 8 && lo.x <= hi.x; ++c) {
+          const glm::dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+          far = std::max(far, glm::length(corner - eye));
+        }
       }
+      node.camera = addCameraObject(far);
     }
-    node.camera = addCameraObject(far);
     model_.nodes.push_back(std::move(node));
-    lens = static_cast<int>(model_.nodes.size() - 1);
-    model_.nodes[static_cast<size_t>(base + poses.cameraNode())].children.push_back(lens);
-  } else {
-    addCamera();  // the camera of a file whose keyframer does not move it
+    aimed.push_back(static_cast<int>(model_.nodes.size() - 1));
+    model_.nodes[static_cast<size_t>(base + a.node)].children.push_back(aimed.back());
   }
-  addAnimation(poses, frames, base, lens);
+  if (!camera_aimed) addCamera();  // the camera of a file whose keyframer does not move it
+  addFreeLights(&poses);           // lights no keyframer node places
+  addAnimation(poses, frames, base, aimed);
 }
 
 }  // namespace p3ds::gltf

@@ -12,19 +12,58 @@
 
 namespace p3ds::gltf {
 
+bool aimBasis(const glm::dvec3& forward, const glm::dvec3& up, glm::dmat3& out) {
+  const double lf = glm::length(forward);
+  if (!(lf > 0.0) || !std::isfinite(lf)) return false;
+  const glm::dvec3 f = forward / lf;
+  const glm::dvec3 r = glm::cross(f, up);
+  const double lr = glm::length(r);
+  if (!(lr > 1e-9 * std::max(glm::length(up), 1e-300)) || !std::isfinite(lr)) return false;
+  const glm::dvec3 rn = r / lr;
+  out = glm::dmat3(rn, glm::cross(rn, f), -f);
+  return true;
+}
+
 ScenePoses::ScenePoses(const Scene& scene) : scene_(scene), axes_{scene.up_axis == UpAxis::Z} {
   motion_.reserve(scene.nodes.size());
   parent_.reserve(scene.nodes.size());
-  for (size_t i = 0; i < scene.nodes.size(); ++i) {
-    const SceneNode& n = scene.nodes[i];
+  // The first node of a kind and name (the names are the objects' names, and a second node of
+  // the same name is an instance that cannot carry the object's single camera or light).
+  auto find = [&](SceneNode::Kind kind, const std::string& name) {
+    for (size_t i = 0; i < scene.nodes.size(); ++i)
+      if (scene.nodes[i].kind == kind && scene.nodes[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  for (const SceneNode& n : scene.nodes) {
     motion_.emplace_back(n.tracks);
     parent_.push_back(n.parent);
-    if (!scene.has_camera || scene.camera.name.empty()) continue;
-    if (n.kind == SceneNode::Kind::Camera && n.name == scene.camera.name && camera_node_ < 0)
-      camera_node_ = static_cast<int>(i);
-    if (n.kind == SceneNode::Kind::CameraTarget && n.name == scene.camera.name + ".target" &&
-        target_node_ < 0)
-      target_node_ = static_cast<int>(i);
+  }
+  if (scene.has_camera && !scene.camera.name.empty()) {
+    Aim a;
+    a.node = find(SceneNode::Kind::Camera, scene.camera.name);
+    a.target = find(SceneNode::Kind::CameraTarget, scene.camera.name + ".target");
+    a.fixed = glm::dvec3(scene.camera.target);
+    a.name = scene.camera.name + ".camera";
+    if (a.node >= 0) aims_.push_back(a);
+  }
+  light_placed_.assign(scene.lights.size(), false);
+  for (size_t li = 0; li < scene.lights.size(); ++li) {
+    const LightDesc& L = scene.lights[li];
+    if (L.name.empty() || L.type != LightDesc::Type::Point) continue;
+    const int node = find(SceneNode::Kind::Light, L.name);
+    if (node < 0) continue;
+    light_placed_[li] = true;
+    if (!L.spot) {
+      point_lights_.emplace_back(node, static_cast<int>(li));
+      continue;
+    }
+    Aim a;
+    a.node = node;
+    a.target = find(SceneNode::Kind::LightTarget, L.name + ".target");
+    a.fixed = glm::dvec3(L.spot->target);
+    a.light = static_cast<int>(li);
+    a.name = L.name + ".light";
+    aims_.push_back(a);
   }
 }
 
@@ -52,7 +91,7 @@ std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, bool* thinned) c
   if (!moves || hi <= lo) return frames;
   const int64_t from = repeats ? lo : std::max(lo, klo), to = repeats ? hi : std::min(hi, khi);
   if (to <= from && from == lo) return frames;
-  const size_t poses = scene_.nodes.size() + (camera_node_ >= 0 ? 1 : 0);
+  const size_t poses = scene_.nodes.size() + aims_.size();
   const uint64_t count = static_cast<uint64_t>(std::max<int64_t>(to - from, 0)) + 1;
   const uint64_t budget = std::max<uint64_t>(max_poses / std::max<size_t>(poses, 1), 2);
   const uint64_t step = count <= budget ? 1 : (count + budget - 2) / (budget - 1);
@@ -65,10 +104,10 @@ std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, bool* thinned) c
 
 void ScenePoses::at(double frame, std::vector<Pose>& out, glm::dvec3* eye) const {
   const size_t n = scene_.nodes.size();
-  out.assign(n + (camera_node_ >= 0 ? 1 : 0), Pose{});
-  // The local matrices are needed only for the lens node's world orientation.
-  const bool lens = camera_node_ >= 0;
-  std::vector<glm::dmat4> local(lens ? n : 0);
+  out.assign(n + aims_.size(), Pose{});
+  // The local matrices are needed only for the aimed nodes' world orientations.
+  const bool aimed = !aims_.empty();
+  std::vector<glm::dmat4> local(aimed ? n : 0);
   for (size_t i = 0; i < n; ++i) {
     const Trs trs = motion_[i].at(frame);
     const SceneNode::Kind kind = scene_.nodes[i].kind;
@@ -78,25 +117,33 @@ void ScenePoses::at(double frame, std::vector<Pose>& out, glm::dvec3* eye) const
       out[i].r = axes_.rotation(trs.rotation);
       out[i].s = axes_.scale(trs.scale);
     }
-    if (lens) local[i] = turns ? trs.matrix() : glm::translate(glm::dmat4(1.0), trs.translation);
+    if (aimed) local[i] = turns ? trs.matrix() : glm::translate(glm::dmat4(1.0), trs.translation);
   }
-  if (camera_node_ < 0) return;
-  // The lens node: the camera's world orientation, in the camera node's frame.
+  if (!aimed) return;
   const std::vector<glm::dmat4> world = worldMatrices(parent_, local);
-  const CameraDesc cam = cameraAtFrame(scene_, world, frame);
-  const glm::dvec3 f = glm::normalize(glm::dvec3(cam.target) - glm::dvec3(cam.eye));
-  const glm::dvec3 u = glm::normalize(glm::dvec3(cam.up));
-  const glm::dvec3 r = glm::normalize(glm::cross(f, u));
-  const glm::dmat3 rw(r, glm::cross(r, f), -f);
-  const glm::dmat3 p = glm::dmat3(world[static_cast<size_t>(camera_node_)]);
-  glm::dquat q;
-  glm::dvec3 s;
-  if (!rotationScale(glm::inverse(p) * rw, q, s) || s.x < 0.0) q = glm::quat_cast(rw);
-  // C·P⁻¹·R_w: the lens sits under nodes already in glTF space (gltf/axes.h).
+  // C: the aimed nodes sit under nodes already in glTF space (gltf/axes.h).
   const glm::dquat c =
       axes_.zup ? glm::dquat(std::sqrt(0.5), -std::sqrt(0.5), 0.0, 0.0) : glm::dquat(1, 0, 0, 0);
-  out[n].r = glm::normalize(c * q);
-  if (eye) *eye = glm::dvec3(cam.eye);
+  for (size_t j = 0; j < aims_.size(); ++j) {
+    const Aim& a = aims_[j];
+    glm::dvec3 from, to, up;
+    if (a.light < 0) {  // the camera, with its roll
+      const CameraDesc cam = cameraAtFrame(scene_, world, frame);
+      from = glm::dvec3(cam.eye), to = glm::dvec3(cam.target), up = glm::dvec3(cam.up);
+      if (eye) *eye = from;
+    } else {  // a spot: a round cone, so any up
+      from = glm::dvec3(world[static_cast<size_t>(a.node)][3]);
+      to = a.target >= 0 ? glm::dvec3(world[static_cast<size_t>(a.target)][3]) : a.fixed;
+      up = cameraUp(to - from, 0.0);
+    }
+    glm::dmat3 rw;
+    if (!aimBasis(to - from, up, rw)) continue;  // nowhere to look: the identity
+    const glm::dmat3 p = glm::dmat3(world[static_cast<size_t>(a.node)]);
+    glm::dquat q;
+    glm::dvec3 s;
+    if (!rotationScale(glm::inverse(p) * rw, q, s) || s.x < 0.0) q = glm::quat_cast(rw);
+    out[n + j].r = glm::normalize(c * q);
+  }
 }
 
 }  // namespace p3ds::gltf

@@ -1,15 +1,19 @@
 #pragma once
 // The keyframer's nodes as glTF nodes: each scene node's local translation, rotation and scale
-// at a frame, in glTF space (gltf/axes.h), and the pose of the camera's lens node.
+// at a frame, in glTF space (gltf/axes.h), and the poses of the aimed nodes under them.
 //
-// A .3ds camera node is a position only (its local matrix is T(pos), and its children inherit no
-// rotation: docs/MODEL.md §13), while a glTF camera looks down its node's −Z. So the scene's
-// camera goes on a child node of its keyframer node, "<name>.camera", turned towards the target
-// node with the camera's roll: world rotation R_w = [right, up, −forward], local rotation
-// P⁻¹·R_w under a parent whose world 3×3 is P (a rotation: a scaled parent gives a lens node
-// that is rotated only).
+// A .3ds camera or light node is a position only (its local matrix is T(pos), and its children
+// inherit no rotation: docs/MODEL.md §13), while a glTF camera looks down its node's −Z, and so
+// does a glTF spot light. So the scene's camera goes on a child node of its keyframer node,
+// "<name>.camera", turned towards the target node with the camera's roll, and each spot light
+// on a child "<name>.light" turned towards its target node (or its fixed target): world rotation
+// R_w = [right, up, −forward], local rotation P⁻¹·R_w under a parent whose world 3×3 is P (a
+// rotation: a scaled parent gives an aimed node that is rotated only).
 #include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "gltf/axes.h"
@@ -24,16 +28,34 @@ struct Pose {
   glm::dvec3 s{1.0};
 };
 
+// The rotation [right, up, −forward] that turns a glTF camera or spot (looking down −Z, +Y up)
+// to look along `forward` with `up` as near its +Y as can be; false when forward is zero or
+// parallel to up (or not finite).
+bool aimBasis(const glm::dvec3& forward, const glm::dvec3& up, glm::dmat3& out);
+
+// A child node that looks from its scene node towards a target: the camera's lens, or a spot.
+struct Aim {
+  int node = -1;          // the scene node it hangs under
+  int target = -1;        // the scene node it looks at; −1: the fixed point `fixed`
+  glm::dvec3 fixed{0.0};  // in the scene's space
+  int light = -1;         // the scene light (Scene::lights) it carries; −1: the scene's camera
+  std::string name;       // "<name>.camera" or "<name>.light"
+};
+
 class ScenePoses {
  public:
   explicit ScenePoses(const Scene& scene);
 
-  // The scene node that carries the camera's lens node (−1: the scene's camera has no node, or
-  // the scene has none).
-  int cameraNode() const { return camera_node_; }
-  // Local poses at `frame`: out[i] for scene node i, then (when cameraNode() ≥ 0) the lens node's.
-  // `eye` receives the camera's world position at that frame, in the scene's space (when it has a
-  // node).
+  // The aimed nodes: the camera's lens first (when the scene's camera has a keyframer node), then
+  // one per spot light with a keyframer node.
+  const std::vector<Aim>& aims() const { return aims_; }
+  // The scene light each light node carries directly (a point light, orientation irrelevant):
+  // node index → light index.
+  const std::vector<std::pair<int, int>>& pointLights() const { return point_lights_; }
+  // Whether scene light i is placed by a keyframer node (else it needs a node of its own).
+  bool lightOnNode(size_t i) const { return i < light_placed_.size() && light_placed_[i]; }
+  // Local poses at `frame`: out[i] for scene node i, then out[n + j] for aim j. `eye` receives
+  // the camera's world position at that frame, in the scene's space (when it has a node).
   void at(double frame, std::vector<Pose>& out, glm::dvec3* eye = nullptr) const;
 
   // The frames to sample the motion at: the segment's first frame, then every frame from the
@@ -47,7 +69,9 @@ class ScenePoses {
   Axes axes_;
   std::vector<NodeMotion> motion_;
   std::vector<int> parent_;
-  int camera_node_ = -1, target_node_ = -1;
+  std::vector<Aim> aims_;
+  std::vector<std::pair<int, int>> point_lights_;
+  std::vector<bool> light_placed_;
 };
 
 }  // namespace p3ds::gltf

@@ -8,6 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <optional>
 
 #include "core/file.h"
 #include "gltf/accessor_reader.h"
@@ -20,6 +21,22 @@ namespace fs = std::filesystem;
 
 namespace p3ds {
 namespace {
+
+// extras.color_3ds of a light this project wrote: three finite numbers ≥ 0, else none.
+std::optional<glm::vec3> color3ds(const tinygltf::Value& extras) {
+  if (!extras.IsObject() || !extras.Has("color_3ds")) return std::nullopt;
+  const tinygltf::Value& a = extras.Get("color_3ds");
+  if (!a.IsArray() || a.ArrayLen() != 3) return std::nullopt;
+  glm::vec3 c;
+  for (int k = 0; k < 3; ++k) {
+    const tinygltf::Value& v = a.Get(k);
+    if (!v.IsNumber()) return std::nullopt;
+    const double x = v.GetNumberAsDouble();
+    if (!(x >= 0.0 && x <= 1e6)) return std::nullopt;
+    c[k] = static_cast<float>(x);
+  }
+  return c;
+}
 
 double extNumber(const tinygltf::Value& obj, const char* key, double fallback) {
   if (!obj.IsObject() || !obj.Has(key)) return fallback;
@@ -365,6 +382,15 @@ struct SceneReader {
           ld.type = LightDesc::Type::Directional;
           ld.direction = glm::vec3(minusZ);
           ld.color = color * static_cast<float>(gl.intensity / kPi);
+          scene.lights.push_back(ld);
+        } else if (const std::optional<glm::vec3> c3 = color3ds(gl.extras); c3 && std::isfinite(origin.x + origin.y + origin.z)) {
+          // Our own point and spot lights carry 3ds Max's colour (gltf/light.cpp): the preview
+          // lights them as 3ds Max did, without falloff (a spot as a point light).
+          LightDesc ld;
+          ld.type = LightDesc::Type::Point;
+          ld.position = glm::vec3(origin);
+          ld.color = *c3;
+          ld.name = gl.name;
           scene.lights.push_back(ld);
         } else if (!warned_point_light) {
           warned_point_light = true;

@@ -28,12 +28,10 @@ GltfWriteResult Builder::run() {
   if (scene_.nodes.empty()) {
     for (size_t i = 0; i < scene_.meshes.size(); ++i) addMesh(i);
     addCamera();
+    addFreeLights(nullptr);
   } else {
     addNodes();
   }
-  if (!scene_.lights.empty())
-    diag_.info("",
-               std::to_string(scene_.lights.size()) + " light(s) not written (the glTF carries no lights)");
   if (!root_nodes_.empty()) {
     tinygltf::Scene sc;
     sc.nodes = root_nodes_;

@@ -230,7 +230,7 @@ void addMaterials(const raw::File& file, From3dsResult& out, MaterialIndex& midx
   }
 }
 
-// A light that is on → a point light (spots included).
+// A light that is on → a point light (a spot keeps its cone and target for the glTF).
 void addLight(const raw::Object& obj, const raw::Light& L, Scene& scene, Diagnostics& diag) {
   if (!finite3(L.position)) {
     diag.warn("NAMED_OBJECT '" + obj.name + "'/N_DIRECT_LIGHT", "non-finite position; light dropped");
@@ -242,8 +242,17 @@ void addLight(const raw::Object& obj, const raw::Light& L, Scene& scene, Diagnos
   float mult = L.multiplier.value_or(1.0f);
   if (!std::isfinite(mult)) mult = 1.0f;
   ld.color = glm::max(colorOf(L.color, glm::vec3(1.0f)) * mult, glm::vec3(0.0f));
-  if (L.spot)
-    diag.info("NAMED_OBJECT '" + obj.name + "'/DL_SPOTLIGHT", "spot light treated as a point light");
+  ld.name = obj.name;
+  if (L.spot) {
+    const raw::Light::Spot& s = *L.spot;
+    if (finite3(s.target) && s.target != L.position && std::isfinite(s.hotspot_deg) &&
+        std::isfinite(s.falloff_deg))
+      ld.spot = LightDesc::Spot{s.target, s.hotspot_deg, s.falloff_deg};
+    else
+      diag.warn("NAMED_OBJECT '" + obj.name + "'/DL_SPOTLIGHT", "unusable target or cone: a point light");
+    diag.info("NAMED_OBJECT '" + obj.name + "'/DL_SPOTLIGHT",
+              "the preview lights a spot light as a point light (the glTF keeps its cone)");
+  }
   scene.lights.push_back(ld);
 }
 

@@ -85,6 +85,16 @@ Scene sceneAtFrame(const Scene& scene, double frame) {
   }
   const std::vector<glm::dmat4> world = nodeWorldMatrices(scene, frame);
   out.camera = cameraAtFrame(scene, world, frame);
+  // Each light at its keyframer node (the first light node of its name), when it has one.
+  for (LightDesc& l : out.lights) {
+    if (l.name.empty() || l.type != LightDesc::Type::Point) continue;
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+      if (scene.nodes[i].kind != SceneNode::Kind::Light || scene.nodes[i].name != l.name) continue;
+      const glm::dvec3 p(world[i][3]);
+      if (std::isfinite(p.x + p.y + p.z)) l.position = glm::vec3(p);
+      break;
+    }
+  }
   for (size_t i = 0; i < scene.nodes.size(); ++i) {
     const SceneNode& n = scene.nodes[i];
     if (n.kind != SceneNode::Kind::Mesh) continue;

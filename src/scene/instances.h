@@ -34,8 +34,8 @@ CameraDesc cameraAtFrame(const Scene& scene, const std::vector<glm::dmat4>& worl
 
 // The scene as drawn at `frame`: one mesh per mesh instance, its points and normals transformed
 // by its placement (a mirroring placement reverses the triangles' order so that their front stays
-// in front), objects pointing at them; spheres and boxes kept; the camera moved by its nodes. A scene
-// without nodes is returned as it is.
+// in front), objects pointing at them; spheres and boxes kept; the camera and the lights moved by
+// their nodes. A scene without nodes is returned as it is.
 Scene sceneAtFrame(const Scene& scene, double frame);
 
 }  // namespace p3ds

@@ -45,6 +45,15 @@ struct LightDesc {
   glm::vec3 position{0.0f};                // point lights
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // directional: the direction the light travels
   glm::vec3 color{1.0f};                   // colour × multiplier; no distance attenuation
+  // From a .3ds: the light object's name (its keyframer node's too), and a spot light's cone
+  // (full angles, as 3ds stores them) and target point. The tracer lights a spot as a point
+  // light; the glTF carries the cone (docs/GLTF.md §7).
+  std::string name;
+  struct Spot {
+    glm::vec3 target{0.0f};
+    float hotspot_deg = 0.0f, falloff_deg = 0.0f;
+  };
+  std::optional<Spot> spot;
 };
 
 // Indexed triangle mesh, split into primitives by material. Vertices are unique per

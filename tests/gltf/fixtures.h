@@ -256,12 +256,67 @@ inline raw::File rig() {
   return f;
 }
 
+// "lamps": the cube "box" (node 0) lit by an omni "bulb" at (0, 0, 5), colour (255, 128, 0),
+// multiplier 2, and a spot "beam" at (4, 0, 0) aimed at the origin, hotspot 30°, falloff 60°.
+// The keyframer holds the box, the bulb (LIGHT_NODE_TAG, node 1, at (0, 0, 5)), the beam
+// (SPOTLIGHT_NODE_TAG, node 2, at (4, 0, 0)) and its target (L_TARGET_NODE_TAG, node 3), which
+// moves from the origin at frame 0 to (0, 4, 0) at frame 10.
+inline raw::File lamps() {
+  raw::File f = cube(0);
+  raw::Object bulb;
+  bulb.name = "bulb";
+  raw::Light omni;
+  omni.position = {0, 0, 5};
+  raw::ColorChunk orange;
+  orange.color_24 = raw::Rgb8{255, 128, 0};
+  omni.color = orange;
+  omni.multiplier = 2.0f;
+  bulb.light = omni;
+  f.objects.push_back(bulb);
+  raw::Object beam;
+  beam.name = "beam";
+  raw::Light spot;
+  spot.position = {4, 0, 0};
+  raw::ColorChunk white;
+  white.color_24 = raw::Rgb8{255, 255, 255};
+  spot.color = white;
+  spot.spot = raw::Light::Spot{{0, 0, 0}, 30.0f, 60.0f};
+  beam.light = spot;
+  f.objects.push_back(beam);
+  raw::Keyframer kf;
+  kf.segment = std::array<int32_t, 2>{0, 10};
+  kf.nodes.push_back(kfNode(0, "box", 0xFFFF, "", {0, 0, 0}, {0, 0, 0}));
+  raw::KeyframerNode b = kfNode(1, "bulb", 0xFFFF, "", {0, 0, 0}, {0, 0, 5});
+  b.tag = 0xB005;
+  b.rotation.reset();
+  b.scale.reset();
+  kf.nodes.push_back(b);
+  raw::KeyframerNode s = kfNode(2, "beam", 0xFFFF, "", {0, 0, 0}, {4, 0, 0});
+  s.tag = 0xB007;
+  s.rotation.reset();
+  s.scale.reset();
+  kf.nodes.push_back(s);
+  raw::KeyframerNode t = kfNode(3, "beam", 0xFFFF, "", {0, 0, 0}, {0, 0, 0});
+  t.tag = 0xB006;
+  t.rotation.reset();
+  t.scale.reset();
+  raw::KeyHeader at10;
+  at10.frame = 10;
+  t.position->keys.push_back({at10, glm::vec3(0, 4, 0)});
+  t.position->key_count = 2;
+  kf.nodes.push_back(t);
+  f.keyframer = raw::KeyframerHeader{5, "MAXSCENE", 10};
+  f.kfdata = kf;
+  return f;
+}
+
 inline std::vector<uint8_t> checkerPng();
 
 inline std::vector<std::pair<std::string, raw::File>> all() {
   return {{"quad.3ds", quad()},       {"cube_flat.3ds", cube(0)}, {"cube_smooth.3ds", cube(1)},
           {"axes.3ds", axes()},       {"groups.3ds", groups()},   {"phong.3ds", phong()},
-          {"library.mli", library()}, {"big.3ds", bigStrip()},    {"rig.3ds", rig()}};
+          {"library.mli", library()}, {"big.3ds", bigStrip()},    {"rig.3ds", rig()},
+          {"lamps.3ds", lamps()}};
 }
 
 namespace detail {

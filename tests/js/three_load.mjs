@@ -2,7 +2,8 @@
 // Loads every file with three.js's GLTFLoader in Node (parse from an ArrayBuffer; external
 // .bin/images are inlined as data: URIs first, since Node has no file fetch). Image decoding
 // needs a DOM and may fail here: that is tolerated (the material still loads).
-// Checks, per file: every material loads (count = materials in the JSON), and each material's
+// Checks, per file: every light loads (one per light node, with its intensity, type and cone),
+// every material loads (count = materials in the JSON), and each material's
 // base colour and opacity equal values computed here, independently of the converter:
 //  - files under OUTROOT/corpus/<path>: from lib3ds' reading of the source file
 //    (PEERS/<path with / as __>.<ext>.lib3ds.json) — linear = sRGB EOTF of the diffuse colour,
@@ -49,6 +50,7 @@ const fixtures = {
   cube_flat: { grey: [b8(128), b8(128), b8(128), 1] },
   cube_smooth: { grey: [b8(128), b8(128), b8(128), 1] },
   rig: { grey: [b8(128), b8(128), b8(128), 1] },
+  lamps: { grey: [b8(128), b8(128), b8(128), 1] },
   axes: { white: [1, 1, 1, 1] },
   groups: { A: [1, 0, 0, 1], B: [0, 1, 0, 1], C: [0, 0, 1, 1], [DEFAULT]: [grey150, grey150, grey150, 1] },
   phong: { shiny: [1, 1, 1, 0.75] },  // textured (checkerboard.png found): factor white; 25 % transparent
@@ -58,6 +60,16 @@ const fixtures = {
   // tree's outside/ folder) gives a white factor; HORSE.JPG is missing, so its colour stays.
   ship: Object.fromEntries(['hull', 'deck', 'lights', 'flag', 'crate', 'wood', 'evil'].map((n) => [n, [1, 1, 1, 1]])
     .concat([['horse', [b8(51), b8(102), b8(204), 1]]])),
+};
+
+// Fixture lights (fixtures.h lamps(), gltf/light.cpp's rule derived by hand): three's object
+// name → type, intensity (π · d² · lin(m), d from the light to the cube's centre), world position,
+// and for the spot angle = falloff / 2 = 30°, penumbra = 1 − hotspot / falloff = 0.5.
+const fixtureLights = {
+  lamps: {
+    bulb: { type: 'PointLight', intensity: Math.PI * 25 * srgb(2), at: [0, 5, 0] },
+    beamlight: { type: 'SpotLight', intensity: 16 * Math.PI, at: [4, 0, 0], angle: Math.PI / 6, penumbra: 0.5 },
+  },
 };
 
 let peerNames = null;
@@ -173,8 +185,47 @@ for (const file of files) {
     } else {
       problems.push('no expectation found (not a fixture, no lib3ds peer)');
     }
+    // KHR_lights_punctual: three makes one light per light node, with the file's intensity and,
+    // for a spot, angle = outerConeAngle and penumbra = 1 − inner/outer (its GLTFLoader's rules).
+    const jsonLights = json.extensions?.KHR_lights_punctual?.lights ?? [];
+    const lightNodes = (json.nodes ?? []).filter((n) => n.extensions?.KHR_lights_punctual);
+    const threeLights = [];
+    gltf.scene?.traverse((o) => { if (o.isLight) threeLights.push(o); });
+    if (threeLights.length !== lightNodes.length)
+      problems.push(`${threeLights.length} lights loaded, ${lightNodes.length} light nodes in the file`);
+    for (const l of threeLights) {
+      // three names a node's object after the node, reserved characters dropped.
+      const sanitized = (n) => (n ?? '').replace(/\s/g, '_').replace(/[\[\].:/]/g, '');
+      const node = lightNodes.find((n) => sanitized(n.name) === l.name);
+      const j = node ? jsonLights[node.extensions.KHR_lights_punctual.light] : null;
+      if (!j) { problems.push(`light '${l.name}' not in the file`); continue; }
+      if (!close(l.intensity, j.intensity ?? 1, 1e-9 * Math.max(1, j.intensity ?? 1)))
+        problems.push(`light '${l.name}': intensity ${l.intensity}, file ${j.intensity}`);
+      if ((j.type === 'spot') !== !!l.isSpotLight || (j.type === 'point') !== !!l.isPointLight)
+        problems.push(`light '${l.name}': type ${l.type}, file ${j.type}`);
+      if (j.type === 'spot') {
+        const outer = j.spot?.outerConeAngle ?? Math.PI / 4, inner = j.spot?.innerConeAngle ?? 0;
+        if (!close(l.angle, outer, 1e-9) || !close(l.penumbra, 1 - inner / outer, 1e-9))
+          problems.push(`light '${l.name}': angle ${l.angle}, penumbra ${l.penumbra}`);
+      }
+    }
+    const wantLights = fixtureLights[stem];
+    if (wantLights) {
+      if (threeLights.length !== Object.keys(wantLights).length) problems.push(`expected ${Object.keys(wantLights).length} lights`);
+      for (const l of threeLights) {
+        const w = wantLights[l.name];
+        if (!w) { problems.push(`no expectation for light '${l.name}'`); continue; }
+        l.updateWorldMatrix(true, false);
+        const p = l.getWorldPosition(new l.position.constructor());
+        if (l.type !== w.type || !close(l.intensity, w.intensity, 1e-5 * w.intensity) ||
+            ![p.x, p.y, p.z].every((v, k) => close(v, w.at[k], 1e-5)) ||
+            (w.angle !== undefined && (!close(l.angle, w.angle, 1e-6) || !close(l.penumbra, w.penumbra, 1e-6))))
+          problems.push(`light '${l.name}': ${l.type} intensity ${l.intensity} at ${[p.x, p.y, p.z]} angle ${l.angle} ` +
+                        `penumbra ${l.penumbra}, expected ${JSON.stringify(w)}`);
+      }
+    }
     console.log(`${problems.length ? 'FAIL' : 'ok  '} ${file}: ${mats.length} materials (${checked} colours checked), ` +
-                `${gltf.scene ? gltf.scene.children.length : 0} nodes`);
+                `${gltf.scene ? gltf.scene.children.length : 0} nodes, ${threeLights.length} lights`);
   } catch (e) {
     console.warn = silence;
     console.error = silenceErr;
