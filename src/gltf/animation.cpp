@@ -117,18 +117,11 @@ void Builder::addAnimation(const ScenePoses& poses, const std::vector<int32_t>& 
   if (at.size() < 2 || scene_.nodes.empty()) return;
   const double fps = opt_.fps;
   const size_t frames = at.size();
-  // samples[f · nodes + i]: node i's local pose at frame at[f] (one block: the frames can number a
-  // million).
-  std::vector<Pose> row;
-  poses.at(at[0], row);
-  const size_t nodes = row.size();
-  std::vector<Pose> samples;
-  samples.reserve(frames * nodes);
-  samples.insert(samples.end(), row.begin(), row.end());
-  for (size_t f = 1; f < frames; ++f) {
-    poses.at(at[f], row);
-    samples.insert(samples.end(), row.begin(), row.end());
-  }
+  // samples[f · nodes + i]: node i's local pose at frame at[f] (one block, filled in place: the
+  // poses can number hundreds of thousands).
+  const size_t nodes = poses.poseCount();
+  std::vector<Pose> samples(frames * nodes);
+  for (size_t f = 0; f < frames; ++f) poses.at(at[f], samples.data() + f * nodes);
   auto param = [&](size_t a, size_t b, size_t k) {
     return static_cast<double>(at[k] - at[a]) / static_cast<double>(at[b] - at[a]);
   };

@@ -40,7 +40,7 @@ int Builder::addLightObject(size_t i) {
     gl.color = {static_cast<double>(srgbDecode(c.r / m)), static_cast<double>(srgbDecode(c.g / m)),
                 static_cast<double>(srgbDecode(c.b / m))};
     gl.intensity = std::numbers::pi * d * d * static_cast<double>(srgbDecode(m));
-    if (!std::isfinite(gl.intensity)) gl.intensity = std::numeric_limits<float>::max();
+    if (!std::isfinite(gl.intensity)) gl.intensity = static_cast<double>(std::numeric_limits<float>::max());
   }
   gl.type = "point";
   if (L.spot) {

@@ -59,10 +59,11 @@ void Builder::addCamera() {
 
 namespace {
 
-// At most this many node poses are sampled for the animation (80 bytes each: 20 MB); past it,
-// every k-th frame. A hostile segment then costs little: the 6 KB file with a 150-million-frame
-// segment in tests/fuzz/regressions converts in 0.05 s.
+// At most this many node poses (80 bytes each: 20 MB) and frames (36 minutes at 30 fps) are
+// sampled for the animation; past either, every k-th frame. A hostile segment then costs little:
+// the 6 KB file with a 150-million-frame segment in tests/fuzz/regressions converts in 0.03 s.
 constexpr size_t kMaxAnimationPoses = size_t{1} << 18;
+constexpr size_t kMaxAnimationFrames = size_t{1} << 16;
 
 // A pose's non-default parts on a glTF node (glTF's defaults: no translation, the identity
 // rotation, unit scale).
@@ -81,9 +82,10 @@ void setPose(tinygltf::Node& node, const Pose& p) {
 void Builder::addNodes() {
   const ScenePoses poses(scene_);
   bool thinned = false;
-  const std::vector<int32_t> frames = poses.sampleFrames(kMaxAnimationPoses, &thinned);
+  const std::vector<int32_t> frames = poses.sampleFrames(kMaxAnimationPoses, kMaxAnimationFrames, &thinned);
   if (thinned)
-    diag_.warn("KFDATA", "the animation has more frames than " + std::to_string(kMaxAnimationPoses) +
+    diag_.warn("KFDATA", "the animation has more frames than " + std::to_string(kMaxAnimationFrames) +
+                             " or " + std::to_string(kMaxAnimationPoses) +
                              " node poses allow: sampled every few frames");
   std::vector<Pose> first;
   glm::dvec3 eye(0.0);

@@ -67,7 +67,7 @@ ScenePoses::ScenePoses(const Scene& scene) : scene_(scene), axes_{scene.up_axis 
   }
 }
 
-std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, bool* thinned) const {
+std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, size_t max_frames, bool* thinned) const {
   const int64_t lo = scene_.first_frame, hi = scene_.last_frame;
   *thinned = false;
   int64_t klo = INT64_MAX, khi = INT64_MIN;
@@ -91,9 +91,9 @@ std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, bool* thinned) c
   if (!moves || hi <= lo) return frames;
   const int64_t from = repeats ? lo : std::max(lo, klo), to = repeats ? hi : std::min(hi, khi);
   if (to <= from && from == lo) return frames;
-  const size_t poses = scene_.nodes.size() + aims_.size();
   const uint64_t count = static_cast<uint64_t>(std::max<int64_t>(to - from, 0)) + 1;
-  const uint64_t budget = std::max<uint64_t>(max_poses / std::max<size_t>(poses, 1), 2);
+  const uint64_t budget =
+      std::max<uint64_t>(std::min<uint64_t>(max_poses / std::max<size_t>(poseCount(), 1), max_frames), 2);
   const uint64_t step = count <= budget ? 1 : (count + budget - 2) / (budget - 1);
   *thinned = step > 1;
   for (int64_t f = from; f <= to; f += static_cast<int64_t>(step))
@@ -102,9 +102,9 @@ std::vector<int32_t> ScenePoses::sampleFrames(size_t max_poses, bool* thinned) c
   return frames;
 }
 
-void ScenePoses::at(double frame, std::vector<Pose>& out, glm::dvec3* eye) const {
+void ScenePoses::at(double frame, Pose* out, glm::dvec3* eye) const {
   const size_t n = scene_.nodes.size();
-  out.assign(n + aims_.size(), Pose{});
+  std::fill(out, out + poseCount(), Pose{});
   // The local matrices are needed only for the aimed nodes' world orientations.
   const bool aimed = !aims_.empty();
   std::vector<glm::dmat4> local(aimed ? n : 0);

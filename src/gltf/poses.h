@@ -54,15 +54,23 @@ class ScenePoses {
   const std::vector<std::pair<int, int>>& pointLights() const { return point_lights_; }
   // Whether scene light i is placed by a keyframer node (else it needs a node of its own).
   bool lightOnNode(size_t i) const { return i < light_placed_.size() && light_placed_[i]; }
-  // Local poses at `frame`: out[i] for scene node i, then out[n + j] for aim j. `eye` receives
-  // the camera's world position at that frame, in the scene's space (when it has a node).
-  void at(double frame, std::vector<Pose>& out, glm::dvec3* eye = nullptr) const;
+  // The poses at a frame: one per scene node, then one per aim.
+  size_t poseCount() const { return scene_.nodes.size() + aims_.size(); }
+  // Local poses at `frame`: out[i] for scene node i, then out[n + j] for aim j (poseCount() of
+  // them). `eye` receives the camera's world position at that frame, in the scene's space (when
+  // it has a node).
+  void at(double frame, Pose* out, glm::dvec3* eye = nullptr) const;
+  void at(double frame, std::vector<Pose>& out, glm::dvec3* eye = nullptr) const {
+    out.resize(poseCount());
+    at(frame, out.data(), eye);
+  }
 
   // The frames to sample the motion at: the segment's first frame, then every frame from the
   // first to the last key inside the segment (every frame of the segment when a track repeats);
-  // only the first frame when nothing moves. When frames × poses would pass `max_poses`, every
-  // k-th frame (and the last), k as small as keeps within it; *thinned says so.
-  std::vector<int32_t> sampleFrames(size_t max_poses, bool* thinned) const;
+  // only the first frame when nothing moves. When there would be more than `max_frames`, or
+  // frames × poseCount() would pass `max_poses`, every k-th frame (and the last), k as small as
+  // keeps within both; *thinned says so.
+  std::vector<int32_t> sampleFrames(size_t max_poses, size_t max_frames, bool* thinned) const;
 
  private:
   const Scene& scene_;

@@ -383,7 +383,8 @@ struct SceneReader {
           ld.direction = glm::vec3(minusZ);
           ld.color = color * static_cast<float>(gl.intensity / kPi);
           scene.lights.push_back(ld);
-        } else if (const std::optional<glm::vec3> c3 = color3ds(gl.extras); c3 && std::isfinite(origin.x + origin.y + origin.z)) {
+        } else if (const std::optional<glm::vec3> c3 = color3ds(gl.extras);
+                   c3 && std::isfinite(origin.x + origin.y + origin.z)) {
           // Our own point and spot lights carry 3ds Max's colour (gltf/light.cpp): the preview
           // lights them as 3ds Max did, without falloff (a spot as a point light).
           LightDesc ld;

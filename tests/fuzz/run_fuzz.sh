@@ -6,8 +6,9 @@
 # usage: tests/fuzz/run_fuzz.sh SECONDS_PER_TARGET [BUILD_DIR]
 #   BUILD_DIR defaults to <repo>/build-fuzz. Work files (new corpus units, crash artifacts,
 #   logs) go to BUILD_DIR/fuzz-work/<target>/. Set P3DS_FUZZ_TARGETS="fuzz_reader fuzz_dump"
-#   to run only some targets.
-# Exit status: 0 when every target ran its time without a crash, leak, timeout (> 10 s for
+#   to run only some targets, P3DS_FUZZ_TIMEOUT=S to call an input that runs longer than S seconds
+#   a hang (10 by default; more for long runs on a machine shared with other work).
+# Exit status: 0 when every target ran its time without a crash, leak, timeout (see above, for
 # one input), out-of-memory (> 2 GiB) or broken invariant; 1 otherwise (the artifact's path
 # is printed). For each target it prints executions, exec/s, coverage (cov: edges, ft:
 # features) and the corpus size at the end.
@@ -70,7 +71,7 @@ while read -r target dict kind; do
   rc=0
   ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1:${ASAN_OPTIONS:-}" \
   UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}" \
-    "$exe" "$t/corpus" "$seeds" -dict="$fuzzdir/$dict" -max_total_time="$secs" -timeout=10 \
+    "$exe" "$t/corpus" "$seeds" -dict="$fuzzdir/$dict" -max_total_time="$secs" -timeout="${P3DS_FUZZ_TIMEOUT:-10}" \
       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -workers=1 \
       -artifact_prefix="$t/artifacts/" >"$log" 2>&1 || rc=$?
   last="$(grep -E '^#[0-9]+' "$log" | tail -1 || true)"

@@ -172,12 +172,16 @@ TEST_F(RigTest, FpsScalesTheTimes) {
   EXPECT_NEAR(times[1], 1.0, 1e-7);
 }
 
-// A segment longer than the pose budget (2^18 poses: 5 nodes → 52,428 frames) is sampled every
-// k-th frame with a warning: 600,000 frames → k = ceil(600,000 / 52,427) = 12, and the keys at
-// frames 300,000 (a multiple of 12) and 600,000 (the last, always kept) still land exactly.
-TEST_F(RigTest, ASegmentPastThePoseBudgetIsSampledEveryFewFramesWithAWarning) {
+// A segment past the sampling budget is sampled every k-th frame with a warning (every kept key on
+// the k-frame grid), and the keys at
+// frames 300,000 (a multiple of k) and 600,000 (the last, always kept) still land exactly. The
+// budget: 2^18 poses and 2^16 frames, k = ceil(600,001 / (budget − 1)) as poses.cpp computes it:
+//  - the rig's 5 nodes: 2^18 / 5 = 52,428 frames → k = 12 (the pose budget binds);
+//  - the dummy alone: 2^16 = 65,536 frames → k = 10 (the frame budget binds).
+void expectThinnedSampling(const fs::path& in, const fs::path& out, bool dummy_only, int k) {
   raw::File f = fixtures::rig();
   f.kfdata->segment = std::array<int32_t, 2>{0, 600000};
+  if (dummy_only) f.kfdata->nodes.resize(1);
   raw::Track<glm::vec3>& p = *f.kfdata->nodes[0].position;  // the dummy "rig"
   p.keys.clear();
   for (auto [frame, v] :
@@ -188,24 +192,25 @@ TEST_F(RigTest, ASegmentPastThePoseBudgetIsSampledEveryFewFramesWithAWarning) {
   }
   p.key_count = 3;
   for (auto& n : f.kfdata->nodes) n.rotation->keys.resize(1), n.rotation->key_count = 1;
-  fixtures::writeBytes(in_, w3ds::write3ds(f));
-  ConvertOptions o;
-  const ConvertResult r = convertFile(in_, dir_ / "rig.gltf", o);
+  fixtures::writeBytes(in, w3ds::write3ds(f));
+  const ConvertResult r = convertFile(in, out, ConvertOptions{});
   ASSERT_EQ(r.code, kExitOk) << r.error;
   bool warned = false;
   for (const auto& d : r.diagnostics.items())
     warned = warned || d.message.find("sampled every few frames") != std::string::npos;
   EXPECT_TRUE(warned);
-  const testgltf::Gltf g = testgltf::load(dir_ / "rig.gltf");
+  const testgltf::Gltf g = testgltf::load(out);
   const auto& a = g.doc["animations"][0];
   ASSERT_EQ(a["channels"].size(), 1u);
   const std::vector<double> times = g.accessor(a["samplers"][0]["input"].get<int>());
   ASSERT_GE(times.size(), 3u);
   EXPECT_NEAR(times.back(), 600000.0 / 30.0, 2e-3);
+  const double half = 0.5 * k;
   for (double t : times) {
     const double frame = t * 30.0;
-    EXPECT_NEAR(std::fmod(frame + 6.0, 12.0), 6.0, 0.2)
-        << "a key off the 12-frame grid at frame " << frame;  // float times: ±0.06 frames at 20,000 s
+    EXPECT_NEAR(std::fmod(frame + half, static_cast<double>(k)), half, 0.2)
+        << "a key off the " << k << "-frame grid at frame "
+        << frame;  // float times: ±0.06 frames at 20,000 s
   }
   // The rig's node at the middle and last keys: (10, 5, 0) and (20, 0, 0) in the file's Z-up are
   // (10, 0, −5) and (20, 0, 0) in glTF's Y-up.
@@ -215,8 +220,16 @@ TEST_F(RigTest, ASegmentPastThePoseBudgetIsSampledEveryFewFramesWithAWarning) {
   for (auto [frame, expect] :
        {std::pair{300000.0, glm::dvec3(10, 0, -5)}, {600000.0, glm::dvec3(20, 0, 0)}}) {
     const glm::dvec3 at(testgltf::worldAt(g, frame / 30.0)[rig][3]);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(at[k], expect[k], 1e-3) << "frame " << frame;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(at[c], expect[c], 1e-3) << "frame " << frame;
   }
+}
+
+TEST_F(RigTest, ASegmentPastThePoseBudgetIsSampledEveryFewFramesWithAWarning) {
+  expectThinnedSampling(in_, dir_ / "rig.gltf", false, 12);
+}
+
+TEST_F(RigTest, ASegmentPastTheFrameBudgetIsSampledEveryFewFramesWithAWarning) {
+  expectThinnedSampling(in_, dir_ / "rig.gltf", true, 10);
 }
 
 // A keyframer node with an empty name that names no object, at the origin and without children,
