@@ -8,7 +8,7 @@ set_target_properties(p3ds_oiio_plugin PROPERTIES OUTPUT_NAME p3ds_oiio_plugin P
                       CXX_VISIBILITY_PRESET hidden)
 install(TARGETS p3ds_oiio_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/phong3ds)
 
-add_library(p3ds_image image.cpp png.cpp plugin.cpp convert.cpp texture.cpp)
+add_library(p3ds_image image.cpp png.cpp plugin.cpp convert.cpp texture.cpp color_difference.cpp)
 add_library(p3ds::image ALIAS p3ds_image)
 target_link_libraries(p3ds_image PUBLIC p3ds::core glm::glm PRIVATE PNG::PNG ${CMAKE_DL_LIBS} p3ds::warnings)
 # No floating-point traps are ever enabled in the project: without this GCC keeps float compares
