@@ -95,6 +95,10 @@ struct PbrApprox {
   bool blend;               // alphaMode BLEND
 };
 PbrApprox pbrApproximation(const Material& m);
+// The same values as the glTF BRDF's parameters: the material writeGltf writes for `m` when it
+// has no maps, as readGltfScene reads it back (pbrApproximation's factors; ior 1.5, the default
+// of a file without KHR_materials_ior). `phong3ds compare` shades it beside the Phong law.
+GltfPbr writtenGltfPbr(const Material& m);
 
 // sRGB EOTF (IEC 61966-2-1): display value in [0,1] → linear.
 double srgbToLinear(double c);

@@ -62,6 +62,21 @@ PbrApprox pbrApproximation(const Material& m) {
   return p;
 }
 
+GltfPbr writtenGltfPbr(const Material& m) {
+  const PbrApprox p = pbrApproximation(m);
+  GltfPbr g;
+  g.base_color = glm::vec3(p.base_color[0], p.base_color[1], p.base_color[2]);
+  g.alpha = p.base_color[3];
+  g.blend = p.blend;
+  g.metallic = p.metallic;
+  g.roughness = p.roughness;
+  g.ior = 1.5f;
+  g.specular = p.specular_factor;
+  g.specular_color = glm::vec3(p.specular_color[0], p.specular_color[1], p.specular_color[2]);
+  g.emissive = glm::vec3(p.emissive[0], p.emissive[1], p.emissive[2]);
+  return g;
+}
+
 namespace gltf {
 
 void Builder::addMaterial(size_t i) {

@@ -11,12 +11,14 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "converters/3ds2gltf/convert.h"
 #include "fixtures.h"
 #include "gltf/gltf_reader.h"
+#include "gltf/gltf_writer.h"
 #include "model/gltf_brdf.h"
 #include "reader/reader.h"
 #include "scene/default_view.h"
@@ -227,6 +229,63 @@ TEST(GltfReadScene, BrdfChoosesTheLaw) {
   std::printf("phong law from .glb vs .3ds: mean |diff| %.2e; phong vs gltf law: %.2e\n", same, other);
   EXPECT_LT(same, 2e-3);  // the same law and view (Y-up instead of Z-up: rounding only)
   EXPECT_GT(other, 10.0 * same + 5e-3);
+  fs::remove_all(dir);
+}
+
+TEST(GltfReadScene, WrittenGltfPbrIsWhatTheReaderReadsBack) {
+  // writtenGltfPbr (what `phong3ds compare` shades) must be the material a viewer gets from our
+  // file: write materials without maps, read them with the glTF law, compare field by field.
+  Scene s;
+  Material plain;
+  plain.name = "plain";
+  Material blinn = plain;
+  blinn.name = "blinn";
+  blinn.shader = Shader::Blinn;
+  blinn.diffuse = {0.8f, 0.3f, 0.1f};
+  blinn.specular = {0.2f, 0.9f, 0.4f};
+  blinn.specular_level = 2.5f;  // clamped to specularFactor 1
+  blinn.glossiness = 0.7f;
+  Material glow = plain;
+  glow.name = "glow";
+  glow.self_illum = 0.4f;
+  glow.opacity = 0.6f;  // BLEND
+  Material coloured = plain;
+  coloured.name = "coloured";
+  coloured.self_illum_color = glm::vec3(0.1f, 0.5f, 0.9f);
+  coloured.specular_level = 0.5f;
+  for (const Material* m : {&plain, &blinn, &glow, &coloured}) s.materials.push_back(*m);
+  TriMesh mesh = uvSphereMesh(glm::vec3(0.0f), 1.0f, 4, 6);
+  mesh.name = "sphere";
+  mesh.primitives.clear();
+  const uint32_t per = static_cast<uint32_t>(mesh.indices.size() / 3 / 4) * 3;
+  for (int k = 0; k < 4; ++k)
+    mesh.primitives.push_back({k, per * static_cast<uint32_t>(k),
+                               k == 3 ? static_cast<uint32_t>(mesh.indices.size()) - 3 * per : per});
+  s.meshes.push_back(mesh);
+  const fs::path dir = tempDir("written_pbr");
+  Diagnostics diag("written.gltf");
+  const GltfWriteResult wr = writeGltf(s, {}, dir / "written.gltf", GltfOptions{}, diag);
+  ASSERT_TRUE(wr.ok) << wr.error;
+  Scene back;
+  ASSERT_TRUE(readGltfScene(dir / "written.gltf", GltfLaw::Gltf, back, diag));
+  ASSERT_EQ(back.materials.size(), s.materials.size());
+  for (size_t i = 0; i < s.materials.size(); ++i) {
+    SCOPED_TRACE(s.materials[i].name);
+    ASSERT_TRUE(back.materials[i].gltf.has_value());
+    const GltfPbr& r = *back.materials[i].gltf;
+    const GltfPbr w = writtenGltfPbr(s.materials[i]);
+    EXPECT_EQ(r.base_color, w.base_color);
+    EXPECT_EQ(r.alpha, w.alpha);
+    EXPECT_EQ(r.blend, w.blend);
+    EXPECT_EQ(r.metallic, w.metallic);
+    EXPECT_EQ(r.roughness, w.roughness);
+    EXPECT_EQ(r.ior, w.ior);
+    EXPECT_EQ(r.specular, w.specular);
+    EXPECT_EQ(r.specular_color, w.specular_color);
+    EXPECT_EQ(r.emissive, w.emissive);
+  }
+  EXPECT_TRUE(writtenGltfPbr(glow).blend);
+  EXPECT_EQ(writtenGltfPbr(blinn).specular, 1.0f);
   fs::remove_all(dir);
 }
 
