@@ -1,6 +1,6 @@
 # p3ds::cli: the command-line layer both programs share (args.h: option values, range-checked
 # numbers, usage errors, diagnostics). Core only, so 3ds2gltf links nothing more for it.
-add_library(p3ds_cli args.cpp)
+add_library(p3ds_cli args.cpp file_names.cpp)
 add_library(p3ds::cli ALIAS p3ds_cli)
 target_link_libraries(p3ds_cli PUBLIC p3ds::core PRIVATE p3ds::warnings)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -13,7 +13,7 @@ endif()
 file(GLOB P3DS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(phong3ds main.cpp render_output.cpp ${P3DS_CLI_COMMANDS})
 target_link_libraries(phong3ds PRIVATE p3ds::cli p3ds::core p3ds::reader p3ds::import p3ds::model p3ds::schema p3ds::scene
-                      p3ds::image p3ds::tracer p3ds::viewer p3ds::figures p3ds::warnings)
+                      p3ds::image p3ds::tracer p3ds::gltf p3ds::viewer p3ds::figures p3ds::warnings)
 # `phong3ds bench` runs the benchmarks only when they are built (-DP3DS_BENCH=ON, the default).
 if(P3DS_BENCH)
   target_link_libraries(phong3ds PRIVATE p3ds::bench)

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/file_names.h"
 #include "cli/render_output.h"
 #include "core/diag.h"
 #include "core/heap.h"
@@ -86,12 +86,6 @@ bool parseParams(const std::string& text, json& out, std::string& err) {
     out[key] = v.is_discarded() ? json(value) : v;
   }
   return true;
-}
-
-std::string safeName(const std::string& name) {
-  std::string s;
-  for (char c : name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return s.empty() ? "unnamed" : s;
 }
 
 int run(const std::vector<std::string>& args) {
@@ -303,11 +297,11 @@ int run(const std::vector<std::string>& args) {
       return kExitWriteFailed;
     }
   } else {
-    std::map<std::string, int> used;
+    std::vector<std::string> names;
+    for (const auto& m : materials) names.push_back(m.name);
+    const std::vector<std::string> files = distinctFileNames(names);
     for (size_t i = 0; i < materials.size(); ++i) {
-      std::string name = safeName(materials[i].name);
-      if (int& count = used[name]; count++ > 0) name += "_" + std::to_string(count);
-      const std::filesystem::path path = stem + "_" + name + ext;
+      const std::filesystem::path path = stem + "_" + files[i] + ext;
       const std::string e =
           writeRender(path, results[i], renderMetadata(scenes[i], opt, results[i].stats), inputs);
       if (!e.empty()) {

@@ -14,6 +14,13 @@ float swatchCameraDistance() {
   return static_cast<float>(1.0 / std::sin(alpha));
 }
 
+bool swatchPixelOnSphere(int size, int x, int y) {
+  const double c = 0.5 * size, r = 0.45 * size;
+  const double dx = std::max(std::abs(x - c), std::abs(x + 1 - c));
+  const double dy = std::max(std::abs(y - c), std::abs(y + 1 - c));
+  return dx * dx + dy * dy <= r * r;
+}
+
 Scene swatchScene(const Material& material, const SwatchOptions& o) {
   Scene s;
   s.camera.eye = glm::vec3(0.0f, 0.0f, swatchCameraDistance());

@@ -25,6 +25,11 @@ Scene swatchScene(const Material& material, const SwatchOptions& options = {});
 // Distance from the sphere centre to the swatch camera.
 float swatchCameraDistance();
 
+// Whether pixel (x, y) (covering [x, x+1) × [y, y+1)) of a size × size swatch lies wholly inside
+// the sphere's silhouette: the circle of radius 0.45·size about the image centre (the
+// silhouette spans 90 % of the image), so every sample of the pixel sees the sphere.
+bool swatchPixelOnSphere(int size, int x, int y);
+
 // For a scene built from a .3ds file: with has_camera false, a three-quarter view (from the
 // front-right, above: direction (1, −1.25, 0.9) for Z-up, (1, 0.9, 1.25) for Y-up) fitted to the
 // bounds of all meshes so their bounding sphere fills the 35° view; without lights, a white key
