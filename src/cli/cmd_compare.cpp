@@ -37,10 +37,11 @@ constexpr const char* kHelp =
     "Writes DIR/<material>.phong.png, .gltf.png, .delta.png (the CIEDE2000 difference per pixel:\n"
     "0 black, 20 or more white, linear between) and DIR/index.html with mean, 95th percentile and\n"
     "maximum over the pixels wholly on the sphere; prints the same table on stdout. Materials\n"
-    "with maps are compared colour-only (maps off). DIR is created if missing; files of the same\n"
-    "names in it are replaced.\n"
+    "with maps are compared colour-only (maps off). DIR is created if missing; a DIR that holds\n"
+    "anything is kept unless --force (which replaces the files of the same names).\n"
     "\n"
     "  -o DIR          output folder\n"
+    "  --force         write into a DIR that is not empty\n"
     "  --size N        swatch side in pixels, 8-4096 (default 256)\n"
     "  --spp N         samples per pixel, 1-4096 (default 16)\n"
     "  --no-backlight  no back light (the slot's Backlight button off)\n"
@@ -50,7 +51,7 @@ constexpr const char* kHelp =
     "  --help          this text\n"
     "\n"
     "exit codes: 0 ok, 1 usage error, 2 unreadable or invalid input (or no materials),\n"
-    "            4 output not written\n";
+    "            4 output not written (or DIR not empty without --force)\n";
 
 // The heat map's scale: ΔE00 0 → black, ≥ kDeltaWhite → white.
 constexpr double kDeltaWhite = 20.0;
@@ -86,9 +87,8 @@ std::string page(const std::string& input, const SwatchOptions& so, const std::v
        "td.num{text-align:right;font-variant-numeric:tabular-nums}img{display:block}"
        "p{max-width:60em}small{color:#aaa}</style>\n</head>\n<body>\n";
   h += "<h1>Phong law against the glTF BRDF: " + htmlEscape(input) + "</h1>\n";
-  h += "<p>Each material's sample slot (a unit sphere filling 90 % of a " + std::to_string(so.size) + "² image, " +
-       std::to_string(so.spp) +
-       " samples per pixel, key light from the upper left front" +
+  h += "<p>Each material's sample slot (a unit sphere filling 90 % of a " + std::to_string(so.size) +
+       "² image, " + std::to_string(so.spp) + " samples per pixel, key light from the upper left front" +
        std::string(so.backlight ? ", back light from the lower right behind" : "") +
        ", ambient 0.1, background grey 0.2) rendered with 3ds Max's Phong law in display space, and with the "
        "glTF 2.0 BRDF (GGX, height-correlated Smith, Schlick Fresnel; KHR_materials_specular) on the PBR "
@@ -98,9 +98,8 @@ std::string page(const std::string& input, const SwatchOptions& so, const std::v
        "PNGs, pixel by pixel, each taken as sRGB (D65) → CIELAB. Mean, 95th percentile (nearest rank) "
        "and maximum are over the pixels wholly inside the sphere's silhouette. The ΔE image is grey: "
        "ΔE 0 is black, " +
-       fixed(kDeltaWhite, 0) +
-       " or more is white, linear between (byte = round(255 · min(ΔE, " + fixed(kDeltaWhite, 0) + ") / " +
-       fixed(kDeltaWhite, 0) +
+       fixed(kDeltaWhite, 0) + " or more is white, linear between (byte = round(255 · min(ΔE, " +
+       fixed(kDeltaWhite, 0) + ") / " + fixed(kDeltaWhite, 0) +
        ")). Materials with texture maps are compared colour-only: both renders leave every map out "
        "(marked “maps off”).</p>\n";
   h += "<table>\n<tr><th>material</th><th>mean ΔE</th><th>95th pct. ΔE</th><th>max ΔE</th>"
@@ -140,7 +139,7 @@ struct Output {
 
 int run(const std::vector<std::string>& args) {
   std::string input, out_dir;
-  bool verbose = false, quiet = false;
+  bool verbose = false, quiet = false, force = false;
   SwatchOptions so;
   int threads = 0;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -161,6 +160,8 @@ int run(const std::vector<std::string>& args) {
     } else if (a == "--threads") {
       if (!nextArg(args, i, v) || !parseInt(v, 1, 256, threads))
         return usageError("phong3ds compare", "--threads needs an integer 1-256");
+    } else if (a == "--force") {
+      force = true;
     } else if (a == "--no-backlight") {
       so.backlight = false;
     } else if (a == "-v" || a == "--verbose") {
@@ -185,13 +186,24 @@ int run(const std::vector<std::string>& args) {
   diag.append(rr.diagnostics);
   if (!rr.ok) {
     printDiagnostics("compare", diag, false);
-    if (!diag.hasErrors()) std::fprintf(stderr, "phong3ds compare: %s: not a .3ds/.mli file\n", input.c_str());
+    if (!diag.hasErrors())
+      std::fprintf(stderr, "phong3ds compare: %s: not a .3ds/.mli file\n", input.c_str());
     return kExitBadInput;
   }
   if (rr.file.materials.empty()) {
     printDiagnostics("compare", diag, quiet);
     std::fprintf(stderr, "phong3ds compare: %s: the file has no materials\n", input.c_str());
     return kExitBadInput;
+  }
+  // A folder that holds anything is another run's or the user's: kept unless --force (as
+  // `phong3ds view` keeps an existing page), checked before the renders.
+  {
+    std::error_code ec;
+    if (!force && fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec)) {
+      std::fprintf(stderr, "phong3ds compare: %s: not empty (use --force to replace its files)\n",
+                   out_dir.c_str());
+      return kExitWriteFailed;
+    }
   }
   std::vector<Row> rows(rr.file.materials.size());
   std::vector<std::string> names;
@@ -282,21 +294,22 @@ int run(const std::vector<std::string>& args) {
 
   std::printf("%8s %8s %8s  %s\n", "mean", "p95", "max", "material (CIEDE2000, Phong law vs glTF BRDF)");
   for (const Row& r : rows)
-    std::printf("%8.3f %8.3f %8.3f  %s%s\n", r.delta.mean, r.delta.p95, r.delta.max, escapeControl(r.name).c_str(),
-                r.had_maps ? " (maps off)" : "");
+    std::printf("%8.3f %8.3f %8.3f  %s%s\n", r.delta.mean, r.delta.p95, r.delta.max,
+                escapeControl(r.name).c_str(), r.had_maps ? " (maps off)" : "");
   if (verbose && !quiet) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr,
-                 "phong3ds compare: %zu material(s), 2 renders each at %d² %d spp, render %.2f s on %d threads, "
-                 "total %.2f s, %zu files in %s\n",
-                 rows.size(), so.size, so.spp, render_s, used_threads, total, out.written.size() + 1,
-                 out_dir.c_str());
+    std::fprintf(
+        stderr,
+        "phong3ds compare: %zu material(s), 2 renders each at %d² %d spp, render %.2f s on %d threads, "
+        "total %.2f s, %zu files in %s\n",
+        rows.size(), so.size, so.spp, render_s, used_threads, total, out.written.size() + 1, out_dir.c_str());
   }
   return kExitOk;
 }
 
-const Registrar kCompare{Command{
-    "compare", "each material's swatch with the Phong law and the glTF BRDF, CIEDE2000 maps and a table", run}};
+const Registrar kCompare{
+    Command{"compare",
+            "each material's swatch with the Phong law and the glTF BRDF, CIEDE2000 maps and a table", run}};
 
 }  // namespace
 }  // namespace p3ds::cli

@@ -7,8 +7,8 @@ namespace p3ds::cli {
 std::string safeFileName(const std::string& name) {
   std::string s;
   for (char c : name) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                      c == '_';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
     s += keep ? c : '_';
   }
   return s.empty() ? "unnamed" : s;

@@ -50,9 +50,7 @@ Lab labFromLinearSrgb(glm::dvec3 c) {
 
 Lab labFromSrgb(glm::dvec3 d) { return labFromLinearSrgb({decode(d.x), decode(d.y), decode(d.z)}); }
 
-Lab labFromSrgb8(uint8_t r, uint8_t g, uint8_t b) {
-  return labFromSrgb({r / 255.0, g / 255.0, b / 255.0});
-}
+Lab labFromSrgb8(uint8_t r, uint8_t g, uint8_t b) { return labFromSrgb({r / 255.0, g / 255.0, b / 255.0}); }
 
 double deltaE2000(const Lab& x, const Lab& y) {
   // (2)–(5): C*, the mean chroma, G, a', C', h'.

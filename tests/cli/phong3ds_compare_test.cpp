@@ -1,7 +1,8 @@
 // phong3ds compare FILE.3ds -o DIR as a user runs it, on a .3ds the test writes: every file is
 // there, the page's numbers are the CIEDE2000 statistics recomputed here from the two PNGs it
 // wrote, the ΔE image follows the stated scale, a pure-diffuse grey differs between the laws,
-// and bad input or an unwritable DIR fail with one line and leave no folder behind.
+// bad input or an unwritable DIR fail with one line and leave no folder behind, and a DIR that
+// is not empty is kept unless --force.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -216,6 +217,38 @@ TEST(CliPhong3dsCompare, BadInputFailsWithOneLineAndNoFolder) {
                 t.dir / "e"),
             4);
   EXPECT_EQ(fs::file_size(file), 3u);
+
+  // A DIR holding anything is kept unless --force; with it, the files of the same names are
+  // replaced and the others left.
+  const fs::path full = t.dir / "full";
+  fs::create_directories(full);
+  fixtures::writeBytes(full / "mine.txt", {7});
+  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + full.string() + "' --size 16 --spp 1", t.dir / "o",
+                t.dir / "e"),
+            4);
+  EXPECT_NE(text(t.dir / "e").find("--force"), std::string::npos);
+  EXPECT_FALSE(fs::exists(full / "index.html"));
+  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + full.string() + "' --size 16 --spp 1 --force",
+                t.dir / "o", t.dir / "e"),
+            0);
+  EXPECT_TRUE(fs::exists(full / "index.html"));
+  EXPECT_TRUE(fs::exists(full / "plain.delta.png"));
+  EXPECT_EQ(fs::file_size(full / "mine.txt"), 1u);
+
+  // A write that fails half-way (plain.gltf.png is a folder here): exit 4, and the files this
+  // run had written are gone again — no partial set, no page.
+  const fs::path half = t.dir / "half";
+  fs::create_directories(half / "plain.gltf.png");
+  fixtures::writeBytes(half / "plain.gltf.png" / "x", {1});
+  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + half.string() + "' --size 16 --spp 1 --force",
+                t.dir / "o", t.dir / "e"),
+            4);
+  const std::string e = text(t.dir / "e");
+  EXPECT_NE(e.find("plain.gltf.png"), std::string::npos) << e;
+  EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
+  EXPECT_FALSE(fs::exists(half / "plain.phong.png"));
+  EXPECT_FALSE(fs::exists(half / "index.html"));
+  EXPECT_TRUE(fs::exists(half / "plain.gltf.png" / "x"));
 }
 
 TEST(CliPhong3dsCompare, HelpListsOutputsAndExitCodes) {
