@@ -20,7 +20,7 @@ std::vector<std::string> distinctFileNames(const std::vector<std::string>& names
   for (const auto& n : names) {
     const std::string base = safeFileName(n);
     std::string name = base;
-    for (int k = 1; used.count(name) != 0; ++k) name = base + "_" + std::to_string(k);
+    for (int k = 2; used.count(name) != 0; ++k) name = base + "_" + std::to_string(k);
     used.insert(name);
     out.push_back(name);
   }

@@ -10,7 +10,7 @@ namespace p3ds::cli {
 // or control character reaches a path); "" becomes "unnamed".
 std::string safeFileName(const std::string& name);
 
-// safeFileName of each name, made distinct in order: a result already given gets "_1", "_2", …
+// safeFileName of each name, made distinct in order: a result already given gets "_2", "_3", …
 // (the first count that gives an unused name).
 std::vector<std::string> distinctFileNames(const std::vector<std::string>& names);
 

@@ -16,10 +16,10 @@ TEST(FileNames, UnsafeBytesBecomeUnderscores) {
 
 TEST(FileNames, DistinctInOrder) {
   EXPECT_EQ(distinctFileNames({"a", "b"}), (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(distinctFileNames({"a b", "a/b", "a_b"}), (std::vector<std::string>{"a_b", "a_b_1", "a_b_2"}));
+  EXPECT_EQ(distinctFileNames({"a b", "a/b", "a_b"}), (std::vector<std::string>{"a_b", "a_b_2", "a_b_3"}));
   // A suffixed name that another material already holds is passed over.
-  EXPECT_EQ(distinctFileNames({"a", "a_1", "a"}), (std::vector<std::string>{"a", "a_1", "a_2"}));
-  EXPECT_EQ(distinctFileNames({"", ""}), (std::vector<std::string>{"unnamed", "unnamed_1"}));
+  EXPECT_EQ(distinctFileNames({"a", "a_2", "a"}), (std::vector<std::string>{"a", "a_2", "a_3"}));
+  EXPECT_EQ(distinctFileNames({"", ""}), (std::vector<std::string>{"unnamed", "unnamed_2"}));
 }
 
 }  // namespace
