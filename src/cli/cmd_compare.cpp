@@ -21,6 +21,7 @@
 #include "import/material.h"
 #include "reader/reader.h"
 #include "scene/default_view.h"
+#include "schema/json_text.h"
 #include "tracer/render.h"
 
 namespace p3ds::cli {
@@ -78,15 +79,16 @@ std::string rgbText(glm::vec3 c) {
   return buf;
 }
 
+// The page is UTF-8: names that are not are read as Latin-1 (schema/json_text.h), as in JSON.
 std::string page(const std::string& input, const SwatchOptions& so, const std::vector<Row>& rows) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<title>phong3ds compare: " + htmlEscape(input) + "</title>\n";
+  h += "<title>phong3ds compare: " + htmlEscape(jsonText(input)) + "</title>\n";
   h += "<style>body{font-family:sans-serif;background:#222;color:#ddd;margin:1.5em}"
        "table{border-collapse:collapse}td,th{border:1px solid #555;padding:4px 8px;vertical-align:middle}"
        "td.num{text-align:right;font-variant-numeric:tabular-nums}img{display:block}"
        "p{max-width:60em}small{color:#aaa}</style>\n</head>\n<body>\n";
-  h += "<h1>Phong law against the glTF BRDF: " + htmlEscape(input) + "</h1>\n";
+  h += "<h1>Phong law against the glTF BRDF: " + htmlEscape(jsonText(input)) + "</h1>\n";
   h += "<p>Each material's sample slot (a unit sphere filling 90 % of a " + std::to_string(so.size) +
        "² image, " + std::to_string(so.spp) + " samples per pixel, key light from the upper left front" +
        std::string(so.backlight ? ", back light from the lower right behind" : "") +
@@ -106,7 +108,7 @@ std::string page(const std::string& input, const SwatchOptions& so, const std::v
        "<th>Phong law</th><th>glTF BRDF</th><th>ΔE (0–" +
        fixed(kDeltaWhite, 0) + ")</th></tr>\n";
   for (const Row& r : rows) {
-    h += "<tr data-file=\"" + htmlEscape(r.file) + "\"><td class=\"name\">" + htmlEscape(r.name);
+    h += "<tr data-file=\"" + htmlEscape(r.file) + "\"><td class=\"name\">" + htmlEscape(jsonText(r.name));
     if (r.had_maps) h += "<br><small>maps off</small>";
     h += "<br><small>base " + rgbText(r.pbr.base_color) + ", roughness " + fixed(r.pbr.roughness, 3) +
          ", specular " + fixed(r.pbr.specular, 3) + "</small></td>";

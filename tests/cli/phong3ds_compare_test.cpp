@@ -71,7 +71,7 @@ raw::File compareFixture() {
   red.shin2pct = raw::Percent{raw::Percent::Kind::Int, 90, 0};
   red.shading = 3;
   f.materials.push_back(red);
-  f.materials.push_back(fixtures::colorMaterial("../a/b", {40, 90, 200}));
+  f.materials.push_back(fixtures::colorMaterial("../a/b\xE9", {40, 90, 200}));  // Latin-1 é
   raw::Material mapped = fixtures::colorMaterial("mapped", {120, 160, 60});
   raw::MapBlock tex;
   tex.chunk_id = 0xA200;
@@ -114,11 +114,13 @@ TEST(CliPhong3dsCompare, TableIsTheDeltaEOfTheWrittenImages) {
                 t.dir / "stdout", t.dir / "stderr"),
             0)
       << text(t.dir / "stderr");
-  const std::vector<PageRow> rows = pageRows(text(dir / "index.html"));
+  const std::string html = text(dir / "index.html");
+  EXPECT_NE(html.find("<td class=\"name\">../a/b\xC3\xA9<br>"), std::string::npos);  // UTF-8 é
+  const std::vector<PageRow> rows = pageRows(html);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].file, "plain");
   EXPECT_EQ(rows[1].file, "shiny_red");
-  EXPECT_EQ(rows[2].file, "___a_b");
+  EXPECT_EQ(rows[2].file, "___a_b_");
   EXPECT_EQ(rows[3].file, "mapped");
   EXPECT_FALSE(rows[0].maps_off);
   EXPECT_TRUE(rows[3].maps_off);
