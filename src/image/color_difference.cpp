@@ -3,6 +3,7 @@
 #include "image/color_difference.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace p3ds {
@@ -50,7 +51,15 @@ Lab labFromLinearSrgb(glm::dvec3 c) {
 
 Lab labFromSrgb(glm::dvec3 d) { return labFromLinearSrgb({decode(d.x), decode(d.y), decode(d.z)}); }
 
-Lab labFromSrgb8(uint8_t r, uint8_t g, uint8_t b) { return labFromSrgb({r / 255.0, g / 255.0, b / 255.0}); }
+Lab labFromSrgb8(uint8_t r, uint8_t g, uint8_t b) {
+  // decode(v/255) of every byte, computed once (the values labFromSrgb takes).
+  static const std::array<double, 256> lin = [] {
+    std::array<double, 256> t{};
+    for (size_t i = 0; i < t.size(); ++i) t[i] = decode(static_cast<double>(i) / 255.0);
+    return t;
+  }();
+  return labFromLinearSrgb({lin[r], lin[g], lin[b]});
+}
 
 double deltaE2000(const Lab& x, const Lab& y) {
   // (2)–(5): C*, the mean chroma, G, a', C', h'.
@@ -129,9 +138,12 @@ bool deltaEImages(const ImageF& x, const ImageF& y, const std::vector<uint8_t>* 
   for (size_t i = 0; i < n; ++i) {
     const float* p = &x.rgb[3 * i];
     const float* q = &y.rgb[3 * i];
-    const Lab lx = labFromSrgb8(toByte(p[0]), toByte(p[1]), toByte(p[2]));
-    const Lab ly = labFromSrgb8(toByte(q[0]), toByte(q[1]), toByte(q[2]));
-    const double d = deltaE2000(lx, ly);
+    const uint8_t bx[3] = {toByte(p[0]), toByte(p[1]), toByte(p[2])};
+    const uint8_t by[3] = {toByte(q[0]), toByte(q[1]), toByte(q[2])};
+    // Equal bytes (the background, clipped white) are 0 without the formula.
+    const double d = (bx[0] == by[0] && bx[1] == by[1] && bx[2] == by[2])
+                         ? 0.0
+                         : deltaE2000(labFromSrgb8(bx[0], bx[1], bx[2]), labFromSrgb8(by[0], by[1], by[2]));
     r.delta[i] = d;
     if (mask && !(*mask)[i]) continue;
     counted.push_back(d);
