@@ -14,6 +14,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/srgb.h"
 #include "gltf/builder.h"
 #include "gltf/poses.h"
 #include "model/gltf_brdf.h"

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/srgb.h"
 #include "gltf/builder.h"
 #include "model/shading.h"
 #include "schema/phong_json.h"
@@ -21,11 +22,7 @@ using nlohmann::json;
 
 namespace p3ds {
 
-double srgbToLinear(double c) {
-  if (!(c > 0.0)) return 0.0;
-  if (c >= 1.0) return 1.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
+double srgbToLinear(double c) { return c >= 1.0 ? 1.0 : srgbDecode(c); }
 
 double roughnessFromBlinnExponent(double n_B) {
   if (!(n_B > 0.0) || !std::isfinite(n_B)) return 1.0;

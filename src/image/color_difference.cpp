@@ -6,18 +6,16 @@
 #include <array>
 #include <cmath>
 
+#include "core/srgb.h"
+
 namespace p3ds {
 namespace {
 
 constexpr double kPiD = 3.14159265358979323846;
 constexpr double kDeg = kPiD / 180.0;
 
-// IEC 61966-2-1 EOTF of one display value in [0,1].
-double decode(double c) {
-  if (!(c > 0.0)) return 0.0;
-  if (c >= 1.0) return 1.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
+// The sRGB EOTF (core/srgb.h) of one display value, clamped to [0, 1].
+double decode(double c) { return c >= 1.0 ? 1.0 : srgbDecode(c); }
 
 // CIE 15 f(t): the cube root above (6/29)³, its tangent line below.
 double labF(double t) {

@@ -123,18 +123,6 @@ GltfFastValue gltfBrdfFast(const GltfFast& g, glm::vec3 N, glm::vec3 L, glm::vec
   return out;
 }
 
-float srgbEncode(float c) {
-  if (!(c > 0.0f)) return 0.0f;
-  if (c <= 0.0031308f) return 12.92f * c;
-  return 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
 glm::vec3 srgbEncode(glm::vec3 c) { return {srgbEncode(c.x), srgbEncode(c.y), srgbEncode(c.z)}; }
-
-float srgbDecode(float c) {
-  if (!(c > 0.0f)) return 0.0f;
-  if (c <= 0.04045f) return c / 12.92f;
-  return std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
 
 }  // namespace p3ds

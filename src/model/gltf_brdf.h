@@ -19,6 +19,7 @@
 // smaller than α² at low roughness).
 #include <glm/vec3.hpp>
 
+#include "core/srgb.h"
 #include "model/material.h"
 
 namespace p3ds {
@@ -76,12 +77,8 @@ struct GltfFastValue {
 };
 GltfFastValue gltfBrdfFast(const GltfFast& g, glm::vec3 N, glm::vec3 L, glm::vec3 V);
 
-// Display encoding of a linear value (IEC 61966-2-1 sRGB OETF), channel by channel; ≤ 0 → 0,
-// values above 1 are encoded by the same curve (EXR keeps them). What a glTF viewer writes to an
-// sRGB framebuffer.
-float srgbEncode(float linear);
+// Display encoding of a linear colour (core/srgb.h, channel by channel; values above 1 are
+// encoded by the same curve, EXR keeps them): what a glTF viewer writes to an sRGB framebuffer.
 glm::vec3 srgbEncode(glm::vec3 linear);
-// Its inverse (the EOTF): display value → linear.
-float srgbDecode(float display);
 
 }  // namespace p3ds
