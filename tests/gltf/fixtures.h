@@ -286,20 +286,17 @@ inline raw::File lamps() {
   raw::Keyframer kf;
   kf.segment = std::array<int32_t, 2>{0, 10};
   kf.nodes.push_back(kfNode(0, "box", 0xFFFF, "", {0, 0, 0}, {0, 0, 0}));
-  raw::KeyframerNode b = kfNode(1, "bulb", 0xFFFF, "", {0, 0, 0}, {0, 0, 5});
-  b.tag = 0xB005;
-  b.rotation.reset();
-  b.scale.reset();
-  kf.nodes.push_back(b);
-  raw::KeyframerNode s = kfNode(2, "beam", 0xFFFF, "", {0, 0, 0}, {4, 0, 0});
-  s.tag = 0xB007;
-  s.rotation.reset();
-  s.scale.reset();
-  kf.nodes.push_back(s);
-  raw::KeyframerNode t = kfNode(3, "beam", 0xFFFF, "", {0, 0, 0}, {0, 0, 0});
-  t.tag = 0xB006;
-  t.rotation.reset();
-  t.scale.reset();
+  // A light or light-target node: a position track only (3ds keeps no rotation for them).
+  auto lightNode = [](uint16_t id, const std::string& name, uint16_t tag, glm::vec3 pos) {
+    raw::KeyframerNode n = kfNode(id, name, 0xFFFF, "", {0, 0, 0}, pos);
+    n.tag = tag;
+    n.rotation.reset();
+    n.scale.reset();
+    return n;
+  };
+  kf.nodes.push_back(lightNode(1, "bulb", 0xB005, {0, 0, 5}));
+  kf.nodes.push_back(lightNode(2, "beam", 0xB007, {4, 0, 0}));
+  raw::KeyframerNode t = lightNode(3, "beam", 0xB006, {0, 0, 0});
   raw::KeyHeader at10;
   at10.frame = 10;
   t.position->keys.push_back({at10, glm::vec3(0, 4, 0)});
