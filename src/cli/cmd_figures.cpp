@@ -14,9 +14,11 @@ const char* kHelp =
     "usage: phong3ds figures -o DIR [options]\n"
     "\n"
     "Renders the figures of \"Illumination models: Phong analysis\" into DIR: labelled strips\n"
-    "fig1.png and fig4.png-fig7.png (each panel alone in figN/, figure 1 also as EXR), the cos^n plot\n"
-    "fig2.svg and fig2.png, the parameter table fig3.html and fig3.md, the scene files rendered\n"
-    "(scenes/), and index.html showing them all. Existing files of the same names are replaced.\n"
+    "fig1.png, fig4.png-fig7.png and fig9.png (each panel alone in figN/, figure 1 also as EXR),\n"
+    "figure 9's error maps fig9_error.png (per-vertex and per-pixel lighting of tessellated spheres\n"
+    "against the analytic sphere), the cos^n plot fig2.svg and fig2.png, the parameter table\n"
+    "fig3.html and fig3.md, the scene files rendered (scenes/), and index.html showing them all.\n"
+    "Existing files of the same names are replaced.\n"
     "\n"
     "options:\n"
     "  -o, --output DIR   output folder (created if missing)\n"
@@ -73,8 +75,9 @@ int run(const std::vector<std::string>& args) {
         size_t end = v.find(',', start);
         if (end == std::string::npos) end = v.size();
         int n = 0;
-        if (!parseInt(v.substr(start, end - start), 1, 7, n))
-          return usageError("phong3ds figures", "--only: '" + v + "' is not a list of figure numbers 1..7");
+        if (!parseInt(v.substr(start, end - start), 1, 99, n) || !p3ds::figures::findFigure(n))
+          return usageError("phong3ds figures",
+                            "--only: '" + v + "' is not a list of figure numbers (1-7, 9)");
         opt.only.push_back(n);
         start = end + 1;
       }

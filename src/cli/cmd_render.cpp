@@ -46,6 +46,11 @@ constexpr const char* kHelp =
     "  --brdf phong|gltf  glTF input: the law of a material that carries both extras.phong and PBR\n"
     "                     (default phong; a material without extras.phong always takes gltf)\n"
     "  --no-shadows       no shadow rays\n"
+    "  --shading pixel|vertex\n"
+    "                     where meshes are lit (overrides the scene's \"shading\"; default pixel):\n"
+    "                     at every hit, or at the vertices with the colour interpolated across\n"
+    "                     each triangle (Gouraud, as fixed-function OpenGL); spheres and boxes\n"
+    "                     are always lit per pixel\n"
     "  --force-two-sided  draw both sides of every surface (3ds Max's \"Force 2-Sided\"); by\n"
     "                     default a surface whose material is not 2-sided is seen from its\n"
     "                     front only, as 3ds Max renders it (flipped or open meshes show holes)\n"
@@ -67,6 +72,7 @@ int run(const std::vector<std::string>& args) {
   bool verbose = false, quiet = false, no_shadows = false, force_two_sided = false;
   std::vector<std::filesystem::path> texture_dirs;
   std::optional<GltfLaw> law;
+  std::optional<Shading> shading;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string& out) { return nextArg(args, i, out); };
@@ -103,6 +109,10 @@ int run(const std::vector<std::string>& args) {
       if (!value(v) || (v != "phong" && v != "gltf"))
         return usageError("phong3ds render", "--brdf needs phong or gltf");
       law = v == "gltf" ? GltfLaw::Gltf : GltfLaw::Phong;
+    } else if (a == "--shading") {
+      if (!value(v) || (v != "pixel" && v != "vertex"))
+        return usageError("phong3ds render", "--shading needs pixel or vertex");
+      shading = v == "vertex" ? Shading::Vertex : Shading::Pixel;
     } else if (a == "--no-shadows") {
       no_shadows = true;
     } else if (a == "--force-two-sided") {
@@ -188,6 +198,7 @@ int run(const std::vector<std::string>& args) {
     scene.image.height = height;
   }
   if (no_shadows) scene.shadows = false;
+  if (shading) scene.shading = *shading;
 
   RenderOptions opt;
   opt.threads = threads;

@@ -9,12 +9,14 @@ namespace p3ds {
 ImageMetadata renderMetadata(const Scene& scene, const RenderOptions& options, const RenderStats& stats) {
   char secs[32];
   std::snprintf(secs, sizeof secs, "%.6f", stats.seconds);
-  return {{"Software", std::string("phong3ds ") + P3DS_VERSION},
-          {"phong3ds:version", P3DS_VERSION},
-          {"phong3ds:spp", std::to_string(scene.image.spp)},
-          {"phong3ds:seed", std::to_string(options.seed)},
-          {"phong3ds:render_seconds", secs},
-          {"phong3ds:threads", std::to_string(stats.threads)}};
+  ImageMetadata meta = {{"Software", std::string("phong3ds ") + P3DS_VERSION},
+                        {"phong3ds:version", P3DS_VERSION},
+                        {"phong3ds:spp", std::to_string(scene.image.spp)},
+                        {"phong3ds:seed", std::to_string(options.seed)},
+                        {"phong3ds:render_seconds", secs},
+                        {"phong3ds:threads", std::to_string(stats.threads)}};
+  if (scene.shading == Shading::Vertex) meta.push_back({"phong3ds:shading", "vertex"});
+  return meta;
 }
 
 std::vector<std::filesystem::path> termPaths(const std::string& prefix, const std::string& ext) {

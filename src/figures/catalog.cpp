@@ -1,5 +1,6 @@
-// The figure catalogue: the seven figures of "Illumination models: Phong analysis" (González
-// Montaña, 2007; docs/MODEL.md §1), with our panel choices (docs/MODEL.md §14, samples/figures/*/*.json).
+// The figure catalogue: the figures of "Illumination models: Phong analysis" (González
+// Montaña, 2007; docs/MODEL.md §1), with our panel choices (docs/MODEL.md §14, samples/figures/*/*.json), and
+// figure 9, drawn from the paper's conclusion (per-vertex against per-pixel lighting).
 #include "figures/catalog.h"
 
 #include <cstdio>
@@ -111,6 +112,36 @@ std::vector<FigureDef> build() {
       char file[64];
       std::snprintf(file, sizeof file, "fig7/soften_%03d.json", pct);
       f.panels.push_back({file, std::string("Soften ") + text, pct / 100.0});
+    }
+    out.push_back(std::move(f));
+  }
+  {
+    FigureDef f{9,
+                "fig9",
+                FigureKind::Strip,
+                "Figure 9: per-vertex and per-pixel lighting",
+                "Per-vertex lighting (Gouraud: the law evaluated at the vertices and the colour "
+                "interpolated across each triangle, as fixed-function OpenGL lit) beside per-pixel "
+                "lighting, on UV spheres of 8 x 16, 16 x 32 and 64 x 128 facets (rings x segments), and "
+                "the analytic sphere lit per pixel (first panel). Material of figure 6 at glossiness 50 "
+                "(n = 32, Specular Level 100 %); shadows off. Per vertex, the highlight at the coarse "
+                "tessellations is dimmed and displaced toward the vertex nearest its peak, and the "
+                "facets show in the shading; per pixel, the same meshes come far closer (their normals are "
+                "interpolated, their hit points lie on the facets) and differ most along their polygonal "
+                "outline. The second row maps the difference from the "
+                "analytic render (grey = 4 x the largest channel difference in display values; blue: "
+                "pixels not fully covered by both, left out); the table gives the mean absolute "
+                "difference and the highlight's peak: its value and its angle from the analytic peak.",
+                {}};
+    f.panels.push_back({"fig9/analytic.json", "Analytic sphere, per pixel", 0});
+    for (const auto& [rings, segments] : {std::pair{8, 16}, std::pair{16, 32}, std::pair{64, 128}}) {
+      char stem[64], label[64];
+      std::snprintf(stem, sizeof stem, "fig9/uv%03dx%03d_", rings, segments);
+      const double facets = static_cast<double>(rings) * segments;
+      std::snprintf(label, sizeof label, "%dx%d per vertex", rings, segments);
+      f.panels.push_back({std::string(stem) + "vertex.json", label, facets});
+      std::snprintf(label, sizeof label, "%dx%d per pixel", rings, segments);
+      f.panels.push_back({std::string(stem) + "pixel.json", label, facets});
     }
     out.push_back(std::move(f));
   }

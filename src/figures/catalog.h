@@ -17,13 +17,13 @@ namespace p3ds::figures {
 struct PanelDef {
   std::string scene;  // path relative to samples/figures, e.g. "fig5/level_200.json"
   std::string label;  // caption under the panel, e.g. "Specular Level 200 %"
-  double value = 0;   // the parameter the figure varies (level %, glossiness, soften; 0 if none)
+  double value = 0;   // the parameter the figure varies (level %, glossiness, soften, facets; 0 if none)
 };
 
 enum class FigureKind { Strip, Plot, Table };
 
 struct FigureDef {
-  int number = 0;  // the paper's figure number, 1–7
+  int number = 0;  // figure number: the paper's 1–7; 9 from its conclusion (per-vertex lighting)
   std::string id;  // "fig5": folder of the scene files and output file stem
   FigureKind kind = FigureKind::Strip;
   std::string title;             // short heading
@@ -31,7 +31,7 @@ struct FigureDef {
   std::vector<PanelDef> panels;  // strips only
 };
 
-// Figures 1–7 in order.
+// Figures 1–7 and 9 in order.
 const std::vector<FigureDef>& figureCatalog();
 // The figure with this number, or nullptr.
 const FigureDef* findFigure(int number);

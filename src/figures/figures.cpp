@@ -11,11 +11,13 @@
 
 #include "core/atomic_file.h"
 #include "core/file.h"
+#include "core/html_text.h"
 #include "core/progress.h"
 #include "figures/checker.h"
 #include "figures/gallery.h"
 #include "figures/plot.h"
 #include "figures/rasterize.h"
+#include "figures/shading_error.h"
 #include "figures/strip.h"
 #include "figures/tables.h"
 #include "scene/scene_json.h"
@@ -59,6 +61,58 @@ struct Writer {
     }
   }
 };
+
+// Figure 9's second row and table: each mesh panel against the analytic one (panel 0,
+// figures/shading_error.h). Writes fig9/<stem>_error.png and fig9_error.png; "" or the reason
+// the strip could not be drawn.
+std::string writeShadingErrors(const FigureDef& fig, const std::vector<PanelImages>& panels, const Scene& ref,
+                               const fs::path& out, Writer& w, GallerySection& sec) {
+  if (panels.size() != fig.panels.size() || ref.objects.empty() ||
+      ref.objects[0].type != ObjectDesc::Type::Sphere)
+    return "figure 9 needs the analytic sphere as its first panel";
+  const ObjectDesc& sphere = ref.objects[0];
+  std::vector<ImageF> maps;
+  std::vector<std::string> labels;
+  std::ostringstream table;
+  table << "<table class=\"p3ds-fig9\">\n<thead><tr><th>panel</th><th>pixels compared</th>"
+           "<th>mean |&Delta;| (display)</th><th>max |&Delta;|</th><th>peak specular</th>"
+           "<th>peak position error</th></tr></thead>\n<tbody>\n";
+  for (size_t i = 0; i < panels.size(); ++i) {
+    ImageF map;
+    const ShadingError e = compareShading(panels[0], panels[i], ref.camera, sphere.center, sphere.radius,
+                                          i > 0 ? &map : nullptr);
+    char row[512];
+    std::snprintf(
+        row, sizeof row,
+        "<tr><td>%s</td><td>%ld</td><td>%.4f</td><td>%.3f</td><td>%.3f</td><td>%.1f&deg;</td></tr>\n",
+        htmlEscape(fig.panels[i].label).c_str(), e.pixels, e.mean_abs, e.max_abs, e.peak_value,
+        e.peak_error_deg);
+    table << row;
+    if (i == 0) continue;
+    const std::string stem = panelStem(fig.panels[i]) + "_error";
+    const fs::path png = out / fig.id / (stem + ".png");
+    w.check(writePng(png, map,
+                     {{"phong3ds:figure", "9"},
+                      {"phong3ds:error_map", "4 x max channel |panel - analytic| in display values"}}),
+            png);
+    sec.links.push_back({fig.id + "/" + stem + ".png", fig.panels[i].label + " error map (PNG)"});
+    char label[64];
+    std::snprintf(label, sizeof label, "%s %.4f", fig.panels[i].label.c_str(), e.mean_abs);
+    labels.emplace_back(label);
+    maps.push_back(std::move(map));
+  }
+  table << "</tbody>\n</table>\n";
+  ImageF strip;
+  if (auto e = composeStrip(maps, labels, "Figure 9: difference from the analytic sphere, mean |d|", strip);
+      !e.empty())
+    return e;
+  const fs::path strip_png = out / (fig.id + "_error.png");
+  w.check(writePng(strip_png, strip, {{"phong3ds:figure", "9"}}), strip_png);
+  sec.images.push_back(
+      GalleryImage{fig.id + "_error.png", "Figure 9: error maps", strip.width, strip.height});
+  sec.html += table.str();
+  return {};
+}
 
 }  // namespace
 
@@ -174,6 +228,8 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
     std::vector<std::string> labels;
     GallerySection sec{fig.id, fig.title, fig.caption, {}, {}, {}};
     Scene live_scene;  // the middle panel's scene, for the live panel (figures 5–7)
+    Scene ref_scene;   // figure 9: the analytic sphere's scene, the reference of the error maps
+    std::vector<PanelImages> fig9_panels;
     for (const auto& p : fig.panels) {
       Scene scene;
       const fs::path scene_dir = out / "scenes" / sceneFolder(p);
@@ -204,6 +260,10 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
       }
       sec.links.push_back({"scenes/" + p.scene, p.label + " (scene file)"});
       if (&p == &fig.panels[fig.panels.size() / 2]) live_scene = scene;
+      if (fig.number == 9) {
+        if (&p == &fig.panels.front()) ref_scene = scene;
+        fig9_panels.push_back(img);
+      }
       finals.push_back(std::move(img.total));
       labels.push_back(p.label);
     }
@@ -221,6 +281,13 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
       sec.images.push_back({"scenes/fig4/checker.png", "The generated checker texture", checker.width,
                             checker.height, checker.width / 2});
       sec.links.push_back({"scenes/fig4/checker.png", "checker texture (generated)"});
+    }
+    if (fig.number == 9) {
+      std::string err = writeShadingErrors(fig, fig9_panels, ref_scene, out, w, sec);
+      if (!err.empty()) {
+        diag.error(fig.id + "_error.png", err);
+        return kExitUnsupported;
+      }
     }
     // Figures 5–7 sweep one parameter: a live panel (viewer/) lets the reader drag it.
     static const char* const kSwept[] = {"specular_level", "glossiness", "soften"};

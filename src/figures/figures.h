@@ -3,7 +3,9 @@
 //
 // DIR receives (each file written whole or not at all, core/atomic_file.h):
 //   index.html                     every figure with its caption (relative links only)
-//   fig1.png fig4.png … fig7.png   labelled strips (panels + captions drawn by OpenImageIO)
+//   fig1.png fig4.png … fig7.png, fig9.png   labelled strips (panels + captions drawn by OpenImageIO)
+//   fig9_error.png, fig9/<panel>_error.png   figure 9's error maps against the analytic sphere
+//                                  (figures/shading_error.h; their numbers in index.html's table)
 //   fig1/<panel>.png, fig1/<panel>.exr, fig4/…   each panel alone (EXR: float, before the clamp;
 //                                  written for figure 1, whose panels must add up)
 //   fig2.svg, fig2.png             the cos^n θ plot (PNG by rsvg-convert or headless Chromium)
@@ -29,7 +31,7 @@ struct FiguresOptions {
   int threads = 0;                   // 0: all hardware threads
   int panel_size = 0;                // > 0: longer image side of every panel, aspect kept (quick runs)
   int spp = 0;                       // > 0: samples per pixel of every panel
-  std::vector<int> only;             // figure numbers to make; empty: all seven
+  std::vector<int> only;             // figure numbers to make; empty: all of them
   bool quiet = false;
 };
 
@@ -62,6 +64,7 @@ void overrideImage(Scene& scene, int size, int spp);
 struct PanelImages {
   ImageF total;                       // the scene's selected terms summed, unclamped
   ImageF ambient, diffuse, specular;  // each term alone, unclamped (background 0)
+  std::vector<float> coverage;        // per pixel, the fraction of samples that hit a surface
 };
 
 // Renders with the tracer (src/tracer). Returns "" on success.

@@ -24,6 +24,7 @@ std::string renderPanel(const Scene& scene, int threads, PanelImages& out) {
   out.ambient = std::move(rr.ambient);
   out.diffuse = std::move(rr.diffuse);
   out.specular = std::move(rr.specular);
+  out.coverage = std::move(rr.coverage);
   return {};
 }
 

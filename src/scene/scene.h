@@ -21,6 +21,12 @@ namespace p3ds {
 
 enum class UpAxis { Y, Z };
 
+// Where the tracer evaluates the law on a triangle mesh (docs/MODEL.md §16): at every hit (Pixel,
+// Phong shading), or at the vertices with the result interpolated across each triangle (Vertex,
+// Gouraud shading, as fixed-function OpenGL lit). Spheres and boxes have no vertices: always per
+// pixel.
+enum class Shading { Pixel, Vertex };
+
 struct CameraDesc {
   glm::vec3 eye{0.0f, 0.0f, 4.0f};
   glm::vec3 target{0.0f};
@@ -108,6 +114,7 @@ struct Scene {
   ImageDesc image;
   glm::vec3 ambient{0.0f};  // scene ambient light (display RGB)
   bool shadows = true;
+  Shading shading = Shading::Pixel;  // meshes only
   bool term_ambient = true, term_diffuse = true, term_specular = true;
   std::vector<LightDesc> lights;  // empty from a .3ds without lights: the tracer adds a key light
   std::vector<Material> materials;

@@ -11,6 +11,7 @@
 #include "core/file.h"
 #include "reader/reader.h"
 #include "scene/from3ds.h"
+#include "scene/mesh_shapes.h"
 #include "schema/json_checks.h"
 #include "schema/phong_json.h"
 
@@ -239,11 +240,23 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
   scene.up_axis = UpAxis::Y;
   scene.source_dir = base_dir.string();
   if (!c.object(doc, "(document)")) return false;
-  c.keys(doc, "", {"camera", "image", "ambient", "shadows", "terms", "lights", "materials", "objects"});
+  c.keys(doc, "",
+         {"camera", "image", "ambient", "shadows", "shading", "terms", "lights", "materials", "objects"});
   if (doc.contains("camera")) readCamera(c, doc["camera"], scene.camera);
   if (doc.contains("image")) readImage(c, doc["image"], scene.image);
   if (doc.contains("ambient")) c.vec3(doc["ambient"], "ambient", scene.ambient, 0.0, 1e6);
   if (doc.contains("shadows")) c.boolean(doc["shadows"], "shadows", scene.shadows);
+  if (doc.contains("shading")) {
+    std::string s;
+    if (c.string(doc["shading"], "shading", s)) {
+      if (s == "pixel")
+        scene.shading = Shading::Pixel;
+      else if (s == "vertex")
+        scene.shading = Shading::Vertex;
+      else
+        c.error("shading", "unknown shading \"" + s + "\" (expected \"pixel\" or \"vertex\")");
+    }
+  }
   if (doc.contains("terms")) {
     const json& t = doc["terms"];
     if (!t.is_array() || t.empty()) {
@@ -325,11 +338,31 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
         ObjectDesc od;
         if (type == "sphere") {
           od.type = ObjectDesc::Type::Sphere;
-          c.keys(o, where, {"type", "center", "radius", "material"});
+          c.keys(o, where, {"type", "center", "radius", "material", "tessellation"});
           if (o.contains("center")) c.vec3(o["center"], where + ".center", od.center);
           if (o.contains("radius")) c.number(o["radius"], where + ".radius", od.radius, 0.0, 1e15, true);
           od.material = materialFor(o, where);
-          scene.objects.push_back(od);
+          if (!o.contains("tessellation")) {
+            scene.objects.push_back(od);
+            continue;
+          }
+          // A UV-sphere mesh in place of the analytic sphere.
+          const json& t = o["tessellation"];
+          int rings = 0, segments = 0;
+          if (!t.is_array() || t.size() != 2) {
+            c.error(where + ".tessellation",
+                    "expected [rings, segments], got " +
+                        (t.is_array() ? "an array of " + std::to_string(t.size()) : Checker::typeName(t)));
+          } else if (c.integer(t[0], where + ".tessellation[0]", rings, 2, 1024) &&
+                     c.integer(t[1], where + ".tessellation[1]", segments, 3, 2048) && c.ok()) {
+            TriMesh mesh = uvSphereMesh(od.center, od.radius, rings, segments);
+            mesh.primitives[0].material = od.material;
+            ObjectDesc mo;
+            mo.type = ObjectDesc::Type::Mesh;
+            mo.mesh = static_cast<int>(scene.meshes.size());
+            scene.meshes.push_back(std::move(mesh));
+            scene.objects.push_back(mo);
+          }
         } else if (type == "box") {
           od.type = ObjectDesc::Type::Box;
           c.keys(o, where, {"type", "center", "size", "rotation_deg", "material"});

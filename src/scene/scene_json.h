@@ -9,11 +9,14 @@
 //             background: [r,g,b] ≥ 0, checker: bool}                      default ImageDesc
 //   ambient  [r,g,b] ≥ 0 (scene ambient light)                             default 0
 //   shadows  bool                                                           default true
+//   shading  "pixel" | "vertex" (meshes lit per hit, or per vertex: Gouraud)  default "pixel"
 //   terms    subset of ["ambient", "diffuse", "specular"] (≥ 1 entry)       default all three
 //   lights   [{type: "point"|"directional", position | direction: [x,y,z] (direction non-zero),
 //              color: [r,g,b] ≥ 0 (default white), multiplier: number ≥ 0 (default 1)}]
 //   materials {name: extras.phong object (schema/phong_json.h; missing keys → 3ds Max defaults)}
-//   objects  [{type: "sphere", center, radius > 0, material},
+//   objects  [{type: "sphere", center, radius > 0, material,
+//              tessellation: [rings 2…1024, segments 3…2048] (optional: the sphere as a UV-sphere
+//              triangle mesh, scene/mesh_shapes.h uvSphereMesh, in place of the analytic one)},
 //             {type: "box", center, size > 0, rotation_deg (X then Y then Z), material},
 //             {type: "3ds", file, material?, up: "z"|"y" (default "z": the file's Z-up is turned
 //              into the scene's Y-up, (x, y, z) → (x, z, −y)), offset: [x,y,z], scale: > 0}]

@@ -1,9 +1,9 @@
 # tracer: the previewer (render.h), along its pipeline: camera → sampler → intersect (scalar) and
 # packet (the SIMD path) → integrator (per-hit shading), over the prepared_scene, driven by
 # renderer (Renderer, render()); adaptive sampling (adaptive.h); Embree meshes (embree_*);
-# texture maps (surface_maps).
+# texture maps (surface_maps); per-vertex lighting of meshes (vertex_lighting).
 add_library(p3ds_tracer camera.cpp sampler.cpp intersect.cpp packet.cpp integrator.cpp prepared_scene.cpp
-            renderer.cpp adaptive.cpp embree_accel.cpp surface_maps.cpp)
+            renderer.cpp adaptive.cpp embree_accel.cpp surface_maps.cpp vertex_lighting.cpp)
 add_library(p3ds::tracer ALIAS p3ds_tracer)
 target_link_libraries(p3ds_tracer PUBLIC p3ds::core p3ds::image p3ds::model glm::glm Threads::Threads
                       PRIVATE ${CMAKE_DL_LIBS} p3ds::warnings)

@@ -11,6 +11,7 @@
 #include "model/shading_fast.h"
 #include "tracer/prepared_scene.h"
 #include "tracer/surface_maps.h"
+#include "tracer/vertex_lighting.h"
 
 namespace p3ds::tracer {
 
@@ -177,7 +178,11 @@ SampleOut shadeHit(const PreparedScene& P, const Ray& ray, const Hit& h, float p
     }
   }
   LightAccum acc;
-  if (P.light_loop) {
+  if (P.light_loop && h.kind == Kind::Mesh && !P.vertex_light.empty()) {
+    // Gouraud (tracer/vertex_lighting.h): the vertices' light sums, interpolated.
+    acc = vertexLightAt(P.vertex_light, h.mh.mesh, h.mh.triangle, h.mh.u, h.mh.v,
+                        seesBack(P.scene->meshes[h.mh.mesh], h.mh.triangle, h.mh.u, h.mh.v, s.N));
+  } else if (P.light_loop) {
     for (const auto& light : P.lights) {
       const glm::vec3 L = light.point ? light.p - s.P : light.p;
       // Lights behind the shading normal contribute nothing (docs/MODEL.md §2, step 1): no shadow ray.

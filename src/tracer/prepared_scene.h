@@ -16,6 +16,7 @@
 #include "tracer/geometry.h"
 #include "tracer/render.h"
 #include "tracer/surface_maps.h"
+#include "tracer/vertex_lighting.h"
 
 namespace p3ds::tracer {
 
@@ -65,6 +66,9 @@ struct PreparedScene {
   float footprint_per_t = 0.0f;  // world size of one sample's footprint per unit distance
   TextureCache textures;
   bool any_maps = false;  // some material has a bound map: UVs are computed
+  // Scene::shading = Vertex with meshes and lights: the light sums at every vertex
+  // (tracer/vertex_lighting.h), which shadeHit() interpolates on mesh hits.
+  VertexLighting vertex_light;
 };
 
 // The material of slot `material` (the default material for a slot that is not one of the
