@@ -36,11 +36,12 @@ TEST(Pipeline, WritesEveryFigureAndAGalleryThatLinksOnlyExistingFiles) {
   const int rc = runFigures(opt, stats, diag);
   for (const auto& d : diag.items()) std::printf("%s\n", d.str().c_str());
   ASSERT_EQ(rc, kExitOk);
-  EXPECT_EQ(stats.panels, 4 + 5 + 6 + 6 + 5);
+  EXPECT_EQ(stats.panels, 4 + 5 + 6 + 6 + 5 + 7);
   const fs::path& o = opt.out_dir;
-  for (const char* f : {"index.html", "fig1.png", "fig2.svg", "fig3.html", "fig3.md", "fig4.png", "fig5.png",
-                        "fig6.png", "fig7.png", "fig1/all.exr", "fig1/ambient.png", "fig5/level_200.png",
-                        "scenes/fig4/checker.png", "scenes/fig7/soften_060.json"})
+  for (const char* f :
+       {"index.html", "fig1.png", "fig2.svg", "fig3.html", "fig3.md", "fig4.png", "fig5.png", "fig6.png",
+        "fig7.png", "fig9.png", "fig9_error.png", "fig9/uv008x016_vertex_error.png", "fig1/all.exr",
+        "fig1/ambient.png", "fig5/level_200.png", "scenes/fig4/checker.png", "scenes/fig7/soften_060.json"})
     EXPECT_TRUE(fs::is_regular_file(o / f)) << f;
   if (!stats.rasterizer.empty()) {
     EXPECT_TRUE(fs::is_regular_file(o / "fig2.png"));

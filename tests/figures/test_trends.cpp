@@ -2,12 +2,15 @@
 // same scene files: longer side 128 px, 4 samples per pixel).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
 #include <numbers>
 
 #include "figures/catalog.h"
+#include "figures/shading_error.h"
+#include "scene/mesh_shapes.h"
 #include "support.h"
 #include "tracer/render.h"
 
@@ -157,6 +160,114 @@ TEST(Fig7Trend, SoftenFadesTheTerminatorNotTheCentre) {
     const double d = std::hypot(cx[i] - cx[0], cy[i] - cy[0]);
     EXPECT_LE(d, 5.0) << "soften step " << i;
   }
+}
+
+// Figure 9, per-vertex (Gouraud) against per-pixel lighting of UV spheres, each against the
+// analytic sphere (panel 0). What the figure claims, with the expected values derived here:
+// - Phong's highlight peaks where R·V = 1, i.e. where N bisects L and V: N* is the fixed point
+//   of N = normalize(L + normalize(E − N)) on the unit sphere (the law's maximum, lobe 1).
+// - Under Gouraud the specular term is linear across each triangle, so its maximum is at a
+//   vertex: the vertex v* where the law's lobe (R·V)^n is largest (computed by hand from the
+//   mesh's vertices). The highlight's peak moves from N* to v* and drops to level·Ks·lobe(v*).
+// - Linear interpolation is second order: its error shrinks ~16× when the facets shrink 4×.
+//   The test asks for at least 4× (what a first-order method would give) from 16×32 to 64×128,
+//   and for every per-pixel render to be closer than the per-vertex one of the same mesh.
+TEST(Fig9Trend, GouraudErrorFallsWithTessellationAndItsHighlightMovesToAVertex) {
+  constexpr int kSize9 = 128;
+  const FigureDef* fig = findFigure(9);
+  ASSERT_NE(fig, nullptr);
+  ASSERT_EQ(fig->panels.size(), 7u);
+  std::vector<PanelImages> img(7);
+  std::vector<Scene> scenes(7);
+  for (size_t i = 0; i < 7; ++i) img[i] = renderCatalogPanel(9, i, kSize9, kSpp, &scenes[i]);
+  const Scene& ref = scenes[0];
+  ASSERT_EQ(ref.objects.size(), 1u);
+  ASSERT_EQ(ref.objects[0].type, ObjectDesc::Type::Sphere);
+  ASSERT_EQ(ref.lights.size(), 1u);
+  const glm::dvec3 C(ref.objects[0].center);
+  const double radius = ref.objects[0].radius;
+  ASSERT_EQ(C, glm::dvec3(0.0));
+  ASSERT_EQ(radius, 1.0);
+  const glm::dvec3 E(ref.camera.eye), L = -glm::normalize(glm::dvec3(ref.lights[0].direction));
+  const Material& m = ref.materials[0];
+  const double n = std::exp2(10.0 * double{m.glossiness}),
+               ks = double{m.specular_level} * double{m.specular.x};
+  auto lobe = [&](glm::dvec3 N, glm::dvec3 P) {  // docs/MODEL.md §2 at a point P with normal N
+    const glm::dvec3 V = glm::normalize(E - P);
+    const double nl = glm::dot(N, L);
+    if (nl <= 0) return 0.0;
+    double c = std::max(glm::dot(2.0 * nl * N - L, V), 0.0);
+    const double soften = m.soften;
+    if (nl < soften) c *= (nl / soften) * (2.0 - nl / soften);
+    return std::pow(c, n);
+  };
+  glm::dvec3 Ns = glm::normalize(L + glm::normalize(E));
+  for (int k = 0; k < 100; ++k) Ns = glm::normalize(L + glm::normalize(E - Ns));
+  EXPECT_NEAR(lobe(Ns, Ns), 1.0, 1e-9);
+  // One pixel's angle on the sphere at N*: its footprint at distance |E − N*| over the
+  // sphere's foreshortening N*·V.
+  const double dist = glm::length(E - Ns);
+  const double px_world =
+      dist * 2.0 * std::tan(double{ref.camera.fov_deg} * std::numbers::pi / 360.0) / kSize9;
+  const double px_deg = px_world / (radius * glm::dot(Ns, glm::normalize(E - Ns))) * 180.0 / std::numbers::pi;
+  const double tol = 2.5 * px_deg;
+  auto angleDeg = [](glm::dvec3 a, glm::dvec3 b) {
+    return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180.0 /
+           std::numbers::pi;
+  };
+
+  ShadingError e[7];
+  for (size_t i = 0; i < 7; ++i)
+    e[i] = compareShading(img[0], img[i], ref.camera, ref.objects[0].center, ref.objects[0].radius, nullptr);
+  // The analytic render peaks at N*.
+  EXPECT_LE(angleDeg(e[0].peak_dir, Ns), tol);
+  EXPECT_NEAR(e[0].peak_value, ks, 0.02 * ks);
+
+  const int tess[3][2] = {{8, 16}, {16, 32}, {64, 128}};
+  for (int t = 0; t < 3; ++t) {
+    const ShadingError& ev = e[1 + 2 * t];
+    const ShadingError& ep = e[2 + 2 * t];
+    const TriMesh mesh = uvSphereMesh(glm::vec3(0.0f), 1.0f, tess[t][0], tess[t][1]);
+    glm::dvec3 vbest(0.0);
+    double lbest = -1;
+    for (size_t k = 0; k < mesh.positions.size(); ++k) {
+      const double l = lobe(glm::dvec3(mesh.normals[k]), glm::dvec3(mesh.positions[k]));
+      if (l > lbest) lbest = l, vbest = glm::dvec3(mesh.positions[k]);
+    }
+    const double shift = angleDeg(vbest, Ns);
+    std::printf(
+        "fig9 %3dx%-3d per vertex: mean |d| %.5f, peak %.3f at %.1f deg from N* (best vertex: %.1f deg, "
+        "lobe %.3f -> %.3f); per pixel: mean |d| %.5f, peak %.3f at %.1f deg\n",
+        tess[t][0], tess[t][1], ev.mean_abs, ev.peak_value, angleDeg(ev.peak_dir, Ns), shift, lbest,
+        ks * lbest, ep.mean_abs, ep.peak_value, angleDeg(ep.peak_dir, Ns));
+    // Gouraud's peak is the best vertex, with that vertex's value (a pixel's samples around it a
+    // little less: ≥ 90 %).
+    EXPECT_LE(angleDeg(ev.peak_dir, vbest), tol) << tess[t][0];
+    EXPECT_LE(ev.peak_value, ks * lbest + 1e-4) << tess[t][0];
+    EXPECT_GE(ev.peak_value, 0.9 * ks * lbest) << tess[t][0];
+    // Per pixel, the mesh's highlight stays at N* (its normals are interpolated).
+    EXPECT_LE(angleDeg(ep.peak_dir, Ns), tol) << tess[t][0];
+    EXPECT_LT(ep.mean_abs, ev.mean_abs) << tess[t][0];
+  }
+  // At the coarsest tessellation the highlight is displaced and dimmed: the best vertex lies
+  // more than the measuring tolerance from N*, and its lobe is below half the peak.
+  {
+    const TriMesh mesh = uvSphereMesh(glm::vec3(0.0f), 1.0f, 8, 16);
+    double lbest = -1;
+    glm::dvec3 vbest(0.0);
+    for (size_t k = 0; k < mesh.positions.size(); ++k) {
+      const double l = lobe(glm::dvec3(mesh.normals[k]), glm::dvec3(mesh.positions[k]));
+      if (l > lbest) lbest = l, vbest = glm::dvec3(mesh.positions[k]);
+    }
+    EXPECT_GT(angleDeg(e[1].peak_dir, Ns), angleDeg(vbest, Ns) - tol);
+    EXPECT_GT(angleDeg(vbest, Ns), tol);
+    EXPECT_LT(e[1].peak_value, 0.5 * e[0].peak_value);
+  }
+  // The per-vertex error falls as the tessellation grows, at least first-order from 16×32 to
+  // 64×128; the finest mesh lit per pixel is closer than the coarsest lit per vertex.
+  EXPECT_GT(e[1].mean_abs, e[3].mean_abs);
+  EXPECT_GT(e[3].mean_abs, 4.0 * e[5].mean_abs);
+  EXPECT_LT(e[6].mean_abs, e[1].mean_abs);
 }
 
 }  // namespace
