@@ -89,6 +89,44 @@ TEST(CliPhong3ds, RenderSceneJsonAndTerms) {
   EXPECT_EQ(readPng(t.dir / "f.png").at(16, 16), img.at(16, 16));
 }
 
+// --shading: per pixel is the default and what "pixel" gives; "vertex" lights the tessellated
+// sphere per vertex (other pixels, metadata phong3ds:shading) and overrides the scene's key.
+TEST(CliPhong3ds, RenderShadingPixelOrVertex) {
+  Tmp t;
+  const std::string scene = R"({
+    "camera": {"eye": [0, 0, 4], "fov_deg": 35},
+    "image": {"width": 40, "height": 40, "spp": 1},
+    "lights": [{"type": "directional", "direction": [1, -1, -1]}],
+    "materials": {"g": {"diffuse": [0.1, 0.55, 0.1], "specular_level": 1, "glossiness": 0.5}},
+    "objects": [{"type": "sphere", "material": "g", "tessellation": [8, 16]}]})";
+  ASSERT_EQ(writeFileAtomic(t.dir / "s.json", scene), "");
+  std::string vertex_scene = scene;
+  vertex_scene.insert(1, R"("shading": "vertex",)");
+  ASSERT_EQ(writeFileAtomic(t.dir / "v.json", vertex_scene), "");
+  const std::string in = (t.dir / "s.json").string();
+  ASSERT_EQ(run("render " + in + " -o " + (t.dir / "d.png").string()), 0);
+  ASSERT_EQ(run("render " + in + " --shading pixel -o " + (t.dir / "p.png").string()), 0);
+  ASSERT_EQ(run("render " + in + " --shading vertex -o " + (t.dir / "v.png").string()), 0);
+  ASSERT_EQ(run("render " + (t.dir / "v.json").string() + " -o " + (t.dir / "sv.png").string()), 0);
+  ASSERT_EQ(
+      run("render " + (t.dir / "v.json").string() + " --shading pixel -o " + (t.dir / "sp.png").string()), 0);
+  ImageMetadata meta_d, meta_v;
+  const ImageF d = readPng(t.dir / "d.png", &meta_d), v = readPng(t.dir / "v.png", &meta_v);
+  EXPECT_EQ(readPng(t.dir / "p.png").rgb, d.rgb);
+  EXPECT_EQ(readPng(t.dir / "sp.png").rgb, d.rgb);
+  EXPECT_EQ(readPng(t.dir / "sv.png").rgb, v.rgb);
+  EXPECT_NE(v.rgb, d.rgb);
+  auto has = [](const ImageMetadata& m, const std::string& k, const std::string& val) {
+    for (const auto& [key, value] : m)
+      if (key == k && value == val) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(meta_v, "phong3ds:shading", "vertex"));
+  EXPECT_FALSE(has(meta_d, "phong3ds:shading", "vertex"));
+  EXPECT_EQ(run("render " + in + " --shading flat -o " + (t.dir / "x.png").string()), 1);
+  EXPECT_EQ(run("render " + in + " --shading -o " + (t.dir / "x.png").string()), 1);
+}
+
 TEST(CliPhong3ds, ExitCodes) {
   Tmp t;
   const std::string out = (t.dir / "o.png").string();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <string>
 
 namespace p3ds {
@@ -128,7 +129,38 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{R"({"objects": [{"type": "box", "radius": 1}]})", "objects[0].radius"},
         Bad{R"({"objects": [{"type": "3ds", "file": "../x.3ds"}]})", "objects[0].file"},
         Bad{R"({"objects": [{"type": "3ds", "file": "missing.3ds"}]})", "objects[0].file"},
+        Bad{R"({"shading": "flat"})", "shading"}, Bad{R"({"shading": true})", "shading"},
+        Bad{R"({"objects": [{"type": "sphere", "tessellation": [8]}]})", "objects[0].tessellation"},
+        Bad{R"({"objects": [{"type": "sphere", "tessellation": [1, 16]}]})", "objects[0].tessellation[0]"},
+        Bad{R"({"objects": [{"type": "sphere", "tessellation": [8, 2.5]}]})", "objects[0].tessellation[1]"},
         Bad{R"({"objects": {}})", "objects"}));
+
+// "shading" and a sphere's "tessellation": the sphere becomes scene/mesh_shapes.h's UV sphere
+// (rings + 1)·(segments + 1) vertices, 2·rings·segments − 2·segments triangles, on its centre
+// and radius with the sphere's material; without the keys the scene is lit per pixel.
+TEST(SceneJson, ShadingAndATessellatedSphere) {
+  Scene s;
+  Diagnostics diag;
+  ASSERT_TRUE(sceneFromJsonText(R"({"shading": "vertex", "materials": {"m": {}}, "objects": [
+      {"type": "sphere", "center": [1, 2, 3], "radius": 2, "material": "m", "tessellation": [4, 6]}]})",
+                                ".", s, diag));
+  EXPECT_EQ(s.shading, Shading::Vertex);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].type, ObjectDesc::Type::Mesh);
+  ASSERT_EQ(s.meshes.size(), 1u);
+  const TriMesh& m = s.meshes[0];
+  EXPECT_EQ(m.positions.size(), 5u * 7u);
+  EXPECT_EQ(m.indices.size(), 3u * (2 * 4 * 6 - 2 * 6));
+  ASSERT_EQ(m.primitives.size(), 1u);
+  EXPECT_EQ(m.primitives[0].material, 0);
+  for (const auto& p : m.positions) EXPECT_NEAR(glm::length(p - glm::vec3(1, 2, 3)), 2.0f, 1e-5f);
+  Scene d;
+  ASSERT_TRUE(sceneFromJsonText(R"({"objects": [{"type": "sphere"}]})", ".", d, diag));
+  EXPECT_EQ(d.shading, Shading::Pixel);
+  EXPECT_EQ(d.objects[0].type, ObjectDesc::Type::Sphere);
+  ASSERT_TRUE(sceneFromJsonText(R"({"shading": "pixel"})", ".", d, diag));
+  EXPECT_EQ(d.shading, Shading::Pixel);
+}
 
 TEST(SceneJson, InvalidJsonSaysWhere) {
   Scene s;
