@@ -21,7 +21,7 @@ namespace p3ds {
 
 enum class UpAxis { Y, Z };
 
-// Where the tracer evaluates the law on a triangle mesh (docs/MODEL.md §16): at every hit (Pixel,
+// Where the tracer evaluates the law on a triangle mesh (docs/MODEL.md §17): at every hit (Pixel,
 // Phong shading), or at the vertices with the result interpolated across each triangle (Vertex,
 // Gouraud shading, as fixed-function OpenGL lit). Spheres and boxes have no vertices: always per
 // pixel.

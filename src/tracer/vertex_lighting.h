@@ -1,6 +1,6 @@
 #pragma once
 // Per-vertex lighting (Scene::shading = Shading::Vertex; Gouraud shading, as fixed-function
-// OpenGL lit; docs/MODEL.md §16): the light sums of the law (model/shading.h LightAccum: Σ (N·L)·C
+// OpenGL lit; docs/MODEL.md §17): the light sums of the law (model/shading.h LightAccum: Σ (N·L)·C
 // and Σ lobe·C) evaluated once per render setup at every vertex of every mesh, and interpolated
 // at a hit with its barycentric coordinates. The hit's material colours, level, opacity and
 // texture maps then apply per pixel in finish(): for a material without maps this is the vertex
