@@ -62,7 +62,7 @@ ImageF stripGolden(int number);
 std::string fig2Golden(ImageF& out);
 std::string fig3Golden();
 // The figures with a golden strip image.
-inline constexpr int kStripGoldens[] = {1, 4, 5, 6, 7};
+inline constexpr int kStripGoldens[] = {1, 4, 5, 6, 7, 9};
 
 // Compares `actual` with golden/<name>.png under `tol`; on a mismatch writes the actual image
 // to $TMPDIR/<name>.actual.png. Never writes the golden (scripts/update_goldens.sh does).

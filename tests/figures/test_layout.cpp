@@ -51,19 +51,26 @@ TEST(Checker, AlternatesTiles) {
   EXPECT_EQ(white, 256u * 128u / 2u);
 }
 
-TEST(Catalog, FiguresOneToSevenWithSpec5Panels) {
+TEST(Catalog, FiguresOneToSevenAndNineWithSpec5Panels) {
   const auto& cat = figureCatalog();
-  ASSERT_EQ(cat.size(), 7u);
-  for (int i = 0; i < 7; ++i) EXPECT_EQ(cat[i].number, i + 1);
-  EXPECT_EQ(findFigure(1)->panels.size(), 4u);
-  EXPECT_EQ(findFigure(4)->panels.size(), 5u);
-  const std::vector<double> levels = {0, 25, 50, 100, 200, 500}, gloss = {0, 10, 25, 50, 75, 100},
-                            soften = {0, 0.1, 0.3, 0.6, 1.0};
   auto values = [](int n) {
     std::vector<double> v;
     for (const auto& p : findFigure(n)->panels) v.push_back(p.value);
     return v;
   };
+  ASSERT_EQ(cat.size(), 8u);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(cat[i].number, i + 1);
+  EXPECT_EQ(cat[7].number, 9);
+  EXPECT_EQ(findFigure(8), nullptr);
+  // Figure 9: the analytic reference, then each tessellation per vertex and per pixel (value:
+  // its facet count rings × segments).
+  const std::vector<double> facets = {0, 128, 128, 512, 512, 8192, 8192};
+  EXPECT_EQ(values(9), facets);
+  EXPECT_EQ(findFigure(9)->panels[1].scene, "fig9/uv008x016_vertex.json");
+  EXPECT_EQ(findFigure(1)->panels.size(), 4u);
+  EXPECT_EQ(findFigure(4)->panels.size(), 5u);
+  const std::vector<double> levels = {0, 25, 50, 100, 200, 500}, gloss = {0, 10, 25, 50, 75, 100},
+                            soften = {0, 0.1, 0.3, 0.6, 1.0};
   EXPECT_EQ(values(5), levels);
   EXPECT_EQ(values(6), gloss);
   EXPECT_EQ(values(7), soften);
