@@ -353,8 +353,8 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
             c.error(where + ".tessellation",
                     "expected [rings, segments], got " +
                         (t.is_array() ? "an array of " + std::to_string(t.size()) : Checker::typeName(t)));
-          } else if (c.integer(t[0], where + ".tessellation[0]", rings, 2, 1024) &&
-                     c.integer(t[1], where + ".tessellation[1]", segments, 3, 2048) && c.ok()) {
+          } else if (c.integer(t[0], where + ".tessellation[0]", rings, 2, 512) &&
+                     c.integer(t[1], where + ".tessellation[1]", segments, 3, 1024) && c.ok()) {
             TriMesh mesh = uvSphereMesh(od.center, od.radius, rings, segments);
             mesh.primitives[0].material = od.material;
             ObjectDesc mo;

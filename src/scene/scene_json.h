@@ -15,7 +15,7 @@
 //              color: [r,g,b] ≥ 0 (default white), multiplier: number ≥ 0 (default 1)}]
 //   materials {name: extras.phong object (schema/phong_json.h; missing keys → 3ds Max defaults)}
 //   objects  [{type: "sphere", center, radius > 0, material,
-//              tessellation: [rings 2…1024, segments 3…2048] (optional: the sphere as a UV-sphere
+//              tessellation: [rings 2…512, segments 3…1024] (optional: the sphere as a UV-sphere
 //              triangle mesh, scene/mesh_shapes.h uvSphereMesh, in place of the analytic one)},
 //             {type: "box", center, size > 0, rotation_deg (X then Y then Z), material},
 //             {type: "3ds", file, material?, up: "z"|"y" (default "z": the file's Z-up is turned
