@@ -133,7 +133,7 @@ bool prepareScene(const Scene& scene, const RenderOptions& options, PreparedScen
   }
   P.shadows = scene.shadows && P.light_loop && anythingCanOcclude(scene);
   if (scene.shading == Shading::Vertex && P.has_meshes && P.light_loop)
-    buildVertexLighting(P, options.force_two_sided, P.vertex_light, diag);
+    buildVertexLighting(P, P.vertex_light, diag);
   P.packet = P.fast && !P.any_maps && !P.shadows && !options.terms;
   for (const auto& m : P.mats)
     if (m.pm.opacity < 1.0f || m.gltf) P.packet = false;  // the packet path shades the Phong law only

@@ -75,8 +75,7 @@ VertexSums sumsAt(const PreparedScene& P, const MaterialRuntime& mr, const Prepa
 
 }  // namespace
 
-void buildVertexLighting(const PreparedScene& P, bool force_two_sided, VertexLighting& out,
-                         Diagnostics& diag) {
+void buildVertexLighting(const PreparedScene& P, VertexLighting& out, Diagnostics& diag) {
   const Scene& scene = *P.scene;
   out.meshes.assign(scene.meshes.size(), {});
   uint32_t rejected = 0;
@@ -90,10 +89,8 @@ void buildVertexLighting(const PreparedScene& P, bool force_two_sided, VertexLig
     std::vector<Slot> slots;
     std::vector<uint32_t> last_slot(normals ? m.positions.size() : 0, std::numeric_limits<uint32_t>::max());
     ml.corner_slot.resize(tris * 3);
-    bool two_sided = false;
     for (size_t t = 0; t < tris; ++t) {
       const int mat = tri_mat[t];
-      if (force_two_sided || !oneSidedMaterial(scene, mat)) two_sided = true;
       glm::vec3 face(0.0f);
       if (!normals) {
         const glm::vec3 p0 = m.positions[m.indices[t * 3]], p1 = m.positions[m.indices[t * 3 + 1]],
@@ -121,7 +118,7 @@ void buildVertexLighting(const PreparedScene& P, bool force_two_sided, VertexLig
       }
     }
     ml.front.resize(slots.size());
-    if (two_sided) ml.back.resize(slots.size());
+    ml.back.resize(slots.size());
     for (size_t i = 0; i < slots.size(); ++i) {
       const Slot& s = slots[i];
       const MaterialRuntime& mr = (s.material >= 0 && static_cast<size_t>(s.material) < P.mats.size())
@@ -138,7 +135,7 @@ void buildVertexLighting(const PreparedScene& P, bool force_two_sided, VertexLig
         }
       }
       ml.front[i] = sumsAt(P, mr, *pm, s.P, s.N, rejected);
-      if (two_sided) ml.back[i] = sumsAt(P, mr, *pm, s.P, -s.N, rejected);
+      ml.back[i] = sumsAt(P, mr, *pm, s.P, -s.N, rejected);
     }
   }
   if (rejected > 0)
@@ -149,7 +146,7 @@ void buildVertexLighting(const PreparedScene& P, bool force_two_sided, VertexLig
 LightAccum vertexLightAt(const VertexLighting& vl, unsigned mesh, unsigned tri, float u, float v, bool back) {
   LightAccum acc;
   const MeshVertexLight& ml = vl.meshes[mesh];
-  const std::vector<VertexSums>& sums = back && !ml.back.empty() ? ml.back : ml.front;
+  const std::vector<VertexSums>& sums = back ? ml.back : ml.front;
   const size_t c = size_t{tri} * 3;
   const VertexSums &s0 = sums[ml.corner_slot[c]], &s1 = sums[ml.corner_slot[c + 1]],
                    &s2 = sums[ml.corner_slot[c + 2]];

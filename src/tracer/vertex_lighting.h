@@ -15,9 +15,10 @@
 // (double, accumulateLight) is used. Shadows: with PreparedScene::shadows each light's visibility
 // is tested once per vertex (a shadow ray from P, offset along N toward the light), so a
 // shadow's edge is interpolated across the triangles like the lighting (OpenGL had no shadows).
-// Two-sided triangles (material, or force_two_sided) also get the sums for −N, used where the
-// hit sees the back. Materials on the glTF law are not lit per vertex (shadeHit shades them per
-// pixel); their slots hold zeros.
+// Each vertex also gets the sums for −N, used where the hit sees the side its normal points away
+// from (a two-sided triangle's back, or a triangle whose normals point against its winding: the
+// tracer turns the shading normal to the viewer). Materials on the glTF law are not lit per vertex (shadeHit
+// shades them per pixel); their slots hold zeros.
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <vector>
@@ -38,7 +39,7 @@ struct VertexSums {
 struct MeshVertexLight {
   std::vector<uint32_t> corner_slot;  // 3 per triangle: the slot of each corner
   std::vector<VertexSums> front;      // per slot: with the normal as stored
-  std::vector<VertexSums> back;       // per slot, with −N; empty when no triangle is two-sided
+  std::vector<VertexSums> back;       // per slot, with −N
 };
 
 struct VertexLighting {
@@ -48,8 +49,7 @@ struct VertexLighting {
 
 // Fills `out` for every mesh of P.scene (P's meshes, lights, materials and shadows prepared).
 // Non-finite inputs are skipped and reported as one warning in diag.
-void buildVertexLighting(const PreparedScene& P, bool force_two_sided, VertexLighting& out,
-                         Diagnostics& diag);
+void buildVertexLighting(const PreparedScene& P, VertexLighting& out, Diagnostics& diag);
 
 // The light sums at barycentrics (u, v) of triangle `tri` of mesh `mesh` (P = (1−u−v)·p0 +
 // u·p1 + v·p2), from the back side's sums when `back`: (1−u−v)·s0 + u·s1 + v·s2.

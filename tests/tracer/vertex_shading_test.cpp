@@ -198,5 +198,25 @@ TEST(VertexShading, BackOfATwoSidedTriangleUsesTheFlippedNormal) {
   EXPECT_NEAR(c.x, 0.5f, 1e-6f);  // N·L = 1 on the back, diffuse 0.5, no ambient
 }
 
+// A one-sided triangle seen from its front (its winding) whose stored normals point the other
+// way: per pixel the tracer turns the normal to the viewer, and per vertex the −N sums give the
+// same light. Light from the camera's side: N·L = 1, diffuse 0.5.
+TEST(VertexShading, NormalsAgainstTheWindingAreTurnedToTheViewer) {
+  Scene s = triangleScene({0, 0, -1}, {0, 0, -1}, {0, 0, -1});
+  Material m;
+  m.specular_level = 0.0f;
+  m.diffuse = glm::vec3(0.5f);
+  s.materials.push_back(m);
+  LightDesc l;
+  l.type = LightDesc::Type::Directional;
+  l.direction = {0, 0, -1};
+  s.lights.push_back(l);
+  const glm::vec3 px = renderOk(s).image.at(16, 16);
+  s.shading = Shading::Vertex;
+  const glm::vec3 vx = renderOk(s).image.at(16, 16);
+  EXPECT_NEAR(px.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(vx.x, 0.5f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace p3ds
