@@ -79,8 +79,8 @@ std::string writeShadingErrors(const FigureDef& fig, const std::vector<PanelImag
            "<th>peak position error</th></tr></thead>\n<tbody>\n";
   for (size_t i = 0; i < panels.size(); ++i) {
     ImageF map;
-    const ShadingError e = compareShading(panels[0], panels[i], ref.camera, sphere.center, sphere.radius,
-                                          i > 0 ? &map : nullptr);
+    const ShadingError e =
+        compareShading(panels[0], panels[i], ref.camera, sphere.center, sphere.radius, &map);
     char row[512];
     std::snprintf(
         row, sizeof row,
@@ -88,17 +88,20 @@ std::string writeShadingErrors(const FigureDef& fig, const std::vector<PanelImag
         htmlEscape(fig.panels[i].label).c_str(), e.pixels, e.mean_abs, e.max_abs, e.peak_value,
         e.peak_error_deg);
     table << row;
-    if (i == 0) continue;
-    const std::string stem = panelStem(fig.panels[i]) + "_error";
-    const fs::path png = out / fig.id / (stem + ".png");
-    w.check(writePng(png, map,
-                     {{"phong3ds:figure", "9"},
-                      {"phong3ds:error_map", "4 x max channel |panel - analytic| in display values"}}),
-            png);
-    sec.links.push_back({fig.id + "/" + stem + ".png", fig.panels[i].label + " error map (PNG)"});
+    // The reference against itself (all black) keeps the strip's columns under figure 9's.
     char label[64];
-    std::snprintf(label, sizeof label, "%s %.4f", fig.panels[i].label.c_str(), e.mean_abs);
+    std::snprintf(label, sizeof label, "%s %.4f", i == 0 ? "Analytic" : fig.panels[i].label.c_str(),
+                  e.mean_abs);
     labels.emplace_back(label);
+    if (i > 0) {
+      const std::string stem = panelStem(fig.panels[i]) + "_error";
+      const fs::path png = out / fig.id / (stem + ".png");
+      w.check(writePng(png, map,
+                       {{"phong3ds:figure", "9"},
+                        {"phong3ds:error_map", "4 x max channel |panel - analytic| in display values"}}),
+              png);
+      sec.links.push_back({fig.id + "/" + stem + ".png", fig.panels[i].label + " error map (PNG)"});
+    }
     maps.push_back(std::move(map));
   }
   table << "</tbody>\n</table>\n";
