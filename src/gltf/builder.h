@@ -98,6 +98,13 @@ class __attribute__((visibility("hidden"))) Builder {
   // −1 when it has no triangles. addMesh: that mesh on a root node of its own.
   int addMeshData(size_t i, const std::optional<glm::dmat4>& object);
   void addMesh(size_t i);
+  // node.cpp: the box of every stored point of the scene's meshes (lo > hi when there are none),
+  // computed once; the camera's far plane and the lights' reference distance use it.
+  struct PointsBox {
+    glm::dvec3 lo, hi;
+    bool empty() const { return !(lo.x <= hi.x); }
+  };
+  const PointsBox& pointsBox();
   // node.cpp: a perspective camera of the scene's field of view, zfar = 2 · far.
   int addCameraObject(double far);
   void addCamera();  // the scene's camera on a root node
@@ -150,7 +157,8 @@ class __attribute__((visibility("hidden"))) Builder {
   std::map<size_t, std::vector<UvAffine>> bakes_;  // material → affines of TEXCOORD_1, _2, ...
   size_t current_material_ = 0;
   std::map<std::string, int> baked_accessor_;
-  std::vector<int> root_nodes_;               // the scene's nodes
+  std::vector<int> root_nodes_;  // the scene's nodes
+  std::optional<PointsBox> points_box_;
   std::deque<std::vector<float>> anim_data_;  // animation times and values, alive until the views are written
   GltfWriteResult result_;
 };

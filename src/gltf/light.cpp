@@ -24,11 +24,8 @@ namespace p3ds::gltf {
 int Builder::addLightObject(size_t i) {
   const LightDesc& L = scene_.lights[i];
   // The reference distance: from the light's stored position to the centre of the points' box.
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (const TriMesh& tm : scene_.meshes)
-    for (const glm::vec3& p : tm.positions)
-      lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
-  double d = lo.x <= hi.x ? glm::length(0.5 * (lo + hi) - glm::dvec3(L.position)) : 1.0;
+  const PointsBox& box = pointsBox();
+  double d = box.empty() ? 1.0 : glm::length(0.5 * (box.lo + box.hi) - glm::dvec3(L.position));
   if (!(d > 0.0) || !std::isfinite(d)) d = 1.0;
 
   tinygltf::Light gl;

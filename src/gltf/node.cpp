@@ -20,6 +20,18 @@
 
 namespace p3ds::gltf {
 
+const Builder::PointsBox& Builder::pointsBox() {
+  if (!points_box_) {
+    PointsBox b{glm::dvec3(std::numeric_limits<double>::infinity()),
+                glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (const TriMesh& tm : scene_.meshes)
+      for (const glm::vec3& p : tm.positions)
+        b.lo = glm::min(b.lo, glm::dvec3(p)), b.hi = glm::max(b.hi, glm::dvec3(p));
+    points_box_ = b;
+  }
+  return *points_box_;
+}
+
 int Builder::addCameraObject(double far) {
   tinygltf::Camera cam;
   cam.type = "perspective";
@@ -135,15 +147,12 @@ void Builder::addNodes() {
       camera_aimed = true;
       // The far plane: beyond the farthest corner of the stored points' box from every position
       // the camera takes.
-      glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-      for (const TriMesh& tm : scene_.meshes)
-        for (const glm::vec3& p : tm.positions)
-          lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+      const glm::dvec3 lo = pointsBox().lo, hi = pointsBox().hi;
       double far = 0.0;
       std::vector<Pose> at;
       for (int32_t f : frames) {
         poses.at(f, at, &eye);
-        for (int c = 0; c < 8 && lo.x <= hi.x; ++c) {
+        for (int c = 0; c < 8 && !pointsBox().empty(); ++c) {
           const glm::dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
           far = std::max(far, glm::length(corner - eye));
         }
