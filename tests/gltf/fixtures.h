@@ -256,7 +256,7 @@ inline raw::File rig() {
   return f;
 }
 
-// "lamps": the cube "box" (node 0) lit by an omni "bulb" at (0, 0, 5), colour (255, 128, 0),
+// "lamps": the cube "cube_flat" (node 0) lit by an omni "bulb" at (0, 0, 5), colour (255, 128, 0),
 // multiplier 2, and a spot "beam" at (4, 0, 0) aimed at the origin, hotspot 30°, falloff 60°.
 // The keyframer holds the box, the bulb (LIGHT_NODE_TAG, node 1, at (0, 0, 5)), the beam
 // (SPOTLIGHT_NODE_TAG, node 2, at (4, 0, 0)) and its target (L_TARGET_NODE_TAG, node 3), which
@@ -285,7 +285,7 @@ inline raw::File lamps() {
   f.objects.push_back(beam);
   raw::Keyframer kf;
   kf.segment = std::array<int32_t, 2>{0, 10};
-  kf.nodes.push_back(kfNode(0, "box", 0xFFFF, "", {0, 0, 0}, {0, 0, 0}));
+  kf.nodes.push_back(kfNode(0, "cube_flat", 0xFFFF, "", {0, 0, 0}, {0, 0, 0}));
   // A light or light-target node: a position track only (3ds keeps no rotation for them).
   auto lightNode = [](uint16_t id, const std::string& name, uint16_t tag, glm::vec3 pos) {
     raw::KeyframerNode n = kfNode(id, name, 0xFFFF, "", {0, 0, 0}, pos);

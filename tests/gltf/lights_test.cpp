@@ -93,6 +93,9 @@ TEST_F(LightsTest, KeyframerLightsAreOnTheirNodesAndTheSpotFollowsItsTarget) {
   ASSERT_TRUE(node.count("bulb") && node.count("beam") && node.count("beam.light") &&
               node.count("beam.target"));
   const auto& lights = g.doc["extensions"]["KHR_lights_punctual"]["lights"];
+  // The cube is drawn, by its keyframer node.
+  ASSERT_TRUE(node.count("cube_flat"));
+  EXPECT_TRUE(g.doc["nodes"][node["cube_flat"]].contains("mesh"));
   // The omni on its own node, at (0, 0, 5) Z-up = (0, 5, 0) Y-up.
   const int bulb = lightOf(g, node["bulb"]);
   ASSERT_GE(bulb, 0);

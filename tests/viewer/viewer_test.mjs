@@ -39,7 +39,7 @@ const chromium = process.env.CHROMIUM || '/usr/bin/chromium';
 const firefox = process.env.FIREFOX || '/usr/bin/firefox-esr';
 const xvfb = process.env.XVFB || '/usr/bin/Xvfb';
 const ppPath = path.join(here, '../js/node_modules/puppeteer-core/lib/puppeteer/puppeteer-core.js');
-const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve', 'frames', 'firefox'];
+const parts = args.part ? args.part.split(',') : ['corpus', 'pixels', 'law', 'gloss', 'gallery', 'offline', 'serve', 'frames', 'lights', 'firefox'];
 const chromiumParts = parts.filter((p) => p !== 'firefox');
 if (!fs.existsSync(ppPath) || (chromiumParts.length && !fs.existsSync(chromium))) {
   console.log(`viewer_test: SKIP — needs ${chromium} and puppeteer-core (scripts/setup.sh)`);
@@ -219,6 +219,37 @@ if (parts.includes('pixels')) {
     const p = path.join(args.corpus || '', f);
     if (!fs.existsSync(p)) { console.log(`pixels ${f}: SKIP — not in the corpus`); skipped++; continue; }
     await pixelCase(p, 'corpus ' + f);
+  }
+}
+
+// Lights (tests/gltf/fixtures.h lamps: an omni, colour (255, 128, 0) × 2 at (0, 0, 5), and a
+// white spot at (4, 0, 0); Z-up, so (0, 5, 0) and (4, 0, 0) in the page's Y-up). The .3ds page
+// lights both views with the tracer's lights only (the .glb's KHR lights switched off); the
+// .glb page reads our lights back as 3ds Max's (extras.color_3ds); the "3ds Max" canvas meets
+// the tracer's render of the .3ds.
+if (parts.includes('lights')) {
+  const fx = path.join(out, 'fixtures');
+  fs.mkdirSync(fx, {recursive: true});
+  if (!args.fixtures || run(args.fixtures, [fx]) !== 0) fail('lights: the fixture writer failed');
+  else {
+    const lamps = path.join(fx, 'lamps.3ds');
+    const glb = path.join(out, 'lamps.glb');
+    for (const [input, label] of [[lamps, 'lights lamps.3ds'], [glb, 'lights lamps.glb']]) {
+      if (input === glb && run(args.gltf, [lamps, '-o', glb, '-q']) !== 0) { fail('lights: 3ds2gltf failed'); continue; }
+      const html = path.join(out, slug(label) + '.html');
+      if (view(input, html) !== 0) { fail(`${label}: phong3ds view failed`); continue; }
+      const {page, errors} = await open(pathToFileURL(html).href + '?law=max&panel=0');
+      const got = await page.evaluate(() => ({lights: window.p3ds.view.lights, pbr: window.p3ds.pbrLights()}));
+      const want = [{p: [0, 5, 0], c: [2, 2 * 128 / 255, 0]}, {p: [4, 0, 0], c: [1, 1, 1]}];
+      const near = (a, b) => a.length === b.length && a.every((v, k) => Math.abs(v - b[k]) < 1e-4);
+      const ok = got.lights.length === 2 && want.every((w) => got.lights.some((l) => l.type === 'point' && near(l.position, w.p) && near(l.color, w.c)));
+      if (errors.length) fail(`${label}: ${errors.join(' | ')}`);
+      else if (!ok) fail(`${label}: page lights ${JSON.stringify(got.lights)}`);
+      else if (got.pbr !== 2) fail(`${label}: ${got.pbr} lights light the PBR view, expected the page's 2`);
+      else pass(`${label}: the page's 2 lights, and only they light the PBR view`);
+      await page.close();
+    }
+    await pixelCase(lamps, 'lights lamps.3ds pixels');
   }
 }
 

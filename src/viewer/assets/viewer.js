@@ -78,7 +78,9 @@ function viewFromGltf(gltf, root, box) {
   const lights = [];
   root.traverse((o) => {
     if (!o.isLight || o.isAmbientLight) return;
-    const c = o.color.toArray().map((x) => x * o.intensity);
+    // Our own lights carry 3ds Max's colour (docs/GLTF.md §1): the law's light, no falloff.
+    const c3 = o.userData && o.userData.color_3ds;
+    const c = Array.isArray(c3) && c3.length === 3 ? c3.slice() : o.color.toArray().map((x) => x * o.intensity);
     if (o.isDirectionalLight) {
       const p = new THREE.Vector3().setFromMatrixPosition(o.matrixWorld);
       const t = new THREE.Vector3().setFromMatrixPosition(o.target.matrixWorld);
@@ -111,6 +113,11 @@ async function main() {
   const box = new THREE.Box3().setFromObject(root);
   if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
   const view = view0.camera ? view0 : viewFromGltf(gltf, root, box);
+  // The page lights both views with view.lights alone (the law's lights, as the tracer's); the
+  // glTF's own KHR_lights_punctual lights, read into view.lights above when there is no view
+  // JSON, are switched off so that three.js does not light the PBR view twice. (Switched off,
+  // not removed: a light can be the node object that holds children.)
+  root.traverse((o) => { if (o.isLight) o.intensity = 0; });
   const spheres = new Map((view.spheres || []).map((s) => [s.node, s]));
 
   // Materials: every three material on a mesh, with its extras.phong (GLTFLoader puts a
@@ -343,6 +350,12 @@ async function main() {
   // Test and scripting hooks.
   Object.assign(window.p3ds, {
     view, materials, camera, render,
+    // The lights that light the PBR view (intensity > 0; the ambient light apart).
+    pbrLights: () => {
+      let n = 0;
+      scenePbr.traverse((o) => { if (o.isLight && !o.isAmbientLight && o.intensity > 0) ++n; });
+      return n;
+    },
     setLaw(l) { law = l; layout(); render(); },
     frames,
     // Shows keyframer frame f (clamped to the segment) and returns the frame shown.
