@@ -3,6 +3,7 @@
 #include "scene/scene_json.h"
 
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,9 @@
 namespace p3ds {
 
 namespace {
+
+// The most triangles a scene file's tessellated spheres may hold together (16 of the largest).
+constexpr uint64_t kMaxTessellatedTriangles = uint64_t{1} << 24;
 
 using nlohmann::json;
 
@@ -325,6 +329,13 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
     if (!objs.is_array()) {
       c.error("objects", "expected an array, got " + Checker::typeName(objs));
     } else {
+      uint64_t tessellated = 0;  // triangles of the tessellated spheres so far
+      struct Tessellated {
+        size_t mesh;
+        ObjectDesc sphere;
+        int rings, segments;
+      };
+      std::vector<Tessellated> spheres;
       for (size_t i = 0; i < objs.size(); ++i) {
         const std::string where = "objects[" + std::to_string(i) + "]";
         const json& o = objs[i];
@@ -355,12 +366,20 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
                         (t.is_array() ? "an array of " + std::to_string(t.size()) : Checker::typeName(t)));
           } else if (c.integer(t[0], where + ".tessellation[0]", rings, 2, 512) &&
                      c.integer(t[1], where + ".tessellation[1]", segments, 3, 1024) && c.ok()) {
-            TriMesh mesh = uvSphereMesh(od.center, od.radius, rings, segments);
-            mesh.primitives[0].material = od.material;
+            // A bound on the whole file's tessellated triangles: one sphere is at most 1 M of
+            // them (~30 MB), and a short file may list thousands of spheres. The meshes are
+            // built once the whole file has passed its checks.
+            tessellated += 2 * static_cast<uint64_t>(rings) * static_cast<uint64_t>(segments);
+            if (tessellated > kMaxTessellatedTriangles) {
+              c.error(where + ".tessellation", "the file's tessellated spheres pass " +
+                                                   std::to_string(kMaxTessellatedTriangles) + " triangles");
+              continue;
+            }
             ObjectDesc mo;
             mo.type = ObjectDesc::Type::Mesh;
             mo.mesh = static_cast<int>(scene.meshes.size());
-            scene.meshes.push_back(std::move(mesh));
+            scene.meshes.emplace_back();  // filled below
+            spheres.push_back({static_cast<size_t>(mo.mesh), od, rings, segments});
             scene.objects.push_back(mo);
           }
         } else if (type == "box") {
@@ -380,6 +399,12 @@ bool sceneFromJsonText(const std::string& text, const std::filesystem::path& bas
           c.error(where + ".type",
                   "unknown object type \"" + type + "\" (expected \"sphere\", \"box\" or \"3ds\")");
         }
+      }
+      for (const Tessellated& t : spheres) {
+        if (!c.ok()) break;
+        TriMesh mesh = uvSphereMesh(t.sphere.center, t.sphere.radius, t.rings, t.segments);
+        mesh.primitives[0].material = t.sphere.material;
+        scene.meshes[t.mesh] = std::move(mesh);
       }
     }
   }

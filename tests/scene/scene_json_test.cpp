@@ -162,6 +162,24 @@ TEST(SceneJson, ShadingAndATessellatedSphere) {
   EXPECT_EQ(d.shading, Shading::Pixel);
 }
 
+// The tessellated spheres of one file hold at most 2^24 triangles, counted 2 · rings · segments
+// each: sixteen of the largest (512 × 1024: 2^20 each) fit, the seventeenth is refused, with its
+// key named, and the file is rejected before any mesh is built.
+TEST(SceneJson, TessellatedSpheresPastTheirBoundAreRefusedByKey) {
+  std::string text = R"({"objects": [)";
+  for (int i = 0; i < 17; ++i)
+    text += std::string(i ? "," : "") + R"({"type": "sphere", "tessellation": [512, 1024]})";
+  text += "]}";
+  Scene s;
+  Diagnostics diag;
+  EXPECT_FALSE(sceneFromJsonText(text, ".", s, diag));
+  std::vector<std::string> where;
+  for (const auto& d : diag.items())
+    if (d.severity == Severity::Error) where.push_back(d.where);
+  ASSERT_EQ(where.size(), 1u);
+  EXPECT_EQ(where[0], "objects[16].tessellation");
+}
+
 TEST(SceneJson, InvalidJsonSaysWhere) {
   Scene s;
   Diagnostics diag("x.json");
