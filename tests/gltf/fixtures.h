@@ -263,25 +263,22 @@ inline raw::File rig() {
 // moves from the origin at frame 0 to (0, 4, 0) at frame 10.
 inline raw::File lamps() {
   raw::File f = cube(0);
-  raw::Object bulb;
-  bulb.name = "bulb";
-  raw::Light omni;
-  omni.position = {0, 0, 5};
-  raw::ColorChunk orange;
-  orange.color_24 = raw::Rgb8{255, 128, 0};
-  omni.color = orange;
-  omni.multiplier = 2.0f;
-  bulb.light = omni;
+  auto lightObject = [](const std::string& name, glm::vec3 at, raw::Rgb8 rgb) {
+    raw::Object o;
+    o.name = name;
+    raw::Light l;
+    l.position = at;
+    raw::ColorChunk c;
+    c.color_24 = rgb;
+    l.color = c;
+    o.light = l;
+    return o;
+  };
+  raw::Object bulb = lightObject("bulb", {0, 0, 5}, {255, 128, 0});
+  bulb.light->multiplier = 2.0f;
   f.objects.push_back(bulb);
-  raw::Object beam;
-  beam.name = "beam";
-  raw::Light spot;
-  spot.position = {4, 0, 0};
-  raw::ColorChunk white;
-  white.color_24 = raw::Rgb8{255, 255, 255};
-  spot.color = white;
-  spot.spot = raw::Light::Spot{{0, 0, 0}, 30.0f, 60.0f};
-  beam.light = spot;
+  raw::Object beam = lightObject("beam", {4, 0, 0}, {255, 255, 255});
+  beam.light->spot = raw::Light::Spot{{0, 0, 0}, 30.0f, 60.0f};
   f.objects.push_back(beam);
   raw::Keyframer kf;
   kf.segment = std::array<int32_t, 2>{0, 10};

@@ -11,6 +11,7 @@
 
 #include "closed_form.h"
 #include "image/image.h"
+#include "render_ok.h"
 #include "scene/default_view.h"
 #include "scene/mesh_shapes.h"
 #include "tracer/render.h"
@@ -80,21 +81,10 @@ Scene sphereScene(const Law& law, glm::vec3 light_dir, int size = 65) {
   return s;
 }
 
-RenderResult renderOk(const Scene& s, bool terms = true, int threads = 2) {
-  RenderOptions opt;
-  opt.terms = terms;
-  opt.threads = threads;
-  RenderResult r;
-  Diagnostics diag;
-  EXPECT_TRUE(render(s, opt, r, diag));
-  EXPECT_FALSE(diag.hasErrors());
-  return r;
-}
-
 TEST(Analytic, SphereHeadOnCentreAndRingMatchClosedForm) {
   Law law;
   Scene s = sphereScene(law, {0, 0, -1});  // light travels from the camera's side
-  RenderResult r = renderOk(s);
+  RenderResult r = renderOk(s, true);
   const int W = s.image.width;
   int checked = 0;
   auto check = [&](int i, int j) {
@@ -128,7 +118,7 @@ TEST(Analytic, NoDiffuseNoSpecularWhereNdotLIsNotPositive) {
   Law law;
   law.soften = 0.1;
   Scene s = sphereScene(law, {-1, 0, 0});  // light travels −x: it arrives from +x
-  RenderResult r = renderOk(s);
+  RenderResult r = renderOk(s, true);
   const int W = s.image.width;
   int dark = 0, lit = 0;
   for (int j = 0; j < W; ++j)
@@ -168,7 +158,7 @@ TEST(Analytic, HighlightPeakIsWhereRequalsV) {
   const dvec3 Lw = glm::normalize(dvec3(-1, 1, 1));  // toward the light: upper left front
   Scene s = sphereScene(law, glm::vec3(-Lw), 129);
   s.materials[0].glossiness = 0.8f;  // n = 256: a sharp peak
-  RenderResult r = renderOk(s);
+  RenderResult r = renderOk(s, true);
   int bi = 0, bj = 0;
   float best = -1;
   for (int j = 0; j < 129; ++j)
@@ -192,7 +182,7 @@ TEST(Analytic, DoublingTheLevelDoublesTheSpecularBeforeTheClamp) {
   Scene s1 = sphereScene(law, glm::vec3(-glm::normalize(glm::vec3(-1, 1, 1))));
   Scene s2 = s1;
   s2.materials[0].specular_level = 2.0f;
-  RenderResult r1 = renderOk(s1), r2 = renderOk(s2);
+  RenderResult r1 = renderOk(s1, true), r2 = renderOk(s2, true);
   int over = 0;
   for (int j = 0; j < 65; ++j)
     for (int i = 0; i < 65; ++i) {
@@ -210,7 +200,7 @@ TEST(Analytic, TermImagesAddUpToTheFullImageThroughExr) {
   Law law;
   Scene s = sphereScene(law, glm::vec3(-glm::normalize(glm::vec3(-1, 1, 1))));
   s.image.spp = 4;  // edges have partial coverage
-  RenderResult r = renderOk(s);
+  RenderResult r = renderOk(s, true);
   const auto dir = std::filesystem::temp_directory_path() / ("p3ds_terms_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   ASSERT_EQ(writeExr(dir / "full.exr", r.image), "") << oiioPluginStatus();
@@ -265,7 +255,7 @@ Scene twoObjects(bool shadows) {
 
 TEST(Analytic, ShadowsOnAndOffOnTwoObjects) {
   Scene on = twoObjects(true), off = twoObjects(false);
-  RenderResult ron = renderOk(on), roff = renderOk(off);
+  RenderResult ron = renderOk(on, true), roff = renderOk(off, true);
   // Floor points (y = 0) classified in double: directly under the sphere (x² + z² < 1) they are
   // in its shadow; elsewhere lit with N·L = 1.
   int shadowed = 0, lit = 0;
@@ -298,7 +288,7 @@ TEST(Analytic, ShadowsOnAndOffOnTwoObjects) {
 TEST(Analytic, SingleConvexObjectTracesNoShadowRays) {
   Law law;
   Scene s = sphereScene(law, {0, 0, -1});
-  RenderResult r = renderOk(s);
+  RenderResult r = renderOk(s, true);
   EXPECT_EQ(r.stats.shadow_rays, 0u);
 }
 
@@ -318,7 +308,7 @@ TEST(Analytic, NoShadowAcneOnSpheresRestingOnABox) {
   s.image.width = s.image.height = 160;
   Scene off = s;
   off.shadows = false;
-  RenderResult ron = renderOk(s), roff = renderOk(off);
+  RenderResult ron = renderOk(s, true), roff = renderOk(off, true);
   const dvec3 L = -glm::normalize(dvec3(s.lights[0].direction));
   int speckles = 0, checked = 0;
   for (int j = 0; j < 160; ++j)
@@ -346,7 +336,7 @@ TEST(Analytic, FarFromTheOriginRendersLikeAtTheOrigin) {
   s1.camera.eye += off;
   s1.camera.target += off;
   s1.objects[0].center += off;
-  RenderResult r0 = renderOk(s0), r1 = renderOk(s1);
+  RenderResult r0 = renderOk(s0, true), r1 = renderOk(s1, true);
   // Tolerance: float positions near 1e4 have ulps of 1e-3, i.e. 1e-3 of the radius; the
   // shading of a few edge samples may flip. Metric: max abs difference over interior pixels
   // ≤ 4e-3 (one 8-bit step) and mean ≤ 2e-4.
@@ -377,11 +367,11 @@ TEST(Analytic, BoxFaceAndRotatedBox) {
   s.materials[0].specular_level = 0.0f;
   // Rotated 90° about Y: the face seen from +Z is still a full face; N = (0,0,1) exactly.
   s.objects[0].rotation_deg = {0, 90, 0};
-  RenderResult r = renderOk(s);
+  RenderResult r = renderOk(s, true);
   EXPECT_NEAR(r.image.at(16, 16).y, 0.15 * 0.3 + 0.55, 1e-5);
   // Rotated 45° about Y: the visible faces have N = (±sin45, 0, cos45), N·L = cos 45°.
   s.objects[0].rotation_deg = {0, 45, 0};
-  RenderResult r45 = renderOk(s);
+  RenderResult r45 = renderOk(s, true);
   EXPECT_NEAR(r45.image.at(13, 16).y, 0.15 * 0.3 + 0.55 * std::sqrt(0.5), 1e-5);
   EXPECT_NEAR(r45.image.at(19, 16).y, 0.15 * 0.3 + 0.55 * std::sqrt(0.5), 1e-5);
   // The box's silhouette: corners at ±√2/2 ≈ 0.707 of the half-size… pixel 2 is background.
@@ -401,7 +391,7 @@ TEST(Analytic, MeshSphereMatchesTheAnalyticSphere) {
   mo.mesh = 0;
   m.objects.push_back(mo);
   for (auto& p : m.meshes[0].primitives) p.material = 0;
-  RenderResult ra = renderOk(a), rm = renderOk(m);
+  RenderResult ra = renderOk(a, true), rm = renderOk(m, true);
   double sum = 0;
   int n = 0;
   for (int j = 0; j < 96; ++j)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "closed_form.h"
+#include "render_ok.h"
 #include "tracer/render.h"
 
 namespace p3ds {
@@ -90,17 +91,6 @@ Scene sphereScene(const Law& law, const std::vector<TestLight>& lights, bool sha
   return s;
 }
 
-RenderResult renderOk(const Scene& s, bool terms = false) {
-  RenderOptions opt;
-  opt.terms = terms;
-  opt.threads = 2;
-  RenderResult r;
-  Diagnostics diag;
-  EXPECT_TRUE(render(s, opt, r, diag));
-  EXPECT_FALSE(diag.hasErrors());
-  return r;
-}
-
 // Every sample that hit a surface was shaded by the packet path.
 void expectAllPacket(const RenderResult& r) {
   EXPECT_GT(r.stats.shaded_samples, 0u);
@@ -143,7 +133,7 @@ TEST(PacketPath, PhongSphereOneDirectionalLightShadowsOn) {
   Law law;
   const std::vector<TestLight> lights = {{false, {1.0, 0.0, -0.4}}};
   const Scene s = sphereScene(law, lights, true);
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, false);
   expectAllPacket(r);
   EXPECT_EQ(r.stats.shadow_rays, 0u);
   int highlit = 0, unlit = 0;
@@ -156,7 +146,7 @@ TEST(PacketPath, PhongSphereShadowsOff) {
   Law law;
   const std::vector<TestLight> lights = {{false, {0.3, 0.6, -1.0}}};
   const Scene s = sphereScene(law, lights, false);
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, false);
   expectAllPacket(r);
   EXPECT_GT(checkSphere(s, r, law, lights), 1500);
 }
@@ -166,7 +156,7 @@ TEST(PacketPath, BlinnSphere) {
   law.blinn = true;  // n = 4·2^3 = 32, c = N·H
   const std::vector<TestLight> lights = {{false, {-0.4, -0.5, -1.0}}};
   const Scene s = sphereScene(law, lights, false);
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, false);
   expectAllPacket(r);
   int highlit = 0;
   EXPECT_GT(checkSphere(s, r, law, lights, &highlit), 1500);
@@ -182,7 +172,7 @@ TEST(PacketPath, SoftenAttenuatesTheHighlightWhereNdotLIsBelowIt) {
     law.blinn = blinn;
     const std::vector<TestLight> lights = {{false, {-1.0, 0.0, -0.3}}};
     const Scene s = sphereScene(law, lights, false);
-    const RenderResult r = renderOk(s);
+    const RenderResult r = renderOk(s, false);
     expectAllPacket(r);
     // Pixels where soften changes the value by more than the tolerance: the test sees it.
     int softened = 0;
@@ -209,7 +199,7 @@ TEST(PacketPath, LevelAboveOneScalesTheHighlightUnclamped) {
   law.level = 2.5;
   const std::vector<TestLight> lights = {{false, {0.0, 0.0, -1.0}}};
   const Scene s = sphereScene(law, lights, false);
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, false);
   expectAllPacket(r);
   EXPECT_GT(checkSphere(s, r, law, lights), 1500);
   // The centre: N = V = L, c = 1: green = 0.15·0.3 + 0.55 + 2.5·0.8, far above 1 (not clamped).
@@ -223,7 +213,7 @@ TEST(PacketPath, PointAndDirectionalLightsTogether) {
     const std::vector<TestLight> lights = {{true, {2.0, 2.5, 4.0}, {0.9, 0.8, 0.7}},
                                            {false, {0.5, 0.2, -1.0}, {0.3, 0.4, 0.5}}};
     const Scene s = sphereScene(law, lights, false);
-    const RenderResult r = renderOk(s);
+    const RenderResult r = renderOk(s, false);
     expectAllPacket(r);
     EXPECT_GT(checkSphere(s, r, law, lights), 1500) << (blinn ? "blinn" : "phong");
   }
@@ -263,7 +253,7 @@ TEST(PacketPath, BoxFloorAndSphereShadowsOffLitAsUnshadowed) {
   Law law;
   law.g = 0.1;  // a wide highlight reaches the floor's pixels
   const Scene s = twoObjects(law, false);
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, false);
   expectAllPacket(r);
   const dvec3 L(0, 1, 0), eye(s.camera.eye);
   int floor = 0, under = 0, sphere = 0;
@@ -303,7 +293,7 @@ TEST(PacketPath, ScenesThatNeedShadowRaysOrTermsLeaveIt) {
   // Shadows on and two objects: shadow rays, so every hit is shaded per hit; the floor under
   // the sphere is in its shadow (ambient only).
   const Scene s = twoObjects(law, true);
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, false);
   EXPECT_GT(r.stats.shaded_samples, 0u);
   EXPECT_EQ(r.stats.packet_samples, 0u);
   EXPECT_GT(r.stats.shadow_rays, 0u);

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "model/shading.h"
+#include "render_ok.h"
 #include "scene/mesh_shapes.h"
 #include "tracer/prepared_scene.h"
 #include "tracer/render.h"
@@ -35,17 +36,6 @@ Scene triangleScene(glm::vec3 n0, glm::vec3 n1, glm::vec3 n2) {
   return s;
 }
 
-RenderResult renderOk(const Scene& s) {
-  RenderOptions opt;
-  opt.terms = true;
-  opt.threads = 2;
-  RenderResult r;
-  Diagnostics diag;
-  EXPECT_TRUE(render(s, opt, r, diag));
-  EXPECT_FALSE(diag.hasErrors());
-  return r;
-}
-
 // A flat triangle with identical vertex normals under a directional light: N·L is the same at
 // every point, so the ambient and diffuse terms are constant and per-vertex equals per-pixel
 // everywhere. (The specular term is left out, level 0: R·V depends on the point through V.)
@@ -63,9 +53,9 @@ TEST(VertexShading, FlatTriangleEqualsPerPixelEverywhere) {
   l.direction = {0.0f, -0.6f, -0.8f};
   s.lights.push_back(l);
   const glm::dvec3 expect = 0.5 * glm::dvec3(m.ambient) + 0.8 * glm::dvec3(m.diffuse);
-  const RenderResult px = renderOk(s);
+  const RenderResult px = renderOk(s, true);
   s.shading = Shading::Vertex;
-  const RenderResult vx = renderOk(s);
+  const RenderResult vx = renderOk(s, true);
   int inside = 0;
   for (int y = 0; y < s.image.height; ++y)
     for (int x = 0; x < s.image.width; ++x) {
@@ -172,9 +162,9 @@ TEST(VertexShading, AnalyticSphereStaysPerPixel) {
   ObjectDesc o;
   o.material = 0;
   s.objects.push_back(o);
-  const RenderResult a = renderOk(s);
+  const RenderResult a = renderOk(s, true);
   s.shading = Shading::Vertex;
-  const RenderResult b = renderOk(s);
+  const RenderResult b = renderOk(s, true);
   EXPECT_EQ(a.image.rgb, b.image.rgb);
   EXPECT_EQ(a.specular.rgb, b.specular.rgb);
 }
@@ -193,7 +183,7 @@ TEST(VertexShading, BackOfATwoSidedTriangleUsesTheFlippedNormal) {
   l.direction = {0, 0, -1};  // toward −z: lights the +z side, which the camera sees
   s.lights.push_back(l);
   s.shading = Shading::Vertex;
-  const RenderResult r = renderOk(s);
+  const RenderResult r = renderOk(s, true);
   const glm::vec3 c = r.image.at(16, 16);
   EXPECT_NEAR(c.x, 0.5f, 1e-6f);  // N·L = 1 on the back, diffuse 0.5, no ambient
 }
@@ -211,9 +201,9 @@ TEST(VertexShading, NormalsAgainstTheWindingAreTurnedToTheViewer) {
   l.type = LightDesc::Type::Directional;
   l.direction = {0, 0, -1};
   s.lights.push_back(l);
-  const glm::vec3 px = renderOk(s).image.at(16, 16);
+  const glm::vec3 px = renderOk(s, true).image.at(16, 16);
   s.shading = Shading::Vertex;
-  const glm::vec3 vx = renderOk(s).image.at(16, 16);
+  const glm::vec3 vx = renderOk(s, true).image.at(16, 16);
   EXPECT_NEAR(px.x, 0.5f, 1e-6f);
   EXPECT_NEAR(vx.x, 0.5f, 1e-6f);
 }
