@@ -13,7 +13,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -88,18 +87,33 @@ struct PageRow {
   bool maps_off = false;
 };
 
+// The table's rows: <tr data-file="F"><td class="name">N</td><td class="num mean">M</td>
+// <td class="num p95">P</td><td class="num max">X</td>. (A plain scan, not std::regex: GCC 12
+// warns falsely, -Wmaybe-uninitialized, inside <regex> in the sanitizer build.)
 std::vector<PageRow> pageRows(const std::string& html) {
   std::vector<PageRow> rows;
-  const std::regex row(
-      "<tr data-file=\"([^\"]*)\"><td class=\"name\">(.*?)</td><td class=\"num mean\">([0-9.]+)</td>"
-      "<td class=\"num p95\">([0-9.]+)</td><td class=\"num max\">([0-9.]+)</td>");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator(); ++it) {
+  // The text between `open` and the next `close` from `at`, moving `at` past it; false if absent.
+  auto between = [&](size_t& at, const std::string& open, const std::string& close, std::string& out) {
+    const size_t a = html.find(open, at);
+    if (a == std::string::npos) return false;
+    const size_t b = html.find(close, a + open.size());
+    if (b == std::string::npos) return false;
+    out = html.substr(a + open.size(), b - a - open.size());
+    at = b + close.size();
+    return true;
+  };
+  size_t at = 0;
+  std::string file, name, mean, p95, max;
+  while (between(at, "<tr data-file=\"", "\">", file) && between(at, "<td class=\"name\">", "</td>", name) &&
+         between(at, "<td class=\"num mean\">", "</td>", mean) &&
+         between(at, "<td class=\"num p95\">", "</td>", p95) &&
+         between(at, "<td class=\"num max\">", "</td>", max)) {
     PageRow r;
-    r.file = (*it)[1];
-    r.maps_off = (*it)[2].str().find("maps off") != std::string::npos;
-    r.mean = std::stod((*it)[3]);
-    r.p95 = std::stod((*it)[4]);
-    r.max = std::stod((*it)[5]);
+    r.file = file;
+    r.maps_off = name.find("maps off") != std::string::npos;
+    r.mean = std::stod(mean);
+    r.p95 = std::stod(p95);
+    r.max = std::stod(max);
     rows.push_back(r);
   }
   return rows;
