@@ -3,14 +3,18 @@ if(P3DS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(P3DS_SANITIZED=1)
-  # LeakSanitizer (GCC 12's libsanitizer, glibc 2.36) crashes at exit ("Tracer caught signal 11")
-  # walking the dynamic TLS of libtbbmalloc, which TBB dlopen()s when the tracer loads Embree.
-  # Loaded with the program instead, its TLS is static and the leak check runs. Sanitizer builds
-  # only: the product never links TBB.
-  find_library(P3DS_TBBMALLOC NAMES tbbmalloc libtbbmalloc.so.2)
-  if(P3DS_TBBMALLOC)
-    add_link_options("LINKER:--push-state,--no-as-needed" ${P3DS_TBBMALLOC} "LINKER:--pop-state")
-  endif()
+  # LeakSanitizer (GCC 12's libsanitizer, glibc 2.36) crashes at exit now and then ("Tracer
+  # caught signal 11") walking the dynamic TLS of a library loaded by dlopen(): Embree, which the
+  # tracer dlopen()s on the first mesh, and the TBB libraries it brings (libtbb, and libtbbmalloc,
+  # which TBB dlopen()s itself). Loaded with the program instead, their TLS is static and the leak
+  # check runs; the tracer's dlopen() then finds Embree already loaded. Sanitizer builds only:
+  # the product links none of them.
+  foreach(lib embree3 tbb tbbmalloc)
+    find_library(P3DS_SANITIZER_PRELOAD_${lib} NAMES ${lib})
+    if(P3DS_SANITIZER_PRELOAD_${lib})
+      add_link_options("LINKER:--push-state,--no-as-needed" ${P3DS_SANITIZER_PRELOAD_${lib}} "LINKER:--pop-state")
+    endif()
+  endforeach()
 endif()
 # P3DS_ASSERTS: assert() on in every build type (Release and RelWithDebInfo define NDEBUG).
 if(P3DS_ASSERTS)
