@@ -5,11 +5,12 @@ if(P3DS_SANITIZE)
   add_compile_definitions(P3DS_SANITIZED=1)
   # LeakSanitizer (GCC 12's libsanitizer, glibc 2.36) crashes at exit now and then ("Tracer
   # caught signal 11") walking the dynamic TLS of a library loaded by dlopen(): Embree, which the
-  # tracer dlopen()s on the first mesh, and the TBB libraries it brings (libtbb, and libtbbmalloc,
-  # which TBB dlopen()s itself). Loaded with the program instead, their TLS is static and the leak
-  # check runs; the tracer's dlopen() then finds Embree already loaded. Sanitizer builds only:
-  # the product links none of them.
-  foreach(lib embree3 tbb tbbmalloc)
+  # tracer dlopen()s on the first mesh, the TBB libraries it brings (libtbb, and libtbbmalloc,
+  # which TBB dlopen()s itself), and OpenImageIO with its dependencies, which the image plugin
+  # (libp3ds_oiio_plugin.so, dlopen()ed for EXR and foreign textures) brings. Loaded with the
+  # program instead, their TLS is static and the leak check runs; the dlopen() calls then find
+  # them loaded. Sanitizer builds only: the product's programs link none of them.
+  foreach(lib embree3 tbb tbbmalloc OpenImageIO OpenImageIO_Util)
     find_library(P3DS_SANITIZER_PRELOAD_${lib} NAMES ${lib})
     if(P3DS_SANITIZER_PRELOAD_${lib})
       add_link_options("LINKER:--push-state,--no-as-needed" ${P3DS_SANITIZER_PRELOAD_${lib}} "LINKER:--pop-state")
