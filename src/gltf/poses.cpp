@@ -41,8 +41,6 @@ ScenePoses::ScenePoses(const Scene& scene) : scene_(scene), axes_{scene.up_axis 
   if (scene.has_camera && !scene.camera.name.empty()) {
     Aim a;
     a.node = find(SceneNode::Kind::Camera, scene.camera.name);
-    a.target = find(SceneNode::Kind::CameraTarget, scene.camera.name + ".target");
-    a.fixed = glm::dvec3(scene.camera.target);
     a.name = scene.camera.name + ".camera";
     if (a.node >= 0) aims_.push_back(a);
   }

@@ -35,11 +35,13 @@ bool aimBasis(const glm::dvec3& forward, const glm::dvec3& up, glm::dmat3& out);
 
 // A child node that looks from its scene node towards a target: the camera's lens, or a spot.
 struct Aim {
-  int node = -1;          // the scene node it hangs under
-  int target = -1;        // the scene node it looks at; −1: the fixed point `fixed`
-  glm::dvec3 fixed{0.0};  // in the scene's space
-  int light = -1;         // the scene light (Scene::lights) it carries; −1: the scene's camera
-  std::string name;       // "<name>.camera" or "<name>.light"
+  int node = -1;  // the scene node it hangs under
+  // A spot's target: a scene node, or (−1) the fixed point `fixed`, in the scene's space. The
+  // camera's eye, target and roll come from scene/instances.h cameraAtFrame instead.
+  int target = -1;
+  glm::dvec3 fixed{0.0};
+  int light = -1;    // the scene light (Scene::lights) it carries; −1: the scene's camera
+  std::string name;  // "<name>.camera" or "<name>.light"
 };
 
 class ScenePoses {
