@@ -25,6 +25,11 @@ extern char** environ;
 namespace p3ds::bench {
 
 const std::vector<std::string>& partNames() {
+  static const std::vector<std::string> names = {"render", "parse", "convert", "rays", "skips", "look"};
+  return names;
+}
+
+const std::vector<std::string>& defaultPartNames() {
   static const std::vector<std::string> names = {"render", "parse", "convert", "rays", "skips"};
   return names;
 }
@@ -195,10 +200,10 @@ std::string machineText() {
 }  // namespace
 
 int runBench(const BenchOptions& opt, Diagnostics& diag) {
-  std::vector<std::string> parts = opt.parts.empty() ? partNames() : opt.parts;
+  std::vector<std::string> parts = opt.parts.empty() ? defaultPartNames() : opt.parts;
   for (const auto& p : parts)
     if (std::find(partNames().begin(), partNames().end(), p) == partNames().end()) {
-      diag.error("parts", "unknown part '" + p + "' (render, parse, convert, rays, skips)");
+      diag.error("parts", "unknown part '" + p + "' (render, parse, convert, rays, skips, look)");
       return kExitUsage;
     }
   std::error_code ec;
@@ -232,6 +237,8 @@ int runBench(const BenchOptions& opt, Diagnostics& diag) {
       ok = partRays(c, po);
     else if (p == "skips")
       ok = partSkips(c, po);
+    else if (p == "look")
+      ok = partLook(c, po);
     const double sec = secondsSince(t0);
     all_ok = all_ok && ok;
     std::string md, tsv;

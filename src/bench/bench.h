@@ -13,6 +13,10 @@
 //            (1-wide and 16-wide packets), and an analytic intersection loop (the floor)
 //   skips    work skipped when a scene does not need it, each as an A/B pair of scene variants
 //            (or processes), with its measured gain
+//   look     (only when named; needs renders_dir) per corpus material, CIEDE2000 between the Phong
+//            swatch and three.js' renders of its glTF conversions (tests/bench/bench_look.sh makes
+//            them): corpus median and 90th percentile, highlight region, the five worst; and
+//            three.js against the tracer's glTF BRDF (docs/GLTF.md §10)
 // All parts write summary.md (every table, the machine, the command line).
 // --quick shrinks every part (smaller images, fewer repetitions, fewer files) for CI.
 #include <filesystem>
@@ -37,12 +41,15 @@ struct BenchOptions {
   int render_size = 0;                     // longer image side of every render scene
   int reference_spp = 0;                   // spp of the reference renders (≤ 4096)
   std::vector<std::string> render_scenes;  // only these scenes ("swatch", "fig5_level_200", ...)
+  // Look part: RENDERS/<fitted|formulas|assimp>/<corpus-relative .3ds path>/look.json + PNGs.
+  std::filesystem::path renders_dir;
   bool verbose = false, quiet = false;
   std::string command_line;  // recorded in summary.md
 };
 
-// Names of the parts in their order.
+// Names of the parts in their order, and those run when none is named (all but look).
 const std::vector<std::string>& partNames();
+const std::vector<std::string>& defaultPartNames();
 
 // Runs the parts; returns an ExitCode. Errors (unwritable folder, a part that failed) go to diag.
 int runBench(const BenchOptions& options, Diagnostics& diag);

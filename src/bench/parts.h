@@ -34,6 +34,7 @@ bool partParse(Context& c, PartOutput& po);
 bool partConvert(Context& c, PartOutput& po);
 bool partRays(Context& c, PartOutput& po);
 bool partSkips(Context& c, PartOutput& po);
+bool partLook(Context& c, PartOutput& po);
 
 // ---- shared helpers ---------------------------------------------------------------------
 

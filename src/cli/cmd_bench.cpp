@@ -14,6 +14,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: phong3ds bench [--quick] [-o DIR] [PART...]\n"
+    "       phong3ds bench look --renders DIR [--corpus DIR] [-o DIR]\n"
     "\n"
     "Measures speed against accuracy and writes tables (Markdown, TSV) and plots (SVG, and PNG\n"
     "when rsvg-convert or Chromium is installed) into DIR, with everything in DIR/summary.md.\n"
@@ -25,6 +26,8 @@ constexpr const char* kHelp =
     "  convert  3ds2gltf vs `assimp export IN OUT -f gltf2`, per corpus file\n"
     "  rays     rays per second: tracer, Embree 1- and 16-wide, analytic floor\n"
     "  skips    the gain of each computation skipped when a scene does not need it\n"
+    "  look     (only when named) CIEDE2000 of each corpus material's Phong swatch against three.js'\n"
+    "           renders of its glTF (fitted, --pbr formulas, Assimp) made by tests/bench/bench_look.sh\n"
     "\n"
     "  -o DIR           output folder (default bench-out; created)\n"
     "  --quick          small sizes and few repetitions (a smoke test, not the documented figures)\n"
@@ -35,6 +38,7 @@ constexpr const char* kHelp =
     "  --threads N      render threads for the render part (default: every core)\n"
     "  --size N         render part: longer image side of every scene (default 256 swatch, 128 figures)\n"
     "  --ref-spp N      render part: reference samples per pixel (default 4096)\n"
+    "  --renders DIR    look part: the three.js renders (DIR/<fitted|formulas|assimp>/<file>/look.json)\n"
     "  --scene NAME     render part: only this scene (repeatable): swatch, fig1_all, fig4_checker_100,\n"
     "                   fig5_level_200, fig6_gloss_075, fig7_soften_030\n"
     "  -q               no progress lines or summary on the terminal\n"
@@ -91,6 +95,9 @@ int run(const std::vector<std::string>& args) {
       if (!value(v) || !parseInt(v, 1, 4096, n))
         return usageError("phong3ds bench", a + " needs an integer 1-4096");
       (a == "--size" ? o.render_size : o.reference_spp) = n;
+    } else if (a == "--renders") {
+      if (!value(v) || v.empty()) return usageError("phong3ds bench", "--renders needs a folder");
+      o.renders_dir = v;
     } else if (a == "--scene") {
       if (!value(v)) return usageError("phong3ds bench", "--scene needs a name");
       o.render_scenes.push_back(v);
@@ -108,7 +115,8 @@ int run(const std::vector<std::string>& args) {
     bool known = false;
     for (const auto& n : bench::partNames()) known = known || n == p;
     if (!known)
-      return usageError("phong3ds bench", "unknown part '" + p + "' (render, parse, convert, rays, skips)");
+      return usageError("phong3ds bench",
+                        "unknown part '" + p + "' (render, parse, convert, rays, skips, look)");
   }
   Diagnostics diag("bench");
   const int code = bench::runBench(o, diag);
