@@ -10,12 +10,11 @@
 // region (Phong specular term > 0.05 in any channel). The tracer's own glTF-BRDF render of the
 // fitted factors (what `phong3ds compare` shades) is measured beside them, and three.js' fitted
 // render against it (the agreement of docs/GLTF.md §10).
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "bench/parts.h"
 #include "core/file.h"
@@ -86,9 +85,12 @@ std::string why(const MaterialRow& r, const Side& s) {
   if (r.hl_pixels == 0) {
     add("no highlight region: display-space Phong against linear glTF shading of the diffuse");
   } else if (s.hl_mean > 2.0 * r.body_mean_fitted) {
-    if (m.glossiness >= 0.8f) add("sharp highlight (glossiness ≥ 0.8): GGX's peak is not Phong's");
-    else if (m.glossiness < 0.5f) add("broad highlight (glossiness < 0.5): GGX's lobe is dimmer or wider");
-    else add("highlight shape");
+    if (m.glossiness >= 0.8f)
+      add("sharp highlight (glossiness ≥ 0.8): GGX's peak is not Phong's");
+    else if (m.glossiness < 0.5f)
+      add("broad highlight (glossiness < 0.5): GGX's lobe is dimmer or wider");
+    else
+      add("highlight shape");
     if (m.specular_level > 1.0f) add("level > 1: the Phong highlight clips");
   } else {
     add("body: display-space Phong against linear glTF shading of the diffuse");
@@ -140,7 +142,7 @@ bool partLook(Context& c, PartOutput& po) {
   bool ok = true;
   std::vector<MaterialRow> rows;
   std::map<std::string, std::vector<std::string>> not_rendered, unmatched;  // variant → "file: why"
-  std::map<std::string, size_t> extra;                                        // glTF materials no .3ds one took
+  std::map<std::string, size_t> extra;                                      // glTF materials no .3ds one took
   size_t files_used = 0;
   const auto t0 = std::chrono::steady_clock::now();
   double render_s = 0;
@@ -190,7 +192,8 @@ bool partLook(Context& c, PartOutput& po) {
           ok = false;
           continue;
         }
-        const std::string name = m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "";
+        const std::string name =
+            m.contains("name") && m["name"].is_string() ? m["name"].get<std::string>() : "";
         r.materials.emplace_back(name, m["file"].get<std::string>());
       }
       r.taken.assign(r.materials.size(), false);
@@ -244,7 +247,8 @@ bool partLook(Context& c, PartOutput& po) {
       g.opacity = g.gltf->blend ? g.gltf->alpha : 1.0f;
       RenderOptions rg = ro;
       rg.terms = false;
-      if (!render(swatchScene(row.m, so), ro, phong, c.diag) || !render(swatchScene(g, so), rg, tracer, c.diag)) {
+      if (!render(swatchScene(row.m, so), ro, phong, c.diag) ||
+          !render(swatchScene(g, so), rg, tracer, c.diag)) {
         ok = false;
         continue;
       }
@@ -280,8 +284,9 @@ bool partLook(Context& c, PartOutput& po) {
           }
         }
         if (img.width != size || img.height != size) {
-          c.diag.error(p.string(), "render is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                                       ", not " + std::to_string(size) + "x" + std::to_string(size));
+          c.diag.error(p.string(), "render is " + std::to_string(img.width) + "x" +
+                                       std::to_string(img.height) + ", not " + std::to_string(size) + "x" +
+                                       std::to_string(size));
           ok = false;
           continue;
         }
@@ -305,15 +310,8 @@ bool partLook(Context& c, PartOutput& po) {
   // Summary: per variant, the corpus statistics of the per-material numbers.
   Table t;
   t.title = "look: CIEDE2000 between the Phong swatch and each glTF render, per material (maps off)";
-  t.columns = {"render",
-               "materials",
-               "unmatched",
-               "median of means",
-               "p90 of means",
-               "median of p95s",
-               "highlight median",
-               "highlight max",
-               "with highlight"};
+  t.columns = {"render",         "materials",        "unmatched",     "median of means", "p90 of means",
+               "median of p95s", "highlight median", "highlight max", "with highlight"};
   auto summarise = [&](const std::string& label, auto side, size_t unmatched_n) {
     std::vector<double> means, p95s, hls;
     for (const auto& r : rows) {
@@ -344,15 +342,19 @@ bool partLook(Context& c, PartOutput& po) {
         },
         unmatched[v].size());
   }
-  summarise("tracer: glTF BRDF on the fitted factors (phong3ds compare)",
-            [](const MaterialRow& r) -> const Side* { return &r.tracer; }, 0);
-  t.notes.push_back("Per material: mean and 95th percentile (nearest rank) of ΔE00 over the pixels wholly on "
-                    "the sphere; highlight: the mean over the pixels where the Phong specular term exceeds " +
-                    fmtFixed(kHighlightTerm, 2) + ". Columns: the corpus median and 90th percentile of the " +
-                    "per-material means, the median of the p95s, the median and maximum of the highlight means " +
-                    "(over the materials that have a highlight region).");
-  t.notes.push_back("Both sides sampled at each pixel's centre (three.js without antialiasing, the tracer at 1 "
-                    "spp), at the renders' size (" + std::to_string(size_seen) + "²).");
+  summarise(
+      "tracer: glTF BRDF on the fitted factors (phong3ds compare)",
+      [](const MaterialRow& r) -> const Side* { return &r.tracer; }, 0);
+  t.notes.push_back(
+      "Per material: mean and 95th percentile (nearest rank) of ΔE00 over the pixels wholly on "
+      "the sphere; highlight: the mean over the pixels where the Phong specular term exceeds " +
+      fmtFixed(kHighlightTerm, 2) + ". Columns: the corpus median and 90th percentile of the " +
+      "per-material means, the median of the p95s, the median and maximum of the highlight means " +
+      "(over the materials that have a highlight region).");
+  t.notes.push_back(
+      "Both sides sampled at each pixel's centre (three.js without antialiasing, the tracer at 1 "
+      "spp), at the renders' size (" +
+      std::to_string(size_seen) + "²).");
   for (const auto& v : variants) {
     if (!unmatched[v].empty())
       t.notes.push_back(v + ": " + std::to_string(unmatched[v].size()) +
@@ -361,7 +363,8 @@ bool partLook(Context& c, PartOutput& po) {
     if (!not_rendered[v].empty())
       t.notes.push_back(v + ": " + std::to_string(not_rendered[v].size()) +
                         " file(s) not rendered (first: " + not_rendered[v].front() + ")");
-    if (extra[v]) t.notes.push_back(v + ": " + std::to_string(extra[v]) + " glTF material(s) no .3ds material took");
+    if (extra[v])
+      t.notes.push_back(v + ": " + std::to_string(extra[v]) + " glTF material(s) no .3ds material took");
   }
   po.tables.push_back(t);
 
@@ -375,7 +378,8 @@ bool partLook(Context& c, PartOutput& po) {
     a.columns = {"materials", "median mean", "max mean", "median p95", "max p95"};
     if (!means.empty())
       a.rows.push_back({std::to_string(means.size()), fmtFixed(quantile(means, 50), 3),
-                        fmtFixed(*std::max_element(means.begin(), means.end()), 3), fmtFixed(quantile(p95s, 50), 3),
+                        fmtFixed(*std::max_element(means.begin(), means.end()), 3),
+                        fmtFixed(quantile(p95s, 50), 3),
                         fmtFixed(*std::max_element(p95s.begin(), p95s.end()), 3)});
     po.tables.push_back(a);
   }
@@ -387,12 +391,13 @@ bool partLook(Context& c, PartOutput& po) {
     for (const auto& r : rows)
       if (r.by.count(v) && r.by.at(v).measured) ranked.push_back(&r);
     if (ranked.empty()) continue;
-    std::sort(ranked.begin(), ranked.end(),
-              [&](const MaterialRow* a, const MaterialRow* b) { return a->by.at(v).mean > b->by.at(v).mean; });
+    std::sort(ranked.begin(), ranked.end(), [&](const MaterialRow* a, const MaterialRow* b) {
+      return a->by.at(v).mean > b->by.at(v).mean;
+    });
     Table w;
     w.title = std::string("look: the five worst materials, ") + labels[vi];
-    w.columns = {"file", "material", "mean", "p95", "highlight", "glossiness", "level", "soften",
-                 "diffuse", "specular", "why"};
+    w.columns = {"file",  "material", "mean",    "p95",      "highlight", "glossiness",
+                 "level", "soften",   "diffuse", "specular", "why"};
     for (size_t k = 0; k < std::min<size_t>(5, ranked.size()); ++k) {
       const MaterialRow& r = *ranked[k];
       const Side& s = r.by.at(v);
@@ -401,8 +406,9 @@ bool partLook(Context& c, PartOutput& po) {
                         fmtFixed(r.m.specular_level, 2), fmtFixed(r.m.soften, 2), rgb8(r.m.diffuse),
                         rgb8(r.m.specular), why(r, s)});
     }
-    w.notes.push_back("shader Phong for every .3ds material (MAT_SHADING 1-4 map to it, import/material.cpp); "
-                      "colours are the display values ×255.");
+    w.notes.push_back(
+        "shader Phong for every .3ds material (MAT_SHADING 1-4 map to it, import/material.cpp); "
+        "colours are the display values ×255.");
     po.tables.push_back(w);
   }
 
@@ -413,8 +419,8 @@ bool partLook(Context& c, PartOutput& po) {
     auto line = [&](const std::string& what, const Side& s) {
       tsv += r.file + "\t" + std::to_string(r.index) + "\t" + jsonText(r.name) + "\t" + what + "\t" +
              fmtFixed(s.mean, 4) + "\t" + fmtFixed(s.p95, 4) + "\t" + fmtFixed(s.hl_mean, 4) + "\t" +
-             std::to_string(r.hl_pixels) + "\tlook_phong/" + r.file + "/" + std::to_string(r.index) + ".png\t" +
-             s.png + "\n";
+             std::to_string(r.hl_pixels) + "\tlook_phong/" + r.file + "/" + std::to_string(r.index) +
+             ".png\t" + (s.png.empty() ? "-" : s.png) + "\n";
     };
     line("tracer", r.tracer);
     for (const auto& [v, s] : r.by) line(v, s);
@@ -428,7 +434,8 @@ bool partLook(Context& c, PartOutput& po) {
                          [&] {
                            std::string s;
                            for (const auto& [v, m] : medians)
-                             s += (s.empty() ? "" : ", ") + v + " " + (m < 0 ? std::string("-") : fmtFixed(m, 2));
+                             s += (s.empty() ? "" : ", ") + v + " " +
+                                  (m < 0 ? std::string("-") : fmtFixed(m, 2));
                            return s;
                          }() +
                          " (" + fmtFixed(sec, 1) + " s, tracer " + fmtFixed(render_s, 1) + " s)");

@@ -12,9 +12,3 @@ file(GLOB P3DS_BENCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 add_executable(bench_tests ${P3DS_BENCH_TESTS})
 target_link_libraries(bench_tests PRIVATE p3ds::bench p3ds::tracer p3ds::image p3ds::test_main p3ds::warnings)
 gtest_discover_tests(bench_tests DISCOVERY_TIMEOUT 60)
-
-# make_look_fixtures: the constructed materials of the three.js agreement test and of the
-# `bench look` tests (look_grid.mli).
-add_executable(make_look_fixtures make_look_fixtures.cpp)
-target_link_libraries(make_look_fixtures PRIVATE p3ds::writer3ds p3ds::reader p3ds::warnings)
-target_include_directories(make_look_fixtures PRIVATE ${PROJECT_SOURCE_DIR}/tests)

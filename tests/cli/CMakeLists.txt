@@ -3,6 +3,9 @@
 # conversion on an asset tree) and phong3ds render / swatch (phong3ds_test.cpp:
 # exit codes, outputs and their metadata, the start-up without OpenImageIO).
 file(GLOB P3DS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT P3DS_BENCH)  # phong3ds bench look's tests need the benchmarks
+  list(FILTER P3DS_CLI_TESTS EXCLUDE REGEX "phong3ds_bench_look_test\\.cpp$")
+endif()
 add_executable(cli_tests ${P3DS_CLI_TESTS})
 target_link_libraries(cli_tests PRIVATE p3ds::cli p3ds::image p3ds::writer3ds p3ds::reader p3ds::core p3ds::test_main
                       nlohmann_json::nlohmann_json p3ds::warnings)

@@ -23,3 +23,18 @@ add_test(NAME gltf_validator_and_three
                  ${CMAKE_CURRENT_BINARY_DIR}/node_check $<TARGET_FILE:gltf_make_texture_fixtures>)
 set_tests_properties(gltf_validator_and_three PROPERTIES TIMEOUT 300)
 p3ds_skip_return_code(gltf_validator_and_three)
+
+# The three.js agreement (docs/GLTF.md §10): three.js r187 in headless Chromium
+# (tests/js/look_render.mjs) against the tracer's glTF BRDF (phong3ds compare), per-pixel
+# CIEDE2000 within the stated tolerance, on the constructed materials of make_look_fixtures and
+# on corpus files. Skips (77) without node, chromium or puppeteer-core, or without the corpus,
+# unless P3DS_REQUIRE_CORPUS (as CI builds).
+add_executable(make_look_fixtures make_look_fixtures.cpp)
+target_link_libraries(make_look_fixtures PRIVATE p3ds::writer3ds p3ds::reader p3ds::warnings)
+add_test(NAME look_browser_agreement
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/js/run_node.sh ${PROJECT_SOURCE_DIR}/tests/js/look_agreement.mjs
+                 --phong3ds $<TARGET_FILE:phong3ds> --gltf $<TARGET_FILE:3ds2gltf>
+                 --fixtures $<TARGET_FILE:make_look_fixtures> --corpus ${P3DS_CORPUS_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/look_agreement)
+set_tests_properties(look_browser_agreement PROPERTIES TIMEOUT 600 LABELS "browser;no_sanitize")
+p3ds_skip_return_code(look_browser_agreement)

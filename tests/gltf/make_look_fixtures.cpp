@@ -1,12 +1,12 @@
 // make_look_fixtures DIR: writes DIR/look_grid.mli, the constructed materials of the three.js
-// agreement test and of `phong3ds bench look`'s tests (docs/GLTF.md §10): Phong materials over
+// agreement test (docs/GLTF.md §10): Phong materials over
 // glossiness 0…100 % in steps of 10 at specular levels 30, 100 and 200 %, Soften on at three
 // glossinesses, a tinted specular colour, a dark and a saturated diffuse, a black specular.
 // Each name says what it is: g<glossiness %>_l<level %>[_soft|_tint|_dark|_red|_nospec].
 #include <cstdio>
 #include <string>
 
-#include "gltf/fixtures.h"
+#include "fixtures.h"
 
 namespace {
 
