@@ -409,6 +409,11 @@ bool partLook(Context& c, PartOutput& po) {
     w.notes.push_back(
         "shader Phong for every .3ds material (MAT_SHADING 1-4 map to it, import/material.cpp); "
         "colours are the display values ×255.");
+    if (v == "assimp")
+      w.notes.push_back(
+          "why is read from the Phong material; Assimp's own step adds to it: it writes the display value of "
+          "the diffuse colour as baseColorFactor (no sRGB decoding), and three.js r187 does not read its "
+          "KHR_materials_pbrSpecularGlossiness (docs/GLTF.md §10).");
     po.tables.push_back(w);
   }
 

@@ -85,8 +85,10 @@ void writeRender(const fs::path& p, int k) {
   ImageF img(kSize, kSize);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
-      img.set(x, y, glm::vec3(static_cast<float>((3 * x + 40 * k) % 256) / 255.0f, static_cast<float>((5 * y) % 256) / 255.0f,
-                    static_cast<float>(60 + 30 * k) / 255.0f));
+      img.set(
+          x, y,
+          glm::vec3(static_cast<float>((3 * x + 40 * k) % 256) / 255.0f,
+                    static_cast<float>((5 * y) % 256) / 255.0f, static_cast<float>(60 + 30 * k) / 255.0f));
     }
   ASSERT_EQ(writePng(p, img), "");
 }
