@@ -12,3 +12,12 @@ file(GLOB P3DS_BENCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 add_executable(bench_tests ${P3DS_BENCH_TESTS})
 target_link_libraries(bench_tests PRIVATE p3ds::bench p3ds::tracer p3ds::image p3ds::test_main p3ds::warnings)
 gtest_discover_tests(bench_tests DISCOVERY_TIMEOUT 60)
+
+# bench_look.sh end to end on the constructed materials (docs/GLTF.md §10): conversions, three.js
+# in headless Chromium, phong3ds bench look. Skips (77) without node, chromium, puppeteer-core
+# or assimp, unless P3DS_REQUIRE_CORPUS (as CI builds).
+add_test(NAME look_browser_bench
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_bench_look_test.sh $<TARGET_FILE:make_look_fixtures>
+                 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/look_bench)
+set_tests_properties(look_browser_bench PROPERTIES TIMEOUT 600 LABELS "browser;no_sanitize")
+p3ds_skip_return_code(look_browser_bench)

@@ -1,5 +1,7 @@
 // make_look_fixtures DIR: writes DIR/look_grid.mli, the constructed materials of the three.js
-// agreement test (docs/GLTF.md §10): Phong materials over
+// agreement test (docs/GLTF.md §10), and the same materials as DIR/look_grid.3ds (a .3ds with
+// one triangle per material, since Assimp refuses a file without faces: the corpus of bench
+// look's end-to-end test): Phong materials over
 // glossiness 0…100 % in steps of 10 at specular levels 30, 100 and 200 %, Soften on at three
 // glossinesses, a tinted specular colour, a dark and a saturated diffuse, a black specular.
 // Each name says what it is: g<glossiness %>_l<level %>[_soft|_tint|_dark|_red|_nospec].
@@ -51,5 +53,18 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
   p3ds::fixtures::writeBytes(dir / "look_grid.mli", p3ds::w3ds::write3ds(f));
+  f.root_id = 0x4D4D;
+  f.m3d_version = 3;
+  f.mesh_version = 3;
+  f.master_scale = 1.0f;
+  for (size_t i = 0; i < f.materials.size(); ++i) {
+    p3ds::raw::Mesh m;
+    const float x = static_cast<float>(i);
+    m.points = {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}};
+    m.faces = {{0, 1, 2, 7}};
+    m.groups = {{*f.materials[i].name, {0}}};
+    f.objects.push_back(p3ds::fixtures::meshObject("tri" + std::to_string(i), m));
+  }
+  p3ds::fixtures::writeBytes(dir / "look_grid.3ds", p3ds::w3ds::write3ds(f));
   return 0;
 }
