@@ -76,10 +76,40 @@ json diagnosticsJson(const Diagnostics& d) {
   return a;
 }
 
-// "KEY: value" lines of a JSON object, values compact.
-void printObjectLines(const json& j, const char* indent) {
-  for (auto it = j.begin(); it != j.end(); ++it)
-    std::printf("%s%s: %s\n", indent, it.key().c_str(), dumpJ(it.value()).c_str());
+// "KEY: value" lines of a JSON object, values compact, appended to `out`.
+void appendObjectLines(std::string& out, const json& j, const char* indent) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    out += indent;
+    out += it.key();
+    out += ": ";
+    out += dumpJ(it.value());
+    out += '\n';
+  }
+}
+
+// The text of material i: its header line, raw fields and canonical values.
+std::string materialText(size_t i, const raw::Material& m, const Material& canon) {
+  std::string t =
+      "  [" + std::to_string(i) + "] \"" + m.name.value_or("") + "\" @" + hexOffset(m.offset) + "\n";
+  t += "    raw:\n";
+  json rj = rawMaterialToJson(m);
+  rj.erase("MAT_NAME");
+  appendObjectLines(t, rj, "      ");
+  t += "    canonical (extras.phong):\n";
+  appendObjectLines(t, materialToJson(canon), "      ");
+  return t;
+}
+
+// Every material's text in file order, written at once (one write instead of a printf per line).
+void printMaterials(const std::vector<raw::Material>& raw, const std::vector<Material>& canon) {
+  std::vector<std::string> text(raw.size());
+  for (size_t i = 0; i < raw.size(); ++i) text[i] = materialText(i, raw[i], canon[i]);
+  std::string all;
+  size_t n = 0;
+  for (const auto& t : text) n += t.size();
+  all.reserve(n);
+  for (const auto& t : text) all += t;
+  std::fwrite(all.data(), 1, all.size(), stdout);
 }
 
 // The keyframer, one node per line and one line per track with its keys.
@@ -198,16 +228,7 @@ int run(const std::vector<std::string>& args) {
     if (f.master_scale) std::printf("MASTER_SCALE: %g\n", static_cast<double>(*f.master_scale));
     if (f.ambient_light) std::printf("AMBIENT_LIGHT: %s\n", dumpJ(rawColorToJson(*f.ambient_light)).c_str());
     std::printf("\nmaterials: %zu\n", f.materials.size());
-    for (size_t i = 0; i < f.materials.size(); ++i) {
-      const raw::Material& m = f.materials[i];
-      std::printf("  [%zu] \"%s\" @%s\n", i, m.name.value_or("").c_str(), hexOffset(m.offset).c_str());
-      std::printf("    raw:\n");
-      json rj = rawMaterialToJson(m);
-      rj.erase("MAT_NAME");
-      printObjectLines(rj, "      ");
-      std::printf("    canonical (extras.phong):\n");
-      printObjectLines(materialToJson(canon[i]), "      ");
-    }
+    printMaterials(f.materials, canon);
     if (!materials_only) {
       std::printf("\nobjects: %zu\n", objects.size());
       for (const auto& o : objects) {

@@ -4,7 +4,8 @@
 #  - the inputs, written by the project's chunk writer (BUILD/tests/bench/make_scale_inputs):
 #    WORK/big.3ds (49 meshes of 60,000 points, 65,000 faces, then 200 materials last: ~103 MB)
 #    and WORK/tree (10,000 small files in 100 folders);
-#  - `phong3ds dump --materials big.3ds`: time and peak resident memory;
+#  - `phong3ds dump --materials big.3ds`: time and peak resident memory, taking turns with
+#    dump_floor (dump_floor.c: the same chunk reads and as many bytes written, nothing decoded);
 #  - `phong3ds dump --json big.3ds` against lib3ds_read (lib3ds_read.c, linked here with
 #    Debian's lib3ds-dev: lib3ds_file_load decodes the whole file, then a JSON summary);
 #  - `3ds2gltf big.3ds -o big.glb` against `assimp export big.3ds big.glb -f glb2`
@@ -35,7 +36,10 @@ TOOLS=$(mktemp -d)
 trap 'rm -rf "$TOOLS"; [ $KEEP = 1 ] || rm -rf "$WORK"' EXIT
 cc -O2 -o "$TOOLS/spawn_time" "$HERE/../gltf/spawn_time.c" || { echo "could not build spawn_time.c"; exit 1; }
 cc -O2 -o "$TOOLS/lib3ds_read" "$HERE/lib3ds_read.c" -l3ds || { echo "could not build lib3ds_read.c (lib3ds-dev)"; exit 1; }
+cc -O2 -static -o "$TOOLS/dump_floor" "$HERE/dump_floor.c" 2>/dev/null || cc -O2 -o "$TOOLS/dump_floor" "$HERE/dump_floor.c" ||
+  { echo "could not build dump_floor.c"; exit 1; }
 ST=$TOOLS/spawn_time
+DF=$TOOLS/dump_floor
 L3=$TOOLS/lib3ds_read
 
 BIG=$WORK/big.3ds
@@ -75,9 +79,13 @@ reset T
 for ((i = 0; i < RUNS; ++i)); do run_once T /bin/true; done
 echo "| /bin/true (process + measurement floor) | $(ms "${T_w[@]}") | $(mib "${T_r[@]}") | $(num "${T_f[@]}") | | | | |"
 
-reset A
-for ((i = 0; i < RUNS; ++i)); do run_once A "$P3" dump --materials "$BIG" || fail dump --materials; done
-echo "| \`phong3ds dump --materials\` big.3ds (target ≤ 5 ms, ≤ 20 MiB) | $(ms "${A_w[@]}") | $(mib "${A_r[@]}") | $(num "${A_f[@]}") | (lib3ds has no partial read) | | | |"
+reset A B
+TEXT_BYTES=$("$P3" dump --materials "$BIG" | wc -c)
+for ((i = 0; i < RUNS; ++i)); do
+  run_once A "$P3" dump --materials "$BIG" || fail dump --materials
+  run_once B "$DF" "$BIG" "$TEXT_BYTES" || fail dump_floor
+done
+echo "| \`phong3ds dump --materials\` big.3ds (target ≤ 5 ms, ≤ 20 MiB) | $(ms "${A_w[@]}") | $(mib "${A_r[@]}") | $(num "${A_f[@]}") | dump_floor (its reads and $TEXT_BYTES bytes written, nothing decoded; lib3ds has no partial read) | $(ms "${B_w[@]}") | $(mib "${B_r[@]}") | |"
 
 reset A B
 for ((i = 0; i < RUNS; ++i)); do
