@@ -57,9 +57,9 @@ double ggxD(double alpha2, double NH, double sin2_NH) {
 
 double smithVisibility(double alpha2, double NL, double NV) {
   if (!(NL > 0.0) || !(NV > 0.0)) return 0.0;
-  const double gl = NL + std::sqrt(alpha2 + (1.0 - alpha2) * NL * NL);
-  const double gv = NV + std::sqrt(alpha2 + (1.0 - alpha2) * NV * NV);
-  return 1.0 / (gl * gv);
+  const double lv = NL * std::sqrt(alpha2 + (1.0 - alpha2) * NV * NV);
+  const double ll = NV * std::sqrt(alpha2 + (1.0 - alpha2) * NL * NL);
+  return 0.5 / (lv + ll);
 }
 
 glm::dvec3 schlickFresnel(glm::dvec3 F0, glm::dvec3 F90, double VH) {
@@ -110,9 +110,9 @@ GltfFastValue gltfBrdfFast(const GltfFast& g, glm::vec3 N, glm::vec3 L, glm::vec
   float VD = 0.0f;
   if (a2 > 0.0f && NH > 0.0f) {
     const float d = a2 * NH * NH + glm::dot(c, c);
-    const float gl = NL + std::sqrt(a2 + (1.0f - a2) * NL * NL);
-    const float gv = NV + std::sqrt(a2 + (1.0f - a2) * NV * NV);
-    VD = a2 / (static_cast<float>(kPi) * d * d * gl * gv);
+    const float lv = NL * std::sqrt(a2 + (1.0f - a2) * NV * NV);
+    const float ll = NV * std::sqrt(a2 + (1.0f - a2) * NL * NL);
+    VD = 0.5f * a2 / (static_cast<float>(kPi) * d * d * (lv + ll));
   }
   const float x = 1.0f - VH, x2 = x * x, w = x2 * x2 * x;
   const glm::vec3 F_d = g.f0_d + (glm::vec3(g.f90_d) - g.f0_d) * w;

@@ -8,8 +8,8 @@
 //   dielectric = F_d · V · D + (1 − max(F_d)) · baseColor / π,
 //                F_d = Schlick(min(((ior − 1)/(ior + 1))² · specularColor, 1) · specular, specular)
 //   D = α² / (π ((N·H)²(α² − 1) + 1)²),  α = roughness²       (Trowbridge-Reitz / GGX)
-//   V = 1 / ((|N·L| + √(α² + (1 − α²)(N·L)²)) (|N·V| + √(α² + (1 − α²)(N·V)²)))
-//                                                            (height-correlated Smith, with 1/(4 N·L N·V))
+//   V = 1 / (2 (N·L √(α² + (1 − α²)(N·V)²) + N·V √(α² + (1 − α²)(N·L)²)))
+//                                          (height-correlated Smith G2, with its 1/(4 N·L N·V))
 //   Schlick(F0, F90) = F0 + (F90 − F0)(1 − |V·H|)⁵
 //
 // Conventions as model/shading.h: N the normal, L the direction to the light, V to the eye,

@@ -88,6 +88,28 @@ TEST(GltfBrdf, QuadratureIntegratesTheDistributionToOne) {
   }
 }
 
+// The visibility is the height-correlated Smith G2 = 1/(1 + Λ(L) + Λ(V)) over 4 N·L N·V, with
+// Λ(x) = (√(1 + α² tan²θx) − 1)/2 (Heitz 2014, eq. 72 and 99), evaluated here from Λ, not from
+// the code's algebraic form. The separable G1(L)·G1(V) differs away from normal incidence.
+TEST(GltfBrdf, VisibilityIsHeightCorrelatedSmith) {
+  const auto lambda = [](double a2, double c) {
+    return (std::sqrt(1.0 + a2 * (1.0 - c * c) / (c * c)) - 1.0) / 2.0;
+  };
+  struct Case {
+    double a2, NL, NV;
+  };
+  for (const Case& k :
+       {Case{0.25, 0.5, 0.8}, Case{1.0, 0.3, 0.9}, Case{1.0, 0.1, 0.1}, Case{0.0025, 0.7, 0.2}}) {
+    const double g2 = 1.0 / (1.0 + lambda(k.a2, k.NL) + lambda(k.a2, k.NV));
+    EXPECT_NEAR(smithVisibility(k.a2, k.NL, k.NV), g2 / (4.0 * k.NL * k.NV), 1e-12) << k.a2 << " " << k.NL;
+    const double g1l = 1.0 / (1.0 + lambda(k.a2, k.NL)), g1v = 1.0 / (1.0 + lambda(k.a2, k.NV));
+    EXPECT_GT(smithVisibility(k.a2, k.NL, k.NV), g1l * g1v / (4.0 * k.NL * k.NV));  // G2 ≥ G1·G1
+  }
+  // Hand values: α² = 1, N·L = N·V = 0.1 gives 0.5 / (2 · 0.1 · 1) = 2.5 (separable: 0.8264).
+  EXPECT_NEAR(smithVisibility(1.0, 0.1, 0.1), 2.5, 1e-12);
+  EXPECT_NEAR(smithVisibility(0.3, 1.0, 1.0), 0.25, 1e-12);  // normal incidence: 1/4 for any α
+}
+
 TEST(GltfBrdf, WhiteFurnaceBound) {
   // Directional albedo over roughness × F0 × view angle, the brightest cases of each layer: a white
   // metal (F0 = 1), a white dielectric with F0 from 0 to 1 (specularColor scales it, the product is
