@@ -105,4 +105,9 @@ double srgbToLinear(double c);
 // Roughness for a Blinn–Phong-equivalent exponent n_B: α = sqrt(2 / (n_B + 2)), r = sqrt(α).
 double roughnessFromBlinnExponent(double n_B);
 
+// `m` as a reader of our file shades it when it has no maps (gltf/gltf_reader.h): the same
+// material with Material::gltf = writtenGltfPbr(m), and opacity the base colour's alpha under
+// BLEND, else 1. `phong3ds compare` and figure 8 render it beside `m`.
+Material writtenGltfMaterial(const Material& m);
+
 }  // namespace p3ds

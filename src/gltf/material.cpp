@@ -74,6 +74,13 @@ GltfPbr writtenGltfPbr(const Material& m) {
   return g;
 }
 
+Material writtenGltfMaterial(const Material& m) {
+  Material g = m;
+  g.gltf = writtenGltfPbr(m);
+  g.opacity = g.gltf->blend ? g.gltf->alpha : 1.0f;
+  return g;
+}
+
 namespace gltf {
 
 void Builder::addMaterial(size_t i) {

@@ -157,4 +157,14 @@ bool deltaEImages(const ImageF& x, const ImageF& y, const std::vector<uint8_t>* 
   return true;
 }
 
+ImageF deltaEGrey(const DeltaEImage& d) {
+  ImageF img(d.width, d.height);
+  if (img.rgb.size() != 3 * d.delta.size()) return img;
+  for (size_t k = 0; k < d.delta.size(); ++k) {
+    const float v = static_cast<float>(std::min(d.delta[k], kDeltaEWhite) / kDeltaEWhite);
+    img.rgb[3 * k] = img.rgb[3 * k + 1] = img.rgb[3 * k + 2] = v;
+  }
+  return img;
+}
+
 }  // namespace p3ds

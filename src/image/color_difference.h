@@ -49,6 +49,13 @@ struct DeltaEImage {
 // Returns false (and leaves out untouched) when the sizes differ or the mask has the wrong size.
 bool deltaEImages(const ImageF& x, const ImageF& y, const std::vector<uint8_t>* mask, DeltaEImage& out);
 
+// The grey scale of every ΔE map the project writes (`phong3ds compare`'s .delta.png, figure 8):
+// ΔE00 0 is black, kDeltaEWhite or more white, linear between, so a PNG stores
+// round(255 · min(ΔE, 20) / 20).
+inline constexpr double kDeltaEWhite = 20.0;
+// That image of `d`: d.width × d.height, every pixel (masked or not), grey min(ΔE, 20) / 20.
+ImageF deltaEGrey(const DeltaEImage& d);
+
 // The nearest-rank percentile p ∈ (0, 100] of `values` (reordered): the ⌈p/100·n⌉-th smallest;
 // 0 for no values.
 double percentileNearestRank(std::vector<double>& values, double p);

@@ -283,7 +283,17 @@ TEST(GltfReadScene, WrittenGltfPbrIsWhatTheReaderReadsBack) {
     EXPECT_EQ(r.specular, w.specular);
     EXPECT_EQ(r.specular_color, w.specular_color);
     EXPECT_EQ(r.emissive, w.emissive);
+    // writtenGltfMaterial (what compare and figure 8 render): those factors, the reader's opacity
+    // and sidedness.
+    const Material g = writtenGltfMaterial(s.materials[i]);
+    ASSERT_TRUE(g.gltf.has_value());
+    EXPECT_EQ(g.gltf->roughness, w.roughness);
+    EXPECT_EQ(g.gltf->base_color, w.base_color);
+    EXPECT_EQ(g.opacity, back.materials[i].opacity);
+    EXPECT_EQ(g.two_sided, back.materials[i].two_sided);
   }
+  EXPECT_EQ(writtenGltfMaterial(glow).opacity, 0.6f);
+  EXPECT_EQ(writtenGltfMaterial(plain).opacity, 1.0f);
   EXPECT_TRUE(writtenGltfPbr(glow).blend);
   EXPECT_EQ(writtenGltfPbr(blinn).specular, 1.0f);
   fs::remove_all(dir);

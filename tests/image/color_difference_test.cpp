@@ -134,6 +134,23 @@ TEST(ColorDifference, ImagesStatistics) {
   EXPECT_FALSE(deltaEImages(x, y, &short_mask, d));
 }
 
+// The maps' grey scale: 0 black, 20 or more white, linear between; a PNG byte round(255·ΔE/20).
+TEST(ColorDifference, GreyMapScale) {
+  DeltaEImage d;
+  d.width = 5;
+  d.height = 1;
+  d.delta = {0.0, 5.0, 10.0, 20.0, 57.0};
+  const ImageF g = deltaEGrey(d);
+  ASSERT_EQ(g.width, 5);
+  ASSERT_EQ(g.height, 1);
+  const float want[5] = {0.0f, 0.25f, 0.5f, 1.0f, 1.0f};
+  for (int x = 0; x < 5; ++x) EXPECT_EQ(g.at(x, 0), glm::vec3(want[x])) << x;
+  EXPECT_EQ(toByte(g.at(1, 0).x), 64);  // round(255 · 5/20) = round(63.75)
+  // A malformed map (fewer values than pixels) gives a black image of its size, never a read past.
+  d.delta.resize(2);
+  EXPECT_EQ(deltaEGrey(d).at(4, 0), glm::vec3(0.0f));
+}
+
 TEST(ColorDifference, PercentileNearestRank) {
   std::vector<double> v;
   for (int i = 20; i >= 1; --i) v.push_back(i);
