@@ -15,9 +15,12 @@ const char* kHelp =
     "\n"
     "Renders the figures of \"Illumination models: Phong analysis\" into DIR: labelled strips\n"
     "fig1.png, fig4.png-fig7.png and fig9.png (each panel alone in figN/, figure 1 also as EXR),\n"
-    "figure 9's error maps fig9_error.png (per-vertex and per-pixel lighting of tessellated spheres\n"
-    "against the analytic sphere), the cos^n plot fig2.svg and fig2.png, the parameter table\n"
-    "fig3.html and fig3.md, the scene files rendered (scenes/), and index.html showing them all.\n"
+    "figure 8: fig8_fig5.png and fig8_fig6.png (figure 5's and 6's materials under the Phong law,\n"
+    "under the glTF BRDF of the factors 3ds2gltf writes, and the CIEDE2000 maps between; each\n"
+    "alone in fig8/), figure 9's error maps fig9_error.png (per-vertex and per-pixel lighting of\n"
+    "tessellated spheres against the analytic sphere), the cos^n plot fig2.svg and fig2.png, the\n"
+    "parameter table fig3.html and fig3.md, the scene files rendered (scenes/), and index.html\n"
+    "showing them all.\n"
     "Existing files of the same names are replaced.\n"
     "\n"
     "options:\n"
@@ -76,8 +79,7 @@ int run(const std::vector<std::string>& args) {
         if (end == std::string::npos) end = v.size();
         int n = 0;
         if (!parseInt(v.substr(start, end - start), 1, 99, n) || !p3ds::figures::findFigure(n))
-          return usageError("phong3ds figures",
-                            "--only: '" + v + "' is not a list of figure numbers (1-7, 9)");
+          return usageError("phong3ds figures", "--only: '" + v + "' is not a list of figure numbers (1-9)");
         opt.only.push_back(n);
         start = end + 1;
       }

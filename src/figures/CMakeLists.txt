@@ -1,6 +1,7 @@
 # figures: the paper's figures from samples/figures/*/*.json — strips of rendered panels with
 # captions, the cos^n plot (SVG, rasterised to PNG by rsvg-convert or headless Chromium), the
-# parameter table (HTML, Markdown) and index.html. The scene files are compiled in (below) so
+# parameter table (HTML, Markdown), figure 8's glTF-BRDF renders (gltf: the written factors) and
+# index.html. The scene files are compiled in (below) so
 # an installed phong3ds needs no source tree.
 set(P3DS_FIGURE_SAMPLES ${PROJECT_SOURCE_DIR}/samples/figures)
 file(GLOB P3DS_FIGURE_SCENES RELATIVE ${P3DS_FIGURE_SAMPLES} CONFIGURE_DEPENDS ${P3DS_FIGURE_SAMPLES}/*/*.json)
@@ -22,4 +23,4 @@ file(GLOB P3DS_FIGURES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(p3ds_figures ${P3DS_FIGURES_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp)
 add_library(p3ds::figures ALIAS p3ds_figures)
 target_link_libraries(p3ds_figures PUBLIC p3ds::core p3ds::model p3ds::scene p3ds::image p3ds::tracer glm::glm
-                      PRIVATE p3ds::viewer p3ds::warnings Threads::Threads)
+                      PRIVATE p3ds::gltf p3ds::viewer p3ds::warnings Threads::Threads)

@@ -1,6 +1,7 @@
 // The figure catalogue: the figures of "Illumination models: Phong analysis" (González
-// Montaña, 2007; docs/MODEL.md §1), with our panel choices (docs/MODEL.md §14, samples/figures/*/*.json), and
-// figure 9, drawn from the paper's conclusion (per-vertex against per-pixel lighting).
+// Montaña, 2007; docs/MODEL.md §1), with our panel choices (docs/MODEL.md §14, samples/figures/*/*.json),
+// figure 8, ours (the Phong law beside the glTF BRDF a viewer shades), and figure 9, drawn from
+// the paper's conclusion (per-vertex against per-pixel lighting).
 #include "figures/catalog.h"
 
 #include <cstdio>
@@ -113,6 +114,39 @@ std::vector<FigureDef> build() {
       std::snprintf(file, sizeof file, "fig7/soften_%03d.json", pct);
       f.panels.push_back({file, std::string("Soften ") + text, pct / 100.0});
     }
+    out.push_back(std::move(f));
+  }
+  {
+    // Figure 8's panels are figure 5's and figure 6's scene files, in their order.
+    FigureDef f{8,
+                "fig8",
+                FigureKind::GltfBeside,
+                "Figure 8: the Phong law beside the glTF BRDF",
+                "Figure 5's and figure 6's materials (Specular Level, then Glossiness), one column per "
+                "panel: on top 3ds Max's Phong law as in figures 5 and 6; in the middle the glTF 2.0 BRDF "
+                "(Cook-Torrance: the GGX / Trowbridge-Reitz distribution, Smith visibility, Schlick "
+                "Fresnel, KHR_materials_specular) on the factors 3ds2gltf writes for the material, shaded "
+                "linearly and encoded to sRGB as a glTF viewer shows it without tone mapping; at the bottom "
+                "the CIEDE2000 difference per pixel (black 0, white 20 or more, the scale of phong3ds "
+                "compare). Same scene, light and camera. Why they differ: the GGX distribution is "
+                "normalised (its projected area integrates to 1), so its peak grows as 1/\u03B1\u00B2 as "
+                "its lobe narrows, while Phong's cos^n lobe keeps the height level \u00D7 specular for "
+                "every n; with roughness from the lobes' width alone (3ds2gltf --pbr formulas) the glTF "
+                "highlight is a dim sheen at low glossiness and, at high glossiness, a spot brighter and "
+                "wider than Phong's that clips to white. Phong's level scales the lobe without bound (the "
+                "overloading of figure 5), while specularFactor stops at 1 and a dielectric reflects only "
+                "F0 = 0.04 \u00D7 specularColor head-on, rising towards 1 at grazing angles (Fresnel), "
+                "where Phong's highlight does not change. And with no highlight at all (level 0) the two "
+                "still differ: 3ds Max multiplies display values (ambient \u00D7 Ka + diffuse \u00D7 "
+                "N\u00B7L), the viewer multiplies linear ones and encodes the sum, which lifts whatever is "
+                "dim \u2014 the falloff towards the terminator and the side lit by the ambient alone: the "
+                "floor no specular factor removes. The table gives each panel's factors, its mean, 95th "
+                "percentile and largest \u0394E over the pixels wholly on the sphere, and the peak of the "
+                "specular term alone on each side (display values; above 1 clips).",
+                {}};
+    for (const FigureDef& source : out)
+      if (source.number == 5 || source.number == 6)
+        f.panels.insert(f.panels.end(), source.panels.begin(), source.panels.end());
     out.push_back(std::move(f));
   }
   {

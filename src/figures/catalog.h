@@ -20,18 +20,23 @@ struct PanelDef {
   double value = 0;   // the parameter the figure varies (level %, glossiness, soften, facets; 0 if none)
 };
 
-enum class FigureKind { Strip, Plot, Table };
+// Strip: one row of panels. Plot, Table: no scene. GltfBeside: each panel's scene rendered as its
+// file says (the Phong law) and with its materials on the glTF BRDF of the factors our glTF
+// writer gives them (gltf/gltf_writer.h writtenGltfMaterial), with the CIEDE2000 map between;
+// one strip per folder of panels, each column the two renders and the map (figure 8).
+enum class FigureKind { Strip, Plot, Table, GltfBeside };
 
 struct FigureDef {
-  int number = 0;  // figure number: the paper's 1–7; 9 from its conclusion (per-vertex lighting)
-  std::string id;  // "fig5": folder of the scene files and output file stem
+  int number = 0;  // figure number: the paper's 1–7; 8 ours (the Phong law beside the glTF BRDF
+                   // viewers shade); 9 from the paper's conclusion (per-vertex lighting)
+  std::string id;  // "fig5": folder of the scene files (GltfBeside: of its outputs) and output file stem
   FigureKind kind = FigureKind::Strip;
   std::string title;             // short heading
   std::string caption;           // the paper's caption (its content) and our panel choice
-  std::vector<PanelDef> panels;  // strips only
+  std::vector<PanelDef> panels;  // strips only (GltfBeside: the scenes shaded both ways)
 };
 
-// Figures 1–7 and 9 in order.
+// Figures 1–9 in order.
 const std::vector<FigureDef>& figureCatalog();
 // The figure with this number, or nullptr.
 const FigureDef* findFigure(int number);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -15,6 +16,7 @@
 #include "core/progress.h"
 #include "figures/checker.h"
 #include "figures/gallery.h"
+#include "figures/gltf_compare.h"
 #include "figures/plot.h"
 #include "figures/rasterize.h"
 #include "figures/shading_error.h"
@@ -117,6 +119,141 @@ std::string writeShadingErrors(const FigureDef& fig, const std::vector<PanelImag
   return {};
 }
 
+// Renders one panel's scene and counts it in `stats`; false (an error naming `where` in diag)
+// when the tracer fails.
+bool renderCounted(const Scene& scene, const std::string& where, int threads, FiguresStats& stats,
+                   PanelImages& img, Diagnostics& diag) {
+  const auto tr = Clock::now();
+  if (auto e = renderPanel(scene, threads, img); !e.empty()) {
+    diag.error(where, "render failed: " + e);
+    return false;
+  }
+  stats.render_seconds += secondsSince(tr);
+  stats.samples += static_cast<long long>(scene.image.width) * scene.image.height * scene.image.spp;
+  ++stats.panels;
+  return true;
+}
+
+// The largest red value of an image: a term image's peak (figure 8's materials have a grey
+// specular colour and a green diffuse, so red is where the specular term shows most).
+double maxRed(const ImageF& img) {
+  double m = 0.0;
+  for (size_t k = 0; k < img.rgb.size(); k += 3) m = std::max(m, double{img.rgb[k]});
+  return m;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// A GltfBeside figure (figure 8): per panel the Phong render (`rendered` holds it when a strip of
+// this run made it), the render of gltfShadedScene, and their ΔE00 map, written as
+// <id>/<stem>_phong.png, _gltf.png, _delta.png; per folder of panels one strip
+// <id>_<folder>.png whose columns stack the three; the table of factors and ΔE. Returns an
+// ExitCode.
+int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::path& out,
+                    const std::map<std::string, PanelImages>& rendered, Progress& progress,
+                    FiguresStats& stats, Writer& w, GallerySection& sec) {
+  struct Group {
+    std::string folder;
+    std::vector<ImageF> columns;
+    std::vector<std::string> labels;
+  };
+  std::vector<Group> groups;
+  std::ostringstream table;
+  table << "<table class=\"params p3ds-fig8\">\n<thead><tr><th>panel</th><th>roughness</th>"
+           "<th>specularFactor</th><th>specularColorFactor</th><th>pixels compared</th>"
+           "<th>mean &Delta;E<sub>00</sub></th><th>p95 &Delta;E<sub>00</sub></th>"
+           "<th>max &Delta;E<sub>00</sub></th><th>peak specular, Phong</th>"
+           "<th>peak specular, glTF</th></tr></thead>\n<tbody>\n";
+  makeDirs(out / fig.id);
+  for (const auto& p : fig.panels) {
+    Scene scene;
+    const fs::path scene_dir = out / "scenes" / sceneFolder(p);
+    if (!loadPanelScene(p, out / "scenes", scene_dir, scene, w.diag)) return kExitBadInput;
+    overrideImage(scene, opt.panel_size, opt.spp);
+    PanelImages phong, gltf;
+    if (auto it = rendered.find(p.scene); it != rendered.end()) {
+      phong = it->second;
+    } else if (!renderCounted(scene, p.scene, opt.threads, stats, phong, w.diag)) {
+      return kExitUnsupported;
+    }
+    const Scene gltf_scene = gltfShadedScene(scene);
+    if (!renderCounted(gltf_scene, p.scene + " (glTF BRDF)", opt.threads, stats, gltf, w.diag))
+      return kExitUnsupported;
+    progress.advance();
+    const DeltaEImage d = panelDeltaE(phong, gltf);
+    const ImageF grey = deltaEGrey(d);
+    const std::string stem = panelStem(p);
+    const GltfPbr* pbr = gltf_scene.materials.empty() ? nullptr : &*gltf_scene.materials[0].gltf;
+    std::string factors = "no material";
+    if (pbr)
+      factors = "roughness " + fixed(pbr->roughness, 4) + ", specularFactor " + fixed(pbr->specular, 4) +
+                ", specularColorFactor (" + fixed(pbr->specular_color.x, 4) + ", " +
+                fixed(pbr->specular_color.y, 4) + ", " + fixed(pbr->specular_color.z, 4) + ")";
+    const struct {
+      const char* kind;
+      const char* what;
+      const ImageF* image;
+      std::string shading;
+    } files[3] = {{"phong", "Phong law", &phong.total, "3ds Max Phong law, display space"},
+                  {"gltf", "glTF BRDF", &gltf.total,
+                   "glTF 2.0 BRDF on the written factors (" + factors + "), sRGB-encoded"},
+                  {"delta", "CIEDE2000 map", &grey, "CIEDE2000 per pixel, grey min(dE, 20)/20"}};
+    for (const auto& f : files) {
+      const std::string name = stem + "_" + f.kind + ".png";
+      const fs::path png = out / fig.id / name;
+      w.check(writePng(png, *f.image,
+                       {{"phong3ds:scene", "scenes/" + p.scene},
+                        {"phong3ds:panel", p.label},
+                        {"phong3ds:shading", f.shading},
+                        {"phong3ds:spp", std::to_string(scene.image.spp)}}),
+              png);
+      sec.links.push_back({fig.id + "/" + name, p.label + ", " + f.what + " (PNG)"});
+    }
+    sec.links.push_back({"scenes/" + p.scene, p.label + " (scene file)"});
+    const std::string folder = sceneFolder(p);
+    if (groups.empty() || groups.back().folder != folder) groups.push_back({folder, {}, {}});
+    groups.back().columns.push_back(stackPanels({phong.total, gltf.total, grey}, 4));
+    groups.back().labels.push_back(p.label + ": dE " + fixed(d.mean, 1));
+    table << "<tr><td>" << htmlEscape(p.label) << "</td>";
+    if (pbr)
+      table << "<td>" << fixed(pbr->roughness, 4) << "</td><td>" << fixed(pbr->specular, 4) << "</td><td>("
+            << fixed(pbr->specular_color.x, 3) << ", " << fixed(pbr->specular_color.y, 3) << ", "
+            << fixed(pbr->specular_color.z, 3) << ")</td>";
+    else
+      table << "<td></td><td></td><td></td>";
+    table << "<td>" << d.counted << "</td><td>" << fixed(d.mean, 2) << "</td><td>" << fixed(d.p95, 2)
+          << "</td><td>" << fixed(d.max, 2) << "</td><td>" << fixed(maxRed(phong.specular), 3) << "</td><td>"
+          << fixed(maxRed(gltf.specular), 3) << "</td></tr>\n";
+  }
+  table << "</tbody>\n</table>\n";
+  for (const Group& g : groups) {
+    // "Figure 8, figure 5's materials (Specular Level): ..." (the source figure's title after its
+    // number).
+    std::string title = "Figure " + std::to_string(fig.number) + ", " + g.folder;
+    for (const auto& src : figureCatalog())
+      if (src.id == g.folder) {
+        const size_t colon = src.title.find(": ");
+        title = "Figure " + std::to_string(fig.number) + ", figure " + std::to_string(src.number) +
+                "'s materials" + (colon == std::string::npos ? "" : " (" + src.title.substr(colon + 2) + ")");
+      }
+    title += ": Phong law (top), glTF BRDF (middle), dE00 0-20 (bottom)";
+    const std::string name = fig.id + "_" + g.folder + ".png";
+    ImageF strip;
+    if (auto e = composeStrip(g.columns, g.labels, title, strip); !e.empty()) {
+      w.diag.error(name, e);
+      return kExitUnsupported;
+    }
+    w.check(writePng(out / name, strip, {{"phong3ds:figure", std::to_string(fig.number)}}), out / name);
+    sec.images.push_back(GalleryImage{name, title, strip.width, strip.height});
+  }
+  sec.html += table.str();
+  return kExitOk;
+}
+
 }  // namespace
 
 std::string panelStem(const PanelDef& panel) { return fs::path(panel.scene).stem().string(); }
@@ -203,8 +340,10 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
   // 1. Scene files (copied verbatim; all of them, since figure 3 tabulates every material) and
   // the checker texture.
   bool bad_input = false;
+  std::set<std::string> copied;  // figure 8 renders figure 5's and 6's files again
   for (const auto& fig : catalog) {
     for (const auto& p : fig.panels) {
+      if (!copied.insert(p.scene).second) continue;
       std::string text;
       if (!panelSceneText(p, opt.scenes_dir, text, diag)) {
         bad_input = true;
@@ -219,14 +358,29 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
   if (w.failed) return kExitWriteFailed;
 
   // 2. Panels: load, render, write. Materials are gathered for figure 3.
+  // A panel a GltfBeside figure shows again is kept from its strip's render (figures run in
+  // catalogue order: 5 and 6 before 8).
   size_t total_panels = 0;
+  std::set<std::string> shown_again;
   for (const auto& fig : catalog)
-    if (wanted(opt, fig.number)) total_panels += fig.panels.size();
+    if (wanted(opt, fig.number)) {
+      total_panels += fig.panels.size();
+      if (fig.kind == FigureKind::GltfBeside)
+        for (const auto& p : fig.panels) shown_again.insert(p.scene);
+    }
+  std::map<std::string, PanelImages> rendered;
   Progress progress("figures", total_panels, opt.quiet);
   std::vector<GallerySection> sections;
   for (const auto& fig : catalog) {
-    if (fig.kind != FigureKind::Strip) continue;
     if (!wanted(opt, fig.number)) continue;
+    if (fig.kind == FigureKind::GltfBeside) {
+      GallerySection sec{fig.id, fig.title, fig.caption, {}, {}, {}};
+      if (const int rc = writeGltfBeside(fig, opt, out, rendered, progress, stats, w, sec); rc != kExitOk)
+        return rc;
+      sections.push_back(std::move(sec));
+      continue;
+    }
+    if (fig.kind != FigureKind::Strip) continue;
     std::vector<ImageF> finals;
     std::vector<std::string> labels;
     GallerySection sec{fig.id, fig.title, fig.caption, {}, {}, {}};
@@ -239,15 +393,9 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
       if (!loadPanelScene(p, out / "scenes", scene_dir, scene, diag)) return kExitBadInput;
       overrideImage(scene, opt.panel_size, opt.spp);
       PanelImages img;
-      const auto tr = Clock::now();
-      if (auto e = renderPanel(scene, opt.threads, img); !e.empty()) {
-        diag.error(p.scene, "render failed: " + e);
-        return kExitUnsupported;
-      }
-      stats.render_seconds += secondsSince(tr);
-      stats.samples += static_cast<long long>(scene.image.width) * scene.image.height * scene.image.spp;
-      ++stats.panels;
+      if (!renderCounted(scene, p.scene, opt.threads, stats, img, diag)) return kExitUnsupported;
       progress.advance();
+      if (shown_again.count(p.scene)) rendered[p.scene] = img;
       const std::string stem = panelStem(p);
       makeDirs(out / fig.id);
       const fs::path png = out / fig.id / (stem + ".png");

@@ -4,6 +4,10 @@
 // DIR receives (each file written whole or not at all, core/atomic_file.h):
 //   index.html                     every figure with its caption (relative links only)
 //   fig1.png fig4.png … fig7.png, fig9.png   labelled strips (panels + captions drawn by OpenImageIO)
+//   fig8_fig5.png, fig8_fig6.png   figure 8: per panel of figures 5 and 6 a column of the Phong
+//                                  render, the glTF BRDF's (figures/gltf_compare.h) and their ΔE00
+//                                  map; each alone as fig8/<panel>_phong.png, _gltf.png, _delta.png
+//                                  (their numbers in index.html's table)
 //   fig9_error.png, fig9/<panel>_error.png   figure 9's error maps against the analytic sphere
 //                                  (figures/shading_error.h; their numbers in index.html's table)
 //   fig1/<panel>.png, fig1/<panel>.exr, fig4/…   each panel alone (EXR: float, before the clamp;

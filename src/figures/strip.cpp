@@ -1,4 +1,4 @@
-// Strip composition for figures 1, 4, 5, 6, 7.
+// Strip composition for figures 1, 4–9, and figure 8's stacked columns.
 #include "figures/strip.h"
 
 #include <algorithm>
@@ -31,6 +31,24 @@ StripLayout layoutStrip(const std::vector<std::pair<int, int>>& sizes, const Str
   l.title_x = style.margin + 4;
   l.title_y = style.margin + (style.title_height * 2) / 3;
   return l;
+}
+
+ImageF stackPanels(const std::vector<ImageF>& panels, int gap) {
+  if (panels.empty()) return {};
+  gap = std::max(gap, 0);
+  int width = 0, height = -gap;
+  for (const auto& p : panels) {
+    width = std::max(width, p.width);
+    height += std::max(p.height, 0) + gap;
+  }
+  ImageF out(width, height, glm::vec3(1.0f));
+  int top = 0;
+  for (const auto& p : panels) {
+    for (int y = 0; y < p.height; ++y)
+      for (int x = 0; x < p.width; ++x) out.set(x, top + y, p.at(x, y));
+    top += std::max(p.height, 0) + gap;
+  }
+  return out;
 }
 
 std::string composeStrip(const std::vector<ImageF>& panels, const std::vector<std::string>& labels,

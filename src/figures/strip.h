@@ -34,6 +34,11 @@ struct StripLayout {
 // sizes: (width, height) of each panel, each ≥ 1.
 StripLayout layoutStrip(const std::vector<std::pair<int, int>>& sizes, const StripStyle& style = {});
 
+// Panels one above another, left-aligned on white with `gap` px between them (≥ 0), as wide as
+// the widest: a column of figure 8 (the Phong render, the glTF render, the ΔE map). Values are
+// copied as they are (composeStrip clamps). No panels: an empty image.
+ImageF stackPanels(const std::vector<ImageF>& panels, int gap);
+
 // The composed strip (display values; panel pixels clamped to [0,1]). labels.size() must equal
 // panels.size(). Returns "" on success, else a one-line reason (e.g. the text plugin missing).
 std::string composeStrip(const std::vector<ImageF>& panels, const std::vector<std::string>& labels,

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/file.h"
 #include "figures/catalog.h"
+#include "figures/gltf_compare.h"
 #include "figures/plot.h"
 #include "figures/rasterize.h"
 #include "figures/strip.h"
@@ -40,7 +41,9 @@ const fs::path& sceneBaseDir() {
   return dir.path;
 }
 
-PanelImages renderCatalogPanel(int number, size_t index, int size, int spp, Scene* scene_out) {
+namespace {
+
+PanelImages renderPanelOf(int number, size_t index, int size, int spp, bool gltf, Scene* scene_out) {
   PanelImages out;
   const FigureDef* fig = findFigure(number);
   if (!fig || index >= fig->panels.size()) {
@@ -54,9 +57,20 @@ PanelImages renderCatalogPanel(int number, size_t index, int size, int spp, Scen
     return out;
   }
   overrideImage(scene, size, spp);
+  if (gltf) scene = gltfShadedScene(scene);
   if (auto e = renderPanel(scene, 2, out); !e.empty()) ADD_FAILURE() << fig->panels[index].scene << ": " << e;
   if (scene_out) *scene_out = scene;
   return out;
+}
+
+}  // namespace
+
+PanelImages renderCatalogPanel(int number, size_t index, int size, int spp, Scene* scene_out) {
+  return renderPanelOf(number, index, size, spp, false, scene_out);
+}
+
+PanelImages renderCatalogPanelGltf(int number, size_t index, int size, int spp, Scene* scene_out) {
+  return renderPanelOf(number, index, size, spp, true, scene_out);
 }
 
 float maxChannel(const ImageF& img, int c) {

@@ -30,6 +30,20 @@ TEST(StripLayout, PanelsInOneRowWithMargins) {
   EXPECT_LT(l.title_y, 12 + 34);
 }
 
+TEST(StripLayout, StackedPanelsOneAboveAnotherWithWhiteGaps) {
+  const ImageF a(3, 2, glm::vec3(0.25f)), b(5, 1, glm::vec3(2.0f));
+  const ImageF s = stackPanels({a, b}, 4);
+  ASSERT_EQ(s.width, 5);
+  ASSERT_EQ(s.height, 2 + 4 + 1);
+  EXPECT_EQ(s.at(0, 0), glm::vec3(0.25f));
+  EXPECT_EQ(s.at(2, 1), glm::vec3(0.25f));
+  EXPECT_EQ(s.at(3, 0), glm::vec3(1.0f));  // right of the narrower panel: white
+  for (int y = 2; y < 6; ++y) EXPECT_EQ(s.at(0, y), glm::vec3(1.0f)) << y;  // the gap
+  EXPECT_EQ(s.at(4, 6), glm::vec3(2.0f));                                   // values kept, not clamped
+  EXPECT_TRUE(stackPanels({}, 4).empty());
+  EXPECT_EQ(stackPanels({a, b}, -3).height, 3);  // a negative gap is none
+}
+
 TEST(StripLayout, ComposeRejectsMismatchedLabels) {
   ImageF out;
   EXPECT_NE(composeStrip({ImageF(4, 4)}, {}, "t", out), "");
@@ -51,17 +65,26 @@ TEST(Checker, AlternatesTiles) {
   EXPECT_EQ(white, 256u * 128u / 2u);
 }
 
-TEST(Catalog, FiguresOneToSevenAndNineWithSpec5Panels) {
+TEST(Catalog, FiguresOneToNineWithTheirPanels) {
   const auto& cat = figureCatalog();
   auto values = [](int n) {
     std::vector<double> v;
     for (const auto& p : findFigure(n)->panels) v.push_back(p.value);
     return v;
   };
-  ASSERT_EQ(cat.size(), 8u);
-  for (int i = 0; i < 7; ++i) EXPECT_EQ(cat[i].number, i + 1);
-  EXPECT_EQ(cat[7].number, 9);
-  EXPECT_EQ(findFigure(8), nullptr);
+  ASSERT_EQ(cat.size(), 9u);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(cat[i].number, i + 1);
+  EXPECT_EQ(findFigure(10), nullptr);
+  // Figure 8: figure 5's panels, then figure 6's, the same scene files and labels.
+  ASSERT_EQ(findFigure(8)->panels.size(), 12u);
+  EXPECT_EQ(findFigure(8)->kind, FigureKind::GltfBeside);
+  for (size_t i = 0; i < 12; ++i) {
+    const PanelDef& p = findFigure(8)->panels[i];
+    const PanelDef& q = findFigure(i < 6 ? 5 : 6)->panels[i % 6];
+    EXPECT_EQ(p.scene, q.scene) << i;
+    EXPECT_EQ(p.label, q.label) << i;
+    EXPECT_EQ(p.value, q.value) << i;
+  }
   // Figure 9: the analytic reference, then each tessellation per vertex and per pixel (value:
   // its facet count rings × segments).
   const std::vector<double> facets = {0, 128, 128, 512, 512, 8192, 8192};

@@ -36,12 +36,31 @@ TEST(Pipeline, WritesEveryFigureAndAGalleryThatLinksOnlyExistingFiles) {
   const int rc = runFigures(opt, stats, diag);
   for (const auto& d : diag.items()) std::printf("%s\n", d.str().c_str());
   ASSERT_EQ(rc, kExitOk);
-  EXPECT_EQ(stats.panels, 4 + 5 + 6 + 6 + 5 + 7);
+  // Figure 8 renders its 12 panels' glTF side; their Phong side is figures 5's and 6's renders.
+  EXPECT_EQ(stats.panels, 4 + 5 + 6 + 6 + 5 + 12 + 7);
   const fs::path& o = opt.out_dir;
-  for (const char* f :
-       {"index.html", "fig1.png", "fig2.svg", "fig3.html", "fig3.md", "fig4.png", "fig5.png", "fig6.png",
-        "fig7.png", "fig9.png", "fig9_error.png", "fig9/uv008x016_vertex_error.png", "fig1/all.exr",
-        "fig1/ambient.png", "fig5/level_200.png", "scenes/fig4/checker.png", "scenes/fig7/soften_060.json"})
+  for (const char* f : {"index.html",
+                        "fig1.png",
+                        "fig2.svg",
+                        "fig3.html",
+                        "fig3.md",
+                        "fig4.png",
+                        "fig5.png",
+                        "fig6.png",
+                        "fig7.png",
+                        "fig8_fig5.png",
+                        "fig8_fig6.png",
+                        "fig8/level_200_phong.png",
+                        "fig8/level_200_gltf.png",
+                        "fig8/gloss_100_delta.png",
+                        "fig9.png",
+                        "fig9_error.png",
+                        "fig9/uv008x016_vertex_error.png",
+                        "fig1/all.exr",
+                        "fig1/ambient.png",
+                        "fig5/level_200.png",
+                        "scenes/fig4/checker.png",
+                        "scenes/fig7/soften_060.json"})
     EXPECT_TRUE(fs::is_regular_file(o / f)) << f;
   if (!stats.rasterizer.empty()) {
     EXPECT_TRUE(fs::is_regular_file(o / "fig2.png"));
@@ -83,6 +102,23 @@ TEST(Pipeline, WritesEveryFigureAndAGalleryThatLinksOnlyExistingFiles) {
   EXPECT_NE(html.find("<img src=\"fig5.png\" alt=\"Figure 5: Specular Level\" width=\"" +
                       std::to_string(l.width) + "\" height=\"" + std::to_string(l.height) + "\""),
             std::string::npos);
+  // Figure 8's strips: columns of three 48-px panels 4 px apart; a table row per panel.
+  for (const char* f : {"fig8_fig5.png", "fig8_fig6.png"}) {
+    ImageF s8;
+    const std::string bytes = slurp(o / f);
+    ASSERT_EQ(decodePng(std::vector<uint8_t>(bytes.begin(), bytes.end()), s8), "") << f;
+    const StripLayout l8 = layoutStrip(std::vector<std::pair<int, int>>(6, {48, 3 * 48 + 2 * 4}));
+    EXPECT_EQ(s8.width, l8.width) << f;
+    EXPECT_EQ(s8.height, l8.height) << f;
+  }
+  {
+    const size_t b = html.find("<section id=\"fig8\">"), e = html.find("</section>", b);
+    ASSERT_NE(e, std::string::npos);
+    const std::string sec = html.substr(b, e - b);
+    size_t rows = 0;
+    for (size_t p = sec.find("<tr><td>"); p != std::string::npos; p = sec.find("<tr><td>", p + 1)) ++rows;
+    EXPECT_EQ(rows, 12u);
+  }
   // Captions were drawn: the caption band under the first panel is not blank white.
   int dark = 0;
   for (int y = l.panels[0].y + 48; y < strip.height; ++y)
