@@ -9,8 +9,8 @@ target_compile_definitions(figures_test_support PUBLIC
   P3DS_FIGURES_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   P3DS_FIGURES_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/figures")
 add_executable(figures_tests
-  test_plot.cpp test_layout.cpp test_tables.cpp test_gallery.cpp test_trends.cpp test_golden.cpp
-  test_pipeline.cpp)
+  test_plot.cpp test_layout.cpp test_tables.cpp test_gallery.cpp test_trends.cpp test_trends_fig8.cpp
+  test_golden.cpp test_pipeline.cpp)
 target_link_libraries(figures_tests PRIVATE figures_test_support p3ds::test_main p3ds::warnings)
 # Writes the goldens; run only by scripts/update_goldens.sh (never by a test).
 add_executable(figures_make_goldens make_goldens.cpp)
