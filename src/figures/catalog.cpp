@@ -141,8 +141,9 @@ std::vector<FigureDef> build() {
                 "N\u00B7L), the viewer multiplies linear ones and encodes the sum, which lifts whatever is "
                 "dim \u2014 the falloff towards the terminator and the side lit by the ambient alone: the "
                 "floor no specular factor removes. The table gives each panel's factors, its mean, 95th "
-                "percentile and largest \u0394E over the pixels wholly on the sphere, and the peak of the "
-                "specular term alone on each side (display values; above 1 clips).",
+                "percentile and largest \u0394E over the pixels wholly on the sphere, the mean over the "
+                "highlight (where Phong's specular term exceeds 0.05), and the peak of the specular "
+                "term alone on each side (display values; above 1 clips).",
                 {}};
     for (const FigureDef& source : out)
       if (source.number == 5 || source.number == 6)

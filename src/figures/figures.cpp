@@ -166,7 +166,8 @@ int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::p
   table << "<table class=\"params p3ds-fig8\">\n<thead><tr><th>panel</th><th>roughness</th>"
            "<th>specularFactor</th><th>specularColorFactor</th><th>pixels compared</th>"
            "<th>mean &Delta;E<sub>00</sub></th><th>p95 &Delta;E<sub>00</sub></th>"
-           "<th>max &Delta;E<sub>00</sub></th><th>peak specular, Phong</th>"
+           "<th>max &Delta;E<sub>00</sub></th><th>highlight pixels</th>"
+           "<th>mean &Delta;E<sub>00</sub> in the highlight</th><th>peak specular, Phong</th>"
            "<th>peak specular, glTF</th></tr></thead>\n<tbody>\n";
   makeDirs(out / fig.id);
   for (const auto& p : fig.panels) {
@@ -184,7 +185,7 @@ int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::p
     if (!renderCounted(gltf_scene, p.scene + " (glTF BRDF)", opt.threads, stats, gltf, w.diag))
       return kExitUnsupported;
     progress.advance();
-    const DeltaEImage d = panelDeltaE(phong, gltf);
+    const DeltaEImage d = panelDeltaE(phong, gltf), dh = highlightDeltaE(d, phong, gltf);
     const ImageF grey = deltaEGrey(d);
     const std::string stem = panelStem(p);
     const GltfPbr* pbr = gltf_scene.materials.empty() ? nullptr : &*gltf_scene.materials[0].gltf;
@@ -226,8 +227,10 @@ int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::p
     else
       table << "<td></td><td></td><td></td>";
     table << "<td>" << d.counted << "</td><td>" << fixed(d.mean, 2) << "</td><td>" << fixed(d.p95, 2)
-          << "</td><td>" << fixed(d.max, 2) << "</td><td>" << fixed(maxRed(phong.specular), 3) << "</td><td>"
-          << fixed(maxRed(gltf.specular), 3) << "</td></tr>\n";
+          << "</td><td>" << fixed(d.max, 2) << "</td><td>" << dh.counted << "</td><td>"
+          << (dh.counted ? fixed(dh.mean, 2) : std::string("&ndash;")) << "</td><td>"
+          << fixed(maxRed(phong.specular), 3) << "</td><td>" << fixed(maxRed(gltf.specular), 3)
+          << "</td></tr>\n";
   }
   table << "</tbody>\n</table>\n";
   for (const Group& g : groups) {

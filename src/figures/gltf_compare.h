@@ -18,4 +18,12 @@ Scene gltfShadedScene(const Scene& scene);
 // (or without coverage) give an empty result (counted 0).
 DeltaEImage panelDeltaE(const PanelImages& a, const PanelImages& b);
 
+// The highlight region of issue 15's targets: where the Phong law's specular term exceeds 0.05.
+inline constexpr double kHighlightAbove = 0.05;
+
+// `d` (panelDeltaE(a, b)) with its statistics over the part of its pixels where `a`'s specular
+// term (its largest channel) also exceeds `above`; empty (counted 0) when the sizes differ.
+DeltaEImage highlightDeltaE(const DeltaEImage& d, const PanelImages& a, const PanelImages& b,
+                            double above = kHighlightAbove);
+
 }  // namespace p3ds::figures

@@ -289,5 +289,53 @@ TEST(Fig8Trend, GgxHighlightShrinksAsGlossinessGrows) {
   }
 }
 
+// The comparison's pieces on images built by hand: which pixels count, and what the glTF
+// scene changes.
+TEST(GltfCompare, StatisticsOverCoveredPixelsAndTheHighlight) {
+  PanelImages a, b;
+  a.total = ImageF(4, 1, glm::vec3(0.5f));
+  b.total = a.total;
+  b.total.set(1, 0, glm::vec3(1.0f));  // grey 128 against white
+  b.total.set(2, 0, glm::vec3(1.0f));
+  b.total.set(3, 0, glm::vec3(1.0f));
+  a.coverage = {1.0f, 1.0f, 1.0f, 0.5f};  // pixel 3: the outline, left out
+  b.coverage = {1.0f, 1.0f, 1.0f, 1.0f};
+  a.specular = ImageF(4, 1);
+  a.specular.set(1, 0, glm::vec3(0.0f, 0.06f, 0.0f));  // the highlight (any channel above 0.05)
+  a.specular.set(2, 0, glm::vec3(0.049f));             // not above
+  a.specular.set(3, 0, glm::vec3(0.9f));               // above, but not covered
+  const double white = deltaE2000(labFromSrgb8(128, 128, 128), labFromSrgb8(255, 255, 255));
+  const DeltaEImage d = panelDeltaE(a, b);
+  EXPECT_EQ(d.counted, 3u);
+  EXPECT_DOUBLE_EQ(d.mean, 2.0 * white / 3.0);
+  EXPECT_DOUBLE_EQ(d.delta[3], white);  // computed, not counted
+  const DeltaEImage h = highlightDeltaE(d, a, b);
+  EXPECT_EQ(h.counted, 1u);
+  EXPECT_DOUBLE_EQ(h.mean, white);
+  EXPECT_DOUBLE_EQ(h.p95, white);
+  // Without coverage: nothing counted.
+  PanelImages bare = b;
+  bare.coverage.clear();
+  EXPECT_EQ(panelDeltaE(a, bare).counted, 0u);
+  EXPECT_EQ(highlightDeltaE(d, a, bare).counted, 0u);
+}
+
+TEST(GltfCompare, GltfSceneChangesOnlyTheMaterials) {
+  Scene phong;
+  test::renderCatalogPanel(8, 3, 8, 1, &phong);
+  ASSERT_FALSE(phong.materials.empty());
+  const Scene g = gltfShadedScene(phong);
+  ASSERT_EQ(g.materials.size(), phong.materials.size());
+  for (const Material& m : g.materials) EXPECT_TRUE(m.gltf.has_value());
+  EXPECT_EQ(g.materials[0].name, phong.materials[0].name);
+  EXPECT_EQ(g.materials[0].diffuse, phong.materials[0].diffuse);
+  EXPECT_EQ(g.lights.size(), phong.lights.size());
+  EXPECT_EQ(g.ambient, phong.ambient);
+  EXPECT_EQ(g.camera.eye, phong.camera.eye);
+  EXPECT_EQ(g.image.width, phong.image.width);
+  EXPECT_EQ(g.shadows, phong.shadows);
+  EXPECT_EQ(g.objects.size(), phong.objects.size());
+}
+
 }  // namespace
 }  // namespace p3ds::figures
