@@ -54,6 +54,9 @@ constexpr const char* kHelp =
     "exit codes: 0 ok, 1 usage error, 2 unreadable or invalid input (or no materials),\n"
     "            4 output not written (or DIR not empty without --force)\n";
 
+// The heat map's scale: ΔE00 0 → black, ≥ kDeltaWhite → white (image/color_difference.h).
+constexpr double kDeltaWhite = kDeltaEWhite;
+
 struct Row {
   std::string name, file;
   bool had_maps = false;
@@ -97,13 +100,13 @@ std::string page(const std::string& input, const SwatchOptions& so, const std::v
        "PNGs, pixel by pixel, each taken as sRGB (D65) → CIELAB. Mean, 95th percentile (nearest rank) "
        "and maximum are over the pixels wholly inside the sphere's silhouette. The ΔE image is grey: "
        "ΔE 0 is black, " +
-       fixed(kDeltaEWhite, 0) + " or more is white, linear between (byte = round(255 · min(ΔE, " +
-       fixed(kDeltaEWhite, 0) + ") / " + fixed(kDeltaEWhite, 0) +
+       fixed(kDeltaWhite, 0) + " or more is white, linear between (byte = round(255 · min(ΔE, " +
+       fixed(kDeltaWhite, 0) + ") / " + fixed(kDeltaWhite, 0) +
        ")). Materials with texture maps are compared colour-only: both renders leave every map out "
        "(marked “maps off”).</p>\n";
   h += "<table>\n<tr><th>material</th><th>mean ΔE</th><th>95th pct. ΔE</th><th>max ΔE</th>"
        "<th>Phong law</th><th>glTF BRDF</th><th>ΔE (0–" +
-       fixed(kDeltaEWhite, 0) + ")</th></tr>\n";
+       fixed(kDeltaWhite, 0) + ")</th></tr>\n";
   for (const Row& r : rows) {
     h += "<tr data-file=\"" + htmlEscape(r.file) + "\"><td class=\"name\">" + htmlEscape(jsonText(r.name));
     if (r.had_maps) h += "<br><small>maps off</small>";
@@ -225,9 +228,12 @@ int run(const std::vector<std::string>& args) {
         row.had_maps = true;
         map.reset();
       }
-    // The glTF side: the material a reader of our file gets (gltf/gltf_writer.h).
-    const Material g = writtenGltfMaterial(m);
-    row.pbr = *g.gltf;
+    // The glTF side: the factors a reader of our file gets (gltf/gltf_writer.h), opacity as the
+    // reader sets it (the base colour's alpha under BLEND).
+    Material g = m;
+    row.pbr = writtenGltfPbr(m);
+    g.gltf = row.pbr;
+    g.opacity = row.pbr.blend ? row.pbr.alpha : 1.0f;
     const Scene phong_scene = swatchScene(m, so), gltf_scene = swatchScene(g, so);
     if (!render(phong_scene, opt, row.phong, diag) || !render(gltf_scene, opt, row.gltf, diag)) {
       printDiagnostics("compare", diag, quiet);
@@ -272,7 +278,7 @@ int run(const std::vector<std::string>& args) {
       ImageMetadata meta;
     } images[3] = {{"phong", &r.phong.image, renderMetadata(meta_scene, opt, r.phong.stats)},
                    {"gltf", &r.gltf.image, renderMetadata(meta_scene, opt, r.gltf.stats)},
-                   {"delta", &r.heat, {{"phong3ds:delta_e_white", fixed(kDeltaEWhite, 0)}}}};
+                   {"delta", &r.heat, {{"phong3ds:delta_e_white", fixed(kDeltaWhite, 0)}}}};
     for (const auto& im : images) {
       const fs::path path = out.dir / (r.file + "." + im.kind + ".png");
       const std::string e = writePng(path, *im.image, im.meta, inputs);

@@ -148,9 +148,9 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-// A GltfBeside figure (figure 8): per panel the Phong render (`rendered` holds it when a strip of
-// this run made it), the render of gltfShadedScene, and their ΔE00 map, written as
-// <id>/<stem>_phong.png, _gltf.png, _delta.png; per folder of panels one strip
+// A GltfBeside figure (figure 8): per panel the Phong render (`rendered` holds its total,
+// specular term and coverage when a strip of this run made it), the render of gltfShadedScene, and their ΔE00
+// map, written as <id>/<stem>_phong.png, _gltf.png, _delta.png; per folder of panels one strip
 // <id>_<folder>.png whose columns stack the three; the table of factors and ΔE. Returns an
 // ExitCode.
 int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::path& out,
@@ -398,7 +398,7 @@ int runFigures(const FiguresOptions& opt, FiguresStats& stats, Diagnostics& diag
       PanelImages img;
       if (!renderCounted(scene, p.scene, opt.threads, stats, img, diag)) return kExitUnsupported;
       progress.advance();
-      if (shown_again.count(p.scene)) rendered[p.scene] = img;
+      if (shown_again.count(p.scene)) rendered[p.scene] = {img.total, {}, {}, img.specular, img.coverage};
       const std::string stem = panelStem(p);
       makeDirs(out / fig.id);
       const fs::path png = out / fig.id / (stem + ".png");

@@ -107,7 +107,7 @@ double roughnessFromBlinnExponent(double n_B);
 
 // `m` as a reader of our file shades it when it has no maps (gltf/gltf_reader.h): the same
 // material with Material::gltf = writtenGltfPbr(m), and opacity the base colour's alpha under
-// BLEND, else 1. `phong3ds compare` and figure 8 render it beside `m`.
+// BLEND, else 1: the glTF side of figure 8 (and of `phong3ds compare`, which builds the same).
 Material writtenGltfMaterial(const Material& m);
 
 }  // namespace p3ds
