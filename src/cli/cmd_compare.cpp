@@ -54,8 +54,8 @@ constexpr const char* kHelp =
     "exit codes: 0 ok, 1 usage error, 2 unreadable or invalid input (or no materials),\n"
     "            4 output not written (or DIR not empty without --force)\n";
 
-// The heat map's scale: ΔE00 0 → black, ≥ kDeltaWhite → white.
-constexpr double kDeltaWhite = 20.0;
+// The heat map's scale: ΔE00 0 → black, ≥ kDeltaWhite → white (image/color_difference.h).
+constexpr double kDeltaWhite = kDeltaEWhite;
 
 struct Row {
   std::string name, file;
@@ -242,11 +242,7 @@ int run(const std::vector<std::string>& args) {
     render_s += row.phong.stats.seconds + row.gltf.stats.seconds;
     used_threads = row.phong.stats.threads;
     deltaEImages(row.phong.image, row.gltf.image, &mask, row.delta);  // same size: cannot fail
-    row.heat = ImageF(so.size, so.size);
-    for (size_t k = 0; k < row.delta.delta.size(); ++k) {
-      const float v = static_cast<float>(std::min(row.delta.delta[k], kDeltaWhite) / kDeltaWhite);
-      row.heat.rgb[3 * k] = row.heat.rgb[3 * k + 1] = row.heat.rgb[3 * k + 2] = v;
-    }
+    row.heat = deltaEGrey(row.delta);
   }
   printDiagnostics("compare", diag, quiet);
   const std::vector<std::string> files = distinctFileNames(names);
