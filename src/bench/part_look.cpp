@@ -18,6 +18,7 @@
 
 #include "bench/parts.h"
 #include "core/file.h"
+#include "figures/gltf_compare.h"
 #include "gltf/gltf_writer.h"
 #include "image/color_difference.h"
 #include "import/material.h"
@@ -32,7 +33,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kHighlightTerm = 0.05;  // the Phong specular term that marks the highlight region
 const char* const kVariants[] = {"fitted", "formulas", "assimp"};
 
 struct Side {  // one material against one render
@@ -242,9 +242,7 @@ bool partLook(Context& c, PartOutput& po) {
       ro.threads = opt.threads;
       ro.terms = true;
       RenderResult phong, tracer;
-      Material g = row.m;
-      g.gltf = writtenGltfPbr(row.m);
-      g.opacity = g.gltf->blend ? g.gltf->alpha : 1.0f;
+      const Material g = writtenGltfMaterial(row.m);
       RenderOptions rg = ro;
       rg.terms = false;
       if (!render(swatchScene(row.m, so), ro, phong, c.diag) ||
@@ -259,7 +257,8 @@ bool partLook(Context& c, PartOutput& po) {
           const size_t k = static_cast<size_t>(y) * static_cast<size_t>(size) + static_cast<size_t>(x);
           mask[k] = swatchPixelOnSphere(size, x, y) ? 1 : 0;
           const glm::vec3 s = phong.specular.at(x, y);
-          hl[k] = mask[k] && static_cast<double>(std::max({s.x, s.y, s.z})) > kHighlightTerm ? 1 : 0;
+          hl[k] =
+              mask[k] && static_cast<double>(std::max({s.x, s.y, s.z})) > figures::kHighlightAbove ? 1 : 0;
           row.hl_pixels += hl[k];
         }
       const fs::path phong_png = phong_dir / rel / (std::to_string(i) + ".png");
@@ -348,7 +347,7 @@ bool partLook(Context& c, PartOutput& po) {
   t.notes.push_back(
       "Per material: mean and 95th percentile (nearest rank) of ΔE00 over the pixels wholly on "
       "the sphere; highlight: the mean over the pixels where the Phong specular term exceeds " +
-      fmtFixed(kHighlightTerm, 2) + ". Columns: the corpus median and 90th percentile of the " +
+      fmtFixed(figures::kHighlightAbove, 2) + ". Columns: the corpus median and 90th percentile of the " +
       "per-material means, the median of the p95s, the median and maximum of the highlight means " +
       "(over the materials that have a highlight region).");
   t.notes.push_back(
