@@ -38,7 +38,8 @@ const char* const kVariants[] = {"fitted", "formulas", "assimp"};
 struct Side {  // one material against one render
   bool measured = false;
   double mean = 0, p95 = 0, hl_mean = 0;
-  std::string png;  // the render read (relative to RENDERS)
+  double body_mean = 0;  // outside the highlight region
+  std::string png;       // the render read (relative to RENDERS)
 };
 
 struct MaterialRow {
@@ -46,8 +47,7 @@ struct MaterialRow {
   size_t index = 0;        // in the .3ds
   Material m;
   size_t hl_pixels = 0;
-  double body_mean_fitted = 0;  // ΔE of fitted outside the highlight region
-  Side tracer, agreement;       // Phong vs the tracer's glTF BRDF; three (fitted) vs the tracer
+  Side tracer, agreement;  // Phong vs the tracer's glTF BRDF; three (fitted) vs the tracer
   std::map<std::string, Side> by;
 };
 
@@ -65,11 +65,16 @@ Side measure(const ImageF& phong, const ImageF& other, const std::vector<uint8_t
   s.measured = true;
   s.mean = d.mean;
   s.p95 = d.p95;
-  double sum = 0;
-  size_t n = 0;
-  for (size_t k = 0; k < d.delta.size(); ++k)
-    if (highlight[k]) sum += d.delta[k], ++n;
+  double sum = 0, body = 0;
+  size_t n = 0, nb = 0;
+  for (size_t k = 0; k < d.delta.size(); ++k) {
+    if (highlight[k])
+      sum += d.delta[k], ++n;
+    else if (mask[k])
+      body += d.delta[k], ++nb;
+  }
   s.hl_mean = n ? sum / static_cast<double>(n) : 0.0;
+  s.body_mean = nb ? body / static_cast<double>(nb) : 0.0;
   return s;
 }
 
@@ -84,7 +89,7 @@ std::string why(const MaterialRow& r, const Side& s) {
   auto add = [&](const std::string& x) { w += (w.empty() ? "" : "; ") + x; };
   if (r.hl_pixels == 0) {
     add("no highlight region: display-space Phong against linear glTF shading of the diffuse");
-  } else if (s.hl_mean > 2.0 * r.body_mean_fitted) {
+  } else if (s.hl_mean > 2.0 * s.body_mean) {
     if (m.glossiness >= 0.8f)
       add("sharp highlight (glossiness ≥ 0.8): GGX's peak is not Phong's");
     else if (m.glossiness < 0.5f)
@@ -292,13 +297,7 @@ bool partLook(Context& c, PartOutput& po) {
         Side s = measure(phong.image, img, mask, hl);
         s.png = fs::relative(p, opt.renders_dir, ec).generic_string();
         row.by[v] = s;
-        if (v == "fitted") {
-          row.agreement = measure(tracer.image, img, mask, hl);
-          std::vector<uint8_t> body(mask.size());
-          for (size_t k = 0; k < mask.size(); ++k) body[k] = mask[k] && !hl[k];
-          DeltaEImage d;
-          if (deltaEImages(phong.image, img, &body, d)) row.body_mean_fitted = d.mean;
-        }
+        if (v == "fitted") row.agreement = measure(tracer.image, img, mask, hl);
       }
       rows.push_back(std::move(row));
     }
