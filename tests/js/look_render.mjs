@@ -6,8 +6,8 @@
 //   node look_render.mjs [options] IN.gltf|IN.glb -o OUTDIR
 //   node look_render.mjs [options] --jobs LIST      (LIST: one "IN<TAB>OUTDIR" per line)
 //
-// Options: --size N (image side, default 256), --segments N (the sphere's width segments,
-// default 512; half as many height segments), --chromium PATH (default $CHROMIUM or
+// Options: --size N (image side, default 256), --segments N (the sphere cap's segments around
+// the view axis, default 512; a quarter as many rings), --chromium PATH (default $CHROMIUM or
 // /usr/bin/chromium).
 //
 // The scene: camera on +Z at d = 1/sin(atan(0.9·tan 15°)) looking at the origin, 30° vertical
@@ -123,9 +123,10 @@ function visibleCap(segments) {
   return g;
 }
 // Renders every material of the file at url; the materials are drawn side by side into tiles of
-// one canvas (tiles × tiles of them at a time), read back with one readPixels per batch.
+// one canvas of at most 2048² (tiles × tiles of them at a time), read back with one readPixels
+// per batch (SwiftShader's cost is mostly per readback).
 window.look = async (url, size, segments) => {
-  const tiles = 4;
+  const tiles = Math.max(1, Math.floor(2048 / size));
   const canvas = document.getElementById('c');
   const renderer = window.lookRenderer || new THREE.WebGLRenderer({canvas, antialias: false, preserveDrawingBuffer: true});
   window.lookRenderer = renderer;
