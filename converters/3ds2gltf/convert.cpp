@@ -44,6 +44,7 @@ ConvertResult convertFile(const fs::path& in, const fs::path& out, const Convert
   go.binary = equalsNoCase(ext, ".glb");
   go.pretty = options.pretty;
   go.fps = options.fps;
+  go.pbr = options.pbr;
   go.texture_folders.push_back(in.parent_path().empty() ? fs::path(".") : in.parent_path());
   for (const fs::path& p : options.texture_paths) go.texture_folders.push_back(p);
   go.texture_tree = options.texture_tree;

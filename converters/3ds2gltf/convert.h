@@ -17,7 +17,8 @@ struct ConvertOptions {
   std::vector<std::filesystem::path> texture_paths;  // --texture-path, after the model's folder
   std::filesystem::path texture_tree;                // tree mode: the input tree, searched for textures
   bool pretty = true;
-  double fps = 30.0;  // --fps: frames per second of the keyframer's animation
+  double fps = 30.0;              // --fps: frames per second of the keyframer's animation
+  PbrMode pbr = PbrMode::Fitted;  // --pbr fitted|formulas (gltf/gltf_writer.h)
 };
 
 struct ConvertResult {

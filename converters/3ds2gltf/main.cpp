@@ -43,6 +43,9 @@ void printHelp() {
       "                      by a hash of each file's relative path (docs/SCALE.md)\n"
       "  --list              tree mode: print the input files that would be converted, convert none\n"
       "  --fps N             frames per second of the keyframer's animation (default 30)\n"
+      "  --pbr fitted|formulas\n"
+      "                      PBR factors fitted to the Phong swatch (default), or the closed-form\n"
+      "                      formulas alone (docs/GLTF.md §2)\n"
       "  -v                  statistics per file, and info messages\n"
       "  -q                  quiet: errors only\n"
       "  --help, --version\n\n"
@@ -150,6 +153,10 @@ int main(int argc, char** argv) {
       if (!cli::nextArg(args, i, v) || !cli::parseInt(v, 1, 1000, fps))
         return usage("--fps needs a number of frames per second from 1 to 1000");
       a.conv.fps = fps;
+    } else if (s == "--pbr") {
+      if (!cli::nextArg(args, i, v) || (v != "fitted" && v != "formulas"))
+        return usage("--pbr needs 'fitted' or 'formulas'");
+      a.conv.pbr = v == "fitted" ? PbrMode::Fitted : PbrMode::Formulas;
     } else if (s == "--glb") {
       a.glb = true;
     } else if (s == "-v") {

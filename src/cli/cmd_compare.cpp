@@ -46,6 +46,9 @@ constexpr const char* kHelp =
     "  --size N        swatch side in pixels, 8-4096 (default 256)\n"
     "  --spp N         samples per pixel, 1-4096 (default 16)\n"
     "  --no-backlight  no back light (the slot's Backlight button off)\n"
+    "  --pbr fitted|formulas\n"
+    "                  the glTF factors: fitted (default, as 3ds2gltf writes them) or the\n"
+    "                  closed-form formulas (3ds2gltf --pbr formulas)\n"
     "  --threads N     worker threads (default: every core)\n"
     "  -v              one line of statistics on stderr\n"
     "  -q              nothing on stderr but a fatal error\n"
@@ -80,7 +83,8 @@ std::string rgbText(glm::vec3 c) {
 }
 
 // The page is UTF-8: names that are not are read as Latin-1 (schema/json_text.h), as in JSON.
-std::string page(const std::string& input, const SwatchOptions& so, const std::vector<Row>& rows) {
+std::string page(const std::string& input, const SwatchOptions& so, PbrMode pbr,
+                 const std::vector<Row>& rows) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += "<title>phong3ds compare: " + htmlEscape(jsonText(input)) + "</title>\n";
@@ -94,8 +98,10 @@ std::string page(const std::string& input, const SwatchOptions& so, const std::v
        std::string(so.backlight ? ", back light from the lower right behind" : "") +
        ", ambient 0.1, background grey 0.2) rendered with 3ds Max's Phong law in display space, and with the "
        "glTF 2.0 BRDF (GGX, height-correlated Smith, Schlick Fresnel; KHR_materials_specular) on the PBR "
-       "factors 3ds2gltf writes for the material, shaded linearly and encoded to sRGB as a glTF viewer "
-       "shows it without tone mapping.</p>\n";
+       "factors 3ds2gltf writes for the material (" +
+       std::string(pbr == PbrMode::Fitted ? "fitted to the Phong swatch, --pbr fitted"
+                                          : "the closed-form formulas, --pbr formulas") +
+       "), shaded linearly and encoded to sRGB as a glTF viewer shows it without tone mapping.</p>\n";
   h += "<p>ΔE is CIEDE2000 (k<sub>L</sub> = k<sub>C</sub> = k<sub>H</sub> = 1) between the two 8-bit "
        "PNGs, pixel by pixel, each taken as sRGB (D65) → CIELAB. Mean, 95th percentile (nearest rank) "
        "and maximum are over the pixels wholly inside the sphere's silhouette. The ΔE image is grey: "
@@ -143,6 +149,7 @@ int run(const std::vector<std::string>& args) {
   std::string input, out_dir;
   bool verbose = false, quiet = false, force = false;
   SwatchOptions so;
+  PbrMode pbr = PbrMode::Fitted;
   int threads = 0;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -164,6 +171,10 @@ int run(const std::vector<std::string>& args) {
         return usageError("phong3ds compare", "--threads needs an integer 1-256");
     } else if (a == "--force") {
       force = true;
+    } else if (a == "--pbr") {
+      if (!nextArg(args, i, v) || (v != "fitted" && v != "formulas"))
+        return usageError("phong3ds compare", "--pbr needs 'fitted' or 'formulas'");
+      pbr = v == "fitted" ? PbrMode::Fitted : PbrMode::Formulas;
     } else if (a == "--no-backlight") {
       so.backlight = false;
     } else if (a == "-v" || a == "--verbose") {
@@ -231,7 +242,7 @@ int run(const std::vector<std::string>& args) {
     // The glTF side: the factors a reader of our file gets (gltf/gltf_writer.h), opacity as the
     // reader sets it (the base colour's alpha under BLEND).
     Material g = m;
-    row.pbr = writtenGltfPbr(m);
+    row.pbr = writtenGltfPbr(m, pbr);
     g.gltf = row.pbr;
     g.opacity = row.pbr.blend ? row.pbr.alpha : 1.0f;
     const Scene phong_scene = swatchScene(m, so), gltf_scene = swatchScene(g, so);
@@ -291,7 +302,7 @@ int run(const std::vector<std::string>& args) {
     }
   }
   const fs::path index = out.dir / "index.html";
-  if (const std::string e = writeFileAtomic(index, page(input, so, rows), inputs); !e.empty())
+  if (const std::string e = writeFileAtomic(index, page(input, so, pbr, rows), inputs); !e.empty())
     return fail(index.string() + ": " + e);
 
   std::printf("%8s %8s %8s  %s\n", "mean", "p95", "max", "material (CIEDE2000, Phong law vs glTF BRDF)");

@@ -2,7 +2,7 @@
 # (builder.h lists them); tinygltf is included by this module only (tinygltf.h), its
 # implementation compiled in write.cpp without stb (images are copied or embedded as bytes, never
 # decoded), so Debian's libtinygltf.so is not linked.
-add_library(p3ds_gltf write.cpp material.cpp image.cpp mesh.cpp node.cpp poses.cpp animation.cpp light.cpp stream.cpp
+add_library(p3ds_gltf write.cpp material.cpp pbr_fit.cpp image.cpp mesh.cpp node.cpp poses.cpp animation.cpp light.cpp stream.cpp
                       json.cpp read.cpp read_scene.cpp uv_transform.cpp)
 # Compiled as one translation unit (write.cpp first: it defines TINYGLTF_IMPLEMENTATION), so the
 # program's code is laid out as compactly as from a single file: measured on a 12-face cube,

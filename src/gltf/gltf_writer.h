@@ -16,7 +16,8 @@
 //    primitive per TriMesh::Primitive. Accessors carry min/max; every
 //    normal is unit length; nothing non-finite is written (a non-finite value is an assertion
 //    failure upstream: from3ds never produces one).
-//  - Materials: every Scene::materials entry, in order, used or not; PBR approximation +
+//  - Materials: every Scene::materials entry, in order, used or not; PBR approximation (fitted or
+//    the formulas, options.pbr) +
 //    KHR_materials_specular + KHR_texture_transform; material.extras.phong = materialToJson()
 //    (docs/GLTF.md §3) with "source_3ds" = the matching entry of `source_3ds` when it is an object.
 //    One warning per lossy step and material.
@@ -44,6 +45,11 @@
 
 namespace p3ds {
 
+// How the PBR factors are chosen (docs/GLTF.md §2): Fitted interpolates the table that
+// minimises the perceptual difference between the Phong swatch and the glTF BRDF's
+// (gltf/pbr_fit.h); Formulas are the closed-form equivalences alone (3ds2gltf --pbr formulas).
+enum class PbrMode { Fitted, Formulas };
+
 struct GltfOptions {
   bool binary = false;                                 // .glb; else .gltf + .bin
   std::vector<std::filesystem::path> texture_folders;  // model folder first, then --texture-path
@@ -51,6 +57,7 @@ struct GltfOptions {
   std::vector<std::filesystem::path> inputs;           // never overwritten
   bool pretty = true;                                  // indent the .gltf JSON
   double fps = 30.0;                                   // frames per second of the keyframer's animation
+  PbrMode pbr = PbrMode::Fitted;                       // --pbr: the PBR factors' rule
 };
 
 struct GltfStats {
@@ -90,15 +97,15 @@ struct PbrApprox {
   float roughness;
   float metallic;
   float specular_factor;    // KHR_materials_specular
-  float specular_color[3];  // linear
+  float specular_color[3];  // linear, ≥ 0 (above 1 where the fitted factors need it)
   float emissive[3];        // linear, [0,1]
   bool blend;               // alphaMode BLEND
 };
-PbrApprox pbrApproximation(const Material& m);
+PbrApprox pbrApproximation(const Material& m, PbrMode mode = PbrMode::Fitted);
 // The same values as the glTF BRDF's parameters: the material writeGltf writes for `m` when it
 // has no maps, as readGltfScene reads it back (pbrApproximation's factors; ior 1.5, the default
 // of a file without KHR_materials_ior). `phong3ds compare` shades it beside the Phong law.
-GltfPbr writtenGltfPbr(const Material& m);
+GltfPbr writtenGltfPbr(const Material& m, PbrMode mode = PbrMode::Fitted);
 
 // sRGB EOTF (IEC 61966-2-1): display value in [0,1] → linear.
 double srgbToLinear(double c);

@@ -1,6 +1,6 @@
 // Canonical Material → glTF material: the PBR approximation, KHR_materials_specular, the exact
 // Phong material in extras.phong, and one warning per lossy step. docs/GLTF.md §2–4 give each
-// formula and its reason; in short:
+// formula and its reason; in short, the formulas (--pbr formulas):
 //  - baseColorFactor = sRGB→linear(diffuse) (glTF factors are linear, 3ds colours are display
 //    values, docs/GLTF.md §2), × (1 − self_illum) as 3ds Max dims diffuse; alpha = opacity.
 //  - roughness = sqrt(α), α = sqrt(2/(n_B + 2)) — the Blinn–Phong ↔ Beckmann equivalence
@@ -10,11 +10,16 @@
 //  - KHR_materials_specular: specularColorFactor = linear(specular), specularFactor =
 //    min(specular_level, 1): an approximation (Phong's level is a lobe height, not an F0).
 //  - emissive: mono self-illum si → si · linear(diffuse); colour mode → linear(colour).
+// The fitted factors (--pbr fitted, the default; docs/GLTF.md §2.1) start from these and replace
+// roughness and the two specular factors, and scale the base colour, by the table that
+// minimises the CIEDE2000 difference between the Phong swatch and the glTF BRDF's
+// (gltf/pbr_fit.h, interpolated from the checked-in gltf/pbr_fit_table.inc).
 #include <algorithm>
 #include <cmath>
 
 #include "core/srgb.h"
 #include "gltf/builder.h"
+#include "gltf/pbr_fit.h"
 #include "model/shading.h"
 #include "schema/phong_json.h"
 
@@ -37,7 +42,7 @@ float clamp01(float v) { return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0
 
 }  // namespace
 
-PbrApprox pbrApproximation(const Material& m) {
+PbrApprox pbrApproximation(const Material& m, PbrMode mode) {
   PbrApprox p{};
   const float si = clamp01(m.self_illum);
   const bool color_si = m.self_illum_color.has_value();
@@ -56,11 +61,12 @@ PbrApprox pbrApproximation(const Material& m) {
   p.roughness = static_cast<float>(roughnessFromBlinnExponent(n_B));
   p.specular_factor = std::isfinite(m.specular_level) ? std::clamp(m.specular_level, 0.0f, 1.0f) : 0.0f;
   p.blend = p.base_color[3] < 1.0f;
+  if (mode == PbrMode::Fitted) applyPbrFit(interpolatePbrFit(pbrFitTable(), pbrFitPoint(m)), p);
   return p;
 }
 
-GltfPbr writtenGltfPbr(const Material& m) {
-  const PbrApprox p = pbrApproximation(m);
+GltfPbr writtenGltfPbr(const Material& m, PbrMode mode) {
+  const PbrApprox p = pbrApproximation(m, mode);
   GltfPbr g;
   g.base_color = glm::vec3(p.base_color[0], p.base_color[1], p.base_color[2]);
   g.alpha = p.base_color[3];
@@ -80,7 +86,7 @@ void Builder::addMaterial(size_t i) {
   const Material& m = scene_.materials[i];
   current_material_ = i;
   const std::string where = "material '" + m.name + "'";
-  const PbrApprox p = pbrApproximation(m);
+  const PbrApprox p = pbrApproximation(m, opt_.pbr);
   tinygltf::Material g;
   g.name = utf8(m.name);
   auto& pbr = g.pbrMetallicRoughness;
@@ -94,9 +100,13 @@ void Builder::addMaterial(size_t i) {
     if (addTexture(*d, where, "diffuse", pbr.baseColorTexture) >= 0) {
       has_tex = true;
       // 3ds Max: diffuse = lerp(colour, texel, amount); glTF: texel × factor. At amount 1 the
-      // texel replaces the colour, so the factor is white (× 1 − si for mono self-illum).
+      // texel replaces the colour, so the factor is white (× 1 − si for mono self-illum), × the
+      // fitted base scale as a colour would be (gltf/pbr_fit.h).
       const float dim = m.self_illum_color ? 1.0f : 1.0f - clamp01(m.self_illum);
-      pbr.baseColorFactor[0] = pbr.baseColorFactor[1] = pbr.baseColorFactor[2] = static_cast<double>(dim);
+      const float scale =
+          opt_.pbr == PbrMode::Fitted ? interpolatePbrFit(pbrFitTable(), pbrFitPoint(m)).base_scale : 1.0f;
+      pbr.baseColorFactor[0] = pbr.baseColorFactor[1] = pbr.baseColorFactor[2] =
+          static_cast<double>(clamp01(dim * scale));
       if (d->amount < 0.999f)
         diag_.warn(where,
                    "diffuse map amount " + std::to_string(d->amount) +
@@ -148,7 +158,7 @@ void Builder::addMaterial(size_t i) {
   if (m.ambient != m.diffuse)
     diag_.warn(where,
                "ambient colour differs from diffuse and has no glTF equivalent (kept in extras.phong)");
-  if (m.specular_level > 1.0f)
+  if (m.specular_level > 1.0f && opt_.pbr == PbrMode::Formulas)
     diag_.warn(where,
                "specular level " + std::to_string(m.specular_level) + " > 1 clamped to specularFactor 1");
   if (m.soften > 0.0f && m.specular_level > 0.0f)

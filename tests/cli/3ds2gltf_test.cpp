@@ -217,3 +217,49 @@ TEST_F(Cli3ds2gltf, TreeModeCarriesOnPastBadFilesAndExits2) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string fileText(const fs::path& p) {
+  std::string s;
+  if (FILE* f = std::fopen(p.c_str(), "rb")) {
+    char buf[4096];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+    std::fclose(f);
+  }
+  return s;
+}
+
+}  // namespace
+
+// --pbr fitted|formulas (docs/CLI.md) reaches the writer in single-file and tree mode: each mode
+// gives the same file both ways, and the two modes differ (the fitted base colour and specular
+// factors are not the formulas').
+TEST_F(Cli3ds2gltf, PbrSwitchInSingleFileAndTreeMode) {
+  CliRun h = run("--help");
+  EXPECT_NE(h.out.find("\n  --pbr fitted|formulas\n"), std::string::npos) << h.out;
+  for (const char* bad : {"", "fit", "Fitted"})
+    EXPECT_EQ(run(std::string("a.3ds -o b.gltf --pbr '") + bad + "'").out,
+              "3ds2gltf: --pbr needs 'fitted' or 'formulas' (see '3ds2gltf --help')\n")
+        << bad;
+  const std::string in = q(dir_ / "in");
+  const std::string quad = q(dir_ / "in" / "quad.3ds");
+  ASSERT_EQ(run(quad + " -o " + q(dir_ / "fitted.gltf")).code, 0);
+  ASSERT_EQ(run(quad + " -o " + q(dir_ / "fitted2.gltf") + " --pbr fitted").code, 0);
+  ASSERT_EQ(run(quad + " -o " + q(dir_ / "formulas.gltf") + " --pbr formulas").code, 0);
+  ASSERT_EQ(run("-q " + in + " -o " + q(dir_ / "tree_fitted")).code, 0);
+  ASSERT_EQ(run("-q --pbr formulas " + in + " -o " + q(dir_ / "tree_formulas")).code, 0);
+  const std::string fitted = fileText(dir_ / "fitted.gltf"), formulas = fileText(dir_ / "formulas.gltf");
+  ASSERT_FALSE(fitted.empty());
+  EXPECT_NE(fitted, formulas);
+  // The .bin's name is the output's: compare the materials' part.
+  auto materials = [](const std::string& s) {
+    const size_t a = s.find("\"materials\"");
+    return a == std::string::npos ? std::string() : s.substr(a, s.find("\"meshes\"", a) - a);
+  };
+  EXPECT_EQ(materials(fileText(dir_ / "fitted2.gltf")), materials(fitted));
+  EXPECT_EQ(materials(fileText(dir_ / "tree_fitted" / "quad.gltf")), materials(fitted));
+  EXPECT_EQ(materials(fileText(dir_ / "tree_formulas" / "quad.gltf")), materials(formulas));
+  EXPECT_NE(materials(fitted), materials(formulas));
+}

@@ -267,6 +267,38 @@ TEST(CliPhong3dsCompare, BadInputFailsWithOneLineAndNoFolder) {
   EXPECT_TRUE(fs::exists(half / "plain.gltf.png" / "x"));
 }
 
+// --pbr fitted|formulas: the Phong side is the same, the glTF side shades the factors of that
+// mode (the page says which), and on this fixture the fitted factors are nearer 3ds Max's look.
+TEST(CliPhong3dsCompare, PbrSwitchShadesTheFactorsOfEitherMode) {
+  Tmp t;
+  const fs::path in = t.dir / "four.3ds";
+  fixtures::writeBytes(in, w3ds::write3ds(compareFixture()));
+  const std::string common = "compare '" + in.string() + "' --size 48 --spp 1 --threads 2 -o '";
+  ASSERT_EQ(run(common + (t.dir / "fit").string() + "'", t.dir / "o1", t.dir / "e1"), 0)
+      << text(t.dir / "e1");
+  ASSERT_EQ(run(common + (t.dir / "fml").string() + "' --pbr formulas", t.dir / "o2", t.dir / "e2"), 0)
+      << text(t.dir / "e2");
+  EXPECT_EQ(run(common + (t.dir / "bad").string() + "' --pbr fit", t.dir / "o3", t.dir / "e3"), 1);
+  EXPECT_EQ(text(t.dir / "e3"),
+            "phong3ds compare: --pbr needs 'fitted' or 'formulas' (see 'phong3ds compare --help')\n");
+  EXPECT_NE(text(t.dir / "fit" / "index.html").find("--pbr fitted"), std::string::npos);
+  EXPECT_NE(text(t.dir / "fml" / "index.html").find("--pbr formulas"), std::string::npos);
+  const std::vector<PageRow> fit = pageRows(text(t.dir / "fit" / "index.html")),
+                             fml = pageRows(text(t.dir / "fml" / "index.html"));
+  ASSERT_EQ(fit.size(), fml.size());
+  double sum_fit = 0.0, sum_fml = 0.0;
+  for (size_t i = 0; i < fit.size(); ++i) {
+    // Pixels (the PNGs' metadata carry the render time).
+    EXPECT_TRUE(png(t.dir / "fit" / (fit[i].file + ".phong.png")).rgb ==
+                png(t.dir / "fml" / (fml[i].file + ".phong.png")).rgb);
+    EXPECT_FALSE(png(t.dir / "fit" / (fit[i].file + ".gltf.png")).rgb ==
+                 png(t.dir / "fml" / (fml[i].file + ".gltf.png")).rgb);
+    sum_fit += fit[i].mean;
+    sum_fml += fml[i].mean;
+  }
+  EXPECT_LT(sum_fit, sum_fml);
+}
+
 TEST(CliPhong3dsCompare, HelpListsOutputsAndExitCodes) {
   Tmp t;
   EXPECT_EQ(run("compare --help", t.dir / "o", t.dir / "e"), 0);

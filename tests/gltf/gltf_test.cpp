@@ -41,8 +41,12 @@ class GltfTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
+  // --pbr formulas: these tests check the written factors against docs/GLTF.md §2's closed forms
+  // (the fitted factors are tests/pbrfit's and read_scene_test's).
   static ConvertResult convert(const std::string& name, const std::string& out_name) {
-    return convertFile(dir_ / "in" / name, dir_ / "out" / out_name, {});
+    ConvertOptions o;
+    o.pbr = PbrMode::Formulas;
+    return convertFile(dir_ / "in" / name, dir_ / "out" / out_name, o);
   }
   static testgltf::Gltf convertLoad(const std::string& name, bool glb = false) {
     std::string out = fs::path(name).stem().string() + (glb ? ".glb" : ".gltf");
@@ -406,11 +410,11 @@ TEST(GltfFormulas, SrgbAndRoughness) {
   EXPECT_NEAR(roughnessFromBlinnExponent(198.0), std::sqrt(0.1), 1e-12);
   // Default 3ds Max material (glossiness 0.1, Phong): n = 2, n_B = 8, α = √0.2.
   Material m;
-  EXPECT_NEAR(pbrApproximation(m).roughness, std::pow(0.2, 0.25), 1e-6);
+  EXPECT_NEAR(pbrApproximation(m, PbrMode::Formulas).roughness, std::pow(0.2, 0.25), 1e-6);
   // Mono self-illumination 0.5: emissive = 0.5·lin(d), base = 0.5·lin(d).
   m.self_illum = 0.5f;
   m.diffuse = glm::vec3(0.5f);
-  PbrApprox p = pbrApproximation(m);
+  PbrApprox p = pbrApproximation(m, PbrMode::Formulas);
   EXPECT_NEAR(p.emissive[0], 0.5 * 0.21404114, 1e-6);
   EXPECT_NEAR(p.base_color[0], 0.5 * 0.21404114, 1e-6);
 }

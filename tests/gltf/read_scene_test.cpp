@@ -263,29 +263,40 @@ TEST(GltfReadScene, WrittenGltfPbrIsWhatTheReaderReadsBack) {
                                k == 3 ? static_cast<uint32_t>(mesh.indices.size()) - 3 * per : per});
   s.meshes.push_back(mesh);
   const fs::path dir = tempDir("written_pbr");
-  Diagnostics diag("written.gltf");
-  const GltfWriteResult wr = writeGltf(s, {}, dir / "written.gltf", GltfOptions{}, diag);
-  ASSERT_TRUE(wr.ok) << wr.error;
-  Scene back;
-  ASSERT_TRUE(readGltfScene(dir / "written.gltf", GltfLaw::Gltf, back, diag));
-  ASSERT_EQ(back.materials.size(), s.materials.size());
-  for (size_t i = 0; i < s.materials.size(); ++i) {
-    SCOPED_TRACE(s.materials[i].name);
-    ASSERT_TRUE(back.materials[i].gltf.has_value());
-    const GltfPbr& r = *back.materials[i].gltf;
-    const GltfPbr w = writtenGltfPbr(s.materials[i]);
-    EXPECT_EQ(r.base_color, w.base_color);
-    EXPECT_EQ(r.alpha, w.alpha);
-    EXPECT_EQ(r.blend, w.blend);
-    EXPECT_EQ(r.metallic, w.metallic);
-    EXPECT_EQ(r.roughness, w.roughness);
-    EXPECT_EQ(r.ior, w.ior);
-    EXPECT_EQ(r.specular, w.specular);
-    EXPECT_EQ(r.specular_color, w.specular_color);
-    EXPECT_EQ(r.emissive, w.emissive);
+  for (const PbrMode mode : {PbrMode::Fitted, PbrMode::Formulas}) {
+    SCOPED_TRACE(mode == PbrMode::Fitted ? "--pbr fitted" : "--pbr formulas");
+    Diagnostics diag("written.gltf");
+    GltfOptions options;
+    options.pbr = mode;
+    const GltfWriteResult wr = writeGltf(s, {}, dir / "written.gltf", options, diag);
+    ASSERT_TRUE(wr.ok) << wr.error;
+    Scene back;
+    ASSERT_TRUE(readGltfScene(dir / "written.gltf", GltfLaw::Gltf, back, diag));
+    ASSERT_EQ(back.materials.size(), s.materials.size());
+    for (size_t i = 0; i < s.materials.size(); ++i) {
+      SCOPED_TRACE(s.materials[i].name);
+      ASSERT_TRUE(back.materials[i].gltf.has_value());
+      const GltfPbr& r = *back.materials[i].gltf;
+      const GltfPbr w = writtenGltfPbr(s.materials[i], mode);
+      EXPECT_EQ(r.base_color, w.base_color);
+      EXPECT_EQ(r.alpha, w.alpha);
+      EXPECT_EQ(r.blend, w.blend);
+      EXPECT_EQ(r.metallic, w.metallic);
+      EXPECT_EQ(r.roughness, w.roughness);
+      EXPECT_EQ(r.ior, w.ior);
+      EXPECT_EQ(r.specular, w.specular);
+      EXPECT_EQ(r.specular_color, w.specular_color);
+      EXPECT_EQ(r.emissive, w.emissive);
+    }
   }
   EXPECT_TRUE(writtenGltfPbr(glow).blend);
-  EXPECT_EQ(writtenGltfPbr(blinn).specular, 1.0f);
+  EXPECT_EQ(writtenGltfPbr(blinn, PbrMode::Formulas).specular, 1.0f);
+  // The formulas' closed form (docs/GLTF.md §2): Blinn n = 4·2^(10 g), roughness of the Walter
+  // equivalence with n_B = n; specularColorFactor = linear(specular).
+  const GltfPbr f = writtenGltfPbr(blinn, PbrMode::Formulas);
+  EXPECT_NEAR(f.roughness, roughnessFromBlinnExponent(4.0 * std::pow(2.0, 7.0)), 1e-6);
+  EXPECT_NEAR(f.specular_color.y, srgbToLinear(0.9), 1e-6);
+  EXPECT_NEAR(f.base_color.x, srgbToLinear(0.8), 1e-6);
   fs::remove_all(dir);
 }
 
