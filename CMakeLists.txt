@@ -30,7 +30,7 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/p3ds/version.h @
 # required: a missing folder is a configuration error, never a module silently left out.
 foreach(dir
     src/core src/reader src/writer3ds src/model src/import src/schema src/scene src/image
-    src/tracer src/gltf src/viewer src/figures src/bench src/cli converters/3ds2gltf samples)
+    src/tracer src/gltf src/pbrfit src/viewer src/figures src/bench src/cli converters/3ds2gltf samples)
   add_subdirectory(${dir})
 endforeach()
 

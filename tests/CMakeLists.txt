@@ -16,7 +16,7 @@ function(p3ds_skip_return_code test)
   endif()
 endfunction()
 
-set(P3DS_TEST_DIRS support core reader model import keyframer schema scene image tracer gltf viewer figures bench cli fuzz)
+set(P3DS_TEST_DIRS support core reader model import keyframer schema scene image tracer gltf pbrfit viewer figures bench cli fuzz)
 foreach(dir ${P3DS_TEST_DIRS})
   add_subdirectory(${dir})
 endforeach()
