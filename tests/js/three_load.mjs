@@ -1,4 +1,4 @@
-// node three_load.mjs [--peers DIR] [--outroot DIR] FILE.gltf|FILE.glb ...
+// node three_load.mjs [--peers DIR] [--outroot DIR] [--scaled-base] FILE.gltf|FILE.glb ...
 // Loads every file with three.js's GLTFLoader in Node (parse from an ArrayBuffer; external
 // .bin/images are inlined as data: URIs first, since Node has no file fetch). Image decoding
 // needs a DOM and may fail here: that is tolerated (the material still loads).
@@ -10,6 +10,9 @@
 //    × (1 − self-illumination); white × (1 − si) when the material carries a diffuse texture;
 //    opacity = 1 − transparency. Material names must be lib3ds' names (plus our default);
 //  - the test fixtures (tests/gltf/fixtures.h), by file name, from their 8-bit colours.
+// With --scaled-base (3ds2gltf --pbr fitted, docs/GLTF.md §2.1) each material's base colour may be
+// the expected one times a scale k ∈ [0.3, 1.5] of its own, the same for r, g and b (channels
+// clipped at 1): the fit scales the colour, never its hue.
 // Exits 1 on any failure.
 import { readFile, readdir } from 'node:fs/promises';
 import path from 'node:path';
@@ -27,11 +30,12 @@ globalThis.ProgressEvent ??= class ProgressEvent extends Event {
 };
 
 const args = process.argv.slice(2);
-let peers = null, outroot = null;
+let peers = null, outroot = null, scaledBase = false;
 const files = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--peers') peers = args[++i];
   else if (args[i] === '--outroot') outroot = args[++i];
+  else if (args[i] === '--scaled-base') scaledBase = true;
   else files.push(args[i]);
 }
 if (!files.length) {
@@ -173,8 +177,16 @@ for (const file of files) {
         if (name !== DEFAULT && e.length !== list.length) problems.push(`material '${name}': ${list.length} loaded, lib3ds has ${e.length}`);
         const got = list.map((m) => [m.color.r, m.color.g, m.color.b, m.opacity]).sort(lex);
         const want = [...e].sort(lex);
+        // The fitted base scale: k from the largest expected channel, then every channel k · expected.
+        const scaled = (g, w) => {
+          const wm = Math.max(w[0], w[1], w[2]);
+          if (wm <= 0) return w;
+          const k = Math.max(g[0], g[1], g[2]) / wm;
+          if (!(k >= 0.3 - 1e-6 && k <= 1.5 + 1e-6) && Math.max(g[0], g[1], g[2]) < 1) return w;
+          return [...w.slice(0, 3).map((c) => Math.min(c * k, 1)), w[3]];
+        };
         got.forEach((g, i) => {
-          const w = want[i];
+          const w = want[i] && scaledBase ? scaled(g, want[i]) : want[i];
           if (!w || !g.every((v, k) => close(v, w[k])))
             problems.push(`material '${name}': colour/opacity ${g.map((v) => v.toFixed(5))} expected ${w ? w.map((v) => v.toFixed(5)) : 'none'}`);
           ++checked;
