@@ -19,11 +19,13 @@ struct Node {
   int shader, g, l, s;
 };
 
-// Cells spread over the table: both shaders, low and high glossiness, levels below and above 1.
+// Cells spread over the table: both shaders, low and high glossiness, levels below and above 1,
+// each soften; chosen where the search is well conditioned (a perturbed search — other tolerance
+// or budget — lands within 0.5 % of the same objective), so a build whose floating point differs
+// slightly re-fits the same optimum.
 std::vector<Node> sampleNodes(const PbrFitTableView& t) {
-  const int g_hi = t.n_glossiness - 1, l_hi = t.n_level - 1, s_hi = t.n_soften - 1;
-  return {{0, 1, 3, 0},           {0, g_hi - 1, 3, 0}, {1, g_hi / 2, 4, s_hi},
-          {0, g_hi / 2, l_hi, 0}, {1, 2, 2, 0},        {1, 0, 0, 0}};
+  if (t.n_glossiness < 10 || t.n_level < 7 || t.n_soften < 3) return {};  // AxesMatchTheGenerator fails
+  return {{0, 1, 3, 0}, {0, 8, 2, 1}, {1, 5, 4, 2}, {1, 9, 6, 0}, {1, 2, 2, 0}, {1, 0, 0, 0}};
 }
 
 Material nodeMaterial(const PbrFitTableView& t, const Node& n) {
