@@ -247,11 +247,11 @@ bool partLook(Context& c, PartOutput& po) {
       ro.threads = opt.threads;
       ro.terms = true;
       RenderResult phong, tracer;
-      const Material g = writtenGltfMaterial(row.m);
+      const Scene phong_scene = swatchScene(row.m, so);
       RenderOptions rg = ro;
       rg.terms = false;
-      if (!render(swatchScene(row.m, so), ro, phong, c.diag) ||
-          !render(swatchScene(g, so), rg, tracer, c.diag)) {
+      if (!render(phong_scene, ro, phong, c.diag) ||
+          !render(writtenGltfScene(phong_scene), rg, tracer, c.diag)) {
         ok = false;
         continue;
       }

@@ -239,11 +239,10 @@ int run(const std::vector<std::string>& args) {
         row.had_maps = true;
         map.reset();
       }
-    // The glTF side: the factors a reader of our file gets (gltf/gltf_writer.h), opacity as the
-    // reader sets it (the base colour's alpha under BLEND).
-    const Material g = writtenGltfMaterial(m, pbr);
-    row.pbr = *g.gltf;
-    const Scene phong_scene = swatchScene(m, so), gltf_scene = swatchScene(g, so);
+    // The glTF side: the material a reader of our file gets and the slot's lights as the
+    // converter writes lights (gltf/gltf_writer.h writtenGltfScene).
+    const Scene phong_scene = swatchScene(m, so), gltf_scene = writtenGltfScene(phong_scene, pbr);
+    row.pbr = *gltf_scene.materials[0].gltf;
     if (!render(phong_scene, opt, row.phong, diag) || !render(gltf_scene, opt, row.gltf, diag)) {
       printDiagnostics("compare", diag, quiet);
       return kExitBadInput;

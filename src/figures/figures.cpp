@@ -22,6 +22,7 @@
 #include "figures/shading_error.h"
 #include "figures/strip.h"
 #include "figures/tables.h"
+#include "gltf/gltf_writer.h"
 #include "scene/scene_json.h"
 #include "viewer/viewer.h"
 
@@ -149,8 +150,8 @@ std::string fixed(double v, int decimals) {
 }
 
 // A GltfBeside figure (figure 8): per panel the Phong render (`rendered` holds its total,
-// specular term and coverage when a strip of this run made it), the render of gltfShadedScene, and their ΔE00
-// map, written as <id>/<stem>_phong.png, _gltf.png, _delta.png; per folder of panels one strip
+// specular term and coverage when a strip of this run made it), the render of writtenGltfScene, and their
+// ΔE00 map, written as <id>/<stem>_phong.png, _gltf.png, _delta.png; per folder of panels one strip
 // <id>_<folder>.png whose columns stack the three; the table of factors and ΔE. Returns an
 // ExitCode.
 int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::path& out,
@@ -181,7 +182,7 @@ int writeGltfBeside(const FigureDef& fig, const FiguresOptions& opt, const fs::p
     } else if (!renderCounted(scene, p.scene, opt.threads, stats, phong, w.diag)) {
       return kExitUnsupported;
     }
-    const Scene gltf_scene = gltfShadedScene(scene);
+    const Scene gltf_scene = writtenGltfScene(scene);
     if (!renderCounted(gltf_scene, p.scene + " (glTF BRDF)", opt.threads, stats, gltf, w.diag))
       return kExitUnsupported;
     progress.advance();

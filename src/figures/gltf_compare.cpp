@@ -6,12 +6,6 @@
 
 namespace p3ds::figures {
 
-Scene gltfShadedScene(const Scene& scene) {
-  Scene g = scene;
-  for (Material& m : g.materials) m = writtenGltfMaterial(m);
-  return g;
-}
-
 namespace {
 
 // Pixels wholly covered in both renders.

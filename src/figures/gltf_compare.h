@@ -1,16 +1,11 @@
 #pragma once
-// Figure 8's measurements: a panel's scene with its materials on the glTF BRDF of the factors
-// our glTF writer gives them, and the CIEDE2000 difference of two renders of one scene.
+// Figure 8's measurements: the CIEDE2000 difference of a panel's two renders (the panel's scene,
+// and its glTF side, gltf/gltf_writer.h writtenGltfScene).
 #include "figures/figures.h"
 #include "image/color_difference.h"
 #include "scene/scene.h"
 
 namespace p3ds::figures {
-
-// `scene` with every material as a reader of our glTF file shades it (gltf/gltf_writer.h
-// writtenGltfMaterial: the glTF BRDF on the written factors, the glTF side's opacity); camera,
-// lights, ambient, objects and image unchanged.
-Scene gltfShadedScene(const Scene& scene);
 
 // ΔE00 per pixel of two renders of one scene (image/color_difference.h deltaEImages: the 8-bit
 // values their PNGs store); the statistics over the pixels wholly covered (coverage 1) in both,

@@ -117,4 +117,22 @@ double roughnessFromBlinnExponent(double n_B);
 // under BLEND, else 1: the glTF side of figure 8, `phong3ds compare` and `bench look`.
 Material writtenGltfMaterial(const Material& m, PbrMode mode = PbrMode::Fitted);
 
+// A light's colour × multiplier as 3ds2gltf writes it (gltf/light.cpp). 3ds Max lights in
+// display values (D = Dl·Dm·cos), a viewer in linear ones, so with m the largest channel the
+// written colour is lin(c / m) per channel and the intensity scales with lin(m): `color` and
+// `scale` here (white and 0 for a black or non-finite light).
+struct LinearLight {
+  glm::dvec3 color{1.0};
+  double scale = 0.0;
+  glm::dvec3 value() const { return color * scale; }  // the linear colour × intensity
+};
+LinearLight linearLight(glm::vec3 display);
+
+// The scene a reader of our converted file shades, for the glTF side of a comparison with the
+// Phong render of `phong`: every material as writtenGltfMaterial(m, mode), and every light's colour
+// and the ambient as linearLight makes them (the ambient as if it were a light: 3ds Max's 0.1 grey
+// is a display value, lin(0.1) = 0.01 in a viewer). `phong3ds compare`, `bench look`, figure 8 and
+// the fit (pbrfit) all light the glTF side so.
+Scene writtenGltfScene(const Scene& phong, PbrMode mode = PbrMode::Fitted);
+
 }  // namespace p3ds

@@ -31,15 +31,10 @@ int Builder::addLightObject(size_t i) {
   tinygltf::Light gl;
   gl.name = utf8(L.name);
   const glm::vec3 c = glm::max(L.color, glm::vec3(0.0f));
-  const float m = std::max({c.r, c.g, c.b});
-  gl.color = {1.0, 1.0, 1.0};
-  gl.intensity = 0.0;
-  if (m > 0.0f && std::isfinite(m)) {
-    gl.color = {static_cast<double>(srgbDecode(c.r / m)), static_cast<double>(srgbDecode(c.g / m)),
-                static_cast<double>(srgbDecode(c.b / m))};
-    gl.intensity = std::numbers::pi * d * d * static_cast<double>(srgbDecode(m));
-    if (!std::isfinite(gl.intensity)) gl.intensity = static_cast<double>(std::numeric_limits<float>::max());
-  }
+  const LinearLight lin = linearLight(c);
+  gl.color = {lin.color.r, lin.color.g, lin.color.b};
+  gl.intensity = std::numbers::pi * d * d * lin.scale;
+  if (!std::isfinite(gl.intensity)) gl.intensity = static_cast<double>(std::numeric_limits<float>::max());
   gl.type = "point";
   if (L.spot) {
     // glTF: 0 ≤ inner < outer ≤ π/2, half angles in radians.

@@ -87,6 +87,24 @@ Material writtenGltfMaterial(const Material& m, PbrMode mode) {
   return g;
 }
 
+LinearLight linearLight(glm::vec3 display) {
+  LinearLight out;
+  const glm::vec3 c = glm::max(display, glm::vec3(0.0f));
+  const float m = std::max({c.r, c.g, c.b});
+  if (!(m > 0.0f) || !std::isfinite(m)) return out;
+  out.color = glm::dvec3(srgbDecode(c.r / m), srgbDecode(c.g / m), srgbDecode(c.b / m));
+  out.scale = static_cast<double>(srgbDecode(m));
+  return out;
+}
+
+Scene writtenGltfScene(const Scene& phong, PbrMode mode) {
+  Scene g = phong;
+  for (Material& m : g.materials) m = writtenGltfMaterial(m, mode);
+  for (LightDesc& l : g.lights) l.color = glm::vec3(linearLight(l.color).value());
+  g.ambient = glm::vec3(linearLight(g.ambient).value());
+  return g;
+}
+
 namespace gltf {
 
 void Builder::addMaterial(size_t i) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "gltf/gltf_writer.h"
 #include "model/gltf_brdf.h"
 #include "scene/default_view.h"
 
@@ -68,7 +69,7 @@ std::vector<PhongPixel> phongSwatch(const Material& m, const std::vector<SwatchP
 
 LitPixels litPixels(const std::vector<SwatchPixel>& px, const SwatchLighting& lighting) {
   LitPixels out;
-  out.ambient = glm::dvec3(lighting.ambient);
+  out.ambient = linearLight(lighting.ambient).value();  // as gltf/gltf_writer.h writtenGltfScene
   out.first.reserve(px.size() + 1);
   for (const SwatchPixel& p : px) {
     out.first.push_back(static_cast<uint32_t>(out.terms.size()));
@@ -78,8 +79,8 @@ LitPixels litPixels(const std::vector<SwatchPixel>& px, const SwatchLighting& li
       if (NL <= 0.0) continue;
       const glm::dvec3 H = glm::normalize(L + p.V);
       const glm::dvec3 x = glm::cross(p.N, H);
-      out.terms.push_back(
-          {NL, glm::dot(p.N, p.V), glm::dot(p.N, H), glm::dot(x, x), glm::dot(p.V, H), glm::dvec3(l.C)});
+      out.terms.push_back({NL, glm::dot(p.N, p.V), glm::dot(p.N, H), glm::dot(x, x), glm::dot(p.V, H),
+                           linearLight(l.C).value()});
     }
   }
   out.first.push_back(static_cast<uint32_t>(out.terms.size()));

@@ -27,7 +27,9 @@ struct SwatchPixel {
 std::vector<SwatchPixel> swatchPixels(int size);
 
 // A lighting of the swatch: directional lights (L toward the light, C its colour) and the
-// ambient light (Phong: × the ambient colour; glTF: × (1 − metallic) × base, as shadeGltf).
+// ambient light (Phong: × the ambient colour; glTF: × (1 − metallic) × base, as shadeGltf), in
+// 3ds Max's display values; the glTF side sees them as the converter writes lights
+// (gltf/gltf_writer.h linearLight, as writtenGltfScene lights the tracer's glTF side).
 struct SwatchLighting {
   std::string name;
   std::vector<LightSample> lights;
@@ -50,7 +52,7 @@ std::vector<PhongPixel> phongSwatch(const Material& m, const std::vector<SwatchP
                                     const SwatchLighting& lighting);
 
 // The cosines of each pixel with each light that lights it (N·L > 0), computed once so that
-// many glTF materials can be shaded on the same pixels cheaply.
+// many glTF materials can be shaded on the same pixels cheaply; C and the ambient linear.
 struct LitPixels {
   struct Term {
     double NL, NV, NH, sin2_NH, VH;  // sin2_NH = |N×H|²

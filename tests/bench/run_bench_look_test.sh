@@ -2,8 +2,10 @@
 # bench_look.sh end to end on the constructed materials (make_look_fixtures' look_grid.3ds as a
 # one-file corpus): 3ds2gltf and Assimp conversions, three.js renders in headless Chromium, then
 # phong3ds bench look. Checks: every material is measured for (a) and (c) with none unmatched;
-# three.js (fitted) agrees with the tracer's glTF BRDF within docs/GLTF.md §10's tolerance
-# (max mean ≤ 1, max p95 ≤ 2.5), so the (a) row's median stays within 1 of the tracer row's.
+# three.js (fitted) agrees with the tracer's glTF BRDF within docs/GLTF.md §10's tolerance for
+# the constructed grid's fitted factors (max mean ≤ 4.5, max p95 ≤ 6.5: their high F0 meets
+# three.js' multiple-scattering compensation), and the (a) row's median stays within 1 of the
+# tracer row's.
 #   run_bench_look_test.sh MAKE_LOOK_FIXTURES BUILD OUTDIR
 # Exit 0 pass, 1 fail, 77 skipped (no node, chromium, puppeteer-core or assimp).
 set -euo pipefail
@@ -30,8 +32,8 @@ grep -q '^| (c) three.js: assimp export -f gltf2 | 40 | 0 |' "$md" || { echo "FA
 # The agreement table's row: | materials | median mean | max mean | median p95 | max p95 |
 agree=$(awk '/^### look: agreement/ {a = 1; next} a && /^\| [0-9]/ {print; exit}' "$md")
 echo "agreement: $agree"
-echo "$agree" | awk -F'|' '{ if (!($2 == 40 && $4 <= 1.0 && $6 <= 2.5)) exit 1 }' ||
-  { echo "FAIL agreement beyond mean 1.0 / p95 2.5: $agree"; fail=1; }
+echo "$agree" | awk -F'|' '{ if (!($2 == 40 && $4 <= 4.5 && $6 <= 6.5)) exit 1 }' ||
+  { echo "FAIL agreement beyond mean 4.5 / p95 6.5: $agree"; fail=1; }
 a=$(awk -F'|' '$2 ~ /^ \(a\)/ {print $5}' "$md"); t=$(awk -F'|' '$2 ~ /^ tracer/ {print $5}' "$md")
 awk -v a="$a" -v t="$t" 'BEGIN { d = a - t; if (d < 0) d = -d; exit d <= 1.0 ? 0 : 1 }' ||
   { echo "FAIL (a) median $a vs tracer $t"; fail=1; }

@@ -15,6 +15,7 @@
 #include "figures/rasterize.h"
 #include "figures/strip.h"
 #include "figures/tables.h"
+#include "gltf/gltf_writer.h"
 
 namespace p3ds::figures::test {
 
@@ -57,7 +58,7 @@ PanelImages renderPanelOf(int number, size_t index, int size, int spp, bool gltf
     return out;
   }
   overrideImage(scene, size, spp);
-  if (gltf) scene = gltfShadedScene(scene);
+  if (gltf) scene = writtenGltfScene(scene);
   if (auto e = renderPanel(scene, 2, out); !e.empty()) ADD_FAILURE() << fig->panels[index].scene << ": " << e;
   if (scene_out) *scene_out = scene;
   return out;

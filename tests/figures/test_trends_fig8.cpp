@@ -16,6 +16,7 @@
 
 #include "figures/catalog.h"
 #include "figures/gltf_compare.h"
+#include "gltf/gltf_writer.h"
 #include "image/color_difference.h"
 #include "support.h"
 #include "tracer/render.h"
@@ -30,7 +31,7 @@ constexpr double kPi = std::numbers::pi;
 // ((1.5 − 1)/(1.5 + 1))² = 0.04), with KHR_materials_specular, under a directional light of
 // linear colour C: the radiance π·f·C·(N·L), split into its diffuse and specular parts.
 //   D = α²/(π((N·H)²(α² − 1) + 1)²), α = roughness²;
-//   Vis = 1/((N·L + √(α² + (1 − α²)(N·L)²))(N·V + √(α² + (1 − α²)(N·V)²)));
+//   Vis = G2/(4 N·L N·V), G2 = 1/(1 + Λ(L) + Λ(V)), Λ(x) = (√(1 + α² tan²θx) − 1)/2 (height-correlated);
 //   F = F0 + (F90 − F0)(1 − V·H)⁵, F0 = min(0.04·specularColor, 1)·specular, F90 = specular;
 //   f = F·Vis·D + (1 − max(F))·base/π.
 // unit_fresnel: F ≡ 1, the largest value any specular factors can give.
@@ -46,8 +47,9 @@ Radiance gltfRadiance(const GltfPbr& m, glm::dvec3 N, glm::dvec3 L, glm::dvec3 V
   const double a = double{m.roughness} * double{m.roughness}, a2 = a * a;
   const double t = NH * NH * (a2 - 1.0) + 1.0;
   const double D = a2 / (kPi * t * t);
-  const double vis =
-      1.0 / ((NL + std::sqrt(a2 + (1.0 - a2) * NL * NL)) * (NV + std::sqrt(a2 + (1.0 - a2) * NV * NV)));
+  // Height-correlated Smith (Heitz 2014): G2 = 1/(1 + Λ(L) + Λ(V)), Vis = G2 / (4 N·L N·V).
+  const auto lambda = [a2](double c) { return (std::sqrt(1.0 + a2 * (1.0 - c * c) / (c * c)) - 1.0) / 2.0; };
+  const double vis = 1.0 / ((1.0 + lambda(NL) + lambda(NV)) * 4.0 * NL * NV);
   glm::dvec3 F(1.0);
   if (!unit_fresnel) {
     const double s = m.specular;
@@ -115,7 +117,8 @@ size_t pixelIndex(const ImageF& img, int x, int y) {
 
 // Figure 5's level 0: no highlight on either side, so the whole ΔE is the display-space Phong
 // law against the linear glTF shading, I = A·Ka + Kd·(N·L)·C in display values against
-// encode(A·base + base·(N·L)·C) (the tracer's glTF ambient: the scene ambient × base). Computed
+// encode(lin(A)·base + base·(N·L)·lin(C)) (the tracer's glTF ambient: the scene ambient × base;
+// the glTF side's light and ambient as the converter writes a light, through the EOTF). Computed
 // here at every pixel wholly on the sphere, taken as bytes like the PNGs, and compared with the
 // figure's map: per pixel at the brightest pixel, across the falloff and on the unlit side, and
 // the mean and 95th percentile over the sphere.
@@ -131,6 +134,11 @@ TEST(Fig8Trend, LevelZeroIsTheDisplayAgainstLinearFloor) {
   ASSERT_EQ(d.width, kSize);
   const glm::dvec3 L = -glm::normalize(glm::dvec3(r.phong_scene.lights[0].direction));
   const glm::dvec3 C(r.phong_scene.lights[0].color), A(r.phong_scene.ambient);
+  const auto eotf = [](glm::dvec3 c) {
+    for (int k = 0; k < 3; ++k) c[k] = c[k] <= 0.04045 ? c[k] / 12.92 : std::pow((c[k] + 0.055) / 1.055, 2.4);
+    return c;
+  };
+  const glm::dvec3 Cg = eotf(C), Ag = eotf(A);  // grey: the converter's lin(c / m) · lin(m)
   auto byte3 = [](glm::dvec3 c) {
     return Lab(labFromSrgb8(toByte(static_cast<float>(c.x)), toByte(static_cast<float>(c.y)),
                             toByte(static_cast<float>(c.z))));
@@ -151,8 +159,8 @@ TEST(Fig8Trend, LevelZeroIsTheDisplayAgainstLinearFloor) {
       if (!px) continue;
       const double nl = glm::dot(px->N, L);
       const glm::dvec3 phong = A * glm::dvec3(m.ambient) + glm::dvec3(m.diffuse) * std::max(nl, 0.0) * C;
-      const Radiance rad = gltfRadiance(g, px->N, L, px->V, C);
-      const glm::dvec3 gltf = encode(A * glm::dvec3(g.base_color) + rad.diffuse + rad.specular);
+      const Radiance rad = gltfRadiance(g, px->N, L, px->V, Cg);
+      const glm::dvec3 gltf = encode(Ag * glm::dvec3(g.base_color) + rad.diffuse + rad.specular);
       const double de = deltaE2000(byte3(phong), byte3(gltf));
       closed.push_back(de);
       sum_closed += de;
@@ -320,17 +328,28 @@ TEST(GltfCompare, StatisticsOverCoveredPixelsAndTheHighlight) {
   EXPECT_EQ(highlightDeltaE(d, a, bare).counted, 0u);
 }
 
-TEST(GltfCompare, GltfSceneChangesOnlyTheMaterials) {
+// The glTF side of a panel: its materials as a reader of our glTF gets them, its lights and
+// ambient as the converter writes lights (each channel through the sRGB EOTF for a grey light),
+// everything else the same.
+TEST(GltfCompare, GltfSceneChangesTheMaterialsAndLinearisesTheLights) {
   Scene phong;
   test::renderCatalogPanel(8, 3, 8, 1, &phong);
   ASSERT_FALSE(phong.materials.empty());
-  const Scene g = gltfShadedScene(phong);
+  const Scene g = writtenGltfScene(phong);
   ASSERT_EQ(g.materials.size(), phong.materials.size());
   for (const Material& m : g.materials) EXPECT_TRUE(m.gltf.has_value());
   EXPECT_EQ(g.materials[0].name, phong.materials[0].name);
   EXPECT_EQ(g.materials[0].diffuse, phong.materials[0].diffuse);
-  EXPECT_EQ(g.lights.size(), phong.lights.size());
-  EXPECT_EQ(g.ambient, phong.ambient);
+  ASSERT_EQ(g.lights.size(), phong.lights.size());
+  const auto lin = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
+  for (size_t i = 0; i < g.lights.size(); ++i) {
+    const glm::vec3 c = phong.lights[i].color;
+    ASSERT_EQ(c.r, c.g);  // the figures' lights are grey
+    ASSERT_EQ(c.r, c.b);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(g.lights[i].color[k], lin(c[k]), 1e-6f * std::max(1.0f, c[k]));
+    EXPECT_EQ(g.lights[i].direction, phong.lights[i].direction);
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(g.ambient[k], lin(phong.ambient[k]), 1e-6f);
   EXPECT_EQ(g.camera.eye, phong.camera.eye);
   EXPECT_EQ(g.image.width, phong.image.width);
   EXPECT_EQ(g.shadows, phong.shadows);

@@ -14,6 +14,7 @@
 #include "converters/3ds2gltf/convert.h"
 #include "fixtures.h"
 #include "gltf/gltf_reader.h"
+#include "gltf/gltf_writer.h"
 #include "reader/reader.h"
 #include "scene/from3ds.h"
 #include "scene/instances.h"
@@ -202,6 +203,40 @@ TEST_F(LightsTest, OurGltfLightsReadBackWithTheir3dsColours) {
       EXPECT_NEAR(l.color.r, 1.0f, 1e-6f);
     }
   }
+}
+
+}  // namespace
+}  // namespace p3ds
+
+namespace p3ds {
+namespace {
+
+// linearLight, the converter's light rule, and writtenGltfScene, which lights a comparison's
+// glTF side with it: with m the largest channel of colour × multiplier, colour lin(c / m) and
+// intensity scale lin(m), lin the sRGB EOTF written out here.
+TEST(LinearLight, ColourByTheLargestChannelAndIntensityByItsDecodedValue) {
+  const auto lin = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  const glm::vec3 c(1.2f, 0.6f, 0.3f);  // a light of colour (1, 0.5, 0.25) at multiplier 1.2
+  const LinearLight l = linearLight(c);
+  EXPECT_NEAR(l.color.r, 1.0, 1e-7);
+  EXPECT_NEAR(l.color.g, lin(0.5), 1e-6);
+  EXPECT_NEAR(l.color.b, lin(0.25), 1e-6);
+  EXPECT_NEAR(l.scale, lin(1.2), 1e-6);                                 // the curve continues above 1
+  EXPECT_NEAR(linearLight(glm::vec3(0.6f)).value().g, lin(0.6), 1e-6);  // grey: lin per channel
+  EXPECT_EQ(linearLight(glm::vec3(0.0f)).scale, 0.0);
+  EXPECT_EQ(linearLight(glm::vec3(NAN)).scale, 0.0);
+
+  Scene s;
+  s.ambient = glm::vec3(0.1f);
+  LightDesc light;
+  light.color = c;
+  s.lights.push_back(light);
+  s.materials.push_back(Material{});
+  const Scene g = writtenGltfScene(s);
+  EXPECT_NEAR(g.ambient.r, lin(0.1), 1e-6);
+  EXPECT_NEAR(g.lights[0].color.g, lin(0.5) * lin(1.2), 1e-6);
+  ASSERT_TRUE(g.materials[0].gltf.has_value());
+  EXPECT_FALSE(s.materials[0].gltf.has_value());
 }
 
 }  // namespace

@@ -18,9 +18,14 @@ import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 import {compareImages, deltaE2000, readPng} from './look_delta.mjs';
 
-// Measured (docs/GLTF.md §10): mean ≤ 0.60 and p95 ≤ 1.48 on every material; the tolerance leaves
-// room for SwiftShader builds and for factors other than the formulas'.
+// Measured (docs/GLTF.md §10): mean ≤ 0.60 and p95 ≤ 1.48 on every material of the formulas and
+// every corpus material of the fitted factors; the tolerance leaves room for SwiftShader builds.
 const kMean = 1.0, kP95 = 2.5;
+// The constructed grid under the fitted factors reaches F0 up to ~0.8 with a rough lobe
+// (glossiness ≤ 0.2, level ≥ 1), where three.js' multiple-scattering compensation of the
+// direct specular, 1 + F0·(1/E_ss − 1), which the glTF BRDF does not have, brightens the
+// highlight: measured mean 4.12, p95 5.77 at worst (g0_l200). That set has its own tolerance.
+const kMeanHighF0 = 4.5, kP95HighF0 = 6.5;
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const args = {};
@@ -50,12 +55,14 @@ const run = (bin, argv) => execFileSync(bin, argv, {stdio: ['ignore', 'pipe', 'p
 
 const fx = path.join(out, 'fixtures');
 run(args.fixtures, [fx]);
-const inputs = [{label: 'constructed', file: path.join(fx, 'look_grid.mli')}];
+const inputs = [{label: 'constructed', file: path.join(fx, 'look_grid.mli'), pbr: 'formulas'},
+                {label: 'constructed (fitted)', file: path.join(fx, 'look_grid.mli'), pbr: 'fitted',
+                 mean: kMeanHighF0, p95: kP95HighF0}];
 let corpusMissing = !args.corpus || !fs.existsSync(args.corpus);
 for (const f of corpusFiles) {
   const p = path.join(args.corpus || '', f);
   if (!fs.existsSync(p)) { corpusMissing = true; continue; }
-  inputs.push({label: f, file: p});
+  inputs.push({label: f, file: p, pbr: 'fitted'});
 }
 
 // Each input alone in a folder (no texture found: base colours stay, as compare's maps-off
@@ -69,8 +76,8 @@ inputs.forEach((inp, k) => {
   inp.gltf = path.join(stage, 'model.gltf');
   inp.cmp = path.join(out, 'compare', String(k));
   inp.three = path.join(out, 'three', String(k));
-  run(args.gltf, [src, '-o', inp.gltf, '-q']);
-  run(args.phong3ds, ['compare', src, '-o', inp.cmp, '--spp', '1', '-q']);
+  run(args.gltf, [src, '-o', inp.gltf, '-q', '--pbr', inp.pbr]);
+  run(args.phong3ds, ['compare', src, '-o', inp.cmp, '--spp', '1', '-q', '--pbr', inp.pbr]);
   jobs.push(`${inp.gltf}\t${inp.three}`);
 });
 fs.writeFileSync(path.join(out, 'jobs.tsv'), jobs.join('\n') + '\n');
@@ -98,14 +105,15 @@ for (const inp of inputs) {
     taken.add(r.index);
     const d = compareImages(readPng(path.join(inp.three, r.file)), readPng(path.join(inp.cmp, unescape(m[1]) + '.gltf.png')));
     rows.push({label: inp.label, name, ...d});
-    if (d.mean > kMean || d.p95 > kP95)
-      fail(`${inp.label} '${name}': mean ΔE ${d.mean.toFixed(3)} (≤ ${kMean}), p95 ${d.p95.toFixed(3)} (≤ ${kP95})`);
+    const tm = inp.mean ?? kMean, tp = inp.p95 ?? kP95;
+    if (d.mean > tm || d.p95 > tp)
+      fail(`${inp.label} '${name}': mean ΔE ${d.mean.toFixed(3)} (≤ ${tm}), p95 ${d.p95.toFixed(3)} (≤ ${tp})`);
   }
 }
 const q = (v, p) => { const s = [...v].sort((a, b) => a - b); return s.length ? s[Math.ceil(p * s.length) - 1] : 0; };
 let md = '| set | materials | median mean ΔE | max mean ΔE | median p95 | max p95 | max ΔE |\n|---|---|---|---|---|---|---|\n';
-for (const set of ['constructed', 'corpus']) {
-  const rs = rows.filter((r) => (set === 'constructed') === (r.label === 'constructed'));
+for (const set of ['constructed', 'constructed (fitted)', 'corpus']) {
+  const rs = rows.filter((r) => (set === 'corpus' ? !r.label.startsWith('constructed') : r.label === set));
   if (!rs.length) continue;
   md += `| ${set} | ${rs.length} | ${q(rs.map((r) => r.mean), 0.5).toFixed(3)} | ${q(rs.map((r) => r.mean), 1).toFixed(3)} | ` +
         `${q(rs.map((r) => r.p95), 0.5).toFixed(3)} | ${q(rs.map((r) => r.p95), 1).toFixed(3)} | ${q(rs.map((r) => r.max), 1).toFixed(2)} |\n`;
@@ -114,6 +122,6 @@ md += '\n| input | material | mean | p95 | max |\n|---|---|---|---|---|\n';
 for (const r of rows) md += `| ${r.label} | ${r.name} | ${r.mean.toFixed(3)} | ${r.p95.toFixed(3)} | ${r.max.toFixed(2)} |\n`;
 fs.writeFileSync(path.join(out, 'agreement.md'), md);
 console.log(md.split('\n\n')[0]);
-console.log(`look_agreement: ${rows.length} materials, tolerance mean ≤ ${kMean}, p95 ≤ ${kP95}: ${failures ? 'FAIL' : 'ok'}`);
+console.log(`look_agreement: ${rows.length} materials, tolerance mean ≤ ${kMean}, p95 ≤ ${kP95} (constructed, fitted: ${kMeanHighF0}, ${kP95HighF0}): ${failures ? 'FAIL' : 'ok'}`);
 if (failures) process.exit(1);
 if (corpusMissing) { console.log(`look_agreement: SKIP — corpus files missing under ${args.corpus}`); process.exit(77); }

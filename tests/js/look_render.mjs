@@ -12,7 +12,9 @@
 //
 // The scene: camera on +Z at d = 1/sin(atan(0.9·tan 15°)) looking at the origin, 30° vertical
 // field of view; key light toward (−1, 1, 1)/√3 with intensity 1, back light toward
-// (1, −1, −1)/√3 with 0.6, ambient 0.1, all white; background grey 0.2 (display value);
+// (1, −1, −1)/√3 with 0.6, ambient 0.1, all white, each as 3ds2gltf writes a light (the sample
+// slot's values are 3ds Max's display values: a viewer gets lin(v), so 1, lin(0.6) = 0.3185 and
+// lin(0.1) = 0.0100; gltf/gltf_writer.h writtenGltfScene); background grey 0.2 (display value);
 // renderer.outputColorSpace sRGB, NoToneMapping, no antialiasing (one sample at each pixel's
 // centre). Light units: our tracer's radiance is π·f·C·(N·L) + ambient·(1 − metallic)·base;
 // three r187 shades a punctual light as f·(colour·intensity)·(N·L) (RE_Direct_Physical,
@@ -141,14 +143,16 @@ window.look = async (url, size, segments) => {
   const camera = new THREE.PerspectiveCamera(30, 1, 0.1, 100);
   camera.position.set(0, 0, d);
   camera.lookAt(0, 0, 0);
+  // sRGB EOTF: a display value as the converter writes a light's (core/srgb.h).
+  const lin = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
   const light = (k, x, y, z) => {
-    const l = new THREE.DirectionalLight(0xffffff, Math.PI * k);
+    const l = new THREE.DirectionalLight(0xffffff, Math.PI * lin(k));
     l.position.set(x, y, z);  // toward the light; the target stays at the origin
     scene.add(l, l.target);
   };
   light(1, -1, 1, 1);
   light(0.6, 1, -1, -1);
-  scene.add(new THREE.AmbientLight(0xffffff, Math.PI * 0.1));
+  scene.add(new THREE.AmbientLight(0xffffff, Math.PI * lin(0.1)));
   const sphere = new THREE.Mesh(visibleCap(segments));
   scene.add(sphere);
   const gltf = await new GLTFLoader().loadAsync(url);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/diag.h"
+#include "core/srgb.h"
 #include "scene/default_view.h"
 #include "tracer/render.h"
 
@@ -25,7 +26,9 @@ Material testMaterial(Shader shader, float glossiness, float level, float soften
   return m;
 }
 
-ImageF renderSwatch(const Material& m, int size) {
+// The tracer's swatch of m at 1 sample per pixel; with `linear_lights` the slot's lights and
+// ambient as the glTF side sees them (writtenGltfScene: lin(1), lin(0.6), lin(0.1)).
+ImageF renderSwatch(const Material& m, int size, bool linear_lights = false) {
   SwatchOptions so;
   so.size = size;
   so.spp = 1;
@@ -33,7 +36,13 @@ ImageF renderSwatch(const Material& m, int size) {
   ro.threads = 1;
   RenderResult rr;
   Diagnostics diag("swatch");
-  EXPECT_TRUE(render(swatchScene(m, so), ro, rr, diag));
+  Scene s = swatchScene(m, so);
+  if (linear_lights) {
+    for (LightDesc& l : s.lights)
+      l.color = glm::vec3(static_cast<float>(srgbDecode(static_cast<double>(l.color.r))));
+    s.ambient = glm::vec3(static_cast<float>(srgbDecode(static_cast<double>(s.ambient.r))));
+  }
+  EXPECT_TRUE(render(s, ro, rr, diag));
   return rr.image;
 }
 
@@ -90,7 +99,7 @@ TEST(SwatchEval, GltfEqualsTheTracersSwatch) {
   g.specular_color = glm::vec3(3.0f, 2.5f, 2.0f);  // > 1: KHR_materials_specular allows it
   Material m = testMaterial(Shader::Phong, 0.3f, 1.0f, 0.1f);
   m.gltf = g;
-  const ImageF im = renderSwatch(m, size);
+  const ImageF im = renderSwatch(m, size, true);
   EXPECT_LT(maxDiff(im, size, px, gltfSwatch(g, px, slotLighting())), 2e-4);
 }
 
