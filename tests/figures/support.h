@@ -24,7 +24,7 @@ const std::filesystem::path& sceneBaseDir();
 // spp, renders with 2 threads. Fails the calling test (ADD_FAILURE) on any error.
 PanelImages renderCatalogPanel(int number, size_t index, int size, int spp, Scene* scene_out = nullptr);
 // The same panel with its materials on the glTF BRDF of the factors our glTF writer gives them
-// (figures/gltf_compare.h gltfShadedScene); scene_out receives that scene.
+// (gltf/gltf_writer.h writtenGltfScene); scene_out receives that scene.
 PanelImages renderCatalogPanelGltf(int number, size_t index, int size, int spp, Scene* scene_out = nullptr);
 
 // Channel c (0..2) maximum over the image.
