@@ -106,6 +106,8 @@ PbrApprox pbrApproximation(const Material& m, PbrMode mode = PbrMode::Fitted);
 // has no maps, as readGltfScene reads it back (pbrApproximation's factors; ior 1.5, the default
 // of a file without KHR_materials_ior). `phong3ds compare` shades it beside the Phong law.
 GltfPbr writtenGltfPbr(const Material& m, PbrMode mode = PbrMode::Fitted);
+// The glTF BRDF's parameters of written values (ior 1.5: no KHR_materials_ior is written).
+GltfPbr gltfPbrOf(const PbrApprox& p);
 
 // sRGB EOTF (IEC 61966-2-1): display value in [0,1] → linear.
 double srgbToLinear(double c);

@@ -65,8 +65,9 @@ PbrApprox pbrApproximation(const Material& m, PbrMode mode) {
   return p;
 }
 
-GltfPbr writtenGltfPbr(const Material& m, PbrMode mode) {
-  const PbrApprox p = pbrApproximation(m, mode);
+GltfPbr writtenGltfPbr(const Material& m, PbrMode mode) { return gltfPbrOf(pbrApproximation(m, mode)); }
+
+GltfPbr gltfPbrOf(const PbrApprox& p) {
   GltfPbr g;
   g.base_color = glm::vec3(p.base_color[0], p.base_color[1], p.base_color[2]);
   g.alpha = p.base_color[3];

@@ -110,14 +110,7 @@ FitObjective::Value FitObjective::evaluate(const PbrFitFactors* f) const {
   for (const Case& k : cases_) {
     PbrApprox p = pbrApproximation(k.m, PbrMode::Formulas);
     if (f) applyPbrFit(*f, p);
-    GltfPbr g;
-    g.base_color = glm::vec3(p.base_color[0], p.base_color[1], p.base_color[2]);
-    g.metallic = p.metallic;
-    g.roughness = p.roughness;
-    g.ior = 1.5f;
-    g.specular = p.specular_factor;
-    g.specular_color = glm::vec3(p.specular_color[0], p.specular_color[1], p.specular_color[2]);
-    g.emissive = glm::vec3(p.emissive[0], p.emissive[1], p.emissive[2]);
+    const GltfPbr g = gltfPbrOf(p);
     const double mean = meanDelta(k.whole.phong, gltfSwatch(g, k.whole.lit));
     double hl = 0.0;
     if (!k.highlight.phong.empty()) {

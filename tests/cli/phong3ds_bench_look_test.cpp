@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.h"
 #include "core/file.h"
 #include "gltf/fixtures.h"
 #include "image/color_difference.h"
@@ -33,29 +34,6 @@ struct Tmp : test::TestDir {
 };
 
 constexpr int kSize = 48;
-
-int run(const std::string& args, const fs::path& out, const fs::path& err) {
-  const std::string cmd =
-      std::string(P3DS_PHONG3DS_EXE) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string text(const fs::path& p) {
-  std::vector<uint8_t> bytes;
-  std::string err;
-  EXPECT_TRUE(readFile(p, bytes, err)) << err;
-  return std::string(bytes.begin(), bytes.end());
-}
-
-ImageF png(const fs::path& p) {
-  std::vector<uint8_t> bytes;
-  std::string err;
-  ImageF img;
-  EXPECT_TRUE(readFile(p, bytes, err)) << err;
-  EXPECT_EQ(decodePng(bytes, img, nullptr), "") << p;
-  return img;
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -128,8 +106,9 @@ std::string lookArgs(const LookSetup& s) {
 TEST(CliPhong3dsBenchLook, NumbersAreTheDeltaEOfTheFilesItNames) {
   Tmp t;
   const LookSetup s = makeSetup(t.dir);
-  ASSERT_EQ(run(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 0) << text(t.dir / "stderr");
-  const std::vector<std::string> lines = split(text(s.out / "look_materials.tsv"), '\n');
+  ASSERT_EQ(test::runPhong3ds(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 0)
+      << test::fileText(t.dir / "stderr");
+  const std::vector<std::string> lines = split(test::fileText(s.out / "look_materials.tsv"), '\n');
   ASSERT_FALSE(lines.empty());
   const std::vector<std::string> head = split(lines[0], '\t');
   auto col = [&](const std::string& n) {
@@ -163,7 +142,7 @@ TEST(CliPhong3dsBenchLook, NumbersAreTheDeltaEOfTheFilesItNames) {
     if (f[c_mat] == "twin") {
       EXPECT_NE(f[c_png].find(f[c_index] == "2" ? "/2_twin" : "/3_twin"), std::string::npos);
     }
-    const ImageF a = png(s.out / f[c_phong]), b = png(s.renders / f[c_png]);
+    const ImageF a = test::pngFile(s.out / f[c_phong]), b = test::pngFile(s.renders / f[c_png]);
     ASSERT_EQ(a.width, kSize);
     ASSERT_EQ(b.width, kSize);
     std::vector<double> v;
@@ -188,7 +167,7 @@ TEST(CliPhong3dsBenchLook, NumbersAreTheDeltaEOfTheFilesItNames) {
   EXPECT_EQ(seen["fitted"], 4);
   EXPECT_EQ(seen["assimp"], 3);  // "matte" has no Assimp material of its name
   // The summary: the median of the per-material means, and the unmatched count.
-  const std::string md = text(s.out / "look.md");
+  const std::string md = test::fileText(s.out / "look.md");
   auto medianOf = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[static_cast<size_t>(std::ceil(0.5 * static_cast<double>(v.size()))) - 1];
@@ -204,7 +183,7 @@ TEST(CliPhong3dsBenchLook, NumbersAreTheDeltaEOfTheFilesItNames) {
 
 // stderr holds exactly one line, and it names `file`.
 void expectOneLineNaming(const fs::path& err, const std::string& file) {
-  const std::string e = text(err);
+  const std::string e = test::fileText(err);
   EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
   EXPECT_NE(e.find(file), std::string::npos) << e;
 }
@@ -214,7 +193,7 @@ TEST(CliPhong3dsBenchLook, MissingRenderFailsNamingTheFile) {
   const LookSetup s = makeSetup(t.dir);
   const fs::path gone = s.renders / "assimp" / "sub" / "four.3ds" / "look.json";
   fs::remove(gone);
-  EXPECT_EQ(run(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 2);
+  EXPECT_EQ(test::runPhong3ds(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 2);
   expectOneLineNaming(t.dir / "stderr", gone.string());
 }
 
@@ -224,7 +203,7 @@ TEST(CliPhong3dsBenchLook, UnreadablePngFailsNamingTheFile) {
   const fs::path bad = s.renders / "fitted" / "sub" / "four.3ds" / "1_matte.png";
   const std::string junk = "not a PNG";
   fixtures::writeBytes(bad, std::vector<uint8_t>(junk.begin(), junk.end()));
-  EXPECT_EQ(run(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 2);
+  EXPECT_EQ(test::runPhong3ds(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 2);
   expectOneLineNaming(t.dir / "stderr", bad.string());
 }
 
@@ -232,10 +211,12 @@ TEST(CliPhong3dsBenchLook, NoRendersFolderFailsNamingIt) {
   Tmp t;
   LookSetup s = makeSetup(t.dir);
   s.renders = t.dir / "nowhere";
-  EXPECT_EQ(run(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 2);
+  EXPECT_EQ(test::runPhong3ds(lookArgs(s), t.dir / "stdout", t.dir / "stderr"), 2);
   expectOneLineNaming(t.dir / "stderr", s.renders.string());
   // Without --renders the part says what it needs.
-  EXPECT_EQ(run("bench look -q -o '" + (t.dir / "o2").string() + "'", t.dir / "stdout", t.dir / "stderr"), 2);
+  EXPECT_EQ(test::runPhong3ds("bench look -q -o '" + (t.dir / "o2").string() + "'", t.dir / "stdout",
+                              t.dir / "stderr"),
+            2);
   expectOneLineNaming(t.dir / "stderr", "--renders");
 }
 

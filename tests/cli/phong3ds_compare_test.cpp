@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.h"
 #include "core/file.h"
 #include "gltf/fixtures.h"
 #include "image/color_difference.h"
@@ -32,29 +33,6 @@ struct Tmp : test::TestDir {
 };
 
 constexpr int kSize = 96;
-
-int run(const std::string& args, const fs::path& out, const fs::path& err) {
-  const std::string cmd =
-      std::string(P3DS_PHONG3DS_EXE) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string text(const fs::path& p) {
-  std::vector<uint8_t> bytes;
-  std::string err;
-  EXPECT_TRUE(readFile(p, bytes, err)) << err;
-  return std::string(bytes.begin(), bytes.end());
-}
-
-ImageF png(const fs::path& p) {
-  std::vector<uint8_t> bytes;
-  std::string err;
-  ImageF img;
-  EXPECT_TRUE(readFile(p, bytes, err)) << err;
-  EXPECT_EQ(decodePng(bytes, img, nullptr), "") << p;
-  return img;
-}
 
 uint8_t byteOf(float v) { return static_cast<uint8_t>(std::lround(v * 255.0f)); }
 
@@ -123,12 +101,12 @@ TEST(CliPhong3dsCompare, TableIsTheDeltaEOfTheWrittenImages) {
   Tmp t;
   const fs::path in = t.dir / "four.3ds", dir = t.dir / "out";
   fixtures::writeBytes(in, w3ds::write3ds(compareFixture()));
-  ASSERT_EQ(run("compare '" + in.string() + "' -o '" + dir.string() + "' --size " + std::to_string(kSize) +
-                    " --spp 4 --threads 2",
-                t.dir / "stdout", t.dir / "stderr"),
+  ASSERT_EQ(test::runPhong3ds("compare '" + in.string() + "' -o '" + dir.string() + "' --size " +
+                                  std::to_string(kSize) + " --spp 4 --threads 2",
+                              t.dir / "stdout", t.dir / "stderr"),
             0)
-      << text(t.dir / "stderr");
-  const std::string html = text(dir / "index.html");
+      << test::fileText(t.dir / "stderr");
+  const std::string html = test::fileText(dir / "index.html");
   EXPECT_NE(html.find("<td class=\"name\">../a/b\xC3\xA9<br>"), std::string::npos);  // UTF-8 é
   const std::vector<PageRow> rows = pageRows(html);
   ASSERT_EQ(rows.size(), 4u);
@@ -154,11 +132,12 @@ TEST(CliPhong3dsCompare, TableIsTheDeltaEOfTheWrittenImages) {
     const double dy = std::max(std::abs(y - c), std::abs(y + 1 - c));
     return dx * dx + dy * dy <= r * r;
   };
-  const std::string out = text(t.dir / "stdout");
+  const std::string out = test::fileText(t.dir / "stdout");
   for (const PageRow& row : rows) {
     SCOPED_TRACE(row.file);
-    const ImageF a = png(dir / (row.file + ".phong.png")), b = png(dir / (row.file + ".gltf.png"));
-    const ImageF heat = png(dir / (row.file + ".delta.png"));
+    const ImageF a = test::pngFile(dir / (row.file + ".phong.png")),
+                 b = test::pngFile(dir / (row.file + ".gltf.png"));
+    const ImageF heat = test::pngFile(dir / (row.file + ".delta.png"));
     ASSERT_EQ(a.width, kSize);
     ASSERT_EQ(b.width, kSize);
     ASSERT_EQ(heat.width, kSize);
@@ -201,36 +180,42 @@ TEST(CliPhong3dsCompare, BadInputFailsWithOneLineAndNoFolder) {
   Tmp t;
   const fs::path bad = t.dir / "bad.3ds", dir = t.dir / "out";
   fixtures::writeBytes(bad, std::vector<uint8_t>(64, 0x5A));
-  EXPECT_EQ(run("compare '" + bad.string() + "' -o '" + dir.string() + "'", t.dir / "o", t.dir / "e"), 2);
-  std::string err = text(t.dir / "e");
+  EXPECT_EQ(
+      test::runPhong3ds("compare '" + bad.string() + "' -o '" + dir.string() + "'", t.dir / "o", t.dir / "e"),
+      2);
+  std::string err = test::fileText(t.dir / "e");
   EXPECT_NE(err.find(bad.string()), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_FALSE(fs::exists(dir));
 
   const fs::path missing = t.dir / "missing.3ds";
-  EXPECT_EQ(run("compare '" + missing.string() + "' -o '" + dir.string() + "'", t.dir / "o", t.dir / "e"), 2);
-  err = text(t.dir / "e");
+  EXPECT_EQ(test::runPhong3ds("compare '" + missing.string() + "' -o '" + dir.string() + "'", t.dir / "o",
+                              t.dir / "e"),
+            2);
+  err = test::fileText(t.dir / "e");
   EXPECT_NE(err.find(missing.string()), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(dir));
 
   // A file without materials.
   const fs::path empty = t.dir / "empty.3ds";
   fixtures::writeBytes(empty, w3ds::write3ds(fixtures::baseFile()));
-  EXPECT_EQ(run("compare '" + empty.string() + "' -o '" + dir.string() + "'", t.dir / "o", t.dir / "e"), 2);
-  EXPECT_NE(text(t.dir / "e").find("no materials"), std::string::npos);
+  EXPECT_EQ(test::runPhong3ds("compare '" + empty.string() + "' -o '" + dir.string() + "'", t.dir / "o",
+                              t.dir / "e"),
+            2);
+  EXPECT_NE(test::fileText(t.dir / "e").find("no materials"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir));
 
   // Usage errors.
-  EXPECT_EQ(run("compare '" + empty.string() + "'", t.dir / "o", t.dir / "e"), 1);
-  EXPECT_EQ(run("compare -o '" + dir.string() + "'", t.dir / "o", t.dir / "e"), 1);
-  EXPECT_EQ(run("compare '" + empty.string() + "' -o x --size 2", t.dir / "o", t.dir / "e"), 1);
+  EXPECT_EQ(test::runPhong3ds("compare '" + empty.string() + "'", t.dir / "o", t.dir / "e"), 1);
+  EXPECT_EQ(test::runPhong3ds("compare -o '" + dir.string() + "'", t.dir / "o", t.dir / "e"), 1);
+  EXPECT_EQ(test::runPhong3ds("compare '" + empty.string() + "' -o x --size 2", t.dir / "o", t.dir / "e"), 1);
 
   // DIR is a file: exit 4, the file untouched.
   const fs::path good = t.dir / "good.3ds", file = t.dir / "file";
   fixtures::writeBytes(good, w3ds::write3ds(compareFixture()));
   fixtures::writeBytes(file, {1, 2, 3});
-  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + file.string() + "' --size 16 --spp 1", t.dir / "o",
-                t.dir / "e"),
+  EXPECT_EQ(test::runPhong3ds("compare '" + good.string() + "' -o '" + file.string() + "' --size 16 --spp 1",
+                              t.dir / "o", t.dir / "e"),
             4);
   EXPECT_EQ(fs::file_size(file), 3u);
 
@@ -239,12 +224,13 @@ TEST(CliPhong3dsCompare, BadInputFailsWithOneLineAndNoFolder) {
   const fs::path full = t.dir / "full";
   fs::create_directories(full);
   fixtures::writeBytes(full / "mine.txt", {7});
-  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + full.string() + "' --size 16 --spp 1", t.dir / "o",
-                t.dir / "e"),
+  EXPECT_EQ(test::runPhong3ds("compare '" + good.string() + "' -o '" + full.string() + "' --size 16 --spp 1",
+                              t.dir / "o", t.dir / "e"),
             4);
-  EXPECT_NE(text(t.dir / "e").find("--force"), std::string::npos);
+  EXPECT_NE(test::fileText(t.dir / "e").find("--force"), std::string::npos);
   EXPECT_FALSE(fs::exists(full / "index.html"));
-  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + full.string() + "' --size 16 --spp 1 --force",
+  EXPECT_EQ(test::runPhong3ds(
+                "compare '" + good.string() + "' -o '" + full.string() + "' --size 16 --spp 1 --force",
                 t.dir / "o", t.dir / "e"),
             0);
   EXPECT_TRUE(fs::exists(full / "index.html"));
@@ -256,10 +242,11 @@ TEST(CliPhong3dsCompare, BadInputFailsWithOneLineAndNoFolder) {
   const fs::path half = t.dir / "half";
   fs::create_directories(half / "plain.gltf.png");
   fixtures::writeBytes(half / "plain.gltf.png" / "x", {1});
-  EXPECT_EQ(run("compare '" + good.string() + "' -o '" + half.string() + "' --size 16 --spp 1 --force",
+  EXPECT_EQ(test::runPhong3ds(
+                "compare '" + good.string() + "' -o '" + half.string() + "' --size 16 --spp 1 --force",
                 t.dir / "o", t.dir / "e"),
             4);
-  const std::string e = text(t.dir / "e");
+  const std::string e = test::fileText(t.dir / "e");
   EXPECT_NE(e.find("plain.gltf.png"), std::string::npos) << e;
   EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 1) << e;
   EXPECT_FALSE(fs::exists(half / "plain.phong.png"));
@@ -274,25 +261,28 @@ TEST(CliPhong3dsCompare, PbrSwitchShadesTheFactorsOfEitherMode) {
   const fs::path in = t.dir / "four.3ds";
   fixtures::writeBytes(in, w3ds::write3ds(compareFixture()));
   const std::string common = "compare '" + in.string() + "' --size 48 --spp 1 --threads 2 -o '";
-  ASSERT_EQ(run(common + (t.dir / "fit").string() + "'", t.dir / "o1", t.dir / "e1"), 0)
-      << text(t.dir / "e1");
-  ASSERT_EQ(run(common + (t.dir / "fml").string() + "' --pbr formulas", t.dir / "o2", t.dir / "e2"), 0)
-      << text(t.dir / "e2");
-  EXPECT_EQ(run(common + (t.dir / "bad").string() + "' --pbr fit", t.dir / "o3", t.dir / "e3"), 1);
-  EXPECT_EQ(text(t.dir / "e3"),
+  ASSERT_EQ(test::runPhong3ds(common + (t.dir / "fit").string() + "'", t.dir / "o1", t.dir / "e1"), 0)
+      << test::fileText(t.dir / "e1");
+  ASSERT_EQ(
+      test::runPhong3ds(common + (t.dir / "fml").string() + "' --pbr formulas", t.dir / "o2", t.dir / "e2"),
+      0)
+      << test::fileText(t.dir / "e2");
+  EXPECT_EQ(test::runPhong3ds(common + (t.dir / "bad").string() + "' --pbr fit", t.dir / "o3", t.dir / "e3"),
+            1);
+  EXPECT_EQ(test::fileText(t.dir / "e3"),
             "phong3ds compare: --pbr needs 'fitted' or 'formulas' (see 'phong3ds compare --help')\n");
-  EXPECT_NE(text(t.dir / "fit" / "index.html").find("--pbr fitted"), std::string::npos);
-  EXPECT_NE(text(t.dir / "fml" / "index.html").find("--pbr formulas"), std::string::npos);
-  const std::vector<PageRow> fit = pageRows(text(t.dir / "fit" / "index.html")),
-                             fml = pageRows(text(t.dir / "fml" / "index.html"));
+  EXPECT_NE(test::fileText(t.dir / "fit" / "index.html").find("--pbr fitted"), std::string::npos);
+  EXPECT_NE(test::fileText(t.dir / "fml" / "index.html").find("--pbr formulas"), std::string::npos);
+  const std::vector<PageRow> fit = pageRows(test::fileText(t.dir / "fit" / "index.html")),
+                             fml = pageRows(test::fileText(t.dir / "fml" / "index.html"));
   ASSERT_EQ(fit.size(), fml.size());
   double sum_fit = 0.0, sum_fml = 0.0;
   for (size_t i = 0; i < fit.size(); ++i) {
     // Pixels (the PNGs' metadata carry the render time).
-    EXPECT_TRUE(png(t.dir / "fit" / (fit[i].file + ".phong.png")).rgb ==
-                png(t.dir / "fml" / (fml[i].file + ".phong.png")).rgb);
-    EXPECT_FALSE(png(t.dir / "fit" / (fit[i].file + ".gltf.png")).rgb ==
-                 png(t.dir / "fml" / (fml[i].file + ".gltf.png")).rgb);
+    EXPECT_TRUE(test::pngFile(t.dir / "fit" / (fit[i].file + ".phong.png")).rgb ==
+                test::pngFile(t.dir / "fml" / (fml[i].file + ".phong.png")).rgb);
+    EXPECT_FALSE(test::pngFile(t.dir / "fit" / (fit[i].file + ".gltf.png")).rgb ==
+                 test::pngFile(t.dir / "fml" / (fml[i].file + ".gltf.png")).rgb);
     sum_fit += fit[i].mean;
     sum_fml += fml[i].mean;
   }
@@ -301,8 +291,8 @@ TEST(CliPhong3dsCompare, PbrSwitchShadesTheFactorsOfEitherMode) {
 
 TEST(CliPhong3dsCompare, HelpListsOutputsAndExitCodes) {
   Tmp t;
-  EXPECT_EQ(run("compare --help", t.dir / "o", t.dir / "e"), 0);
-  const std::string help = text(t.dir / "o");
+  EXPECT_EQ(test::runPhong3ds("compare --help", t.dir / "o", t.dir / "e"), 0);
+  const std::string help = test::fileText(t.dir / "o");
   for (const char* s : {".phong.png", ".gltf.png", ".delta.png", "index.html", "exit codes"})
     EXPECT_NE(help.find(s), std::string::npos) << s;
 }

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_files.h"
 #include "core/file.h"
 #include "gltf/fixtures.h"
 #include "image/image.h"
@@ -30,15 +31,6 @@ int runIn(const std::string& exe, const std::string& args, const fs::path& err =
   const std::string cmd = exe + " " + args + " >/dev/null 2>" + err.string();
   const int st = std::system(cmd.c_str());
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-ImageF png(const fs::path& p) {
-  std::vector<uint8_t> bytes;
-  std::string err;
-  ImageF img;
-  EXPECT_TRUE(readFile(p, bytes, err)) << err;
-  EXPECT_EQ(decodePng(bytes, img, nullptr), "");
-  return img;
 }
 
 double meanAbs(const ImageF& a, const ImageF& b) {
@@ -63,8 +55,8 @@ TEST(CliPhong3dsGltf, RenderGltfWithEitherLaw) {
   ASSERT_EQ(render("phong.glb", "default.png", ""), 0);
   ASSERT_EQ(render("phong.glb", "phong.png", " --brdf phong"), 0);
   ASSERT_EQ(render("phong.glb", "gltf.png", " --brdf gltf"), 0);
-  const ImageF ref = png(t.dir / "ref.png"), def = png(t.dir / "default.png"), ph = png(t.dir / "phong.png"),
-               gl = png(t.dir / "gltf.png");
+  const ImageF ref = test::pngFile(t.dir / "ref.png"), def = test::pngFile(t.dir / "default.png"),
+               ph = test::pngFile(t.dir / "phong.png"), gl = test::pngFile(t.dir / "gltf.png");
   EXPECT_EQ(def.rgb, ph.rgb);              // phong is the default
   EXPECT_LT(meanAbs(ref, ph), 1.0 / 255);  // the .3ds's law and view, from the Y-up glTF
   // The PBR factors shade differently (the object covers about a fifth of the image).
