@@ -225,19 +225,26 @@ bool partLook(Context& c, PartOutput& po) {
         r.taken[k] = true;
         pngs[v] = r.dir / r.materials[k].second;
       }
-      // The Phong swatch (with its specular term) and the tracer's glTF swatch, at the renders' size.
-      ImageF first;
-      int size = 256;
-      if (!pngs.empty()) {
-        const fs::path& p = pngs.begin()->second;
+      // Every render this material has, read once; an unreadable one is an error and its variant
+      // is left out. The Phong swatch (with its specular term) and the tracer's glTF swatch are
+      // made at the first render's size.
+      std::map<std::string, ImageF> images;
+      for (const auto& [v, p] : pngs) {
         std::vector<uint8_t> bytes;
         std::string err;
-        if (!readFile(p, bytes, err) || !(err = decodePng(bytes, first)).empty()) {
+        ImageF img;
+        if (!readFile(p, bytes, err) || !(err = decodePng(bytes, img)).empty()) {
           c.diag.error(p.string(), "unreadable render: " + err);
           ok = false;
+          if (p == pngs.begin()->second) break;  // no size to render at: the material is left out
           continue;
         }
-        size = first.width;
+        images.emplace(v, std::move(img));
+      }
+      if (!pngs.empty() && !images.count(pngs.begin()->first)) continue;
+      int size = 256;
+      if (!images.empty()) {
+        size = images.at(pngs.begin()->first).width;
         size_seen = size;
       }
       SwatchOptions so;
@@ -275,18 +282,9 @@ bool partLook(Context& c, PartOutput& po) {
       }
       row.tracer = measure(phong.image, tracer.image, mask, hl);
       for (const auto& [v, p] : pngs) {
-        ImageF img;
-        if (p == pngs.begin()->second) {
-          img = first;
-        } else {
-          std::vector<uint8_t> bytes;
-          std::string err;
-          if (!readFile(p, bytes, err) || !(err = decodePng(bytes, img)).empty()) {
-            c.diag.error(p.string(), "unreadable render: " + err);
-            ok = false;
-            continue;
-          }
-        }
+        const auto found = images.find(v);
+        if (found == images.end()) continue;  // unreadable: said above
+        const ImageF& img = found->second;
         if (img.width != size || img.height != size) {
           c.diag.error(p.string(), "render is " + std::to_string(img.width) + "x" +
                                        std::to_string(img.height) + ", not " + std::to_string(size) + "x" +

@@ -13,7 +13,8 @@ namespace p3ds::figures {
 // (or without coverage) give an empty result (counted 0).
 DeltaEImage panelDeltaE(const PanelImages& a, const PanelImages& b);
 
-// The highlight region of issue 15's targets: where the Phong law's specular term exceeds 0.05.
+// The highlight region figure 8, `compare` and `bench look` measure: where the Phong law's specular
+// term exceeds 0.05.
 inline constexpr double kHighlightAbove = 0.05;
 
 // `d` (panelDeltaE(a, b)) with its statistics over the part of its pixels where `a`'s specular
